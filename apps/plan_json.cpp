@@ -1,0 +1,74 @@
+#include "plan_json.h"
+
+#include "hangarplan/planning/leg_path.h"
+
+namespace hp {
+namespace {
+
+nlohmann::ordered_json world_json(const GridWorld& w) {
+  nlohmann::ordered_json heights = nlohmann::ordered_json::array();
+  for (int r = 0; r < w.rows(); ++r) {
+    nlohmann::ordered_json row = nlohmann::ordered_json::array();
+    for (int c = 0; c < w.cols(); ++c) row.push_back(w.height_m({r, c}));
+    heights.push_back(std::move(row));
+  }
+  return {{"kind", "grid"}, {"rows", w.rows()}, {"cols", w.cols()}, {"cell_m", w.cell_m()}, {"heights_m", heights}};
+}
+
+nlohmann::ordered_json leg_json(const PlannedLeg& leg, const std::vector<Hangar>& hangars) {
+  nlohmann::ordered_json points = nlohmann::ordered_json::array();
+  for (const Vec3& p : leg.waypoints_m) points.push_back({p.x, p.y, p.z});
+  return {{"from", hangars[leg.from].id},
+          {"to", hangars[leg.to].id},
+          {"length_m", leg.length_m},
+          {"planner", leg.planner},
+          {"verified", {{"collision_free", true}, {"within_range", true}, {"checker", "grid cell-interior (exact)"}}},
+          {"waypoints_m", points}};
+}
+
+}  // namespace
+
+nlohmann::ordered_json plan_to_json(const Scenario& s, const GridPlan& plan) {
+  const auto& hangars = plan.setup.hangars;
+  nlohmann::ordered_json out;
+  out["format"] = kPlanFormat;
+  out["seed"] = plan.seed;
+  out["world"] = world_json(plan.setup.world);
+  out["layers_m"] = s.layers_m;
+  out["drone"] = {{"speed_mps", s.drone.speed_mps},
+                  {"range_m", s.drone.range_m()},
+                  {"charge_range_m", s.drone.charge_range_m()},
+                  {"radius_m", s.drone.radius_m}};
+  nlohmann::ordered_json hs = nlohmann::ordered_json::array();
+  for (const Hangar& h : hangars)
+    hs.push_back({{"id", h.id}, {"x_m", h.position_m.x}, {"y_m", h.position_m.y}, {"z_m", h.position_m.z}});
+  out["hangars"] = hs;
+
+  nlohmann::ordered_json missions = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < plan.outcomes.size(); ++k) {
+    if (!plan.outcomes[k].plan) continue;
+    const MissionPlan& m = *plan.outcomes[k].plan;
+    nlohmann::ordered_json sequence = nlohmann::ordered_json::array();
+    for (int h : m.hangar_sequence) sequence.push_back(hangars[h].id);
+    nlohmann::ordered_json legs = nlohmann::ordered_json::array();
+    double length = 0.0;
+    for (const PlannedLeg& leg : m.legs) {
+      legs.push_back(leg_json(leg, hangars));
+      length += leg.length_m;
+    }
+    missions.push_back({{"id", m.id},
+                        {"start", hangars[m.hangar_sequence.front()].id},
+                        {"goal", hangars[m.hangar_sequence.back()].id},
+                        {"release_s", s.missions[k].release_s},
+                        {"layer_m", m.layer_m},
+                        {"hangar_sequence", sequence},
+                        {"coarse_length_m", m.coarse_length_m},
+                        {"length_m", length},
+                        {"replans", m.replans},
+                        {"legs", legs}});
+  }
+  out["missions"] = missions;
+  return out;
+}
+
+}  // namespace hp

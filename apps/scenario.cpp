@@ -1,0 +1,220 @@
+#include "scenario.h"
+
+#include <algorithm>
+#include <set>
+
+#include "json_view.h"
+
+namespace hp {
+namespace {
+
+constexpr std::string_view kFormat = "hangarplan.scenario/1";
+
+int int_in(const JsonView& v, long long lo, long long hi, const std::string& what) {
+  const long long x = v.integer();
+  if (x < lo || x > hi) v.fail("expected " + what + " in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(x));
+  return static_cast<int>(x);
+}
+
+Cell read_cell(const JsonView& v, const GridSpec& grid) {
+  if (v.size() != 2) v.fail("expected [row, col]");
+  return {int_in(v[0], 1, grid.rows, "a row") - 1, int_in(v[1], 1, grid.cols, "a column") - 1};
+}
+
+Vec2 read_xy(const JsonView& v) {
+  if (v.size() != 2) v.fail("expected [x, y] in metres");
+  return {v[0].number(), v[1].number()};
+}
+
+Endpoint read_endpoint(const JsonView& v, const GridSpec& grid) {
+  v.only_keys({"cell", "xy_m", "hangar"});
+  Endpoint e;
+  e.path = v.path();
+  const int given = v.has("cell") + v.has("xy_m") + v.has("hangar");
+  if (given != 1) v.fail("expected exactly one of \"cell\", \"xy_m\", \"hangar\"");
+  if (auto c = v.find("cell")) e.cell = read_cell(*c, grid);
+  if (auto p = v.find("xy_m")) e.xy_m = read_xy(*p);
+  if (auto h = v.find("hangar")) e.hangar = h->string();
+  return e;
+}
+
+std::vector<int> read_layers(const JsonView& v) {
+  std::vector<int> layers;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const int h = int_in(v[k], 1, 120, "a layer height (m, at most the 120 m ceiling)");
+    if (!layers.empty() && h <= layers.back()) v[k].fail("layers must be strictly increasing");
+    layers.push_back(h);
+  }
+  if (layers.empty()) v.fail("expected at least one layer");
+  return layers;
+}
+
+bool is_height(int h, const std::vector<int>& layers) {
+  return h == 0 || std::find(layers.begin(), layers.end(), h) != layers.end();
+}
+
+std::string layer_list(const std::vector<int>& layers) {
+  std::string s = "0";
+  for (int h : layers) s += ", " + std::to_string(h);
+  return s;
+}
+
+GridSpec read_world(const JsonView& v, const std::vector<int>& layers) {
+  const std::string kind = v.at("kind").string();
+  if (kind == "mesh") v.at("kind").fail("mesh worlds are not supported by this version of hangarplan (grid only)");
+  if (kind != "grid") v.at("kind").fail("expected \"grid\" or \"mesh\", got \"" + kind + "\"");
+  v.only_keys({"kind", "rows", "cols", "cell_m", "buildings", "heights_m"});
+  GridSpec g;
+  g.rows = int_in(v.at("rows"), 1, 10000, "a row count");
+  g.cols = int_in(v.at("cols"), 1, 10000, "a column count");
+  g.cell_m = v.at("cell_m").positive();
+  if (v.has("buildings") == v.has("heights_m")) v.fail("expected exactly one of \"buildings\" and \"heights_m\"");
+  if (auto b = v.find("buildings")) {
+    if (!b->is_object()) b->fail("expected an object mapping layer height to building count");
+    long long total = 0;
+    for (auto it = b->raw().begin(); it != b->raw().end(); ++it) {
+      const JsonView count(*it, v.file(), b->path() + "." + it.key());
+      int h = -1;
+      try {
+        std::size_t used = 0;
+        h = std::stoi(it.key(), &used);
+        if (used != it.key().size()) h = -1;
+      } catch (const std::exception&) {
+      }
+      if (h <= 0 || !is_height(h, layers)) count.fail("key must be one of the layer heights (" + layer_list(layers).substr(3) + ")");
+      g.building_counts[h] = int_in(count, 0, 100000000, "a building count");
+      total += g.building_counts[h];
+    }
+    if (total > static_cast<long long>(g.rows) * g.cols)
+      b->fail("asks for " + std::to_string(total) + " buildings but the grid has only " +
+              std::to_string(static_cast<long long>(g.rows) * g.cols) + " cells");
+  }
+  if (auto hv = v.find("heights_m")) {
+    if (hv->size() != static_cast<std::size_t>(g.rows))
+      hv->fail("expected " + std::to_string(g.rows) + " rows, got " + std::to_string(hv->size()));
+    for (int r = 0; r < g.rows; ++r) {
+      const JsonView row = (*hv)[r];
+      if (row.size() != static_cast<std::size_t>(g.cols))
+        row.fail("expected " + std::to_string(g.cols) + " values, got " + std::to_string(row.size()));
+      for (int c = 0; c < g.cols; ++c) {
+        const long long h = row[c].integer();
+        if (h < 0 || h > 100000 || !is_height(static_cast<int>(h), layers))
+          row[c].fail("expected a building height in {" + layer_list(layers) + "}, got " + std::to_string(h));
+        g.heights_m.push_back(static_cast<int>(h));
+      }
+    }
+  }
+  return g;
+}
+
+DroneSpec read_drone(const JsonView& v) {
+  v.only_keys({"speed_mps", "endurance_s", "charge_range_factor", "radius_m"});
+  DroneSpec d;
+  if (auto x = v.find("speed_mps")) d.speed_mps = x->positive();
+  if (auto x = v.find("endurance_s")) d.endurance_s = x->positive();
+  if (auto x = v.find("charge_range_factor")) {
+    d.charge_range_factor = x->positive();
+    if (d.charge_range_factor > 1.0) x->fail("expected a factor in (0, 1], got " + x->raw().dump());
+  }
+  if (auto x = v.find("radius_m")) d.radius_m = x->non_negative();
+  return d;
+}
+
+HangarSpec read_hangars(const JsonView& v, const GridSpec& grid) {
+  HangarSpec h;
+  if (v.is_object()) {
+    v.only_keys({"spacing_m"});
+    if (auto s = v.find("spacing_m")) h.spacing_m = s->positive();
+    return h;
+  }
+  if (v.size() == 0) v.fail("expected a generator object or a non-empty list of hangars");
+  std::set<std::string> ids;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const JsonView e = v[k];
+    e.only_keys({"id", "cell", "x_m", "y_m", "z_m"});
+    HangarEntry entry;
+    entry.id = e.at("id").string();
+    if (entry.id.empty()) e.at("id").fail("expected a non-empty id");
+    if (!ids.insert(entry.id).second) e.at("id").fail("duplicate hangar id \"" + entry.id + "\"");
+    entry.where.path = e.path();
+    if (e.has("cell") == (e.has("x_m") || e.has("y_m"))) e.fail("expected either \"cell\" or \"x_m\" and \"y_m\"");
+    if (auto c = e.find("cell")) entry.where.cell = read_cell(*c, grid);
+    else entry.where.xy_m = Vec2{e.at("x_m").number(), e.at("y_m").number()};
+    if (auto z = e.find("z_m")) entry.z_m = z->non_negative();
+    h.list.push_back(std::move(entry));
+  }
+  return h;
+}
+
+PlannerSpec read_planner(const JsonView& v) {
+  v.only_keys({"name", "paths", "iterations", "time_s", "max_replans", "goal_threshold_steps",
+               "neighbourhood_steps", "padding_steps"});
+  PlannerSpec p;
+  if (auto x = v.find("name")) {
+    p.name = x->string();
+    if (p.name != "irrt") x->fail("unknown planner \"" + p.name + "\" (expected irrt)");
+  }
+  if (auto x = v.find("paths")) p.irrt.paths = int_in(*x, 1, 10000, "a path count");
+  if (auto x = v.find("iterations")) p.leg_iterations = static_cast<std::size_t>(int_in(*x, 1, 2000000000, "an iteration budget"));
+  if (auto x = v.find("time_s")) p.leg_time_s = x->positive();
+  if (auto x = v.find("max_replans")) p.max_replans = int_in(*x, 0, 10000, "a re-plan count");
+  if (auto x = v.find("goal_threshold_steps")) p.irrt.goal_threshold_steps = x->positive();
+  if (auto x = v.find("neighbourhood_steps")) p.irrt.neighbourhood_steps = int_in(*x, 1, 16, "a radius");
+  if (auto x = v.find("padding_steps")) p.irrt.padding_steps = int_in(*x, 0, 1000000, "a padding");
+  return p;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& file) {
+  const nlohmann::json doc = parse_json_file(file);
+  const JsonView top(doc, file);
+  top.only_keys({"format", "description", "seed", "world", "layers_m", "drone", "charging", "hangars", "missions",
+                 "planner"});
+  Scenario s;
+  s.file = file;
+  const std::string format = top.at("format").string();
+  if (format != kFormat) top.at("format").fail("expected \"" + std::string(kFormat) + "\", got \"" + format + "\"");
+  if (auto d = top.find("description")) d->string();
+  if (auto x = top.find("seed")) {
+    const long long seed = x->integer();
+    if (seed < 0) x->fail("expected a seed >= 0");
+    s.seed = static_cast<std::uint64_t>(seed);
+  }
+  if (auto x = top.find("layers_m")) s.layers_m = read_layers(*x);
+  s.world = read_world(top.at("world"), s.layers_m);
+  if (auto x = top.find("drone")) s.drone = read_drone(*x);
+  if (auto x = top.find("charging")) {
+    x->only_keys({"preset", "strategy"});
+    if (auto p = x->find("preset")) s.charging.preset = p->string();
+    if (auto p = x->find("strategy")) s.charging.strategy = p->string();
+  }
+  if (auto x = top.find("hangars")) s.hangars = read_hangars(*x, s.world);
+  if (auto x = top.find("planner")) s.planner = read_planner(*x);
+
+  const JsonView missions = top.at("missions");
+  if (missions.size() == 0) missions.fail("expected at least one mission");
+  std::set<std::string> ids;
+  for (std::size_t k = 0; k < missions.size(); ++k) {
+    const JsonView m = missions[k];
+    m.only_keys({"id", "start", "goal", "release_s", "layer_m"});
+    MissionSpec spec;
+    spec.path = m.path();
+    spec.id = m.at("id").string();
+    if (spec.id.empty()) m.at("id").fail("expected a non-empty id");
+    if (!ids.insert(spec.id).second) m.at("id").fail("duplicate mission id \"" + spec.id + "\"");
+    spec.start = read_endpoint(m.at("start"), s.world);
+    spec.goal = read_endpoint(m.at("goal"), s.world);
+    if (auto r = m.find("release_s")) spec.release_s = r->non_negative();
+    if (auto l = m.find("layer_m")) {
+      const int layer = static_cast<int>(l->integer());
+      if (std::find(s.layers_m.begin(), s.layers_m.end(), layer) == s.layers_m.end())
+        l->fail("expected one of the scenario's layers_m, got " + l->raw().dump());
+      spec.layer_m = layer;
+    }
+    s.missions.push_back(std::move(spec));
+  }
+  return s;
+}
+
+}  // namespace hp

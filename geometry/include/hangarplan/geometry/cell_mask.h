@@ -1,0 +1,52 @@
+#pragma once
+// A set of blocked grid cells and the exact test of a segment against their open interiors.
+
+#include <cstdint>
+#include <vector>
+
+namespace hp {
+
+// A cell by 0-based index: row 0 is the southmost row (y from 0 to one cell), col 0 the westmost.
+struct Cell {
+  int row = 0;
+  int col = 0;
+  friend bool operator==(Cell a, Cell b) { return a.row == b.row && a.col == b.col; }
+};
+
+// A point in exact fixed-point grid units: kGridUnitsPerCell units per cell side, origin at the
+// south-west map corner. Lattice corners and cell centres are integers in these units, so the
+// segment test below is exact for them (and for every multiple of 1/2^20 cell).
+struct GridPoint {
+  std::int64_t x = 0;
+  std::int64_t y = 0;
+  friend bool operator==(GridPoint a, GridPoint b) { return a.x == b.x && a.y == b.y; }
+};
+inline constexpr std::int64_t kGridUnitsPerCell = std::int64_t{1} << 20;
+
+class CellMask {
+ public:
+  CellMask(int rows, int cols) : rows_(rows), cols_(cols), bits_(static_cast<std::size_t>(rows) * cols, 0) {}
+
+  int rows() const { return rows_; }
+  int cols() const { return cols_; }
+  bool in_map(Cell c) const { return c.row >= 0 && c.row < rows_ && c.col >= 0 && c.col < cols_; }
+  bool blocked(Cell c) const { return bits_[index(c)] != 0; }
+  void set_blocked(Cell c, bool b) { bits_[index(c)] = b ? 1 : 0; }
+  // Blocked cells among those with row in [row_lo, row_hi] and col in [col_lo, col_hi] (clamped).
+  int count_blocked(int row_lo, int row_hi, int col_lo, int col_hi) const;
+  int count_blocked() const { return count_blocked(0, rows_ - 1, 0, cols_ - 1); }
+
+ private:
+  std::size_t index(Cell c) const { return static_cast<std::size_t>(c.row) * cols_ + c.col; }
+  int rows_;
+  int cols_;
+  std::vector<std::uint8_t> bits_;
+};
+
+// True iff the closed segment a-b meets the open interior of a blocked cell. Touching a vertex,
+// running along an edge (also between two blocked cells or on the map border) and passing between
+// two blocked cells that share only a corner are free. A zero-length segment is blocked iff the point
+// lies strictly inside a blocked cell. Cells outside the map are free. Exact: integer arithmetic only.
+bool segment_crosses_blocked(const CellMask& mask, GridPoint a, GridPoint b);
+
+}  // namespace hp

@@ -1,0 +1,10 @@
+add_library(hp_planning
+  src/grid_layer_space.cpp
+  src/hangar_graph.cpp
+  src/hangar_layout.cpp
+  src/irrt.cpp
+  src/leg_path.cpp
+  src/mission_planner.cpp
+)
+target_include_directories(hp_planning PUBLIC include)
+target_link_libraries(hp_planning PUBLIC hp_geometry)

@@ -1,0 +1,48 @@
+#pragma once
+// IRRT, the paper's improved RRT, with the decisions of DESIGN.md items 6-9:
+// - goal probability from the corridor's blocked ratio rho (0.3 / 0.2 / 0.1 at rho >= 0.3 / 0.2 / less);
+// - uniform lattice samples in the start-goal bounding box padded by `padding_steps`, clamped to bounds;
+// - expansion to the one of the eight lattice neighbours of q_near whose unit direction best matches
+//   q_rand - q_near (first in E, NE, N, NW, W, SW, S, SE order on ties); a point off the lattice (a
+//   hangar) expands to the corners of its lattice cell; every new edge is collision-checked;
+// - best parent by cost-to-come among tree nodes within Chebyshev radius `neighbourhood_steps`
+//   (5x5 minus centre = 24 cells), then rewiring of those neighbours with the cost change propagated
+//   to their descendants; a q_new already in the tree is skipped;
+// - within goal_threshold_steps of the goal a direct connection is tried; on success the path is
+//   stored and the tree restarts; the answer is the shortest stored path.
+
+#include "hangarplan/planning/local_planner.h"
+
+namespace hp {
+
+struct IrrtParams {
+  int paths = 6;                       // stored paths (tree restarts) before the planner stops
+  double goal_threshold_steps = 1.0;   // d_threshold in lattice steps (paper: 2 km = 1 cell)
+  int neighbourhood_steps = 2;         // Chebyshev radius of parent search and rewiring
+  int padding_steps = 2;               // sampling rectangle padding
+  double goal_probability_low = 0.1;   // rho < rho_mid
+  double goal_probability_mid = 0.2;   // rho_mid <= rho < rho_high
+  double goal_probability_high = 0.3;  // rho >= rho_high
+  double rho_mid = 0.2;
+  double rho_high = 0.3;
+};
+
+class Irrt final : public LocalPlanner {
+ public:
+  Irrt(const LayerSpace& space, IrrtParams params = {});
+  ~Irrt() override;
+
+  std::string_view name() const override { return "irrt"; }
+  LegSolution solve(const LegQuery& query, const Termination& termination) override;
+  void clear() override;
+
+  double goal_probability(double rho) const;
+
+ private:
+  struct Tree;
+  const LayerSpace& space_;
+  IrrtParams params_;
+  std::unique_ptr<Tree> tree_;
+};
+
+}  // namespace hp

@@ -1,0 +1,24 @@
+#pragma once
+// LayerSpace: the 2-D free space at one altitude layer. It is all that a planner sees of the world
+// (as OMPL planners see only a validity checker): bounds, the lattice to move on, the segment test and
+// the obstacle density of a rectangle. Grid and mesh worlds each implement it.
+
+#include "hangarplan/geometry/vec.h"
+#include "hangarplan/planning/lattice.h"
+
+namespace hp {
+
+class LayerSpace {
+ public:
+  virtual ~LayerSpace() = default;
+
+  virtual double altitude_m() const = 0;
+  virtual Rect bounds() const = 0;
+  virtual const Lattice& lattice() const = 0;
+  // True iff the horizontal segment a-b at this altitude is free of obstacles.
+  virtual bool segment_free(Vec2 a, Vec2 b) const = 0;
+  // Share of the rectangle that is blocked at this altitude, in [0, 1].
+  virtual double blocked_ratio(const Rect& r) const = 0;
+};
+
+}  // namespace hp

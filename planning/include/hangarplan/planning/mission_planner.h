@@ -1,0 +1,89 @@
+#pragma once
+// The hangar route pipeline of one mission at one layer: A* over the hangar graph gives the hangar
+// sequence, the local planner fine-plans every consecutive pair, and every leg is checked against
+// the range. A leg that is longer than the range, or has no path, goes back into the graph with its
+// measured cost (removed, since it cannot be flown) and the sequence is planned again, a bounded
+// number of times. Legs are cached per (layer, from, to) and seeded from those alone, so the same
+// leg is the same path in every mission and the result does not depend on mission order.
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hangarplan/planning/hangar_graph.h"
+#include "hangarplan/planning/layer_space.h"
+#include "hangarplan/planning/local_planner.h"
+
+namespace hp {
+
+struct MissionRequest {
+  std::string id;
+  int start = 0;  // hangar index
+  int goal = 0;
+  int layer_m = 30;
+};
+
+struct PlannedLeg {
+  int from = 0;
+  int to = 0;
+  std::string planner;
+  std::vector<Vec3> waypoints_m;  // take-off, the horizontal path at the layer, landing
+  double length_m = 0.0;          // 3-D length of waypoints_m
+  std::size_t iterations = 0;
+  bool stopped_by_time = false;
+};
+
+struct MissionPlan {
+  std::string id;
+  int layer_m = 0;
+  std::vector<int> hangar_sequence;
+  double coarse_length_m = 0.0;  // straight hangar-to-hangar length of the sequence
+  std::vector<PlannedLeg> legs;
+  int replans = 0;
+};
+
+// Either a plan, or why there is none (naming the mission and the hangars involved).
+struct MissionOutcome {
+  std::optional<MissionPlan> plan;
+  std::string failure;
+};
+
+struct MissionPlannerConfig {
+  double max_leg_m = 24000.0;          // the longest leg a drone can fly (d_max, less any reserve)
+  std::size_t leg_iterations = 200000; // iteration budget of one leg
+  double leg_time_s = 30.0;            // wall-clock cap of one leg
+  int max_replans = 20;
+  std::uint64_t seed = 0;
+};
+
+using PlannerFactory = std::function<std::unique_ptr<LocalPlanner>(const LayerSpace&)>;
+
+class MissionPlanner {
+ public:
+  MissionPlanner(const HangarGraph& graph, std::map<int, const LayerSpace*> layers, PlannerFactory factory,
+                 MissionPlannerConfig config);
+
+  // The hangar sequence on straight-line costs (the coarse plan), or nothing if unreachable.
+  std::optional<std::vector<int>> coarse_sequence(int start, int goal) const;
+  MissionOutcome plan(const MissionRequest& request);
+
+  const HangarGraph& graph() const { return graph_; }
+
+ private:
+  struct CachedLeg {
+    std::optional<PlannedLeg> leg;  // nothing: the planner found no path
+  };
+  const CachedLeg& leg(int layer_m, int from, int to);
+  std::string unreachable_reason(const HangarGraph& graph, const MissionRequest& request) const;
+
+  const HangarGraph& graph_;
+  std::map<int, const LayerSpace*> layers_;
+  PlannerFactory factory_;
+  MissionPlannerConfig config_;
+  std::map<std::tuple<int, int, int>, CachedLeg> cache_;
+};
+
+}  // namespace hp
