@@ -1,0 +1,24 @@
+find_package(Catch2 REQUIRED)
+include(Catch)
+
+# One executable for the whole suite: catch.hpp is expensive to compile, so it is compiled once (in
+# the main library) and every test file only includes the declarations.
+add_executable(hp_tests
+  test_cell_mask.cpp
+  test_grid_generator.cpp
+  test_hangar_graph.cpp
+  test_hangar_layout.cpp
+  test_irrt.cpp
+  test_leg_path.cpp
+  test_scenario.cpp
+  test_cli_plan.cpp
+  support/brute_force_grid.cpp
+  support/plan_check.cpp
+)
+target_include_directories(hp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hp_tests PRIVATE hp_app Catch2::Catch2WithMain)
+target_compile_definitions(hp_tests PRIVATE
+  HANGARPLAN_CLI="$<TARGET_FILE:hangarplan>"
+  HANGARPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(hp_tests hangarplan)
+catch_discover_tests(hp_tests)

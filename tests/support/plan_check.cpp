@@ -1,0 +1,99 @@
+#include "support/plan_check.h"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "hangarplan/geometry/cell_mask.h"
+#include "support/brute_force_grid.h"
+
+namespace hp::test {
+
+std::vector<std::string> check_grid_plan(const nlohmann::json& plan) {
+  std::vector<std::string> problems;
+  const auto& world = plan.at("world");
+  const int rows = world.at("rows");
+  const int cols = world.at("cols");
+  const double cell = world.at("cell_m");
+  const auto& heights = world.at("heights_m");
+  const double range = plan.at("drone").at("range_m");
+  auto mask_at = [&](double z) {
+    CellMask m(rows, cols);
+    for (int r = 0; r < rows; ++r)
+      for (int c = 0; c < cols; ++c) {
+        const int h = heights.at(r).at(c);
+        m.set_blocked({r, c}, h > 0 && h >= z);
+      }
+    return m;
+  };
+  auto units = [&](double v) { return static_cast<std::int64_t>(std::llround(v / cell * kGridUnitsPerCell)); };
+  std::map<std::string, std::array<double, 3>> hangars;
+  for (const auto& h : plan.at("hangars")) hangars[h.at("id")] = {h.at("x_m"), h.at("y_m"), h.at("z_m")};
+
+  for (const auto& m : plan.at("missions")) {
+    const std::string id = m.at("id");
+    const auto& seq = m.at("hangar_sequence");
+    const auto& legs = m.at("legs");
+    if (legs.size() + 1 != seq.size()) problems.push_back("mission " + id + ": legs do not match the sequence");
+    for (std::size_t k = 0; k < legs.size(); ++k) {
+      const auto& leg = legs[k];
+      const std::string where = "mission " + id + " leg " + std::to_string(k + 1);
+      if (leg.at("from") != seq[k] || leg.at("to") != seq[k + 1]) problems.push_back(where + ": wrong hangars");
+      const auto& w = leg.at("waypoints_m");
+      const auto from = hangars.at(leg.at("from"));
+      const auto to = hangars.at(leg.at("to"));
+      if (w.front()[0] != from[0] || w.front()[1] != from[1] || w.front()[2] != from[2] || w.back()[0] != to[0] ||
+          w.back()[1] != to[1] || w.back()[2] != to[2])
+        problems.push_back(where + ": does not start and end on its hangars");
+      double length = 0.0;
+      for (std::size_t p = 1; p < w.size(); ++p) {
+        const double ax = w[p - 1][0], ay = w[p - 1][1], az = w[p - 1][2];
+        const double bx = w[p][0], by = w[p][1], bz = w[p][2];
+        length += std::sqrt((ax - bx) * (ax - bx) + (ay - by) * (ay - by) + (az - bz) * (az - bz));
+        if (az != bz && (ax != bx || ay != by)) problems.push_back(where + ": sloped segment");
+        const CellMask mask = mask_at(std::min(az, bz));
+        if (brute_force_crosses(mask, {units(ax), units(ay)}, {units(bx), units(by)}))
+          problems.push_back(where + ": segment " + std::to_string(p - 1) + " crosses a building");
+        if (az == bz && az != m.at("layer_m").get<double>()) problems.push_back(where + ": flies off its layer");
+      }
+      if (std::fabs(length - leg.at("length_m").get<double>()) > 1e-6)
+        problems.push_back(where + ": length_m is not the waypoint length");
+      if (length > range) problems.push_back(where + ": longer than the range");
+    }
+  }
+  return problems;
+}
+
+std::string run_command(const std::string& command, int* exit_code) {
+  std::string output;
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return output;
+  char buffer[4096];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, n);
+  const int status = ::pclose(pipe);
+  *exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return output;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string temp_path(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("hangarplan-test-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+}  // namespace hp::test

@@ -1,0 +1,84 @@
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include "support/plan_check.h"
+
+using namespace hp;
+
+namespace {
+
+const std::string kCli = HANGARPLAN_CLI;
+const std::string kPaper = std::string(HANGARPLAN_SOURCE_DIR) + "/data/scenarios/paper.json";
+
+nlohmann::json plan_paper(const std::string& out, const std::string& extra = "") {
+  int code = -1;
+  const std::string log = test::run_command(kCli + " plan " + kPaper + " -o " + out + " " + extra, &code);
+  INFO(log);
+  REQUIRE(code == 0);
+  return nlohmann::json::parse(test::read_text(out));
+}
+
+}  // namespace
+
+TEST_CASE("hangarplan plan on the paper scenario writes a plan that re-checks", "[cli][e2e]") {
+  const std::string out = test::temp_path("paper-plan.json");
+  const nlohmann::json plan = plan_paper(out);
+  CHECK(plan.at("format") == "hangarplan.plan/1");
+  REQUIRE(plan.at("missions").size() == 4);
+  const auto problems = test::check_grid_plan(plan);
+  INFO((problems.empty() ? "" : problems.front()));
+  CHECK(problems.empty());
+
+  // Each mission runs from its Table 3 start cell to its goal cell (1-based row, col).
+  const int table3[4][4] = {{2, 40, 47, 1}, {1, 5, 49, 49}, {1, 21, 49, 36}, {25, 50, 26, 1}};
+  std::map<std::string, nlohmann::json> hangars;
+  for (const auto& h : plan.at("hangars")) hangars[h.at("id")] = h;
+  for (int k = 0; k < 4; ++k) {
+    const auto& m = plan.at("missions")[k];
+    const auto& start = hangars.at(m.at("start"));
+    const auto& goal = hangars.at(m.at("goal"));
+    CHECK(start.at("x_m") == (table3[k][1] - 0.5) * 2000.0);
+    CHECK(start.at("y_m") == (table3[k][0] - 0.5) * 2000.0);
+    CHECK(goal.at("x_m") == (table3[k][3] - 0.5) * 2000.0);
+    CHECK(goal.at("y_m") == (table3[k][2] - 0.5) * 2000.0);
+    CHECK(m.at("hangar_sequence").front() == m.at("start"));
+    CHECK(m.at("hangar_sequence").back() == m.at("goal"));
+    for (const auto& leg : m.at("legs")) CHECK(leg.at("length_m").get<double>() <= 24000.0);
+  }
+  // Buildings: exactly Table 1's counts, none under a hangar.
+  std::map<int, int> counts;
+  for (const auto& row : plan.at("world").at("heights_m"))
+    for (int h : row) ++counts[h];
+  CHECK(counts[30] == 275);
+  CHECK(counts[60] == 150);
+  CHECK(counts[90] == 50);
+  CHECK(counts[120] == 25);
+  for (const auto& [id, h] : hangars) {
+    const int col = static_cast<int>(h.at("x_m").get<double>() / 2000.0);
+    const int row = static_cast<int>(h.at("y_m").get<double>() / 2000.0);
+    CHECK(plan.at("world").at("heights_m")[row][col] == 0);
+  }
+}
+
+TEST_CASE("the same scenario and seed give a byte-identical plan.json", "[cli][e2e][determinism]") {
+  const std::string a = test::temp_path("det-a.json");
+  const std::string b = test::temp_path("det-b.json");
+  const std::string c = test::temp_path("det-c.json");
+  plan_paper(a);
+  plan_paper(b);
+  plan_paper(c, "--seed 8");
+  CHECK(test::read_text(a) == test::read_text(b));
+  CHECK(test::read_text(a) != test::read_text(c));
+  CHECK(test::check_grid_plan(nlohmann::json::parse(test::read_text(c))).empty());
+}
+
+TEST_CASE("a missing scenario file is a usage error naming the file, and writes nothing", "[cli][errors]") {
+  const std::string out = test::temp_path("never.json");
+  std::filesystem::remove(out);
+  int code = -1;
+  const std::string log = test::run_command(kCli + " plan /nonexistent/scenario.json -o " + out, &code);
+  CHECK(code == 2);
+  CHECK_THAT(log, Catch::Contains("/nonexistent/scenario.json") && Catch::Contains("cannot open"));
+  CHECK_FALSE(std::filesystem::exists(out));
+}

@@ -1,0 +1,146 @@
+#include <catch2/catch.hpp>
+
+#include "hangarplan/geometry/grid_world.h"
+#include "hangarplan/geometry/rng.h"
+#include "hangarplan/planning/grid_layer_space.h"
+#include "hangarplan/planning/irrt.h"
+#include "support/brute_force_grid.h"
+
+using namespace hp;
+
+namespace {
+
+constexpr double kCell = 1000.0;
+
+GridWorld world_with(int n, std::initializer_list<Cell> buildings, int height = 30) {
+  std::vector<int> h(static_cast<std::size_t>(n) * n, 0);
+  for (Cell c : buildings) h[static_cast<std::size_t>(c.row) * n + c.col] = height;
+  return GridWorld(n, n, kCell, h);
+}
+
+Vec2 centre(int row, int col) { return {(col + 0.5) * kCell, (row + 0.5) * kCell}; }
+
+LegSolution run(const GridLayerSpace& space, Vec2 a, Vec2 b, std::uint64_t seed, IrrtParams params = {}) {
+  Irrt irrt(space, params);
+  return irrt.solve({a, b, seed}, Termination(200000));
+}
+
+// Checks the path with the independent per-cell implementation.
+void require_free(const GridWorld& world, const CellMask& mask, const LegSolution& s, Vec2 a, Vec2 b) {
+  REQUIRE(s.solved);
+  REQUIRE(s.path.front() == a);
+  REQUIRE(s.path.back() == b);
+  for (std::size_t k = 1; k < s.path.size(); ++k)
+    REQUIRE_FALSE(test::brute_force_crosses(mask, world.to_grid_units(s.path[k - 1]), world.to_grid_units(s.path[k])));
+}
+
+}  // namespace
+
+TEST_CASE("IRRT on an empty map finds the straight diagonal", "[irrt]") {
+  const GridWorld w = world_with(10, {});
+  const GridLayerSpace space(w, 30);
+  const auto s = run(space, centre(0, 0), centre(9, 9), 1);
+  require_free(w, space.blocked(), s, centre(0, 0), centre(9, 9));
+  CHECK(s.length_m == Approx(9 * std::sqrt(2.0) * kCell).epsilon(1e-9));
+}
+
+TEST_CASE("IRRT bends round a blocked cell at its corner", "[irrt]") {
+  // The straight line from centre (0,0) to centre (2,2) runs through the blocked (1,1); the shortest
+  // path touches its corner (1,2) (or (2,1)): 2 * sqrt(0.5^2 + 1.5^2) cells.
+  const GridWorld w = world_with(3, {{1, 1}});
+  const GridLayerSpace space(w, 30);
+  const Vec2 a = centre(0, 0), b = centre(2, 2);
+  const double optimum = 2 * std::hypot(0.5, 1.5) * kCell;
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const auto s = run(space, a, b, seed);
+    require_free(w, space.blocked(), s, a, b);
+    CHECK(s.length_m >= optimum - 1e-6);
+    CHECK(s.length_m <= 1.12 * optimum);
+  }
+}
+
+TEST_CASE("IRRT crosses a wall along a grid line between its cells, as the edge rule allows", "[irrt]") {
+  // Column 5 blocked in rows 0..8 of a 10 x 10 map. From row 7 to row 7 across it, the shortest path
+  // runs along the edge y = 8 between two wall cells: via (5, 8) and (6, 8).
+  std::vector<int> h(100, 0);
+  for (int r = 0; r <= 8; ++r) h[r * 10 + 5] = 60;
+  const GridWorld w(10, 10, kCell, h);
+  const GridLayerSpace space(w, 30);
+  const Vec2 a = centre(7, 2), b = centre(7, 8);
+  const double optimum = (2 * std::hypot(2.5, 0.5) + 1.0) * kCell;
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const auto s = run(space, a, b, seed);
+    require_free(w, space.blocked(), s, a, b);
+    CHECK(s.length_m >= optimum - 1e-6);
+    CHECK(s.length_m <= 1.12 * optimum);
+  }
+  // At 90 m the wall (60 m) is no obstacle; IRRT stays on the lattice, so it is a little longer than
+  // the straight 6 cells, but never shorter.
+  const GridLayerSpace high(w, 90);
+  const auto straight = run(high, a, b, 1);
+  CHECK(straight.length_m >= 6 * kCell);
+  CHECK(straight.length_m <= 1.07 * 6 * kCell);
+}
+
+TEST_CASE("IRRT passes between blocked cells that share only a corner", "[irrt]") {
+  // A diagonal wall across the whole map: the only way across is through its corners.
+  std::vector<int> h(100, 0);
+  for (int k = 0; k < 10; ++k) h[k * 10 + k] = 30;
+  const GridWorld w(10, 10, kCell, h);
+  const GridLayerSpace space(w, 30);
+  const Vec2 a = centre(0, 5), b = centre(5, 0);  // the straight line runs through the corner (3, 3)
+  const auto s = run(space, a, b, 11);
+  require_free(w, space.blocked(), s, a, b);
+  CHECK(s.length_m <= 1.1 * distance(a, b));
+}
+
+TEST_CASE("IRRT is reproducible from its seed", "[irrt]") {
+  Rng rng(5);
+  std::vector<int> h(400, 0);
+  for (int& x : h) x = rng.uniform() < 0.25 ? 30 : 0;
+  h[0] = h[399] = 0;
+  const GridWorld w(20, 20, kCell, h);
+  const GridLayerSpace space(w, 30);
+  const auto first = run(space, centre(0, 0), centre(19, 19), 42);
+  const auto again = run(space, centre(0, 0), centre(19, 19), 42);
+  REQUIRE(first.solved);
+  CHECK(first.path == again.path);
+  CHECK(first.iterations == again.iterations);
+}
+
+TEST_CASE("IRRT paths on random maps are collision-free and no shorter than the straight line", "[irrt][property]") {
+  Rng rng(2024);
+  for (int round = 0; round < 25; ++round) {
+    std::vector<int> h(400, 0);
+    for (int& x : h) x = rng.uniform() < 0.3 ? 30 : 0;
+    const Cell a{static_cast<int>(rng.below(20)), static_cast<int>(rng.below(20))};
+    const Cell b{static_cast<int>(rng.below(20)), static_cast<int>(rng.below(20))};
+    if (a == b) continue;
+    h[a.row * 20 + a.col] = h[b.row * 20 + b.col] = 0;
+    const GridWorld w(20, 20, kCell, h);
+    const GridLayerSpace space(w, 30);
+    const auto s = run(space, centre(a.row, a.col), centre(b.row, b.col), round);
+    require_free(w, space.blocked(), s, centre(a.row, a.col), centre(b.row, b.col));
+    CHECK(s.length_m >= distance(centre(a.row, a.col), centre(b.row, b.col)) - 1e-6);
+  }
+}
+
+TEST_CASE("the goal probability follows the corridor's blocked ratio", "[irrt]") {
+  const GridWorld w = world_with(4, {});
+  const GridLayerSpace space(w, 30);
+  const Irrt irrt(space);
+  CHECK(irrt.goal_probability(0.0) == 0.1);
+  CHECK(irrt.goal_probability(0.2) == 0.2);
+  CHECK(irrt.goal_probability(0.29) == 0.2);
+  CHECK(irrt.goal_probability(0.3) == 0.3);
+  CHECK(irrt.goal_probability(0.9) == 0.3);
+}
+
+TEST_CASE("the blocked ratio counts the cells whose centres are in the rectangle", "[layer_space]") {
+  const GridWorld w = world_with(4, {{0, 0}, {1, 1}, {3, 3}});
+  const GridLayerSpace space(w, 30);
+  // From the centre of (0,0) to the centre of (1,2): 2 x 3 cells, two blocked.
+  CHECK(space.blocked_ratio(bounding_rect(centre(0, 0), centre(1, 2))) == Approx(2.0 / 6.0));
+  CHECK(space.blocked_ratio(bounding_rect(centre(2, 2), centre(2, 2))) == 0.0);
+  CHECK(space.blocked_ratio(bounding_rect(centre(3, 3), centre(3, 3))) == 1.0);
+}

@@ -1,0 +1,140 @@
+#include <catch2/catch.hpp>
+
+#include <fstream>
+
+#include "grid_setup.h"
+#include "input_error.h"
+#include "scenario.h"
+#include "support/plan_check.h"
+
+using namespace hp;
+
+namespace {
+
+const std::string kPaper = std::string(HANGARPLAN_SOURCE_DIR) + "/data/scenarios/paper.json";
+
+std::string write_scenario(const std::string& name, const nlohmann::json& doc) {
+  const std::string path = test::temp_path(name);
+  std::ofstream(path) << doc.dump(1);
+  return path;
+}
+
+nlohmann::json paper() { return nlohmann::json::parse(test::read_text(kPaper)); }
+
+// Loads and sets up a scenario, returning the error message (empty if it loaded).
+std::string error_of(const nlohmann::json& doc) {
+  const std::string path = write_scenario("bad.json", doc);
+  try {
+    build_grid_setup(load_scenario(path));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("the paper scenario loads with its parameters", "[scenario]") {
+  const Scenario s = load_scenario(kPaper);
+  CHECK(s.world.rows == 50);
+  CHECK(s.world.cols == 50);
+  CHECK(s.world.cell_m == 2000.0);
+  CHECK(s.world.building_counts == std::map<int, int>{{30, 275}, {60, 150}, {90, 50}, {120, 25}});
+  CHECK(s.drone.range_m() == 24000.0);
+  CHECK(s.drone.charge_range_m() == Approx(20400.0));
+  REQUIRE(s.missions.size() == 4);
+  CHECK(s.missions[0].start.cell == Cell{1, 39});
+  CHECK(s.missions[3].goal.cell == Cell{25, 0});
+}
+
+TEST_CASE("scenario errors name the key path and what was expected", "[scenario][errors]") {
+  auto doc = paper();
+  doc["wolrd"] = 1;
+  CHECK_THAT(error_of(doc), Catch::Contains("wolrd") && Catch::Contains("unknown key"));
+
+  doc = paper();
+  doc["missions"][2]["goal"]["cell"] = {51, 3};
+  CHECK_THAT(error_of(doc), Catch::Contains("missions[2].goal.cell[0]") && Catch::Contains("[1, 50]"));
+
+  doc = paper();
+  doc["world"].erase("cell_m");
+  CHECK_THAT(error_of(doc), Catch::Contains("world") && Catch::Contains("missing key \"cell_m\""));
+
+  doc = paper();
+  doc["drone"]["speed_mps"] = "fast";
+  CHECK_THAT(error_of(doc), Catch::Contains("drone.speed_mps") && Catch::Contains("expected a number"));
+
+  doc = paper();
+  doc["drone"]["endurance_s"] = 0;
+  CHECK_THAT(error_of(doc), Catch::Contains("drone.endurance_s") && Catch::Contains("positive"));
+
+  doc = paper();
+  doc["missions"][1]["id"] = "1";
+  CHECK_THAT(error_of(doc), Catch::Contains("missions[1].id") && Catch::Contains("duplicate"));
+
+  doc = paper();
+  doc["missions"][0]["goal"] = doc["missions"][0]["start"];
+  CHECK_THAT(error_of(doc), Catch::Contains("missions[0].goal") && Catch::Contains("equals the start"));
+
+  doc = paper();
+  doc["layers_m"] = {30, 60, 150};
+  CHECK_THAT(error_of(doc), Catch::Contains("layers_m[2]"));
+
+  doc = paper();
+  doc["layers_m"] = {60, 30};
+  CHECK_THAT(error_of(doc), Catch::Contains("layers_m[1]") && Catch::Contains("increasing"));
+
+  doc = paper();
+  doc["world"]["buildings"] = {{"30", 2600}};
+  CHECK_THAT(error_of(doc), Catch::Contains("world.buildings") && Catch::Contains("2500 cells"));
+
+  doc = paper();
+  doc["world"]["buildings"] = {{"45", 10}};
+  CHECK_THAT(error_of(doc), Catch::Contains("world.buildings.45"));
+
+  doc = paper();
+  doc["format"] = "hangarplan.scenario/9";
+  CHECK_THAT(error_of(doc), Catch::Contains("format"));
+
+  doc = paper();
+  doc["missions"][0]["layer_m"] = 45;
+  CHECK_THAT(error_of(doc), Catch::Contains("missions[0].layer_m"));
+}
+
+TEST_CASE("explicit heights are checked and hangars may not stand in buildings", "[scenario][errors]") {
+  nlohmann::json doc = {{"format", "hangarplan.scenario/1"},
+                        {"world", {{"kind", "grid"}, {"rows", 2}, {"cols", 3}, {"cell_m", 100.0},
+                                   {"heights_m", {{0, 30, 0}, {0, 60, 0}}}}},
+                        {"hangars", {{{"id", "A"}, {"cell", {1, 1}}}, {{"id", "B"}, {"cell", {2, 3}}}}},
+                        {"missions", {{{"id", "m"}, {"start", {{"hangar", "A"}}}, {"goal", {{"hangar", "B"}}}}}}};
+  CHECK(error_of(doc).empty());
+
+  auto bad = doc;
+  bad["world"]["heights_m"][1][2] = 45;
+  CHECK_THAT(error_of(bad), Catch::Contains("world.heights_m[1][2]"));
+  bad = doc;
+  bad["world"]["heights_m"][1] = {0, 0};
+  CHECK_THAT(error_of(bad), Catch::Contains("world.heights_m[1]") && Catch::Contains("expected 3 values"));
+  bad = doc;
+  bad["hangars"][1]["cell"] = {2, 2};
+  CHECK_THAT(error_of(bad), Catch::Contains("hangars[1]") && Catch::Contains("60 m building"));
+  bad = doc;
+  bad["missions"][0]["goal"] = {{"hangar", "C"}};
+  CHECK_THAT(error_of(bad), Catch::Contains("missions[0].goal.hangar") && Catch::Contains("unknown hangar"));
+  bad = doc;
+  bad["missions"][0]["goal"] = {{"xy_m", {500.0, 10.0}}};
+  CHECK_THAT(error_of(bad), Catch::Contains("missions[0].goal.xy_m") && Catch::Contains("outside the map"));
+}
+
+TEST_CASE("a listed network with a new endpoint gives the endpoint a hangar", "[scenario]") {
+  nlohmann::json doc = {{"format", "hangarplan.scenario/1"},
+                        {"world", {{"kind", "grid"}, {"rows", 2}, {"cols", 3}, {"cell_m", 100.0},
+                                   {"heights_m", {{0, 30, 0}, {0, 60, 0}}}}},
+                        {"hangars", {{{"id", "A"}, {"cell", {1, 1}}}}},
+                        {"missions", {{{"id", "m"}, {"start", {{"hangar", "A"}}}, {"goal", {{"xy_m", {250.0, 150.0}}}}}}}};
+  const GridSetup setup = build_grid_setup(load_scenario(write_scenario("new-end.json", doc)));
+  REQUIRE(setup.hangars.size() == 2);
+  CHECK(setup.hangars[1].xy() == Vec2{250.0, 150.0});
+  CHECK(setup.missions[0].start == 0);
+  CHECK(setup.missions[0].goal == 1);
+}
