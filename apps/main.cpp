@@ -18,6 +18,15 @@ int main(int argc, char** argv) {
   plan->add_option("scenario", plan_options.scenario, "scenario.json")->required();
   plan->add_option("-o,--output", plan_options.output, "write plan.json here");
   plan->add_option("--seed", plan_options.seed, "random seed (overrides the scenario's)");
+  plan->add_option("--strategy", plan_options.strategy, "charging strategy: CC100, DCC, MCC100, DMCC or <cc|mcc>+<full|dynamic>");
+  plan->add_flag("--compare-strategies", plan_options.compare_strategies, "print Table 6 (all four strategies) per mission");
+
+  hp::ChargeCommandOptions charge_options;
+  CLI::App* charge = app.add_subcommand("charge", "Charging times of the four strategies for given leg lengths (Table 6)");
+  charge->add_option("--legs-km", charge_options.legs_km, "leg lengths in km, comma separated")->required()->delimiter(',');
+  charge->add_option("--preset", charge_options.preset, "paper (T_1C 7.78 min) or physical (T_1C 60 min)")->capture_default_str();
+  charge->add_option("--range-km", charge_options.range_km, "d_max: the leg length that empties a full battery")->capture_default_str();
+  charge->add_option("--reserve-soc", charge_options.reserve_soc, "SOC no leg may cut into")->capture_default_str();
 
   try {
     app.parse(argc, argv);
@@ -27,6 +36,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*plan) return hp::run_plan_command(plan_options, std::cout, std::cerr);
+    if (*charge) return hp::run_charge_command(charge_options, std::cout);
   } catch (const hp::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 
+#include "hangarplan/charging/strategy.h"
 #include "json_view.h"
 
 namespace hp {
@@ -146,6 +147,44 @@ HangarSpec read_hangars(const JsonView& v, const GridSpec& grid) {
   return h;
 }
 
+double fraction(const JsonView& v) {
+  const double x = v.number();
+  if (x < 0.0 || x > 1.0) v.fail("expected a value in [0, 1], got " + v.raw().dump());
+  return x;
+}
+
+std::vector<double> fractions(const JsonView& v) {
+  std::vector<double> out;
+  for (std::size_t k = 0; k < v.size(); ++k) out.push_back(fraction(v[k]));
+  return out;
+}
+
+ChargingSpec read_charging(const JsonView& v) {
+  v.only_keys({"preset", "strategy", "reserve_soc", "thresholds", "targets"});
+  ChargingSpec c;
+  if (auto p = v.find("preset")) {
+    c.preset = p->string();
+    if (!is_charging_preset(c.preset)) p->fail("unknown preset \"" + c.preset + "\" (expected paper or physical)");
+  }
+  if (auto p = v.find("reserve_soc")) {
+    c.reserve_soc = fraction(*p);
+    if (c.reserve_soc >= 1.0) p->fail("a reserve must leave some charge to fly on (expected < 1)");
+  }
+  if (auto p = v.find("thresholds")) c.dynamic.thresholds = fractions(*p);
+  if (auto p = v.find("targets")) c.dynamic.targets = fractions(*p);
+  try {
+    c.dynamic.validate();
+  } catch (const std::invalid_argument& e) {
+    v.fail(std::string("thresholds/targets: ") + e.what());
+  }
+  if (auto p = v.find("strategy")) {
+    c.strategy = p->string();
+    if (!make_strategy(c.strategy, c.preset, c.dynamic))
+      p->fail("unknown strategy \"" + c.strategy + "\" (expected CC100, DCC, MCC100, DMCC or <cc|mcc>+<full|dynamic>)");
+  }
+  return c;
+}
+
 PlannerSpec read_planner(const JsonView& v) {
   v.only_keys({"name", "paths", "iterations", "time_s", "max_replans", "goal_threshold_steps",
                "neighbourhood_steps", "padding_steps"});
@@ -169,8 +208,8 @@ PlannerSpec read_planner(const JsonView& v) {
 Scenario load_scenario(const std::string& file) {
   const nlohmann::json doc = parse_json_file(file);
   const JsonView top(doc, file);
-  top.only_keys({"format", "description", "seed", "world", "layers_m", "drone", "charging", "hangars", "missions",
-                 "planner"});
+  top.only_keys({"format", "description", "seed", "world", "layers_m", "drone", "charging", "priority", "hangars",
+                 "missions", "planner"});
   Scenario s;
   s.file = file;
   const std::string format = top.at("format").string();
@@ -184,10 +223,12 @@ Scenario load_scenario(const std::string& file) {
   if (auto x = top.find("layers_m")) s.layers_m = read_layers(*x);
   s.world = read_world(top.at("world"), s.layers_m);
   if (auto x = top.find("drone")) s.drone = read_drone(*x);
-  if (auto x = top.find("charging")) {
-    x->only_keys({"preset", "strategy"});
-    if (auto p = x->find("preset")) s.charging.preset = p->string();
-    if (auto p = x->find("strategy")) s.charging.strategy = p->string();
+  if (auto x = top.find("charging")) s.charging = read_charging(*x);
+  if (auto x = top.find("priority")) {
+    x->only_keys({"alpha", "omega", "gamma"});
+    if (auto w = x->find("alpha")) s.priority.alpha = fraction(*w);
+    if (auto w = x->find("omega")) s.priority.omega = fraction(*w);
+    if (auto w = x->find("gamma")) s.priority.gamma = w->non_negative();
   }
   if (auto x = top.find("hangars")) s.hangars = read_hangars(*x, s.world);
   if (auto x = top.find("planner")) s.planner = read_planner(*x);

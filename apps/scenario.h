@@ -8,6 +8,8 @@
 
 #include "hangarplan/geometry/cell_mask.h"
 #include "hangarplan/geometry/vec.h"
+#include "hangarplan/charging/soc_policy.h"
+#include "hangarplan/planning/altitude_assignment.h"
 #include "hangarplan/planning/irrt.h"
 
 namespace hp {
@@ -38,8 +40,10 @@ struct DroneSpec {
 };
 
 struct ChargingSpec {
-  std::string preset = "paper";
-  std::string strategy = "DMCC";
+  std::string preset = "paper";   // "paper" or "physical" (see charging/strategy.h)
+  std::string strategy = "DMCC";  // CC100, DCC, MCC100, DMCC or "<profile>+<policy>"
+  double reserve_soc = 0.0;
+  SocPolicy dynamic = SocPolicy::dynamic();
 };
 
 struct HangarEntry {
@@ -81,6 +85,7 @@ struct Scenario {
   HangarSpec hangars;
   std::vector<MissionSpec> missions;
   PlannerSpec planner;
+  PriorityWeights priority;
 };
 
 // Throws InputError naming the file and key path of the first problem.

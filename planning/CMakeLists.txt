@@ -1,4 +1,5 @@
 add_library(hp_planning
+  src/altitude_assignment.cpp
   src/grid_layer_space.cpp
   src/hangar_graph.cpp
   src/hangar_layout.cpp

@@ -4,7 +4,9 @@ include(Catch)
 # One executable for the whole suite: catch.hpp is expensive to compile, so it is compiled once (in
 # the main library) and every test file only includes the declarations.
 add_executable(hp_tests
+  test_altitude.cpp
   test_cell_mask.cpp
+  test_charging.cpp
   test_grid_generator.cpp
   test_hangar_graph.cpp
   test_hangar_layout.cpp

@@ -61,6 +61,44 @@ TEST_CASE("hangarplan plan on the paper scenario writes a plan that re-checks", 
   }
 }
 
+TEST_CASE("the paper scenario's layers follow the priorities, one mission per layer", "[cli][e2e][altitude]") {
+  const nlohmann::json plan = plan_paper(test::temp_path("paper-layers.json"));
+  std::vector<std::pair<double, int>> by_priority;
+  for (const auto& m : plan.at("missions")) by_priority.push_back({m.at("priority").at("P"), m.at("layer_m")});
+  std::sort(by_priority.rbegin(), by_priority.rend());
+  std::vector<int> layers;
+  for (auto [p, layer] : by_priority) layers.push_back(layer);
+  CHECK(layers == std::vector<int>{120, 90, 60, 30});
+}
+
+TEST_CASE("plan with --compare-strategies prints Table 6 per mission with DMCC's reductions", "[cli][e2e][charging]") {
+  int code = -1;
+  const std::string log = test::run_command(kCli + " plan " + kPaper + " --compare-strategies", &code);
+  CHECK(code == 0);
+  CHECK_THAT(log, Catch::Contains("Charging strategies for mission 3") && Catch::Contains("| CC100 min | DCC min | MCC100 min | DMCC min |") &&
+                      Catch::Contains("DMCC charging time vs CC100 -"));
+  const std::string plain = test::run_command(kCli + " plan " + kPaper + " --strategy CC100 -o " + test::temp_path("cc100.json"), &code);
+  CHECK(code == 0);
+  const auto plan = nlohmann::json::parse(test::read_text(test::temp_path("cc100.json")));
+  CHECK(plan.at("missions")[0].at("schedule").at("strategy") == "CC100");
+  CHECK(test::check_grid_plan(plan).empty());
+  test::run_command(kCli + " plan " + kPaper + " --strategy XYZ", &code);
+  CHECK(code == 2);
+}
+
+TEST_CASE("hangarplan charge prints Table 6 for the paper's legs", "[cli][e2e][charging]") {
+  int code = -1;
+  const std::string log =
+      test::run_command(kCli + " charge --legs-km 9.10,18.91,18.11,18.91,20.02,10.90,17.23,18.11,14.14,12.82", &code);
+  CHECK(code == 0);
+  CHECK_THAT(log, Catch::Contains("| 2     | 18.91       | 20.3      | 8.6     | 20.3       | 8.6      | 95"));
+  CHECK_THAT(log, Catch::Contains("vs CC100 -55.4 %, vs DCC -11.1 %, vs MCC100 -53.7 %"));
+  test::run_command(kCli + " charge --legs-km 9,-1", &code);
+  CHECK(code == 2);
+  test::run_command(kCli + " charge --legs-km 10,23 --reserve-soc 0.1", &code);
+  CHECK(code == 1);
+}
+
 TEST_CASE("the same scenario and seed give a byte-identical plan.json", "[cli][e2e][determinism]") {
   const std::string a = test::temp_path("det-a.json");
   const std::string b = test::temp_path("det-b.json");

@@ -67,6 +67,27 @@ std::vector<std::string> check_grid_plan(const nlohmann::json& plan) {
         problems.push_back(where + ": length_m is not the waypoint length");
       if (length > range) problems.push_back(where + ": longer than the range");
     }
+    // The schedule: stops at the intermediate hangars in order, times adding up, SOC within [0, 1].
+    const auto& schedule = m.at("schedule");
+    const auto& stops = schedule.at("stops");
+    if (stops.size() + 2 != seq.size()) problems.push_back("mission " + id + ": wrong number of stops");
+    double t = schedule.at("release_s"), soc = 1.0;
+    for (std::size_t k = 0; k < legs.size(); ++k) {
+      if (k > 0) {
+        const auto& stop = stops.at(k - 1);
+        if (stop.at("hangar") != seq[k]) problems.push_back("mission " + id + ": stop at the wrong hangar");
+        if (std::fabs(stop.at("arrive_s").get<double>() - t) > 1e-6) problems.push_back("mission " + id + ": arrival time");
+        if (std::fabs(stop.at("soc_arrive").get<double>() - soc) > 1e-9) problems.push_back("mission " + id + ": arrival SOC");
+        soc = stop.at("soc_target");
+        t = stop.at("depart_s");
+      }
+      if (soc < 0.0 || soc > 1.0) problems.push_back("mission " + id + ": SOC out of [0, 1]");
+      const double d = legs[k].at("length_m");
+      soc -= d / range;
+      t += d / plan.at("drone").at("speed_mps").get<double>();
+      if (soc < -1e-12) problems.push_back("mission " + id + ": leg " + std::to_string(k + 1) + " drains the battery");
+    }
+    if (std::fabs(schedule.at("arrive_s").get<double>() - t) > 1e-6) problems.push_back("mission " + id + ": goal time");
   }
   return problems;
 }
