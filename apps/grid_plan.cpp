@@ -4,7 +4,7 @@
 
 #include "hangarplan/geometry/grid_route_check.h"
 #include "hangarplan/planning/grid_layer_space.h"
-#include "hangarplan/planning/irrt.h"
+#include "hangarplan/planning/planner_registry.h"
 #include "hangarplan/planning/leg_path.h"
 #include "input_error.h"
 
@@ -54,14 +54,16 @@ GridPlan plan_grid_scenario(const Scenario& scenario, const GridPlanOptions& opt
     layers[h] = spaces.back().get();
   }
   const HangarGraph graph(result.setup.hangars, scenario.drone.charge_range_m());
-  const IrrtParams irrt = scenario.planner.irrt;
+  const PlannerParams params = scenario.planner.params;
+  const std::string planner_name = options.planner.value_or(scenario.planner.name);
+  if (!is_planner_name(planner_name)) throw InputError("--planner", planner_name, "unknown planner (expected irrt, irrt-paper, rrt, rrtstar or optimal)");
   MissionPlannerConfig config;
   config.max_leg_m = result.energy.max_leg_m();
   config.leg_iterations = scenario.planner.leg_iterations;
   config.leg_time_s = scenario.planner.leg_time_s;
   config.max_replans = scenario.planner.max_replans;
   config.seed = result.seed;
-  MissionPlanner planner(graph, layers, [irrt](const LayerSpace& s) { return std::make_unique<Irrt>(s, irrt); },
+  MissionPlanner planner(graph, layers, [params, planner_name](const LayerSpace& s) { return make_planner(planner_name, s, params); },
                          config);
 
   // Coarse plans and their priorities.

@@ -18,6 +18,7 @@ namespace hp {
 struct GridPlanOptions {
   std::optional<std::uint64_t> seed;     // overrides the scenario's
   std::optional<std::string> strategy;   // overrides the scenario's charging strategy
+  std::optional<std::string> planner;    // overrides the scenario's local planner
 };
 
 struct MissionResult {

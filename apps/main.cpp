@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   plan->add_option("-o,--output", plan_options.output, "write plan.json here");
   plan->add_option("--seed", plan_options.seed, "random seed (overrides the scenario's)");
   plan->add_option("--strategy", plan_options.strategy, "charging strategy: CC100, DCC, MCC100, DMCC or <cc|mcc>+<full|dynamic>");
+  plan->add_option("--planner", plan_options.planner, "local planner: irrt, irrt-paper, rrt, rrtstar or optimal");
   plan->add_flag("--compare-strategies", plan_options.compare_strategies, "print Table 6 (all four strategies) per mission");
 
   hp::ChargeCommandOptions charge_options;

@@ -54,7 +54,7 @@ std::string priority_table(const Scenario& s, const GridPlan& plan) {
 int run_plan_command(const PlanCommandOptions& options, std::ostream& out, std::ostream& err) {
   const auto t0 = std::chrono::steady_clock::now();
   const Scenario scenario = load_scenario(options.scenario);
-  const GridPlan plan = plan_grid_scenario(scenario, {options.seed, options.strategy});
+  const GridPlan plan = plan_grid_scenario(scenario, {options.seed, options.strategy, options.planner});
   const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const auto& hangars = plan.setup.hangars;
 

@@ -14,6 +14,7 @@ struct PlanCommandOptions {
   std::string output;  // empty: print the tables only
   std::optional<std::uint64_t> seed;
   std::optional<std::string> strategy;
+  std::optional<std::string> planner;
   bool compare_strategies = false;
 };
 

@@ -191,15 +191,15 @@ PlannerSpec read_planner(const JsonView& v) {
   PlannerSpec p;
   if (auto x = v.find("name")) {
     p.name = x->string();
-    if (p.name != "irrt") x->fail("unknown planner \"" + p.name + "\" (expected irrt)");
+    if (!is_planner_name(p.name)) x->fail("unknown planner \"" + p.name + "\" (expected irrt, irrt-paper, rrt, rrtstar or optimal)");
   }
-  if (auto x = v.find("paths")) p.irrt.paths = int_in(*x, 1, 10000, "a path count");
+  if (auto x = v.find("paths")) p.params.irrt.paths = int_in(*x, 1, 10000, "a path count");
   if (auto x = v.find("iterations")) p.leg_iterations = static_cast<std::size_t>(int_in(*x, 1, 2000000000, "an iteration budget"));
   if (auto x = v.find("time_s")) p.leg_time_s = x->positive();
   if (auto x = v.find("max_replans")) p.max_replans = int_in(*x, 0, 10000, "a re-plan count");
-  if (auto x = v.find("goal_threshold_steps")) p.irrt.goal_threshold_steps = x->positive();
-  if (auto x = v.find("neighbourhood_steps")) p.irrt.neighbourhood_steps = int_in(*x, 1, 16, "a radius");
-  if (auto x = v.find("padding_steps")) p.irrt.padding_steps = int_in(*x, 0, 1000000, "a padding");
+  if (auto x = v.find("goal_threshold_steps")) p.params.irrt.goal_threshold_steps = x->positive();
+  if (auto x = v.find("neighbourhood_steps")) p.params.irrt.neighbourhood_steps = int_in(*x, 1, 16, "a radius");
+  if (auto x = v.find("padding_steps")) p.params.irrt.padding_steps = int_in(*x, 0, 1000000, "a padding");
   return p;
 }
 

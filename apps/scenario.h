@@ -10,7 +10,7 @@
 #include "hangarplan/geometry/vec.h"
 #include "hangarplan/charging/soc_policy.h"
 #include "hangarplan/planning/altitude_assignment.h"
-#include "hangarplan/planning/irrt.h"
+#include "hangarplan/planning/planner_registry.h"
 
 namespace hp {
 
@@ -68,8 +68,8 @@ struct MissionSpec {
 };
 
 struct PlannerSpec {
-  std::string name = "irrt";
-  IrrtParams irrt;
+  std::string name = "irrt";  // see planning/planner_registry.h
+  PlannerParams params;
   std::size_t leg_iterations = 200000;
   double leg_time_s = 30.0;
   int max_replans = 20;

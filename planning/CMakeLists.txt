@@ -3,7 +3,13 @@ add_library(hp_planning
   src/grid_layer_space.cpp
   src/hangar_graph.cpp
   src/hangar_layout.cpp
+  src/corridor.cpp
   src/irrt.cpp
+  src/optimal_planner.cpp
+  src/path_shortcut.cpp
+  src/planner_registry.cpp
+  src/rrt.cpp
+  src/search_tree.cpp
   src/leg_path.cpp
   src/mission_planner.cpp
 )

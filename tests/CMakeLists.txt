@@ -12,6 +12,7 @@ add_executable(hp_tests
   test_hangar_layout.cpp
   test_irrt.cpp
   test_leg_path.cpp
+  test_planners.cpp
   test_scenario.cpp
   test_cli_plan.cpp
   support/brute_force_grid.cpp

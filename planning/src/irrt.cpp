@@ -5,14 +5,16 @@
 #include <unordered_map>
 
 #include "hangarplan/geometry/rng.h"
+#include "hangarplan/planning/corridor.h"
 #include "hangarplan/planning/layer_space.h"
+#include "hangarplan/planning/path_shortcut.h"
+#include "hangarplan/planning/search_tree.h"
 
 namespace hp {
 namespace {
 
 constexpr LatticeIndex kDirections[8] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
-constexpr int kRoot = 0;
-constexpr int kNone = -1;
+constexpr int kRoot = SearchTree::kRoot;
 
 }  // namespace
 
@@ -22,75 +24,12 @@ double polyline_length(const std::vector<Vec2>& path) {
   return length;
 }
 
-struct Irrt::Tree {
-  struct Node {
-    Vec2 p;
-    bool on_lattice = false;
-    LatticeIndex index;
-    int parent = kNone;
-    double cost = 0.0;
-    std::vector<int> children;
-  };
-  std::vector<Node> nodes;
-  std::unordered_map<std::int64_t, int> by_key;
-
-  void reset(const Lattice& lattice, Vec2 root) {
-    nodes.clear();
-    by_key.clear();
-    Node n;
-    n.p = root;
-    if (auto k = lattice.index_of(root)) {
-      n.on_lattice = true;
-      n.index = *k;
-      by_key[lattice.key(*k)] = kRoot;
-    }
-    nodes.push_back(std::move(n));
-  }
-
-  int nearest(Vec2 q) const {
-    int best = kRoot;
-    double best_d2 = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < static_cast<int>(nodes.size()); ++k) {
-      const Vec2 d = nodes[k].p - q;
-      const double d2 = dot(d, d);
-      if (d2 < best_d2) {
-        best_d2 = d2;
-        best = k;
-      }
-    }
-    return best;
-  }
-
-  void reparent(int child, int new_parent, double new_cost) {
-    auto& siblings = nodes[nodes[child].parent].children;
-    siblings.erase(std::find(siblings.begin(), siblings.end(), child));
-    nodes[child].parent = new_parent;
-    nodes[new_parent].children.push_back(child);
-    // Propagate the cost change to every descendant.
-    const double delta = new_cost - nodes[child].cost;
-    std::vector<int> stack{child};
-    while (!stack.empty()) {
-      const int k = stack.back();
-      stack.pop_back();
-      nodes[k].cost += delta;
-      for (int c : nodes[k].children) stack.push_back(c);
-    }
-  }
-
-  std::vector<Vec2> path_to(int k) const {
-    std::vector<Vec2> path;
-    for (; k != kNone; k = nodes[k].parent) path.push_back(nodes[k].p);
-    std::reverse(path.begin(), path.end());
-    return path;
-  }
-};
-
 Irrt::Irrt(const LayerSpace& space, IrrtParams params)
-    : space_(space), params_(params), tree_(std::make_unique<Tree>()) {}
+    : space_(space), params_(params), tree_(std::make_unique<SearchTree>()) {}
 
 Irrt::~Irrt() = default;
 
-void Irrt::clear() { tree_->reset(space_.lattice(), {}); }
+void Irrt::clear() { tree_->reset({}); }
 
 double Irrt::goal_probability(double rho) const {
   if (rho >= params_.rho_high) return params_.goal_probability_high;
@@ -101,28 +40,26 @@ double Irrt::goal_probability(double rho) const {
 LegSolution Irrt::solve(const LegQuery& query, const Termination& termination) {
   const Lattice& lattice = space_.lattice();
   const double step = lattice.step_m;
-  Rng rng(query.seed);
-  LegSolution best;
-
-  const Rect corridor = bounding_rect(query.start, query.goal);
-  const double p_goal = goal_probability(space_.blocked_ratio(corridor));
-  // Sampling range in lattice indices: the corridor padded, clamped to the lattice.
-  const LatticeIndex lo = lattice.cell_of(corridor.min);
-  const LatticeIndex hi = lattice.cell_of(corridor.max);
-  const int i_lo = std::max(0, lo.i - params_.padding_steps);
-  const int j_lo = std::max(0, lo.j - params_.padding_steps);
-  const int i_hi = std::min(lattice.nx, hi.i + 1 + params_.padding_steps);
-  const int j_hi = std::min(lattice.ny, hi.j + 1 + params_.padding_steps);
-
   const double threshold_m = params_.goal_threshold_steps * step;
   const int radius = params_.neighbourhood_steps;
-  Tree& tree = *tree_;
-
+  const Corridor corridor = make_corridor(space_, query.start, query.goal, params_.padding_steps);
+  const double p_goal = goal_probability(corridor.rho);
+  Rng rng(query.seed);
+  LegSolution best;
+  SearchTree& tree = *tree_;
+  // Tree nodes by lattice point; the root is in it only if it is a lattice point itself.
+  std::unordered_map<std::int64_t, int> by_key;
+  const std::optional<LatticeIndex> root_index = lattice.index_of(query.start);
+  auto restart = [&] {
+    tree.reset(query.start);
+    by_key.clear();
+    if (root_index) by_key[lattice.key(*root_index)] = kRoot;
+  };
   // Tries the direct connection to the goal from node k; on success stores the path.
   auto try_goal = [&](int k) {
-    const Vec2 p = tree.nodes[k].p;
+    const Vec2 p = tree.node(k).p;
     if (distance(p, query.goal) > threshold_m || !space_.segment_free(p, query.goal)) return false;
-    const double length = tree.nodes[k].cost + distance(p, query.goal);
+    const double length = tree.node(k).cost + distance(p, query.goal);
     ++best.paths_found;
     if (!best.solved || length < best.length_m) {
       best.solved = true;
@@ -133,7 +70,7 @@ LegSolution Irrt::solve(const LegQuery& query, const Termination& termination) {
     return true;
   };
 
-  tree.reset(lattice, query.start);
+  restart();
   if (query.start == query.goal) {
     best.solved = true;
     best.path = {query.start, query.goal};
@@ -142,6 +79,7 @@ LegSolution Irrt::solve(const LegQuery& query, const Termination& termination) {
   if (try_goal(kRoot)) return best;  // the straight segment is optimal
 
   std::vector<std::pair<double, int>> candidates;
+  std::vector<LatticeIndex> node_index{LatticeIndex{}};  // per node; unused for an off-lattice root
   std::size_t it = 0;
   for (; best.paths_found < params_.paths; ++it) {
     if (termination.out_of_iterations(it)) break;
@@ -151,38 +89,37 @@ LegSolution Irrt::solve(const LegQuery& query, const Termination& termination) {
     }
     const Vec2 q_rand = rng.uniform() < p_goal
                             ? query.goal
-                            : lattice.point({static_cast<int>(rng.between(i_lo, i_hi)),
-                                             static_cast<int>(rng.between(j_lo, j_hi))});
+                            : lattice.point({static_cast<int>(rng.between(corridor.lo.i, corridor.hi.i)),
+                                             static_cast<int>(rng.between(corridor.lo.j, corridor.hi.j))});
     const int near = tree.nearest(q_rand);
-    const Tree::Node& n = tree.nodes[near];
-    const Vec2 d = q_rand - n.p;
+    const Vec2 near_p = tree.node(near).p;
+    const Vec2 d = q_rand - near_p;
     if (d.x == 0.0 && d.y == 0.0) continue;
 
     // Eight-direction expansion (or the cell corners from an off-lattice root), unit-vector scores.
     LatticeIndex new_index{};
     double best_score = -std::numeric_limits<double>::infinity();
-    bool found = false;
     auto consider = [&](LatticeIndex k) {
       if (!lattice.contains(k)) return;
-      const Vec2 v = lattice.point(k) - n.p;
+      const Vec2 v = lattice.point(k) - near_p;
       const double score = dot(d, v) / norm(v);
       if (score > best_score) {
         best_score = score;
         new_index = k;
-        found = true;
       }
     };
-    if (n.on_lattice) {
-      for (LatticeIndex dir : kDirections) consider({n.index.i + dir.i, n.index.j + dir.j});
+    if (near != kRoot || root_index) {
+      const LatticeIndex n = near == kRoot ? *root_index : node_index[near];
+      for (LatticeIndex dir : kDirections) consider({n.i + dir.i, n.j + dir.j});
     } else {
-      const LatticeIndex c = lattice.cell_of(n.p);
+      const LatticeIndex c = lattice.cell_of(near_p);
       for (LatticeIndex corner : {LatticeIndex{c.i + 1, c.j}, LatticeIndex{c.i + 1, c.j + 1},
                                   LatticeIndex{c.i, c.j + 1}, LatticeIndex{c.i, c.j}})
         consider(corner);
     }
-    if (!found || tree.by_key.count(lattice.key(new_index))) continue;
+    if (best_score == -std::numeric_limits<double>::infinity() || by_key.count(lattice.key(new_index))) continue;
     const Vec2 q_new = lattice.point(new_index);
-    if (!space_.segment_free(n.p, q_new)) continue;
+    if (!space_.segment_free(near_p, q_new)) continue;
 
     // Candidate parents and rewiring set: tree nodes in the (2r+1)^2 neighbourhood, and the root.
     candidates.clear();
@@ -190,40 +127,40 @@ LegSolution Irrt::solve(const LegQuery& query, const Termination& termination) {
       for (int dj = -radius; dj <= radius; ++dj) {
         const LatticeIndex k{new_index.i + di, new_index.j + dj};
         if ((di == 0 && dj == 0) || !lattice.contains(k)) continue;
-        if (auto f = tree.by_key.find(lattice.key(k)); f != tree.by_key.end())
-          candidates.push_back({tree.nodes[f->second].cost + distance(tree.nodes[f->second].p, q_new), f->second});
+        if (auto f = by_key.find(lattice.key(k)); f != by_key.end())
+          candidates.push_back({tree.node(f->second).cost + distance(tree.node(f->second).p, q_new), f->second});
       }
-    const Tree::Node& root = tree.nodes[kRoot];
-    if (!root.on_lattice && std::abs(root.p.x - q_new.x) <= radius * step &&
-        std::abs(root.p.y - q_new.y) <= radius * step)
-      candidates.push_back({distance(root.p, q_new), kRoot});
+    const Vec2 root_p = tree.node(kRoot).p;
+    if (!root_index && std::abs(root_p.x - q_new.x) <= radius * step && std::abs(root_p.y - q_new.y) <= radius * step)
+      candidates.push_back({distance(root_p, q_new), kRoot});
     std::sort(candidates.begin(), candidates.end());
 
     int parent = near;
-    double cost = n.cost + distance(n.p, q_new);
+    double cost = tree.node(near).cost + distance(near_p, q_new);
     for (auto [alt, k] : candidates) {
       if (alt >= cost) break;
-      if (space_.segment_free(tree.nodes[k].p, q_new)) {
+      if (space_.segment_free(tree.node(k).p, q_new)) {
         parent = k;
         cost = alt;
         break;
       }
     }
-    const int added = static_cast<int>(tree.nodes.size());
-    tree.nodes.push_back({q_new, true, new_index, parent, cost, {}});
-    tree.nodes[parent].children.push_back(added);
-    tree.by_key[lattice.key(new_index)] = added;
+    const int added = tree.add(q_new, parent, cost);
+    if (static_cast<int>(node_index.size()) <= added) node_index.resize(added + 1);
+    node_index[added] = new_index;
+    by_key[lattice.key(new_index)] = added;
 
     for (auto [alt, k] : candidates) {
       if (k == parent || k == kRoot) continue;
-      const double through_new = cost + distance(q_new, tree.nodes[k].p);
-      if (through_new < tree.nodes[k].cost && space_.segment_free(q_new, tree.nodes[k].p))
+      const double through_new = cost + distance(q_new, tree.node(k).p);
+      if (through_new < tree.node(k).cost && space_.segment_free(q_new, tree.node(k).p))
         tree.reparent(k, added, through_new);
     }
 
-    if (try_goal(added)) tree.reset(lattice, query.start);
+    if (try_goal(added)) restart();
   }
   best.iterations = it;
+  if (best.solved && params_.shortcut) best.path = shortcut_path(space_, best.path);
   if (best.solved) best.length_m = polyline_length(best.path);
   return best;
 }

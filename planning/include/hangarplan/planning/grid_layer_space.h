@@ -17,6 +17,10 @@ class GridLayerSpace final : public LayerSpace {
   bool segment_free(Vec2 a, Vec2 b) const override;
   // Blocked cells among the cells whose centres lie in r (the paper's inclusive cell count).
   double blocked_ratio(const Rect& r) const override;
+  bool lattice_cell_blocked(LatticeIndex cell) const override {
+    return cell.i >= 0 && cell.j >= 0 && cell.i < blocked_.cols() && cell.j < blocked_.rows() &&
+           blocked_.blocked({cell.j, cell.i});
+  }
 
   const CellMask& blocked() const { return blocked_; }
 

@@ -17,6 +17,7 @@ namespace hp {
 
 struct IrrtParams {
   int paths = 6;                       // stored paths (tree restarts) before the planner stops
+  bool shortcut = true;                // extra step, not in the paper: shortcut the best path (path_shortcut.h)
   double goal_threshold_steps = 1.0;   // d_threshold in lattice steps (paper: 2 km = 1 cell)
   int neighbourhood_steps = 2;         // Chebyshev radius of parent search and rewiring
   int padding_steps = 2;               // sampling rectangle padding
@@ -27,22 +28,24 @@ struct IrrtParams {
   double rho_high = 0.3;
 };
 
+class SearchTree;
+
 class Irrt final : public LocalPlanner {
  public:
   Irrt(const LayerSpace& space, IrrtParams params = {});
   ~Irrt() override;
 
-  std::string_view name() const override { return "irrt"; }
+  // "irrt" with the shortcut step, "irrt-paper" without: the paper's algorithm as published.
+  std::string_view name() const override { return params_.shortcut ? "irrt" : "irrt-paper"; }
   LegSolution solve(const LegQuery& query, const Termination& termination) override;
   void clear() override;
 
   double goal_probability(double rho) const;
 
  private:
-  struct Tree;
   const LayerSpace& space_;
   IrrtParams params_;
-  std::unique_ptr<Tree> tree_;
+  std::unique_ptr<SearchTree> tree_;
 };
 
 }  // namespace hp

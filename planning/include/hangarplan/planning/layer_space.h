@@ -19,6 +19,9 @@ class LayerSpace {
   virtual bool segment_free(Vec2 a, Vec2 b) const = 0;
   // Share of the rectangle that is blocked at this altitude, in [0, 1].
   virtual double blocked_ratio(const Rect& r) const = 0;
+  // Whether the lattice cell with lower-left corner `cell` holds any obstacle (its corners are then
+  // the points where a shortest path may bend).
+  virtual bool lattice_cell_blocked(LatticeIndex cell) const = 0;
 };
 
 }  // namespace hp

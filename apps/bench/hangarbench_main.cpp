@@ -1,0 +1,178 @@
+// hangarbench: the paper's Table 5 for any scenario and mission: every leg of the mission's hangar
+// sequence planned N times per planner, against the exact optimum. Prints a Markdown table, writes
+// JSON with OMPL benchmark-log field names ("time", "solution length", "solved").
+
+#include <iostream>
+#include <map>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "atomic_file.h"
+#include "grid_setup.h"
+#include "hangarplan/planning/grid_layer_space.h"
+#include "hangarplan/planning/hangar_graph.h"
+#include "hangarplan/planning/leg_path.h"
+#include "hangarplan/planning/optimal_planner.h"
+#include "hangarplan/planning/planner_registry.h"
+#include "input_error.h"
+#include "ompl_planner.h"
+#include "planner_benchmark.h"
+#include "table.h"
+
+using namespace hp;
+
+namespace {
+
+struct Options {
+  std::string scenario = "data/scenarios/paper.json";
+  std::string mission = "3";
+  int layer_m = 30;
+  std::vector<std::string> planners{"irrt", "irrt-paper", "rrt", "rrtstar", "optimal", "ompl-rrt", "ompl-rrtstar",
+                                    "ompl-informed-rrtstar", "ompl-bitstar"};
+  int runs = 100;
+  std::uint64_t seed = 1;
+  std::string json;
+  double ompl_time_s = 0.0;  // 0: IRRT's median time per leg
+  std::size_t iterations = 200000;
+};
+
+nlohmann::ordered_json summary_json(const PlannerSummary& s) {
+  return {{"planner", s.planner},
+          {"runs", s.runs},
+          {"success rate", s.success_rate},
+          {"mean time", s.mean_time_s},
+          {"median time", s.median_time_s},
+          {"median leg time", s.median_leg_time_s},
+          {"mean solution length km", s.mean_length_km},
+          {"solution length variance km2", s.length_variance_km2},
+          {"longest leg km", s.longest_leg_km},
+          {"legs over range", s.legs_over_range},
+          {"runs with a leg over range", s.runs_over_range},
+          {"mean ratio to optimum", s.mean_ratio_to_optimum}};
+}
+
+int run(const Options& o) {
+  const Scenario scenario = load_scenario(o.scenario);
+  const GridSetup setup = build_grid_setup(scenario);
+  std::size_t mission = scenario.missions.size();
+  for (std::size_t k = 0; k < scenario.missions.size(); ++k)
+    if (scenario.missions[k].id == o.mission) mission = k;
+  if (mission == scenario.missions.size()) throw InputError(o.scenario, "--mission", "no mission with id \"" + o.mission + "\"");
+  if (std::find(scenario.layers_m.begin(), scenario.layers_m.end(), o.layer_m) == scenario.layers_m.end())
+    throw InputError(o.scenario, "--layer", "not one of the scenario's layers");
+  for (const std::string& p : o.planners)
+    if (!is_planner_name(p) && !is_ompl_planner(p)) throw InputError("--planners", p, "unknown planner");
+
+  const GridLayerSpace space(setup.world, o.layer_m);
+  const HangarGraph graph(setup.hangars, scenario.drone.charge_range_m());
+  const auto sequence = hangar_astar(graph, setup.missions[mission].start, setup.missions[mission].goal);
+  if (!sequence) throw InputError(o.scenario, "--mission", "the mission has no hangar chain within the charge range");
+  std::vector<BenchLeg> legs;
+  for (std::size_t k = 0; k + 1 < sequence->size(); ++k) {
+    const Hangar& a = setup.hangars[(*sequence)[k]];
+    const Hangar& b = setup.hangars[(*sequence)[k + 1]];
+    legs.push_back({a.id, b.id, a.xy(), b.xy(), a.position_m.z, b.position_m.z});
+  }
+
+  // The optimum of every leg (deterministic, once).
+  double optimum_m = 0.0;
+  std::vector<double> optimum_legs;
+  OptimalPlanner optimal(space);
+  for (const BenchLeg& leg : legs) {
+    const LegSolution s = optimal.solve({leg.start, leg.goal, 0}, Termination(o.iterations * 100, 600.0));
+    optimum_legs.push_back(polyline_length(leg_waypoints(s.path, leg.start_z_m, leg.goal_z_m, o.layer_m)));
+    optimum_m += optimum_legs.back();
+  }
+  const double range_m = scenario.drone.range_m();
+  const PlannerParams params = scenario.planner.params;
+  seed_ompl(static_cast<std::uint32_t>(o.seed));
+
+  std::map<std::string, std::vector<MissionRun>> results;
+  auto run_one = [&](const std::string& name, const PlannerMaker& make) {
+    results[name] = run_planner(space, legs, make, o.runs, o.seed, o.iterations, 60.0, [&](int r) {
+      std::cerr << "\r" << name << ": run " << r << "/" << o.runs << std::flush;
+    });
+    std::cerr << "\n";
+  };
+  double ompl_budget = o.ompl_time_s;
+  for (const std::string& name : o.planners) {
+    if (is_ompl_planner(name)) {
+      if (ompl_budget <= 0.0) {
+        if (!results.count("irrt")) run_one("irrt", [&](const LayerSpace& s) { return make_planner("irrt", s, params); });
+        ompl_budget = summarise("irrt", results["irrt"], range_m, optimum_m).median_leg_time_s;
+      }
+      run_one(name, [&](const LayerSpace& s) { return make_ompl_planner(name, s, ompl_budget); });
+    } else if (!results.count(name)) {
+      run_one(name, [&](const LayerSpace& s) { return make_planner(name, s, params); });
+    }
+  }
+
+  Table table({"planner", "mean time ms", "median time ms", "mean length km", "variance km²", "longest leg km",
+               "legs > d_max", "runs with a leg > d_max", "success", "length / optimum"});
+  nlohmann::ordered_json planners = nlohmann::ordered_json::array();
+  for (const std::string& name : o.planners) {
+    const PlannerSummary s = summarise(name, results[name], range_m, optimum_m);
+    table.add_row({name, fixed(1000 * s.mean_time_s, 2), fixed(1000 * s.median_time_s, 2), fixed(s.mean_length_km, 2),
+                   fixed(s.length_variance_km2, 4), fixed(s.longest_leg_km, 2), std::to_string(s.legs_over_range),
+                   std::to_string(s.runs_over_range), fixed(100 * s.success_rate, 0) + " %",
+                   s.success_rate > 0 ? fixed(s.mean_ratio_to_optimum, 4) : "-"});
+    nlohmann::ordered_json runs = nlohmann::ordered_json::array();
+    for (const MissionRun& r : results[name]) {
+      nlohmann::ordered_json leg_runs = nlohmann::ordered_json::array();
+      for (const LegRun& l : r.legs) leg_runs.push_back({{"time", l.time_s}, {"solution length", l.length_m}, {"solved", l.solved}});
+      runs.push_back({{"seed", r.seed}, {"time", r.time_s()}, {"solution length", r.length_m()}, {"solved", r.solved()},
+                      {"legs", leg_runs}});
+    }
+    planners.push_back({{"name", name}, {"summary", summary_json(s)}, {"runs", runs}});
+  }
+
+  std::cout << "Mission " << o.mission << " of " << o.scenario << " at " << o.layer_m << " m: " << legs.size()
+            << " legs, optimum " << fixed(optimum_m / 1000.0, 2) << " km, " << o.runs << " runs per planner";
+  if (ompl_budget > 0.0) std::cout << ", OMPL budget " << fixed(ompl_budget * 1000.0, 3) << " ms per leg";
+  std::cout << "\n\n" << table.markdown();
+
+  if (!o.json.empty()) {
+    nlohmann::ordered_json doc;
+    nlohmann::ordered_json leg_list = nlohmann::ordered_json::array();
+    for (std::size_t k = 0; k < legs.size(); ++k)
+      leg_list.push_back({{"from", legs[k].from}, {"to", legs[k].to}, {"optimum_m", optimum_legs[k]}});
+    doc["experiment"] = {{"scenario", o.scenario}, {"mission", o.mission}, {"layer_m", o.layer_m}, {"runs", o.runs},
+                         {"seed", o.seed},         {"range_m", range_m},   {"optimum_m", optimum_m},
+                         {"ompl_budget_per_leg_s", ompl_budget}, {"legs", leg_list}};
+    doc["planners"] = planners;
+    write_file_atomically(o.json, doc.dump(1) + "\n");
+    std::cout << "wrote " << o.json << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"hangarbench: leg planners on one mission, against the optimum (the paper's Table 5)"};
+  Options o;
+  app.add_option("--scenario", o.scenario, "scenario.json")->capture_default_str();
+  app.add_option("--mission", o.mission, "mission id")->capture_default_str();
+  app.add_option("--layer", o.layer_m, "layer (m); Table 5 uses 30 m")->capture_default_str();
+  app.add_option("--planners", o.planners, "comma separated")->delimiter(',');
+  app.add_option("--runs", o.runs, "runs per planner (distinct seeds)")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--seed", o.seed, "seed of the first run")->capture_default_str();
+  app.add_option("--json", o.json, "write the per-run results here");
+  app.add_option("--ompl-time-s", o.ompl_time_s, "OMPL time budget per leg (default: IRRT's median per leg)");
+  app.add_option("--iterations", o.iterations, "iteration budget per leg of our planners")->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    return run(o);
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << "\n";
+    return 3;
+  }
+}

@@ -1,0 +1,31 @@
+#pragma once
+// The exact shortest path of a leg: the Euclidean shortest path that avoids the obstacles' open
+// interiors. With obstacles that are unions of lattice cells (the grid world) the shortest path is a
+// polyline that bends only at corners of blocked cells, so A* over the visibility graph of those
+// corners is exact. Two steps keep it small:
+//   1. an upper bound U from A* on the 8-connected lattice (a feasible path);
+//   2. only corners p with |p - start| + |p - goal| <= U can be on a path no longer than U (an
+//      ellipse), and visibility edges are tested lazily, when A* relaxes them.
+// Memory is linear in the lattice points inside the ellipse; no edge list is ever stored.
+// In mesh mode, where obstacles are not cells, the answer is the shortest path bending at corners of
+// blocked lattice cells: a tight upper bound, not the exact continuous optimum.
+
+#include "hangarplan/planning/local_planner.h"
+
+namespace hp {
+
+class OptimalPlanner final : public LocalPlanner {
+ public:
+  explicit OptimalPlanner(const LayerSpace& space) : space_(space) {}
+  std::string_view name() const override { return "optimal"; }
+  LegSolution solve(const LegQuery& query, const Termination& termination) override;
+  void clear() override {}
+
+  // Step 1 alone: the shortest 8-connected lattice path (exposed for tests and as a fallback).
+  LegSolution lattice_path(const LegQuery& query, const Termination& termination) const;
+
+ private:
+  const LayerSpace& space_;
+};
+
+}  // namespace hp
