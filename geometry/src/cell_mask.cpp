@@ -1,28 +1,78 @@
 #include "hangarplan/geometry/cell_mask.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <utility>
 
 namespace hp {
 namespace {
 
-__extension__ typedef __int128 Wide;  // exact products of 64-bit coordinates
+__extension__ typedef __int128 Wide;  // exact products of any 64-bit coordinates
 
-Wide floor_div(Wide a, Wide b) {  // b > 0
-  Wide q = a / b;
+template <class Int>
+Int floor_div(Int a, Int b) {  // b > 0
+  Int q = a / b;
   if (a % b != 0 && a < 0) --q;
   return q;
 }
 
-Wide ceil_div(Wide a, Wide b) { return -floor_div(-a, b); }
+template <class Int>
+Int ceil_div(Int a, Int b) {
+  return -floor_div<Int>(-a, b);
+}
 
 // Any blocked cell in column col, rows [row_lo, row_hi] (unclamped)?
-bool column_blocked(const CellMask& mask, Wide col, Wide row_lo, Wide row_hi) {
+template <class Int>
+bool column_blocked(const CellMask& mask, Int col, Int row_lo, Int row_hi) {
   if (col < 0 || col >= mask.cols()) return false;
-  const int lo = static_cast<int>(std::max<Wide>(row_lo, 0));
-  const int hi = static_cast<int>(std::min<Wide>(row_hi, mask.rows() - 1));
+  const int lo = static_cast<int>(std::max<Int>(row_lo, 0));
+  const int hi = static_cast<int>(std::min<Int>(row_hi, mask.rows() - 1));
   for (int r = lo; r <= hi; ++r)
     if (mask.blocked({r, static_cast<int>(col)})) return true;
+  return false;
+}
+
+// The test in integer type Int, which must hold the products of two coordinate differences.
+template <class Int>
+bool crosses(const CellMask& mask, GridPoint a, GridPoint b) {
+  const Int S = kGridUnitsPerCell;
+  if (a.x > b.x) std::swap(a, b);
+  const Int dx = Int{b.x} - a.x;
+  const Int dy = Int{b.y} - a.y;
+
+  if (dx == 0 && dy == 0) {
+    if (a.x % S == 0 || a.y % S == 0) return false;  // on a grid line
+    return column_blocked<Int>(mask, floor_div<Int>(a.x, S), floor_div<Int>(a.y, S), floor_div<Int>(a.y, S));
+  }
+  if (dx == 0) {
+    if (a.x % S == 0) return false;  // runs along a vertical grid line
+    const Int y_lo = std::min(a.y, b.y);
+    const Int y_hi = std::max(a.y, b.y);
+    return column_blocked<Int>(mask, floor_div<Int>(a.x, S), floor_div<Int>(y_lo, S), ceil_div<Int>(y_hi, S) - 1);
+  }
+
+  // Walk the columns the segment spans. Within one column's open x-range the segment's y values form
+  // an open interval (or one value if horizontal); the rows whose open y-range meets it are blocked
+  // candidates. All y values are kept multiplied by dx so that they stay integers.
+  const Int col_first = std::max<Int>(floor_div<Int>(a.x, S), 0);
+  const Int col_last = std::min<Int>(ceil_div<Int>(b.x, S) - 1, mask.cols() - 1);
+  if (dy == 0) {
+    if (a.y % S == 0) return false;  // runs along a horizontal grid line
+    const Int row = floor_div<Int>(a.y, S);
+    for (Int col = col_first; col <= col_last; ++col)
+      if (column_blocked<Int>(mask, col, row, row)) return true;
+    return false;
+  }
+  const Int scale = S * dx;
+  for (Int col = col_first; col <= col_last; ++col) {
+    const Int lo = std::max<Int>(a.x, col * S);
+    const Int hi = std::min<Int>(b.x, (col + 1) * S);
+    const Int y_at_lo = Int{a.y} * dx + (lo - a.x) * dy;
+    const Int y_at_hi = Int{a.y} * dx + (hi - a.x) * dy;
+    const Int ya = std::min(y_at_lo, y_at_hi);
+    const Int yb = std::max(y_at_lo, y_at_hi);
+    if (column_blocked<Int>(mask, col, floor_div<Int>(ya, scale), ceil_div<Int>(yb, scale) - 1)) return true;
+  }
   return false;
 }
 
@@ -40,43 +90,11 @@ int CellMask::count_blocked(int row_lo, int row_hi, int col_lo, int col_hi) cons
 }
 
 bool segment_crosses_blocked(const CellMask& mask, GridPoint a, GridPoint b) {
-  constexpr Wide S = kGridUnitsPerCell;
-  if (a.x > b.x) std::swap(a, b);
-  const Wide dx = Wide{b.x} - a.x;
-  const Wide dy = Wide{b.y} - a.y;
-
-  if (dx == 0 && dy == 0) {
-    if (a.x % S == 0 || a.y % S == 0) return false;  // on a grid line
-    return column_blocked(mask, floor_div(a.x, S), floor_div(a.y, S), floor_div(a.y, S));
-  }
-  if (dx == 0) {
-    if (a.x % S == 0) return false;  // runs along a vertical grid line
-    const Wide y_lo = std::min(a.y, b.y);
-    const Wide y_hi = std::max(a.y, b.y);
-    return column_blocked(mask, floor_div(a.x, S), floor_div(y_lo, S), ceil_div(y_hi, S) - 1);
-  }
-
-  // Walk the columns the segment spans. Within one column's open x-range the segment's y values form
-  // an open interval (or one value if horizontal); the rows whose open y-range meets it are blocked
-  // candidates. All y values are kept multiplied by dx so that they stay integers.
-  const Wide col_first = std::max<Wide>(floor_div(a.x, S), 0);
-  const Wide col_last = std::min<Wide>(ceil_div(b.x, S) - 1, mask.cols() - 1);
-  for (Wide col = col_first; col <= col_last; ++col) {
-    if (dy == 0) {
-      if (a.y % S == 0) return false;  // runs along a horizontal grid line
-      const Wide row = floor_div(a.y, S);
-      if (column_blocked(mask, col, row, row)) return true;
-      continue;
-    }
-    const Wide lo = std::max<Wide>(a.x, col * S);
-    const Wide hi = std::min<Wide>(b.x, (col + 1) * S);
-    const Wide y_at_lo = Wide{a.y} * dx + (lo - a.x) * dy;
-    const Wide y_at_hi = Wide{a.y} * dx + (hi - a.x) * dy;
-    const Wide ya = std::min(y_at_lo, y_at_hi);
-    const Wide yb = std::max(y_at_lo, y_at_hi);
-    if (column_blocked(mask, col, floor_div(ya, S * dx), ceil_div(yb, S * dx) - 1)) return true;
-  }
-  return false;
+  // 64-bit arithmetic suffices when every coordinate is below 2^30 in magnitude (products of two
+  // differences stay below 2^62, and S * dx too); it is several times faster than 128-bit division.
+  constexpr std::int64_t kLimit = std::int64_t{1} << 30;
+  const bool small = std::abs(a.x) < kLimit && std::abs(a.y) < kLimit && std::abs(b.x) < kLimit && std::abs(b.y) < kLimit;
+  return small ? crosses<std::int64_t>(mask, a, b) : crosses<Wide>(mask, a, b);
 }
 
 }  // namespace hp

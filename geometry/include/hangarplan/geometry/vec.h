@@ -25,7 +25,7 @@ struct Vec3 {
 };
 
 inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
-inline double norm(Vec2 a) { return std::hypot(a.x, a.y); }
+inline double norm(Vec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }  // not hypot: 5x slower, no overflow here
 inline double distance(Vec2 a, Vec2 b) { return norm(a - b); }
 inline double norm(Vec3 a) { return std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z); }
 inline double distance(Vec3 a, Vec3 b) { return norm(a - b); }

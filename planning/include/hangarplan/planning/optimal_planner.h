@@ -3,10 +3,10 @@
 // interiors. With obstacles that are unions of lattice cells (the grid world) the shortest path is a
 // polyline that bends only at corners of blocked cells, so A* over the visibility graph of those
 // corners is exact. Two steps keep it small:
-//   1. an upper bound U from A* on the 8-connected lattice (a feasible path);
+//   1. an upper bound U from Theta* on the lattice (a feasible any-angle path), pulled taut;
 //   2. only corners p with |p - start| + |p - goal| <= U can be on a path no longer than U (an
 //      ellipse), and visibility edges are tested lazily, when A* relaxes them.
-// Memory is linear in the lattice points inside the ellipse; no edge list is ever stored.
+// Memory is linear in the lattice points (one index per point); no edge list is ever stored.
 // In mesh mode, where obstacles are not cells, the answer is the shortest path bending at corners of
 // blocked lattice cells: a tight upper bound, not the exact continuous optimum.
 
@@ -21,8 +21,9 @@ class OptimalPlanner final : public LocalPlanner {
   LegSolution solve(const LegQuery& query, const Termination& termination) override;
   void clear() override {}
 
-  // Step 1 alone: the shortest 8-connected lattice path (exposed for tests and as a fallback).
-  LegSolution lattice_path(const LegQuery& query, const Termination& termination) const;
+  // Step 1 alone: the shortest 8-connected lattice path, or with any_angle the Theta* path over the
+  // lattice (a feasible path that may cut across cells; not optimal).
+  LegSolution lattice_path(const LegQuery& query, const Termination& termination, bool any_angle = false) const;
 
  private:
   const LayerSpace& space_;
