@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <fstream>
+#include <set>
 
 #include "support/plan_check.h"
 
@@ -97,6 +99,46 @@ TEST_CASE("hangarplan charge prints Table 6 for the paper's legs", "[cli][e2e][c
   CHECK(code == 2);
   test::run_command(kCli + " charge --legs-km 10,23 --reserve-soc 0.1", &code);
   CHECK(code == 1);
+}
+
+TEST_CASE("a reserve SOC shortens the usable range and the plan keeps it", "[cli][e2e][charging]") {
+  auto doc = nlohmann::json::parse(test::read_text(kPaper));
+  doc["charging"]["reserve_soc"] = 0.2;
+  doc["missions"][1]["layer_m"] = 60;  // pinned: kept whatever its priority
+  const std::string scenario = test::temp_path("reserve.json");
+  std::ofstream(scenario) << doc.dump();
+  const std::string out = test::temp_path("reserve-plan.json");
+  int code = -1;
+  const std::string log = test::run_command(kCli + " plan " + scenario + " -o " + out, &code);
+  INFO(log);
+  REQUIRE(code == 0);
+  const auto plan = nlohmann::json::parse(test::read_text(out));
+  CHECK(test::check_grid_plan(plan).empty());
+  CHECK(plan.at("missions")[1].at("layer_m") == 60);
+  CHECK(plan.at("missions")[1].at("layer_pinned") == true);
+  for (const auto& m : plan.at("missions")) {
+    for (const auto& leg : m.at("legs")) CHECK(leg.at("length_m").get<double>() <= 0.8 * 24000.0);
+    for (const auto& stop : m.at("schedule").at("stops")) CHECK(stop.at("soc_arrive").get<double>() >= 0.2 - 1e-9);
+    CHECK(m.at("schedule").at("soc_at_goal").get<double>() >= 0.2 - 1e-9);
+  }
+  // The three unpinned missions share the other three layers by priority.
+  std::set<int> layers;
+  for (const auto& m : plan.at("missions")) layers.insert(m.at("layer_m").get<int>());
+  CHECK(layers.size() >= 3);
+}
+
+TEST_CASE("an unreachable goal is reported as infeasible, naming the mission, and nothing is written", "[cli][errors]") {
+  auto doc = nlohmann::json::parse(test::read_text(kPaper));
+  doc["drone"]["charge_range_factor"] = 0.05;  // 1.2 km hops: no hangar reaches another
+  const std::string scenario = test::temp_path("unreachable.json");
+  std::ofstream(scenario) << doc.dump();
+  const std::string out = test::temp_path("unreachable-plan.json");
+  std::filesystem::remove(out);
+  int code = -1;
+  const std::string log = test::run_command(kCli + " plan " + scenario + " -o " + out, &code);
+  CHECK(code != 0);
+  CHECK_FALSE(std::filesystem::exists(out));
+  CHECK_THAT(log, Catch::Contains("hangars"));
 }
 
 TEST_CASE("the same scenario and seed give a byte-identical plan.json", "[cli][e2e][determinism]") {
