@@ -5,6 +5,7 @@
 #include <map>
 
 #include "hangarplan/geometry/grid_generator.h"
+#include "hangarplan/geometry/grid_route_check.h"
 #include "hangarplan/geometry/rng.h"
 #include "hangarplan/planning/hangar_layout.h"
 #include "input_error.h"
@@ -59,7 +60,7 @@ GridSetup build_grid_setup(const Scenario& s) {
   for (const HangarEntry& e : s.hangars.list) {
     const Site site = resolve.site_of(e.where, "");
     by_id[e.id] = static_cast<int>(hangars.size());
-    hangars.push_back({e.id, {site.xy.x, site.xy.y, e.z_m}});
+    hangars.push_back({e.id, {site.xy.x, site.xy.y, e.z_m.value_or(0.0)}});
     hangar_cells.push_back(site.cell);
   }
 
@@ -179,6 +180,36 @@ GridSetup build_grid_setup(const Scenario& s) {
   GridSetup setup{std::move(*world), std::move(hangars), {}};
   for (auto& [a, b] : ends) setup.missions.push_back({*a.hangar, *b.hangar});
   return setup;
+}
+
+GridPlanWorld::GridPlanWorld(GridSetup setup, const std::vector<int>& layers_m) : setup_(std::move(setup)) {
+  for (int h : layers_m) spaces_.push_back(std::make_unique<GridLayerSpace>(setup_.world, h));
+}
+
+std::map<int, const LayerSpace*> GridPlanWorld::layers() const {
+  std::map<int, const LayerSpace*> out;
+  for (const auto& s : spaces_) out[static_cast<int>(s->altitude_m())] = s.get();
+  return out;
+}
+
+LegCheck GridPlanWorld::check_leg(const std::vector<Vec3>& waypoints_m) const {
+  LegCheck check;
+  check.checker = "grid cell-interior rule (exact)";
+  const auto hit = find_grid_collision(setup_.world, waypoints_m);
+  check.collision_free = !hit;
+  if (hit) check.problem = hit->description;
+  return check;
+}
+
+nlohmann::ordered_json GridPlanWorld::world_json() const {
+  const GridWorld& w = setup_.world;
+  nlohmann::ordered_json heights = nlohmann::ordered_json::array();
+  for (int r = 0; r < w.rows(); ++r) {
+    nlohmann::ordered_json row = nlohmann::ordered_json::array();
+    for (int c = 0; c < w.cols(); ++c) row.push_back(w.height_m({r, c}));
+    heights.push_back(std::move(row));
+  }
+  return {{"kind", "grid"}, {"rows", w.rows()}, {"cols", w.cols()}, {"cell_m", w.cell_m()}, {"heights_m", heights}};
 }
 
 }  // namespace hp

@@ -4,16 +4,15 @@
 
 #include <vector>
 
+#include <memory>
+
 #include "hangarplan/geometry/grid_world.h"
+#include "hangarplan/planning/grid_layer_space.h"
 #include "hangarplan/planning/hangar_graph.h"
+#include "plan_world.h"
 #include "scenario.h"
 
 namespace hp {
-
-struct MissionEnds {
-  int start = 0;  // index into GridSetup::hangars
-  int goal = 0;
-};
 
 struct GridSetup {
   GridWorld world;
@@ -24,5 +23,22 @@ struct GridSetup {
 // Throws InputError (file and key path) when an endpoint is off the map, in a building, an unknown
 // hangar, equal to its mission's other end, or when the hangars cannot be connected.
 GridSetup build_grid_setup(const Scenario& scenario);
+
+// The grid world for the pipeline: layer spaces over the cells, legs checked by the exact cell rule.
+class GridPlanWorld final : public PlanWorld {
+ public:
+  GridPlanWorld(GridSetup setup, const std::vector<int>& layers_m);
+  const std::vector<Hangar>& hangars() const override { return setup_.hangars; }
+  const std::vector<MissionEnds>& mission_ends() const override { return setup_.missions; }
+  std::map<int, const LayerSpace*> layers() const override;
+  const LayerSpace& buildings() const override { return *spaces_.front(); }
+  LegCheck check_leg(const std::vector<Vec3>& waypoints_m) const override;
+  nlohmann::ordered_json world_json() const override;
+  const GridWorld& grid() const { return setup_.world; }
+
+ private:
+  GridSetup setup_;
+  std::vector<std::unique_ptr<GridLayerSpace>> spaces_;  // ascending layers
+};
 
 }  // namespace hp

@@ -9,6 +9,7 @@
 
 #include "input_error.h"
 #include "plan_command.h"
+#include "progress_bar.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"hangarplan: spatiotemporal route planning for drone hangar networks"};
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   plan->add_option("--strategy", plan_options.strategy, "charging strategy: CC100, DCC, MCC100, DMCC or <cc|mcc>+<full|dynamic>");
   plan->add_option("--planner", plan_options.planner, "local planner: irrt, irrt-paper, rrt, rrtstar or optimal");
   plan->add_flag("--compare-strategies", plan_options.compare_strategies, "print Table 6 (all four strategies) per mission");
+  plan->add_option("--cache-dir", plan_options.cache_dir, "voxel cache folder for mesh worlds (default ~/.cache/hangarplan)");
 
   hp::ChargeCommandOptions charge_options;
   CLI::App* charge = app.add_subcommand("charge", "Charging times of the four strategies for given leg lengths (Table 6)");
@@ -36,6 +38,8 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
+    hp::StderrProgressBar bar;
+    plan_options.progress = &bar;
     if (*plan) return hp::run_plan_command(plan_options, std::cout, std::cerr);
     if (*charge) return hp::run_charge_command(charge_options, std::cout);
   } catch (const hp::InputError& e) {

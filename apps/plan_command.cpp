@@ -6,7 +6,7 @@
 
 #include "atomic_file.h"
 #include "charge_table.h"
-#include "grid_plan.h"
+#include "plan_pipeline.h"
 #include "hangarplan/charging/strategy.h"
 #include "input_error.h"
 #include "plan_json.h"
@@ -15,7 +15,7 @@
 namespace hp {
 namespace {
 
-std::string route_table(const GridPlan& plan) {
+std::string route_table(const ScenarioPlan& plan) {
   Table table({"mission", "layer", "stops", "coarse km", "fine km", "longest leg km", "re-plans", "flight min",
                "charge min", "total min"});
   for (const MissionResult& r : plan.missions) {
@@ -34,14 +34,14 @@ std::string route_table(const GridPlan& plan) {
 }
 
 // Table 4 of the paper: the coarse path's characteristics, the priority and the layer.
-std::string priority_table(const Scenario& s, const GridPlan& plan) {
+std::string priority_table(const Scenario& s, const ScenarioPlan& plan) {
   Table table({"mission", "coarse km", "L", "C", "T", "P", "layer"});
   for (std::size_t k = 0; k < plan.missions.size(); ++k) {
     const MissionResult& r = plan.missions[k];
     if (!r.priority || !r.coarse_sequence) continue;
     double coarse = 0.0;
     for (std::size_t i = 1; i < r.coarse_sequence->size(); ++i)
-      coarse += distance(plan.setup.hangars[(*r.coarse_sequence)[i - 1]].xy(), plan.setup.hangars[(*r.coarse_sequence)[i]].xy());
+      coarse += distance(plan.world->hangars()[(*r.coarse_sequence)[i - 1]].xy(), plan.world->hangars()[(*r.coarse_sequence)[i]].xy());
     const std::string layer = r.outcome.plan ? std::to_string(r.outcome.plan->layer_m) + " m" : "-";
     table.add_row({s.missions[k].id, fixed(coarse / 1000.0, 2), fixed(r.priority->L, 4), fixed(r.priority->C, 4),
                    fixed(r.priority->T, 4), fixed(r.priority->P, 4), layer + (r.layer_pinned ? " (pinned)" : "")});
@@ -54,9 +54,12 @@ std::string priority_table(const Scenario& s, const GridPlan& plan) {
 int run_plan_command(const PlanCommandOptions& options, std::ostream& out, std::ostream& err) {
   const auto t0 = std::chrono::steady_clock::now();
   const Scenario scenario = load_scenario(options.scenario);
-  const GridPlan plan = plan_grid_scenario(scenario, {options.seed, options.strategy, options.planner});
+  PlanOptions plan_options{options.seed, options.strategy, options.planner, {}};
+  plan_options.mesh.cache_dir = options.cache_dir.value_or(default_cache_dir());
+  plan_options.mesh.progress = options.progress;
+  const ScenarioPlan plan = plan_scenario(scenario, plan_options);
   const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  const auto& hangars = plan.setup.hangars;
+  const auto& hangars = plan.world->hangars();
 
   out << "Priorities and layers (Table 4):\n" << priority_table(scenario, plan) << "\n";
   out << "Routes (charging strategy " << plan.strategy.name << "):\n" << route_table(plan);

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "hangarplan/geometry/progress.h"
+
 namespace hp {
 
 struct PlanCommandOptions {
@@ -16,6 +18,8 @@ struct PlanCommandOptions {
   std::optional<std::string> strategy;
   std::optional<std::string> planner;
   bool compare_strategies = false;
+  std::optional<std::string> cache_dir;  // mesh worlds: the voxel cache (default: default_cache_dir())
+  Progress* progress = nullptr;
 };
 
 // Returns the exit code: 0 every mission planned, 1 some mission infeasible (nothing is written).

@@ -5,14 +5,10 @@
 namespace hp {
 namespace {
 
-nlohmann::ordered_json world_json(const GridWorld& w) {
-  nlohmann::ordered_json heights = nlohmann::ordered_json::array();
-  for (int r = 0; r < w.rows(); ++r) {
-    nlohmann::ordered_json row = nlohmann::ordered_json::array();
-    for (int c = 0; c < w.cols(); ++c) row.push_back(w.height_m({r, c}));
-    heights.push_back(std::move(row));
-  }
-  return {{"kind", "grid"}, {"rows", w.rows()}, {"cols", w.cols()}, {"cell_m", w.cell_m()}, {"heights_m", heights}};
+nlohmann::ordered_json verified_json(const LegCheck& c) {
+  nlohmann::ordered_json v = {{"collision_free", c.collision_free}, {"within_range", true}, {"checker", c.checker}};
+  if (c.min_clearance_m) v["min_clearance_m"] = *c.min_clearance_m;
+  return v;
 }
 
 nlohmann::ordered_json leg_json(const PlannedLeg& leg, const std::vector<Hangar>& hangars) {
@@ -22,7 +18,7 @@ nlohmann::ordered_json leg_json(const PlannedLeg& leg, const std::vector<Hangar>
           {"to", hangars[leg.to].id},
           {"length_m", leg.length_m},
           {"planner", leg.planner},
-          {"verified", {{"collision_free", true}, {"within_range", true}, {"checker", "grid cell-interior (exact)"}}},
+          {"verified", verified_json(leg.check)},
           {"waypoints_m", points}};
 }
 
@@ -42,18 +38,19 @@ nlohmann::ordered_json schedule_json(const Schedule& s, const MissionPlan& m, co
 
 }  // namespace
 
-nlohmann::ordered_json plan_to_json(const Scenario& s, const GridPlan& plan) {
-  const auto& hangars = plan.setup.hangars;
+nlohmann::ordered_json plan_to_json(const Scenario& s, const ScenarioPlan& plan) {
+  const auto& hangars = plan.world->hangars();
   nlohmann::ordered_json out;
   out["format"] = kPlanFormat;
   out["seed"] = plan.seed;
-  out["world"] = world_json(plan.setup.world);
+  out["world"] = plan.world->world_json();
   out["layers_m"] = s.layers_m;
   out["drone"] = {{"speed_mps", s.drone.speed_mps},
                   {"endurance_s", s.drone.endurance_s},
                   {"range_m", s.drone.range_m()},
                   {"charge_range_m", s.drone.charge_range_m()},
-                  {"radius_m", s.drone.radius_m}};
+                  {"radius_m", s.drone.radius_m},
+                  {"safety_margin_m", s.drone.safety_margin_m}};
   nlohmann::ordered_json hs = nlohmann::ordered_json::array();
   for (const Hangar& h : hangars)
     hs.push_back({{"id", h.id}, {"x_m", h.position_m.x}, {"y_m", h.position_m.y}, {"z_m", h.position_m.z}});

@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "grid_plan.h"
+#include "plan_pipeline.h"
 #include "scenario.h"
 
 namespace hp {
@@ -13,6 +13,6 @@ namespace hp {
 inline constexpr const char* kPlanFormat = "hangarplan.plan/1";
 
 // Only planned missions are written (the caller decides whether to write a partial plan at all).
-nlohmann::ordered_json plan_to_json(const Scenario& scenario, const GridPlan& plan);
+nlohmann::ordered_json plan_to_json(const Scenario& scenario, const ScenarioPlan& plan);
 
 }  // namespace hp

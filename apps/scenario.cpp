@@ -1,6 +1,8 @@
 #include "scenario.h"
 
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
 #include <set>
 
 #include "hangarplan/charging/strategy.h"
@@ -18,6 +20,7 @@ int int_in(const JsonView& v, long long lo, long long hi, const std::string& wha
 }
 
 Cell read_cell(const JsonView& v, const GridSpec& grid) {
+  if (grid.rows == 0) v.fail("cells exist only in grid worlds; give a point (xy_m, or x_m and y_m) in mesh worlds");
   if (v.size() != 2) v.fail("expected [row, col]");
   return {int_in(v[0], 1, grid.rows, "a row") - 1, int_in(v[1], 1, grid.cols, "a column") - 1};
 }
@@ -60,10 +63,7 @@ std::string layer_list(const std::vector<int>& layers) {
   return s;
 }
 
-GridSpec read_world(const JsonView& v, const std::vector<int>& layers) {
-  const std::string kind = v.at("kind").string();
-  if (kind == "mesh") v.at("kind").fail("mesh worlds are not supported by this version of hangarplan (grid only)");
-  if (kind != "grid") v.at("kind").fail("expected \"grid\" or \"mesh\", got \"" + kind + "\"");
+GridSpec read_grid(const JsonView& v, const std::vector<int>& layers) {
   v.only_keys({"kind", "rows", "cols", "cell_m", "buildings", "heights_m"});
   GridSpec g;
   g.rows = int_in(v.at("rows"), 1, 10000, "a row count");
@@ -108,9 +108,56 @@ GridSpec read_world(const JsonView& v, const std::vector<int>& layers) {
   return g;
 }
 
+MeshSpec read_mesh(const JsonView& v) {
+  v.only_keys({"kind", "sources", "scale", "up", "offset_m", "resolution_m", "lattice_m", "fill", "origin"});
+  MeshSpec m;
+  const std::filesystem::path folder = std::filesystem::absolute(v.file()).parent_path();
+  const JsonView sources = v.at("sources");
+  if (sources.size() == 0) sources.fail("expected at least one mesh file");
+  for (std::size_t k = 0; k < sources.size(); ++k) {
+    const std::filesystem::path p(sources[k].string());
+    m.sources.push_back((p.is_absolute() ? p : folder / p).lexically_normal().string());
+  }
+  if (auto x = v.find("scale")) m.scale = x->positive();
+  if (auto x = v.find("up")) {
+    m.up = x->string();
+    if (m.up != "z" && m.up != "y") x->fail("expected \"z\" or \"y\"");
+  }
+  if (auto x = v.find("offset_m")) {
+    if (x->size() != 3) x->fail("expected [x, y, z] in metres");
+    m.offset_m = {(*x)[0].number(), (*x)[1].number(), (*x)[2].number()};
+  }
+  if (auto x = v.find("resolution_m")) m.resolution_m = x->positive();
+  if (auto x = v.find("lattice_m")) m.lattice_m = x->positive();
+  if (m.lattice_m < m.resolution_m) v.at("lattice_m").fail("the lattice must not be finer than the voxels");
+  if (auto x = v.find("fill")) {
+    const std::string fill = x->string();
+    if (fill != "solid" && fill != "surface") x->fail("expected \"solid\" or \"surface\"");
+    m.fill_interior = fill == "solid";
+  }
+  if (auto o = v.find("origin")) {
+    o->only_keys({"lat", "lon", "alt_m"});
+    m.origin_lat = o->at("lat").number();
+    m.origin_lon = o->at("lon").number();
+    if (std::fabs(*m.origin_lat) > 90.0) o->at("lat").fail("expected a latitude in [-90, 90]");
+    if (std::fabs(*m.origin_lon) > 180.0) o->at("lon").fail("expected a longitude in [-180, 180]");
+    if (auto a = o->find("alt_m")) m.origin_alt_m = a->number();
+  }
+  return m;
+}
+
 DroneSpec read_drone(const JsonView& v) {
-  v.only_keys({"speed_mps", "endurance_s", "charge_range_factor", "radius_m"});
+  v.only_keys({"preset", "speed_mps", "endurance_s", "charge_range_factor", "radius_m", "safety_margin_m"});
   DroneSpec d;
+  if (auto x = v.find("preset")) {
+    const std::string preset = x->string();
+    if (preset == "city-tile") {  // a range of 600 m, so that a 1 km city tile needs hangar stops
+      d.speed_mps = 5.0;
+      d.endurance_s = 120.0;
+    } else if (preset != "paper") {
+      x->fail("unknown drone preset \"" + preset + "\" (expected paper or city-tile)");
+    }
+  }
   if (auto x = v.find("speed_mps")) d.speed_mps = x->positive();
   if (auto x = v.find("endurance_s")) d.endurance_s = x->positive();
   if (auto x = v.find("charge_range_factor")) {
@@ -118,6 +165,7 @@ DroneSpec read_drone(const JsonView& v) {
     if (d.charge_range_factor > 1.0) x->fail("expected a factor in (0, 1], got " + x->raw().dump());
   }
   if (auto x = v.find("radius_m")) d.radius_m = x->non_negative();
+  if (auto x = v.find("safety_margin_m")) d.safety_margin_m = x->non_negative();
   return d;
 }
 
@@ -141,7 +189,7 @@ HangarSpec read_hangars(const JsonView& v, const GridSpec& grid) {
     if (e.has("cell") == (e.has("x_m") || e.has("y_m"))) e.fail("expected either \"cell\" or \"x_m\" and \"y_m\"");
     if (auto c = e.find("cell")) entry.where.cell = read_cell(*c, grid);
     else entry.where.xy_m = Vec2{e.at("x_m").number(), e.at("y_m").number()};
-    if (auto z = e.find("z_m")) entry.z_m = z->non_negative();
+    if (auto z = e.find("z_m")) entry.z_m = z->number();
     h.list.push_back(std::move(entry));
   }
   return h;
@@ -221,8 +269,14 @@ Scenario load_scenario(const std::string& file) {
     s.seed = static_cast<std::uint64_t>(seed);
   }
   if (auto x = top.find("layers_m")) s.layers_m = read_layers(*x);
-  s.world = read_world(top.at("world"), s.layers_m);
+  const JsonView world = top.at("world");
+  const std::string kind = world.at("kind").string();
+  if (kind == "grid") s.world = read_grid(world, s.layers_m);
+  else if (kind == "mesh") s.mesh = read_mesh(world);
+  else world.at("kind").fail("expected \"grid\" or \"mesh\", got \"" + kind + "\"");
   if (auto x = top.find("drone")) s.drone = read_drone(*x);
+  if (s.is_mesh() && !(s.drone.clearance_m() > 0.0))
+    top.at("drone").fail("radius_m + safety_margin_m must be positive in a mesh world (the drone is a capsule)");
   if (auto x = top.find("charging")) s.charging = read_charging(*x);
   if (auto x = top.find("priority")) {
     x->only_keys({"alpha", "omega", "gamma"});

@@ -30,11 +30,26 @@ struct GridSpec {
   std::vector<int> heights_m;          // explicit heights, row-major, row 1 first; empty = generate
 };
 
+// A real city's geometry (mesh mode); paths are absolute (resolved against the scenario's folder).
+struct MeshSpec {
+  std::vector<std::string> sources;
+  double scale = 1.0;
+  std::string up = "z";  // "z" or "y"
+  Vec3 offset_m;         // a source vertex v lands at to_z_up(v) * scale - offset_m
+  double resolution_m = 1.0;  // voxels
+  double lattice_m = 5.0;     // the planners' lattice
+  bool fill_interior = true;
+  std::optional<double> origin_lat, origin_lon;  // WGS84 of the planning frame's (0, 0, 0)
+  double origin_alt_m = 0.0;
+};
+
 struct DroneSpec {
   double speed_mps = 10.0;
   double endurance_s = 2400.0;
   double charge_range_factor = 0.85;
   double radius_m = 0.0;
+  double safety_margin_m = 0.5;  // mesh mode: the clearance kept is radius_m + safety_margin_m
+  double clearance_m() const { return radius_m + safety_margin_m; }
   double range_m() const { return speed_mps * endurance_s; }
   double charge_range_m() const { return charge_range_factor * range_m(); }
 };
@@ -48,8 +63,8 @@ struct ChargingSpec {
 
 struct HangarEntry {
   std::string id;
-  Endpoint where;    // cell or xy_m
-  double z_m = 0.0;
+  Endpoint where;               // cell or xy_m
+  std::optional<double> z_m;    // pad height; mesh mode without it: the top surface there (roof or ground)
 };
 
 struct HangarSpec {
@@ -78,7 +93,9 @@ struct PlannerSpec {
 struct Scenario {
   std::string file;
   std::uint64_t seed = 0;
-  GridSpec world;
+  GridSpec world;               // grid mode
+  std::optional<MeshSpec> mesh; // mesh mode
+  bool is_mesh() const { return mesh.has_value(); }
   std::vector<int> layers_m{30, 60, 90, 120};
   DroneSpec drone;
   ChargingSpec charging;

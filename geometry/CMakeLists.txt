@@ -1,7 +1,24 @@
+find_package(assimp 5.2 REQUIRED)
+find_package(octomap REQUIRED)
+find_package(fcl REQUIRED)
+find_package(CGAL REQUIRED)
+
 add_library(hp_geometry
   src/cell_mask.cpp
   src/grid_world.cpp
   src/grid_generator.cpp
   src/grid_route_check.cpp
+  src/layer_raster.cpp
+  src/mesh_import.cpp
+  src/octree_collision.cpp
+  src/triangle_mesh.cpp
+  src/voxelizer.cpp
 )
 target_include_directories(hp_geometry PUBLIC include)
+target_include_directories(hp_geometry PUBLIC ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(hp_geometry PUBLIC ${OCTOMAP_LIBRARIES} PRIVATE assimp::assimp fcl)
+
+# CGAL in a target of its own: it costs ~30 s per file to compile and adds -frounding-math.
+add_library(hp_exact exact/mesh_distance.cpp)
+target_include_directories(hp_exact PUBLIC include)
+target_link_libraries(hp_exact PRIVATE CGAL::CGAL)

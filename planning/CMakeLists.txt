@@ -11,6 +11,7 @@ add_library(hp_planning
   src/rrt.cpp
   src/search_tree.cpp
   src/leg_path.cpp
+  src/mesh_layer_space.cpp
   src/mission_planner.cpp
 )
 target_include_directories(hp_planning PUBLIC include)

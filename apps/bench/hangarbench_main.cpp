@@ -9,8 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "atomic_file.h"
-#include "grid_setup.h"
-#include "hangarplan/planning/grid_layer_space.h"
+#include "plan_pipeline.h"
 #include "hangarplan/planning/hangar_graph.h"
 #include "hangarplan/planning/leg_path.h"
 #include "hangarplan/planning/optimal_planner.h"
@@ -54,7 +53,9 @@ nlohmann::ordered_json summary_json(const PlannerSummary& s) {
 
 int run(const Options& o) {
   const Scenario scenario = load_scenario(o.scenario);
-  const GridSetup setup = build_grid_setup(scenario);
+  MeshWorldOptions mesh_options;
+  mesh_options.cache_dir = default_cache_dir();
+  const std::unique_ptr<PlanWorld> world = make_world(scenario, mesh_options);
   std::size_t mission = scenario.missions.size();
   for (std::size_t k = 0; k < scenario.missions.size(); ++k)
     if (scenario.missions[k].id == o.mission) mission = k;
@@ -64,14 +65,14 @@ int run(const Options& o) {
   for (const std::string& p : o.planners)
     if (!is_planner_name(p) && !is_ompl_planner(p)) throw InputError("--planners", p, "unknown planner");
 
-  const GridLayerSpace space(setup.world, o.layer_m);
-  const HangarGraph graph(setup.hangars, scenario.drone.charge_range_m());
-  const auto sequence = hangar_astar(graph, setup.missions[mission].start, setup.missions[mission].goal);
+  const LayerSpace& space = *world->layers().at(o.layer_m);
+  const HangarGraph graph(world->hangars(), scenario.drone.charge_range_m());
+  const auto sequence = hangar_astar(graph, world->mission_ends()[mission].start, world->mission_ends()[mission].goal);
   if (!sequence) throw InputError(o.scenario, "--mission", "the mission has no hangar chain within the charge range");
   std::vector<BenchLeg> legs;
   for (std::size_t k = 0; k + 1 < sequence->size(); ++k) {
-    const Hangar& a = setup.hangars[(*sequence)[k]];
-    const Hangar& b = setup.hangars[(*sequence)[k + 1]];
+    const Hangar& a = world->hangars()[(*sequence)[k]];
+    const Hangar& b = world->hangars()[(*sequence)[k + 1]];
     legs.push_back({a.id, b.id, a.xy(), b.xy(), a.position_m.z, b.position_m.z});
   }
 

@@ -43,6 +43,7 @@ const MissionPlanner::CachedLeg& MissionPlanner::leg(int layer_m, int from, int 
     leg.length_m = polyline_length(leg.waypoints_m);
     leg.iterations = solution.iterations;
     leg.stopped_by_time = solution.stopped_by_time;
+    if (config_.check_leg) leg.check = config_.check_leg(leg.waypoints_m);
     cached.leg = std::move(leg);
   }
   return cache_.emplace(key, std::move(cached)).first->second;
@@ -92,6 +93,10 @@ MissionOutcome MissionPlanner::plan(const MissionRequest& request) {
       if (!cached.leg) {
         graph.remove_edge(from, to);
         dropped.push_back(name + " (no path found at " + std::to_string(request.layer_m) + " m)");
+        feasible = false;
+      } else if (config_.check_leg && !cached.leg->check.collision_free) {
+        graph.remove_edge(from, to);
+        dropped.push_back(name + " (fails the world's check: " + cached.leg->check.problem + ")");
         feasible = false;
       } else if (cached.leg->length_m > config_.max_leg_m) {
         graph.remove_edge(from, to);

@@ -26,6 +26,16 @@ struct MissionRequest {
   int layer_m = 30;
 };
 
+// The world's own verdict on a flown leg (grid: the exact cell rule; mesh: FCL and the triangles).
+struct LegCheck {
+  bool collision_free = false;
+  std::string checker;                    // which tests were run
+  std::string problem;                    // where it collides, if it does
+  std::optional<double> min_clearance_m;  // mesh mode: distance to the nearest triangle
+};
+
+using LegChecker = std::function<LegCheck(const std::vector<Vec3>& waypoints_m)>;
+
 struct PlannedLeg {
   int from = 0;
   int to = 0;
@@ -34,6 +44,7 @@ struct PlannedLeg {
   double length_m = 0.0;          // 3-D length of waypoints_m
   std::size_t iterations = 0;
   bool stopped_by_time = false;
+  LegCheck check;
 };
 
 struct MissionPlan {
@@ -57,6 +68,9 @@ struct MissionPlannerConfig {
   double leg_time_s = 30.0;            // wall-clock cap of one leg
   int max_replans = 20;
   std::uint64_t seed = 0;
+  // Every leg the planner returns has passed this check; a leg that fails it counts as unflyable
+  // (its edge is dropped and the sequence re-planned).
+  LegChecker check_leg;
 };
 
 using PlannerFactory = std::function<std::unique_ptr<LocalPlanner>(const LayerSpace&)>;

@@ -1,16 +1,15 @@
-#include "grid_plan.h"
+#include "plan_pipeline.h"
 
 #include <algorithm>
 
-#include "hangarplan/geometry/grid_route_check.h"
-#include "hangarplan/planning/grid_layer_space.h"
-#include "hangarplan/planning/planner_registry.h"
+#include "grid_setup.h"
 #include "hangarplan/planning/leg_path.h"
+#include "hangarplan/planning/planner_registry.h"
 #include "input_error.h"
 
 namespace hp {
 
-bool GridPlan::all_planned() const {
+bool ScenarioPlan::all_planned() const {
   return std::all_of(missions.begin(), missions.end(), [](const MissionResult& m) { return m.outcome.plan.has_value(); });
 }
 
@@ -20,50 +19,37 @@ std::vector<double> leg_lengths_m(const MissionPlan& plan) {
   return out;
 }
 
-std::optional<std::string> recheck_mission(const GridWorld& world, const MissionPlan& plan, double range_m) {
-  for (std::size_t k = 0; k < plan.legs.size(); ++k) {
-    const PlannedLeg& leg = plan.legs[k];
-    if (auto hit = find_grid_collision(world, leg.waypoints_m))
-      return "leg " + std::to_string(k + 1) + ": " + hit->description;
-    if (polyline_length(leg.waypoints_m) > range_m)
-      return "leg " + std::to_string(k + 1) + " is longer than the range";
-  }
-  return std::nullopt;
+std::unique_ptr<PlanWorld> make_world(const Scenario& s, const MeshWorldOptions& mesh) {
+  if (s.is_mesh()) return std::make_unique<MeshPlanWorld>(s, mesh);
+  return std::make_unique<GridPlanWorld>(build_grid_setup(s), s.layers_m);
 }
 
-namespace {
-
-ChargingStrategy strategy_for(const Scenario& s, const GridPlanOptions& options) {
-  const std::string name = options.strategy.value_or(s.charging.strategy);
-  auto strategy = make_strategy(name, s.charging.preset, s.charging.dynamic);
-  if (!strategy) throw InputError("--strategy", name, "unknown strategy (expected CC100, DCC, MCC100, DMCC or <cc|mcc>+<full|dynamic>)");
-  return *strategy;
+ScenarioPlan plan_scenario(const Scenario& s, const PlanOptions& options) {
+  return plan_in_world(s, make_world(s, options.mesh), options);
 }
 
-}  // namespace
-
-GridPlan plan_grid_scenario(const Scenario& scenario, const GridPlanOptions& options) {
-  GridPlan result{build_grid_setup(scenario), {}, options.seed.value_or(scenario.seed), strategy_for(scenario, options),
-                  {scenario.drone.range_m(), scenario.drone.speed_mps, scenario.charging.reserve_soc, 1.0}};
-  const GridWorld& world = result.setup.world;
-
-  std::vector<std::unique_ptr<GridLayerSpace>> spaces;
-  std::map<int, const LayerSpace*> layers;
-  for (int h : scenario.layers_m) {
-    spaces.push_back(std::make_unique<GridLayerSpace>(world, h));
-    layers[h] = spaces.back().get();
-  }
-  const HangarGraph graph(result.setup.hangars, scenario.drone.charge_range_m());
-  const PlannerParams params = scenario.planner.params;
+ScenarioPlan plan_in_world(const Scenario& scenario, std::unique_ptr<PlanWorld> world, const PlanOptions& options) {
+  const std::string strategy_name = options.strategy.value_or(scenario.charging.strategy);
+  auto strategy = make_strategy(strategy_name, scenario.charging.preset, scenario.charging.dynamic);
+  if (!strategy)
+    throw InputError("--strategy", strategy_name, "unknown strategy (expected CC100, DCC, MCC100, DMCC or <cc|mcc>+<full|dynamic>)");
   const std::string planner_name = options.planner.value_or(scenario.planner.name);
-  if (!is_planner_name(planner_name)) throw InputError("--planner", planner_name, "unknown planner (expected irrt, irrt-paper, rrt, rrtstar or optimal)");
+  if (!is_planner_name(planner_name))
+    throw InputError("--planner", planner_name, "unknown planner (expected irrt, irrt-paper, rrt, rrtstar or optimal)");
+
+  ScenarioPlan result{std::move(world), {}, options.seed.value_or(scenario.seed), *strategy,
+                      {scenario.drone.range_m(), scenario.drone.speed_mps, scenario.charging.reserve_soc, 1.0}};
+  const PlanWorld& w = *result.world;
+  const HangarGraph graph(w.hangars(), scenario.drone.charge_range_m());
+  const PlannerParams params = scenario.planner.params;
   MissionPlannerConfig config;
   config.max_leg_m = result.energy.max_leg_m();
   config.leg_iterations = scenario.planner.leg_iterations;
   config.leg_time_s = scenario.planner.leg_time_s;
   config.max_replans = scenario.planner.max_replans;
   config.seed = result.seed;
-  MissionPlanner planner(graph, layers, [params, planner_name](const LayerSpace& s) { return make_planner(planner_name, s, params); },
+  config.check_leg = [&w](const std::vector<Vec3>& waypoints) { return w.check_leg(waypoints); };
+  MissionPlanner planner(graph, w.layers(), [params, planner_name](const LayerSpace& s) { return make_planner(planner_name, s, params); },
                          config);
 
   // Coarse plans and their priorities.
@@ -72,14 +58,14 @@ GridPlan plan_grid_scenario(const Scenario& scenario, const GridPlanOptions& opt
   std::vector<PathFeatures> features;
   std::vector<std::size_t> ranked;  // missions with a coarse plan
   for (std::size_t k = 0; k < n; ++k) {
-    const MissionEnds ends = result.setup.missions[k];
+    const MissionEnds ends = w.mission_ends()[k];
     MissionResult& r = result.missions[k];
     r.layer_pinned = scenario.missions[k].layer_m.has_value();
     r.coarse_sequence = planner.coarse_sequence(ends.start, ends.goal);
     if (!r.coarse_sequence) continue;
     std::vector<Vec2> polyline;
-    for (int h : *r.coarse_sequence) polyline.push_back(result.setup.hangars[h].xy());
-    features.push_back(path_features(polyline, *spaces.front()));
+    for (int h : *r.coarse_sequence) polyline.push_back(w.hangars()[h].xy());
+    features.push_back(path_features(polyline, w.buildings()));
     ranked.push_back(k);
   }
   const std::vector<Priority> priorities = mission_priorities(features, scenario.priority);
@@ -98,18 +84,20 @@ GridPlan plan_grid_scenario(const Scenario& scenario, const GridPlanOptions& opt
     if (scenario.missions[k].layer_m) layer_of[k] = *scenario.missions[k].layer_m;
   for (std::size_t i = 0; i < free_missions.size(); ++i) layer_of[free_missions[i]] = assigned[i];
 
-  // Fine plans, re-checks and schedules.
+  // Fine plans (each leg checked by the world as it is planned), range re-check, schedules.
   for (std::size_t k = 0; k < n; ++k) {
     const MissionSpec& m = scenario.missions[k];
-    const MissionEnds ends = result.setup.missions[k];
+    const MissionEnds ends = w.mission_ends()[k];
     MissionResult& r = result.missions[k];
     r.outcome = planner.plan({m.id, ends.start, ends.goal, layer_of[k]});
     if (!r.outcome.plan) continue;
-    if (auto wrong = recheck_mission(world, *r.outcome.plan, config.max_leg_m)) {
-      r.outcome.failure = "mission " + m.id + ": internal error, the planned route fails its re-check: " + *wrong;
-      r.outcome.plan.reset();
-      continue;
-    }
+    for (const PlannedLeg& leg : r.outcome.plan->legs)
+      if (!leg.check.collision_free || polyline_length(leg.waypoints_m) > config.max_leg_m) {
+        r.outcome.failure = "mission " + m.id + ": internal error, a planned leg fails its re-check";
+        r.outcome.plan.reset();
+        break;
+      }
+    if (!r.outcome.plan) continue;
     Schedule schedule = schedule_mission(leg_lengths_m(*r.outcome.plan), m.release_s, result.energy, result.strategy);
     if (!schedule.feasible()) {
       r.outcome.failure = "mission " + m.id + ": " + schedule.failure;

@@ -1,0 +1,31 @@
+#pragma once
+// A layer's obstacles as a 2-D raster: the xy cells whose column holds an occupied voxel within the
+// layer's height band (altitude +- the drone's clearance). The planners test segments against it with
+// the exact cell rule of cell_mask.h after growing it by more than the clearance, so the raster is
+// conservative; FCL stays the authority on every output leg.
+
+#include "hangarplan/geometry/cell_mask.h"
+#include "hangarplan/geometry/vec.h"
+
+namespace octomap {
+class OcTree;
+}
+
+namespace hp {
+
+struct LayerRaster {
+  Vec2 origin;            // planning frame: south-west corner of cell (0, 0)
+  double cell_m = 1.0;
+  CellMask occupied{1, 1};  // occupied within the band
+  CellMask grown{1, 1};     // occupied grown by grow_cells (a square), what the planners see
+  int grow_cells = 0;
+
+  GridPoint to_units(Vec2 p) const;
+};
+
+// bounds: the planning-frame rectangle to cover; the octree's frame is the planning frame minus
+// tree_offset_m. grow_cells = floor(clearance_m / cell) + 1.
+LayerRaster rasterize_layer(const octomap::OcTree& tree, Vec3 tree_offset_m, const Rect& bounds, double cell_m,
+                            double z_lo, double z_hi, double clearance_m);
+
+}  // namespace hp

@@ -1,0 +1,61 @@
+#pragma once
+// Mesh import (assimp): several files into one triangle soup in the planning frame. A source vertex v
+// lands at to_z_up(v) * scale - offset_m, computed in double precision. OBJ text is recentred before
+// assimp parses it (assimp stores float32, which at 447 000 m keeps only 3 cm), so OBJ coordinates
+// keep their full precision; binary formats (STL, glTF) are float32 in the file already.
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "hangarplan/geometry/triangle_mesh.h"
+
+namespace hp {
+
+enum class UpAxis { z, y };
+
+struct MeshImportConfig {
+  std::vector<std::string> sources;
+  double scale = 1.0;  // source units to metres
+  UpAxis up = UpAxis::z;
+  Vec3 offset_m;       // subtracted after scaling: defines the planning frame
+};
+
+struct ImportedFile {
+  std::string path;
+  std::size_t meshes = 0;
+  std::size_t triangles = 0;       // kept
+  std::size_t dropped_degenerate = 0;
+  std::size_t dropped_non_triangle = 0;  // points and lines
+};
+
+struct ImportReport {
+  std::vector<ImportedFile> files;
+  Box3 bounds;
+  std::size_t triangles = 0;
+  std::size_t dropped_degenerate = 0;
+  std::size_t dropped_non_triangle = 0;
+};
+
+struct ImportedMesh {
+  TriangleMesh mesh;
+  ImportReport report;
+};
+
+// Throws MeshImportError naming the file on a missing, unreadable or empty file, or a format that
+// assimp cannot read.
+ImportedMesh import_meshes(const MeshImportConfig& config);
+
+// to_z_up of DESIGN.md: a Y-up (x, y, z) becomes (x, -z, y); Z-up stays.
+Vec3 to_z_up(Vec3 v, UpAxis up);
+
+class MeshImportError : public std::runtime_error {
+ public:
+  MeshImportError(const std::string& file, const std::string& what) : std::runtime_error(file + ": " + what), file_(file) {}
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+};
+
+}  // namespace hp

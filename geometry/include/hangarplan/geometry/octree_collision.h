@@ -1,0 +1,33 @@
+#pragma once
+// The collision authority of mesh mode: FCL's capsule against the voxel octree. The drone is a
+// capsule of the given radius around each flown segment; a segment is free iff FCL finds no contact
+// with an occupied voxel (unknown space counts as free, as in FCL). An empty tree is never handed
+// to FCL (its distance query crashes on one).
+
+#include <memory>
+
+#include "hangarplan/geometry/vec.h"
+
+namespace octomap {
+class OcTree;
+}
+
+namespace hp {
+
+class OctreeCollision {
+ public:
+  // tree_offset_m: the octree's frame is the planning frame minus this offset.
+  OctreeCollision(std::shared_ptr<const octomap::OcTree> tree, Vec3 tree_offset_m);
+  ~OctreeCollision();
+  OctreeCollision(const OctreeCollision&) = delete;
+  OctreeCollision& operator=(const OctreeCollision&) = delete;
+
+  // Segment a-b in the planning frame; radius > 0.
+  bool capsule_hits(Vec3 a, Vec3 b, double radius) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hp

@@ -1,0 +1,58 @@
+#pragma once
+// Mesh -> voxels -> octree, the solid voxelization of a city (a staged pipeline, each stage a function
+// from one plain data type to the next):
+//   1. surface voxels: every voxel whose closed box overlaps a triangle (exact separating-axis test,
+//      Akenine-Moeller), so thin walls are never missed;
+//   2. interior: buildings are solids. Per voxel column a vertical ray through its centre collects the
+//      heights where it crosses the mesh; crossings pair up inside/outside (ray parity) and the voxels
+//      whose centres lie between a pair are filled. Open meshes (buildings without a floor, common in
+//      city models) give an odd count: the lowest crossing then pairs with the ground (the scene's
+//      lowest point), i.e. the solid reaches down to the ground;
+//   3. octree: the occupied voxels into an octomap::OcTree, pruned.
+// Voxel (i, j, k) is the box grid.origin + [i, i+1) x [j, j+1) x [k, k+1) times the resolution; the
+// origin is a multiple of the resolution, so voxels line up with the octree's cells.
+
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "hangarplan/geometry/progress.h"
+#include "hangarplan/geometry/triangle_mesh.h"
+
+namespace octomap {
+class OcTree;
+}
+
+namespace hp {
+
+struct VoxelizeConfig {
+  double resolution_m = 1.0;
+  bool fill_interior = true;
+  std::size_t max_voxels = 400'000'000;  // refuse a grid larger than this (see estimate_voxel_grid)
+};
+
+struct VoxelGrid {
+  Vec3 origin;  // min corner of voxel (0, 0, 0), in the octree's frame
+  double resolution_m = 1.0;
+  int nx = 0, ny = 0, nz = 0;
+  // Per column (i + j * nx): sorted, disjoint, non-adjacent occupied z-index ranges [lo, hi).
+  std::vector<std::vector<std::pair<int, int>>> columns;
+
+  std::size_t occupied() const;
+  bool occupied(int i, int j, int k) const;
+};
+
+// The grid a mesh needs at a resolution (nx * ny * nz cells), without building it.
+std::uint64_t estimate_voxel_grid(const Box3& bounds, double resolution_m);
+
+// The mesh must already be in the octree's frame (see MeshFrame). Throws std::invalid_argument if the
+// grid would exceed config.max_voxels.
+VoxelGrid voxelize(const TriangleMesh& mesh, const VoxelizeConfig& config, Progress* progress = nullptr);
+
+std::shared_ptr<octomap::OcTree> build_octree(const VoxelGrid& grid, Progress* progress = nullptr);
+
+// The exact separating-axis triangle / axis-aligned box overlap test (closed sets).
+bool triangle_box_overlap(Vec3 box_centre, Vec3 box_half, Vec3 a, Vec3 b, Vec3 c);
+
+}  // namespace hp

@@ -1,0 +1,57 @@
+#include "hangarplan/geometry/triangle_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+namespace hp {
+
+void Box3::add(Vec3 p) {
+  min = {std::min(min.x, p.x), std::min(min.y, p.y), std::min(min.z, p.z)};
+  max = {std::max(max.x, p.x), std::max(max.y, p.y), std::max(max.z, p.z)};
+}
+
+Box3 TriangleMesh::bounds() const {
+  Box3 b;
+  for (const auto& t : triangles)
+    for (std::uint32_t i : t) b.add(vertices[i]);
+  return b;
+}
+
+void TriangleMesh::append(const TriangleMesh& other) {
+  const auto base = static_cast<std::uint32_t>(vertices.size());
+  vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
+  for (auto t : other.triangles) triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+}
+
+double doubled_area(Vec3 a, Vec3 b, Vec3 c) {
+  const Vec3 u = b - a, v = c - a;
+  const Vec3 n{u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
+  return norm(n);
+}
+
+bool write_binary_stl(const TriangleMesh& mesh, const std::string& path) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) return false;
+  char header[80] = {};
+  std::strncpy(header, "hangarplan", sizeof header);
+  out.write(header, sizeof header);
+  const auto count = static_cast<std::uint32_t>(mesh.triangles.size());
+  out.write(reinterpret_cast<const char*>(&count), 4);
+  for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
+    const auto [a, b, c] = mesh.triangle(k);
+    const Vec3 u = b - a, v = c - a;
+    Vec3 n{u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
+    const double len = norm(n);
+    if (len > 0) n = {n.x / len, n.y / len, n.z / len};
+    const float values[12] = {float(n.x), float(n.y), float(n.z), float(a.x), float(a.y), float(a.z),
+                              float(b.x), float(b.y), float(b.z), float(c.x), float(c.y), float(c.z)};
+    out.write(reinterpret_cast<const char*>(values), sizeof values);
+    const std::uint16_t attributes = 0;
+    out.write(reinterpret_cast<const char*>(&attributes), 2);
+  }
+  return static_cast<bool>(out);
+}
+
+}  // namespace hp
