@@ -2,6 +2,7 @@
 add_library(hp_app
   atomic_file.cpp
   charge_table.cpp
+  demo_command.cpp
   mesh_world.cpp
   plan_pipeline.cpp
   grid_setup.cpp

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "input_error.h"
+#include "demo_command.h"
 #include "plan_command.h"
 #include "progress_bar.h"
 
@@ -31,6 +32,13 @@ int main(int argc, char** argv) {
   charge->add_option("--range-km", charge_options.range_km, "d_max: the leg length that empties a full battery")->capture_default_str();
   charge->add_option("--reserve-soc", charge_options.reserve_soc, "SOC no leg may cut into")->capture_default_str();
 
+  hp::DemoOptions demo_options;
+  CLI::App* demo = app.add_subcommand("demo", "Generate a city, write it as a mesh scenario and plan it (no outside data)");
+  demo->add_option("--dir", demo_options.dir, "folder for demo_city.stl, demo_city.json and plan.json")->capture_default_str();
+  demo->add_option("--seed", demo_options.seed, "seed of the city and the plan")->capture_default_str();
+  demo->add_option("--planner", demo_options.plan.planner, "local planner");
+  demo->add_option("--cache-dir", demo_options.plan.cache_dir, "voxel cache folder");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -42,6 +50,8 @@ int main(int argc, char** argv) {
     plan_options.progress = &bar;
     if (*plan) return hp::run_plan_command(plan_options, std::cout, std::cerr);
     if (*charge) return hp::run_charge_command(charge_options, std::cout);
+    demo_options.plan.progress = &bar;
+    if (*demo) return hp::run_demo_command(demo_options, std::cout, std::cerr);
   } catch (const hp::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

@@ -56,7 +56,12 @@ std::string cache_key(const MeshSpec& m, bool fill) {
   return hex;
 }
 
-Rect padded_xy(const Box3& b, double pad) { return {{b.min.x - pad, b.min.y - pad}, {b.max.x + pad, b.max.y + pad}}; }
+// The scene's footprint padded, with its corners on multiples of the lattice step (which is a multiple
+// of nothing in particular, so lattice points get round coordinates).
+Rect padded_xy(const Box3& b, double pad, double step) {
+  return {{std::floor((b.min.x - pad) / step) * step, std::floor((b.min.y - pad) / step) * step},
+          {std::ceil((b.max.x + pad) / step) * step, std::ceil((b.max.y + pad) / step) * step}};
+}
 
 }  // namespace
 
@@ -134,7 +139,7 @@ MeshPlanWorld::MeshPlanWorld(const Scenario& s, const MeshWorldOptions& options)
   t0 = std::chrono::steady_clock::now();
   collision_ = std::make_unique<OctreeCollision>(tree_, tree_offset_);
   distance_ = std::make_unique<MeshDistance>(imported_.mesh);
-  const Rect area = padded_xy(bounds, std::max(2.0 * m.lattice_m, 2.0 * clearance_m_ + r));
+  const Rect area = padded_xy(bounds, std::max(2.0 * m.lattice_m, 2.0 * clearance_m_ + r), m.lattice_m);
   for (int h : s.layers_m)
     spaces_.push_back(std::make_unique<MeshLayerSpace>(
         rasterize_layer(*tree_, tree_offset_, area, r, h - clearance_m_, h + clearance_m_, clearance_m_), h, m.lattice_m));

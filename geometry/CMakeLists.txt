@@ -5,6 +5,7 @@ find_package(CGAL REQUIRED)
 
 add_library(hp_geometry
   src/cell_mask.cpp
+  src/city_generator.cpp
   src/grid_world.cpp
   src/grid_generator.cpp
   src/grid_route_check.cpp

@@ -14,6 +14,7 @@ add_executable(hp_tests
   test_leg_path.cpp
   test_planners.cpp
   test_scenario.cpp
+  test_search_tree.cpp
   test_cli_plan.cpp
   support/brute_force_grid.cpp
   support/plan_check.cpp

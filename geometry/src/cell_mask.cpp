@@ -76,6 +76,46 @@ bool crosses(const CellMask& mask, GridPoint a, GridPoint b) {
   return false;
 }
 
+// The closed-cell walk: every cell whose closed square the segment meets.
+template <class Int>
+bool touches(const CellMask& mask, GridPoint a, GridPoint b) {
+  const Int S = kGridUnitsPerCell;
+  if (a.x > b.x) std::swap(a, b);
+  const Int dx = Int{b.x} - a.x;
+  const Int dy = Int{b.y} - a.y;
+  // Cells [lo, hi] touched by the closed interval [v0, v1] (scaled by `scale`): a value on a line
+  // between two cells touches both.
+  auto range = [](Int v0, Int v1, Int scale) {
+    const Int lo = floor_div<Int>(v0, scale) - (v0 % scale == 0 ? 1 : 0);
+    return std::make_pair(lo, floor_div<Int>(v1, scale));
+  };
+  const auto [col_lo, col_hi] = range(a.x, b.x, S);
+  for (Int col = std::max<Int>(col_lo, 0); col <= std::min<Int>(col_hi, mask.cols() - 1); ++col) {
+    Int ya, yb, scale;
+    if (dx == 0) {
+      ya = std::min(a.y, b.y);
+      yb = std::max(a.y, b.y);
+      scale = S;
+    } else {
+      const Int lo = std::max<Int>(a.x, col * S);
+      const Int hi = std::min<Int>(b.x, (col + 1) * S);
+      const Int y_at_lo = Int{a.y} * dx + (lo - a.x) * dy;
+      const Int y_at_hi = Int{a.y} * dx + (hi - a.x) * dy;
+      ya = std::min(y_at_lo, y_at_hi);
+      yb = std::max(y_at_lo, y_at_hi);
+      scale = S * dx;
+    }
+    const auto [row_lo, row_hi] = range(ya, yb, scale);
+    if (column_blocked<Int>(mask, col, row_lo, row_hi)) return true;
+  }
+  return false;
+}
+
+constexpr std::int64_t kSmall = std::int64_t{1} << 30;
+bool small(GridPoint a, GridPoint b) {
+  return std::abs(a.x) < kSmall && std::abs(a.y) < kSmall && std::abs(b.x) < kSmall && std::abs(b.y) < kSmall;
+}
+
 }  // namespace
 
 int CellMask::count_blocked(int row_lo, int row_hi, int col_lo, int col_hi) const {
@@ -92,9 +132,11 @@ int CellMask::count_blocked(int row_lo, int row_hi, int col_lo, int col_hi) cons
 bool segment_crosses_blocked(const CellMask& mask, GridPoint a, GridPoint b) {
   // 64-bit arithmetic suffices when every coordinate is below 2^30 in magnitude (products of two
   // differences stay below 2^62, and S * dx too); it is several times faster than 128-bit division.
-  constexpr std::int64_t kLimit = std::int64_t{1} << 30;
-  const bool small = std::abs(a.x) < kLimit && std::abs(a.y) < kLimit && std::abs(b.x) < kLimit && std::abs(b.y) < kLimit;
-  return small ? crosses<std::int64_t>(mask, a, b) : crosses<Wide>(mask, a, b);
+  return small(a, b) ? crosses<std::int64_t>(mask, a, b) : crosses<Wide>(mask, a, b);
+}
+
+bool segment_touches_blocked(const CellMask& mask, GridPoint a, GridPoint b) {
+  return small(a, b) ? touches<std::int64_t>(mask, a, b) : touches<Wide>(mask, a, b);
 }
 
 }  // namespace hp

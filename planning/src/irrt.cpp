@@ -29,7 +29,7 @@ Irrt::Irrt(const LayerSpace& space, IrrtParams params)
 
 Irrt::~Irrt() = default;
 
-void Irrt::clear() { tree_->reset({}); }
+void Irrt::clear() { tree_->reset({}, 1.0); }
 
 double Irrt::goal_probability(double rho) const {
   if (rho >= params_.rho_high) return params_.goal_probability_high;
@@ -51,7 +51,7 @@ LegSolution Irrt::solve(const LegQuery& query, const Termination& termination) {
   std::unordered_map<std::int64_t, int> by_key;
   const std::optional<LatticeIndex> root_index = lattice.index_of(query.start);
   auto restart = [&] {
-    tree.reset(query.start);
+    tree.reset(query.start, 4.0 * step);
     by_key.clear();
     if (root_index) by_key[lattice.key(*root_index)] = kRoot;
   };

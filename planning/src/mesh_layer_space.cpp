@@ -24,7 +24,7 @@ MeshLayerSpace::MeshLayerSpace(LayerRaster raster, double altitude_m, double lat
 }
 
 bool MeshLayerSpace::segment_free(Vec2 a, Vec2 b) const {
-  return !segment_crosses_blocked(raster_.grown, raster_.to_units(a), raster_.to_units(b));
+  return !segment_touches_blocked(raster_.grown, raster_.to_units(a), raster_.to_units(b));
 }
 
 double MeshLayerSpace::blocked_ratio(const Rect& r) const {

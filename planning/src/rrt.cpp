@@ -22,7 +22,7 @@ LegSolution Rrt::solve(const LegQuery& query, const Termination& termination) {
   Rng rng(query.seed);
   LegSolution best;
   SearchTree tree;
-  tree.reset(query.start);
+  tree.reset(query.start, 2.0 * max_step);
 
   auto try_goal = [&](int k) {
     const Vec2 p = tree.node(k).p;
@@ -78,7 +78,7 @@ LegSolution Rrt::solve(const LegQuery& query, const Termination& termination) {
       const double through_new = cost + distance(q_new, tree.node(k).p);
       if (through_new < tree.node(k).cost && space_.segment_free(q_new, tree.node(k).p)) tree.reparent(k, added, through_new);
     }
-    if (try_goal(added)) tree.reset(query.start);
+    if (try_goal(added)) tree.reset(query.start, 2.0 * max_step);
   }
   best.iterations = it;
   if (best.solved) best.length_m = polyline_length(best.path);

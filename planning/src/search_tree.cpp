@@ -1,32 +1,63 @@
 #include "hangarplan/planning/search_tree.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace hp {
 
-void SearchTree::reset(Vec2 root) {
+std::int64_t SearchTree::bucket_of(double v) const { return static_cast<std::int64_t>(std::floor(v / bucket_m_)); }
+
+void SearchTree::reset(Vec2 root, double bucket_m) {
   nodes_.clear();
+  buckets_.clear();
+  bucket_m_ = bucket_m > 0.0 ? bucket_m : 1.0;
   nodes_.push_back({root, kNone, 0.0, {}});
+  buckets_[bucket_key(bucket_of(root.x), bucket_of(root.y))].push_back(kRoot);
 }
 
 int SearchTree::add(Vec2 p, int parent, double cost) {
   const int k = size();
   nodes_.push_back({p, parent, cost, {}});
   nodes_[parent].children.push_back(k);
+  buckets_[bucket_key(bucket_of(p.x), bucket_of(p.y))].push_back(k);
   return k;
 }
 
 int SearchTree::nearest(Vec2 q) const {
   int best = kRoot;
   double best_d2 = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < size(); ++k) {
-    const Vec2 d = nodes_[k].p - q;
-    const double d2 = dot(d, d);
-    if (d2 < best_d2) {
-      best_d2 = d2;
-      best = k;
+  const std::int64_t bx = bucket_of(q.x), by = bucket_of(q.y);
+  std::size_t seen = 0;
+  auto visit = [&](std::int64_t x, std::int64_t y) {
+    auto f = buckets_.find(bucket_key(x, y));
+    if (f == buckets_.end()) return;
+    seen += f->second.size();
+    for (int k : f->second) {
+      const Vec2 d = nodes_[k].p - q;
+      const double d2 = dot(d, d);
+      if (d2 < best_d2 || (d2 == best_d2 && k < best)) {
+        best_d2 = d2;
+        best = k;
+      }
     }
+  };
+  // Rings of buckets around q's own; a node in ring r + 1 is at least r buckets away.
+  for (std::int64_t r = 0;; ++r) {
+    if (r == 0) {
+      visit(bx, by);
+    } else {
+      for (std::int64_t i = -r; i <= r; ++i) {
+        visit(bx + i, by - r);
+        visit(bx + i, by + r);
+      }
+      for (std::int64_t j = -r + 1; j <= r - 1; ++j) {
+        visit(bx - r, by + j);
+        visit(bx + r, by + j);
+      }
+    }
+    const double reach = static_cast<double>(r) * bucket_m_;
+    if (seen == nodes_.size() || (best_d2 < std::numeric_limits<double>::infinity() && best_d2 < reach * reach)) break;
   }
   return best;
 }
@@ -34,10 +65,16 @@ int SearchTree::nearest(Vec2 q) const {
 std::vector<int> SearchTree::within(Vec2 q, double radius) const {
   std::vector<int> out;
   const double r2 = radius * radius;
-  for (int k = 0; k < size(); ++k) {
-    const Vec2 d = nodes_[k].p - q;
-    if (dot(d, d) <= r2) out.push_back(k);
-  }
+  for (std::int64_t y = bucket_of(q.y - radius); y <= bucket_of(q.y + radius); ++y)
+    for (std::int64_t x = bucket_of(q.x - radius); x <= bucket_of(q.x + radius); ++x) {
+      auto f = buckets_.find(bucket_key(x, y));
+      if (f == buckets_.end()) continue;
+      for (int k : f->second) {
+        const Vec2 d = nodes_[k].p - q;
+        if (dot(d, d) <= r2) out.push_back(k);
+      }
+    }
+  std::sort(out.begin(), out.end());
   return out;
 }
 

@@ -49,4 +49,8 @@ class CellMask {
 // lies strictly inside a blocked cell. Cells outside the map are free. Exact: integer arithmetic only.
 bool segment_crosses_blocked(const CellMask& mask, GridPoint a, GridPoint b);
 
+// True iff the closed segment a-b meets a blocked cell's closed square: touching a corner or an edge
+// counts. The rule for rasters of real obstacles, where a line between two blocked cells is no gap.
+bool segment_touches_blocked(const CellMask& mask, GridPoint a, GridPoint b);
+
 }  // namespace hp

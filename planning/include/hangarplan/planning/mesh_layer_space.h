@@ -1,6 +1,7 @@
 #pragma once
 // LayerSpace over a real city at one altitude: the raster of the layer's obstacles (grown by the
-// drone's clearance) with the exact cell rule, and a lattice of lattice_m for the planners.
+// drone's clearance), where a segment is free iff it touches no grown cell (closed squares: a line
+// between two occupied cells is a wall here, not a gap), and a lattice of lattice_m for the planners.
 
 #include "hangarplan/geometry/layer_raster.h"
 #include "hangarplan/planning/layer_space.h"

@@ -1,7 +1,11 @@
 #pragma once
 // The tree that the RRT family grows: nodes with parent, cost-to-come and children, so that a
-// rewire can carry a cost change down to every descendant.
+// rewire can carry a cost change down to every descendant. Nodes are also filed in square buckets,
+// so that nearest-neighbour and radius queries look at the buckets around the query, not at every
+// node (the answers are those of a linear scan: the lowest index among equally near nodes).
 
+#include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "hangarplan/geometry/vec.h"
@@ -20,7 +24,8 @@ class SearchTree {
     std::vector<int> children;
   };
 
-  void reset(Vec2 root);
+  // bucket_m: side of the square buckets (a few steps of the planner).
+  void reset(Vec2 root, double bucket_m);
   int add(Vec2 p, int parent, double cost);
   int size() const { return static_cast<int>(nodes_.size()); }
   const Node& node(int k) const { return nodes_[k]; }
@@ -33,7 +38,11 @@ class SearchTree {
   std::vector<Vec2> path_to(int k) const;
 
  private:
+  std::int64_t bucket_key(std::int64_t bx, std::int64_t by) const { return (bx << 32) ^ (by & 0xffffffff); }
+  std::int64_t bucket_of(double v) const;
   std::vector<Node> nodes_;
+  double bucket_m_ = 1.0;
+  std::unordered_map<std::int64_t, std::vector<int>> buckets_;
 };
 
 }  // namespace hp
