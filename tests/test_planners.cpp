@@ -202,23 +202,39 @@ TEST_CASE("the mission planner never returns a leg over the range", "[mission][p
 }
 
 TEST_CASE("a leg over the range makes the mission planner take another chain", "[mission]") {
-  // A -> B straight is 8 km (within d_charge 8.5 km) but the range is only 8.05 km, and the 60 m climbs
-  // and descents alone make the leg 8.06 km: it must be dropped and A -> C -> B taken instead.
-  const GridWorld w = world_of(10, 10, {});
+  // A -> B straight is 8 km (within d_charge 8.5 km), but buildings fill row 0 between them, so the
+  // shortest leg runs along the grid line y = 0: 7 km + 2 x 0.71 km, plus 60 m of climbs = 8.47 km,
+  // over the 8.3 km range. Only the fine plan shows it: the planner must drop A -> B and take A -> C -> B.
+  const GridWorld w = world_of(10, 10, {{0, 1}, {0, 2}, {0, 3}, {0, 4}, {0, 5}, {0, 6}, {0, 7}});
   const GridLayerSpace space(w, 30);
-  const std::vector<Hangar> hangars{{"A", {500, 500, 0}}, {"B", {8500, 500, 0}}, {"C", {4500, 1500, 0}}};
+  const std::vector<Hangar> hangars{{"A", {500, 500, 0}}, {"B", {8500, 500, 0}}, {"C", {4500, 2500, 0}}};
   const HangarGraph graph(hangars, 8500.0);
   MissionPlannerConfig config;
-  config.max_leg_m = 8050.0;
+  config.max_leg_m = 8300.0;
   MissionPlanner planner(graph, {{30, &space}}, [](const LayerSpace& s) { return make_planner("optimal", s, {}); }, config);
   const MissionOutcome o = planner.plan({"m", 0, 1, 30});
   REQUIRE(o.plan);
   CHECK(o.plan->hangar_sequence == std::vector<int>{0, 2, 1});
   CHECK(o.plan->replans == 1);
-  // With nothing in between, the failure names the mission and the hangar out of reach.
+  for (const PlannedLeg& leg : o.plan->legs) CHECK(leg.length_m <= 8300.0);
+  // With nothing in between, the failure names the mission, the leg and why.
   const HangarGraph two({hangars[0], hangars[1]}, 8500.0);
   MissionPlanner alone(two, {{30, &space}}, [](const LayerSpace& s) { return make_planner("optimal", s, {}); }, config);
   const MissionOutcome f = alone.plan({"m", 0, 1, 30});
   REQUIRE_FALSE(f.plan);
-  CHECK_THAT(f.failure, Catch::Contains("mission m") && Catch::Contains("A->B") && Catch::Contains("> range"));
+  CHECK_THAT(f.failure, Catch::Contains("mission m") && Catch::Contains("A->B") && Catch::Contains("> range 8300 m"));
+}
+
+TEST_CASE("legs whose climbs alone exceed the range are dropped before fine planning", "[mission]") {
+  const GridWorld w = world_of(10, 10, {});
+  const GridLayerSpace space(w, 120);
+  const std::vector<Hangar> hangars{{"A", {500, 500, 0}}, {"B", {8500, 500, 0}}, {"C", {4500, 1500, 0}}};
+  const HangarGraph graph(hangars, 8500.0);
+  MissionPlannerConfig config;
+  config.max_leg_m = 8100.0;  // 8 km + 240 m of climbs does not fit; 4.1 km + 240 m does
+  MissionPlanner planner(graph, {{120, &space}}, [](const LayerSpace& s) { return make_planner("optimal", s, {}); }, config);
+  const MissionOutcome o = planner.plan({"m", 0, 1, 120});
+  REQUIRE(o.plan);
+  CHECK(o.plan->hangar_sequence == std::vector<int>{0, 2, 1});
+  CHECK(o.plan->replans == 0);
 }

@@ -70,6 +70,17 @@ MissionOutcome MissionPlanner::plan(const MissionRequest& request) {
     return outcome;
   }
   HangarGraph graph = graph_;  // this mission's measured costs stay its own
+  // Every leg climbs from its pad to the layer and descends onto the next: that vertical part is known
+  // before any fine planning, so it goes into the edge costs (still a lower bound of the leg), and an
+  // edge that cannot be flown even straight is dropped at once.
+  for (int a = 0; a < graph.size(); ++a)
+    for (const HangarGraph::Edge& e : graph.edges(a)) {
+      const double vertical = std::fabs(request.layer_m - graph.hangar(a).position_m.z) +
+                              std::fabs(request.layer_m - graph.hangar(e.to).position_m.z);
+      const double lower_bound = graph.straight_m(a, e.to) + vertical;
+      if (lower_bound > config_.max_leg_m) graph.remove_edge(a, e.to);
+      else graph.set_cost(a, e.to, lower_bound);
+    }
   std::vector<std::string> dropped;
   for (int attempt = 0; attempt <= config_.max_replans; ++attempt) {
     const auto sequence = hangar_astar(graph, request.start, request.goal);
