@@ -10,6 +10,9 @@
 #include <iostream>
 #include <sstream>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include "atomic_file.h"
 #include "hangarplan/geometry/rng.h"
 #include "hangarplan/geometry/voxelizer.h"
@@ -25,11 +28,24 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// OctoMap reports its file I/O on the standard streams; keep them quiet while it works.
+// OctoMap reports its file I/O on std::cout, std::cerr and C's stderr; keep them quiet while it works.
 class QuietStreams {
  public:
-  QuietStreams() : out_(std::cout.rdbuf(sink_.rdbuf())), err_(std::cerr.rdbuf(sink_.rdbuf())) {}
+  QuietStreams() : out_(std::cout.rdbuf(sink_.rdbuf())), err_(std::cerr.rdbuf(sink_.rdbuf())) {
+    std::fflush(stderr);
+    saved_fd_ = ::dup(2);
+    const int null_fd = ::open("/dev/null", O_WRONLY);
+    if (null_fd >= 0) {
+      ::dup2(null_fd, 2);
+      ::close(null_fd);
+    }
+  }
   ~QuietStreams() {
+    std::fflush(stderr);
+    if (saved_fd_ >= 0) {
+      ::dup2(saved_fd_, 2);
+      ::close(saved_fd_);
+    }
     std::cout.rdbuf(out_);
     std::cerr.rdbuf(err_);
   }
@@ -38,6 +54,7 @@ class QuietStreams {
   std::ostringstream sink_;
   std::streambuf* out_;
   std::streambuf* err_;
+  int saved_fd_ = -1;
 };
 
 std::string cache_key(const MeshSpec& m, bool fill) {
