@@ -11,6 +11,7 @@ add_library(hp_app
   plan_json.cpp
   scenario.cpp
   table.cpp
+  validate_command.cpp
 )
 target_include_directories(hp_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hp_app PUBLIC hp_planning hp_charging hp_exact nlohmann_json::nlohmann_json)

@@ -11,6 +11,7 @@
 #include "demo_command.h"
 #include "plan_command.h"
 #include "progress_bar.h"
+#include "validate_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"hangarplan: spatiotemporal route planning for drone hangar networks"};
@@ -39,6 +40,13 @@ int main(int argc, char** argv) {
   demo->add_option("--planner", demo_options.plan.planner, "local planner");
   demo->add_option("--cache-dir", demo_options.plan.cache_dir, "voxel cache folder");
 
+  hp::ValidateOptions validate_options;
+  CLI::App* validate = app.add_subcommand("validate", "Check the paper's grid abstraction of a mesh scenario against the real geometry");
+  validate->add_option("scenario", validate_options.scenario, "mesh scenario.json")->required();
+  validate->add_option("--cell-m", validate_options.cell_m, "grid cell size")->capture_default_str();
+  validate->add_option("--json", validate_options.json, "write the report here");
+  validate->add_option("--cache-dir", validate_options.cache_dir, "voxel cache folder");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -52,6 +60,8 @@ int main(int argc, char** argv) {
     if (*charge) return hp::run_charge_command(charge_options, std::cout);
     demo_options.plan.progress = &bar;
     if (*demo) return hp::run_demo_command(demo_options, std::cout, std::cerr);
+    validate_options.progress = &bar;
+    if (*validate) return hp::run_validate_command(validate_options, std::cout, std::cerr);
   } catch (const hp::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
