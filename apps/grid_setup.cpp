@@ -212,4 +212,11 @@ nlohmann::ordered_json GridPlanWorld::world_json() const {
   return {{"kind", "grid"}, {"rows", w.rows()}, {"cols", w.cols()}, {"cell_m", w.cell_m()}, {"heights_m", heights}};
 }
 
+std::string GridPlanWorld::summary() const {
+  const GridWorld& w = setup_.world;
+  return "grid world: " + std::to_string(w.rows()) + " x " + std::to_string(w.cols()) + " cells of " +
+         std::to_string(static_cast<long long>(std::llround(w.cell_m()))) + " m, " + std::to_string(w.buildings().count_blocked()) +
+         " buildings";
+}
+
 }  // namespace hp

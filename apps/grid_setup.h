@@ -34,6 +34,7 @@ class GridPlanWorld final : public PlanWorld {
   const LayerSpace& buildings() const override { return *spaces_.front(); }
   LegCheck check_leg(const std::vector<Vec3>& waypoints_m) const override;
   nlohmann::ordered_json world_json() const override;
+  std::string summary() const override;
   const GridWorld& grid() const { return setup_.world; }
 
  private:

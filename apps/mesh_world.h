@@ -50,6 +50,7 @@ class MeshPlanWorld final : public PlanWorld {
   const LayerSpace& buildings() const override { return *footprint_; }
   LegCheck check_leg(const std::vector<Vec3>& waypoints_m) const override;
   nlohmann::ordered_json world_json() const override;
+  std::string summary() const override;
 
   const ImportedMesh& imported() const { return imported_; }
   const octomap::OcTree& octree() const { return *tree_; }

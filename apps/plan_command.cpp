@@ -61,6 +61,7 @@ int run_plan_command(const PlanCommandOptions& options, std::ostream& out, std::
   const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const auto& hangars = plan.world->hangars();
 
+  out << plan.world->summary() << "\n\n";
   out << "Priorities and layers (Table 4):\n" << priority_table(scenario, plan) << "\n";
   out << "Routes (charging strategy " << plan.strategy.name << "):\n" << route_table(plan);
   for (const MissionResult& r : plan.missions) {

@@ -4,6 +4,7 @@
 // own check of a flown leg, and its description in plan.json.
 
 #include <map>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -28,6 +29,8 @@ class PlanWorld {
   virtual const LayerSpace& buildings() const = 0;
   virtual LegCheck check_leg(const std::vector<Vec3>& waypoints_m) const = 0;
   virtual nlohmann::ordered_json world_json() const = 0;
+  // One line for the terminal: what the world is and how it was built.
+  virtual std::string summary() const = 0;
 };
 
 }  // namespace hp

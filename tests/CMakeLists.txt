@@ -16,11 +16,17 @@ add_executable(hp_tests
   test_scenario.cpp
   test_search_tree.cpp
   test_cli_plan.cpp
+  test_cli_mesh.cpp
+  test_mesh_import.cpp
+  test_voxels.cpp
+  support/geometry_reference.cpp
+  support/mesh_files.cpp
   support/brute_force_grid.cpp
   support/plan_check.cpp
 )
 target_include_directories(hp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hp_tests PRIVATE hp_app Catch2::Catch2WithMain)
+find_package(assimp 5.2 REQUIRED)
+target_link_libraries(hp_tests PRIVATE hp_app assimp::assimp Catch2::Catch2WithMain)
 target_compile_definitions(hp_tests PRIVATE
   HANGARPLAN_CLI="$<TARGET_FILE:hangarplan>"
   HANGARPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

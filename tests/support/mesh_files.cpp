@@ -1,0 +1,76 @@
+#include "support/mesh_files.h"
+
+#include <assimp/Exporter.hpp>
+#include <assimp/scene.h>
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "support/plan_check.h"
+
+namespace hp::test {
+
+TriangleMesh as_source(const TriangleMesh& planning, double scale, bool y_up) {
+  TriangleMesh out = planning;
+  for (Vec3& v : out.vertices) {
+    // to_z_up maps a Y-up (x, y, z) to (x, -z, y); its inverse maps (X, Y, Z) to (X, Z, -Y).
+    const Vec3 s = y_up ? Vec3{v.x, v.z, -v.y} : v;
+    v = {s.x / scale, s.y / scale, s.z / scale};
+  }
+  return out;
+}
+
+std::string write_mesh(const TriangleMesh& mesh, const std::string& name, const std::string& format) {
+  const std::string path = temp_path(name + "." + format);
+  if (format == "obj") {
+    std::ofstream out(path);
+    char line[128];
+    for (const Vec3& v : mesh.vertices) {
+      std::snprintf(line, sizeof line, "v %.6f %.6f %.6f\n", v.x, v.y, v.z);
+      out << line;
+    }
+    for (const auto& t : mesh.triangles) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+    return path;
+  }
+  if (format == "ply") {
+    std::ofstream out(path);
+    out << "ply\nformat ascii 1.0\nelement vertex " << mesh.vertices.size() << "\nproperty float x\nproperty float y\nproperty float z\n"
+        << "element face " << mesh.triangles.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
+    for (const Vec3& v : mesh.vertices) out << v.x << " " << v.y << " " << v.z << "\n";
+    for (const auto& t : mesh.triangles) out << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+    return path;
+  }
+  if (format == "stl") {
+    if (!write_binary_stl(mesh, path)) throw std::runtime_error("cannot write " + path);
+    return path;
+  }
+  // glTF, GLB, Collada: through assimp's exporter, from a one-mesh scene.
+  aiScene scene;
+  scene.mRootNode = new aiNode();
+  scene.mRootNode->mNumMeshes = 1;
+  scene.mRootNode->mMeshes = new unsigned[1]{0};
+  scene.mNumMaterials = 1;
+  scene.mMaterials = new aiMaterial*[1]{new aiMaterial()};
+  scene.mNumMeshes = 1;
+  auto* m = new aiMesh();
+  scene.mMeshes = new aiMesh*[1]{m};
+  m->mMaterialIndex = 0;
+  m->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+  m->mNumVertices = static_cast<unsigned>(mesh.vertices.size());
+  m->mVertices = new aiVector3D[m->mNumVertices];
+  for (unsigned k = 0; k < m->mNumVertices; ++k)
+    m->mVertices[k] = aiVector3D(static_cast<float>(mesh.vertices[k].x), static_cast<float>(mesh.vertices[k].y), static_cast<float>(mesh.vertices[k].z));
+  m->mNumFaces = static_cast<unsigned>(mesh.triangles.size());
+  m->mFaces = new aiFace[m->mNumFaces];
+  for (unsigned k = 0; k < m->mNumFaces; ++k) {
+    m->mFaces[k].mNumIndices = 3;
+    m->mFaces[k].mIndices = new unsigned[3]{mesh.triangles[k][0], mesh.triangles[k][1], mesh.triangles[k][2]};
+  }
+  const std::string id = format == "gltf" ? "gltf2" : format == "glb" ? "glb2" : "collada";
+  Assimp::Exporter exporter;
+  if (exporter.Export(&scene, id, path) != AI_SUCCESS) throw std::runtime_error("assimp export failed: " + std::string(exporter.GetErrorString()));
+  return path;
+}
+
+}  // namespace hp::test

@@ -1,0 +1,158 @@
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <octomap/OcTree.h>
+
+#include "mesh_world.h"
+#include "scenario.h"
+#include "support/geometry_reference.h"
+#include "support/plan_check.h"
+
+using namespace hp;
+
+namespace {
+
+const std::string kCli = HANGARPLAN_CLI;
+const std::string kSource = HANGARPLAN_SOURCE_DIR;
+
+std::string city_data() {
+  if (const char* d = std::getenv("HANGARPLAN_CITY_DATA"); d && *d) return d;
+  return kSource + "/../shared/data/cities";
+}
+
+// Every leg of a mesh plan.json, re-checked by the test alone: on its hangars, within range, flagged
+// verified, and (pads lifted by the clearance and a voxel, as the planner's own check) at least the
+// clearance away from every triangle, by brute force over the original triangles.
+void recheck_mesh_plan(const nlohmann::json& plan, const std::vector<test::Tri>& triangles) {
+  const double clearance = plan.at("world").at("clearance_m");
+  const double lift = clearance + plan.at("world").at("resolution_m").get<double>();
+  const double range = plan.at("drone").at("range_m");
+  std::map<std::string, nlohmann::json> hangars;
+  for (const auto& h : plan.at("hangars")) hangars[h.at("id")] = h;
+  REQUIRE_FALSE(plan.at("missions").empty());
+  for (const auto& m : plan.at("missions"))
+    for (const auto& leg : m.at("legs")) {
+      INFO("mission " << m.at("id") << " leg " << leg.at("from") << "->" << leg.at("to"));
+      CHECK(leg.at("verified").at("collision_free") == true);
+      CHECK(leg.at("length_m").get<double>() <= range);
+      std::vector<Vec3> w;
+      for (const auto& p : leg.at("waypoints_m")) w.push_back({p[0], p[1], p[2]});
+      const auto& from = hangars.at(leg.at("from"));
+      const auto& to = hangars.at(leg.at("to"));
+      CHECK(w.front() == Vec3{from.at("x_m"), from.at("y_m"), from.at("z_m")});
+      CHECK(w.back() == Vec3{to.at("x_m"), to.at("y_m"), to.at("z_m")});
+      w.front().z += lift;
+      w.back().z += lift;
+      for (std::size_t k = 0; k + 1 < w.size(); ++k) {
+        INFO("segment " << k);
+        CHECK(test::segment_mesh_distance(w[k], w[k + 1], triangles, clearance + 1.0) >= clearance - 1e-6);
+      }
+    }
+}
+
+}  // namespace
+
+TEST_CASE("hangarplan demo plans the generated city, and every leg clears the triangles", "[cli][e2e][mesh]") {
+  const std::string dir = test::temp_path("demo");
+  const std::string cache = test::temp_path("demo-cache");
+  int code = -1;
+  const std::string log = test::run_command(kCli + " demo --dir " + dir + " --cache-dir " + cache, &code);
+  INFO(log);
+  REQUIRE(code == 0);
+  CHECK_THAT(log, Catch::Contains("voxelized"));
+  const auto plan = nlohmann::json::parse(test::read_text(dir + "/plan.json"));
+  CHECK(plan.at("world").at("kind") == "mesh");
+  CHECK(plan.at("missions").size() == 4);
+  std::size_t stops = 0;
+  for (const auto& m : plan.at("missions")) stops += m.at("schedule").at("stops").size();
+  CHECK(stops > 0);  // the city-tile drone needs hangar stops
+  recheck_mesh_plan(plan, test::read_binary_stl(dir + "/demo_city.stl"));
+
+  // The second run loads the voxels from the cache and plans the same routes.
+  const std::string again = test::run_command(kCli + " plan " + dir + "/demo_city.json --cache-dir " + cache + " -o " + dir + "/again.json", &code);
+  CHECK(code == 0);
+  CHECK_THAT(again, Catch::Contains("loaded from the cache"));
+  CHECK(nlohmann::json::parse(test::read_text(dir + "/again.json")).at("missions") == plan.at("missions"));
+}
+
+TEST_CASE("the voxel cache reloads the same octree", "[mesh][cache]") {
+  const std::string dir = test::temp_path("cache-demo");
+  int code = -1;
+  test::run_command(kCli + " demo --dir " + dir + " --cache-dir " + test::temp_path("unused-cache"), &code);
+  REQUIRE(code == 0);
+  const Scenario s = load_scenario(dir + "/demo_city.json");
+  MeshWorldOptions options;
+  options.cache_dir = test::temp_path("cache-reload");
+  std::filesystem::remove_all(options.cache_dir);
+  const MeshPlanWorld built(s, options);
+  const MeshPlanWorld loaded(s, options);
+  CHECK_FALSE(built.timings().from_cache);
+  CHECK(loaded.timings().from_cache);
+  std::ostringstream a, b;
+  built.octree().writeBinaryConst(a);
+  loaded.octree().writeBinaryConst(b);
+  CHECK(a.str() == b.str());
+  // A different resolution is a different cache entry.
+  Scenario coarse = s;
+  coarse.mesh->resolution_m = 2.0;
+  CHECK_FALSE(MeshPlanWorld(coarse, options).timings().from_cache);
+}
+
+TEST_CASE("a plan over NYC Midtown East clears the real triangles on every leg", "[cli][e2e][mesh][city]") {
+  const std::string data = city_data() + "/nyc_midtown_east";
+  REQUIRE(std::filesystem::exists(data + "/surroundings.stl"));
+  auto scenario = nlohmann::json::parse(test::read_text(kSource + "/data/scenarios/nyc_midtown_east.json"));
+  scenario["world"]["sources"] = {data + "/surroundings.stl", data + "/citicorp_tower.stl", data + "/citicorp_stilts.stl"};
+  const std::string path = test::temp_path("nyc.json");
+  std::ofstream(path) << scenario.dump();
+  const std::string out = test::temp_path("nyc-plan.json");
+  int code = -1;
+  const std::string log = test::run_command(kCli + " plan " + path + " -o " + out + " --cache-dir " + test::temp_path("nyc-cache"), &code);
+  INFO(log);
+  REQUIRE(code == 0);
+  std::vector<test::Tri> triangles;
+  for (const char* f : {"/surroundings.stl", "/citicorp_tower.stl", "/citicorp_stilts.stl"}) {
+    const auto part = test::read_binary_stl(data + f);
+    triangles.insert(triangles.end(), part.begin(), part.end());
+  }
+  CHECK(triangles.size() == 55470);
+  const auto plan = nlohmann::json::parse(test::read_text(out));
+  recheck_mesh_plan(plan, triangles);
+  // Obstacles at every layer: the layers differ, and some leg bends (is not a straight line).
+  bool bends = false;
+  for (const auto& m : plan.at("missions"))
+    for (const auto& leg : m.at("legs")) bends = bends || leg.at("waypoints_m").size() > 4;
+  CHECK(bends);
+}
+
+TEST_CASE("validate reports the grid abstraction against the real city", "[cli][e2e][mesh][validate]") {
+  const std::string dir = test::temp_path("validate-demo");
+  int code = -1;
+  test::run_command(kCli + " demo --dir " + dir + " --cache-dir " + test::temp_path("validate-cache"), &code);
+  REQUIRE(code == 0);
+  const std::string report = test::temp_path("validation.json");
+  const std::string log = test::run_command(kCli + " validate " + dir + "/demo_city.json --cell-m 30 --json " + report + " --cache-dir " +
+                                                test::temp_path("validate-cache"),
+                                            &code);
+  INFO(log);
+  REQUIRE(code == 0);
+  CHECK_THAT(log, Catch::Contains("Cell agreement per layer") && Catch::Contains("grid legs collide"));
+  const auto r = nlohmann::json::parse(test::read_text(report));
+  CHECK(r.at("format") == "hangarplan.validation/1");
+  REQUIRE(r.at("layers").size() == 4);
+  for (const auto& l : r.at("layers")) {
+    CHECK(l.at("agree").get<int>() + l.at("grid_free_but_geometry").get<int>() + l.at("grid_blocked_but_free").get<int>() == l.at("cells").get<int>());
+    // Heights round up to the next layer, so the grid never misses geometry outside the hangar cells.
+    CHECK(l.at("grid_free_but_geometry").get<int>() <= r.at("grid").at("hangar_cells_cleared").get<int>());
+  }
+  CHECK(r.at("grid").at("cell_m") == 30.0);
+  CHECK(r.at("missions").size() == 4);
+  // A grid world is refused.
+  test::run_command(kCli + " validate " + kSource + "/data/scenarios/paper.json", &code);
+  CHECK(code == 2);
+}
