@@ -15,6 +15,7 @@
 #include "hangarplan/planning/optimal_planner.h"
 #include "hangarplan/planning/planner_registry.h"
 #include "input_error.h"
+#include "mesh_benchmark.h"
 #include "ompl_planner.h"
 #include "planner_benchmark.h"
 #include "table.h"
@@ -34,6 +35,7 @@ struct Options {
   std::string json;
   double ompl_time_s = 0.0;  // 0: IRRT's median time per leg
   std::size_t iterations = 200000;
+  bool mesh_timings = false;
 };
 
 nlohmann::ordered_json summary_json(const PlannerSummary& s) {
@@ -162,12 +164,14 @@ int main(int argc, char** argv) {
   app.add_option("--json", o.json, "write the per-run results here");
   app.add_option("--ompl-time-s", o.ompl_time_s, "OMPL time budget per leg (default: IRRT's median per leg)");
   app.add_option("--iterations", o.iterations, "iteration budget per leg of our planners")->capture_default_str();
+  app.add_flag("--mesh-timings", o.mesh_timings, "time the mesh pipeline on --scenario (a mesh scenario) and print JSON");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
+    if (o.mesh_timings) return run_mesh_benchmark(o.scenario, std::min(o.runs, 5), std::cout);
     return run(o);
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

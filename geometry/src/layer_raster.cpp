@@ -52,11 +52,10 @@ LayerRaster rasterize_layer(const octomap::OcTree& tree, Vec3 offset, const Rect
   const int rows = std::max(1, static_cast<int>(std::ceil(bounds.height() / cell_m)));
   r.occupied = CellMask(rows, cols);
   if (tree.getRoot()) {
-    // The query box, clamped to the tree's extent (OctoMap's box iterator misbehaves on a box that
-    // reaches outside the key range).
-    double tx0, ty0, tz0, tx1, ty1, tz1;
-    tree.getMetricMin(tx0, ty0, tz0);
-    tree.getMetricMax(tx1, ty1, tz1);
+    // The query box, clamped to the octree's key range (OctoMap's box iterator misbehaves on a box
+    // that reaches outside it; its metric bounds would cost a walk over all leaves).
+    const double limit = tree.getResolution() * ((1 << (tree.getTreeDepth() - 1)) - 1);
+    const double tx0 = -limit, ty0 = -limit, tz0 = -limit, tx1 = limit, ty1 = limit, tz1 = limit;
     const octomap::point3d lo(static_cast<float>(std::max(bounds.min.x - offset.x, tx0)), static_cast<float>(std::max(bounds.min.y - offset.y, ty0)),
                               static_cast<float>(std::max(z_lo - offset.z, tz0)));
     const octomap::point3d hi(static_cast<float>(std::min(bounds.max.x - offset.x, tx1)), static_cast<float>(std::min(bounds.max.y - offset.y, ty1)),

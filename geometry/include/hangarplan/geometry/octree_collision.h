@@ -22,7 +22,7 @@ class OctreeCollision {
   OctreeCollision(const OctreeCollision&) = delete;
   OctreeCollision& operator=(const OctreeCollision&) = delete;
 
-  // Segment a-b in the planning frame; radius > 0.
+  // Segment a-b in the planning frame; radius > 0. Not for concurrent use (one capsule is reused).
   bool capsule_hits(Vec3 a, Vec3 b, double radius) const;
 
  private:

@@ -1,0 +1,87 @@
+#include "mesh_benchmark.h"
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "hangarplan/geometry/rng.h"
+#include "input_error.h"
+#include "plan_pipeline.h"
+#include "planner_benchmark.h"
+
+namespace hp {
+namespace {
+
+double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+double peak_rss_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+
+}  // namespace
+
+int run_mesh_benchmark(const std::string& file, int repeats, std::ostream& out) {
+  const Scenario scenario = load_scenario(file);
+  if (!scenario.is_mesh()) throw InputError(file, "world.kind", "--mesh-timings needs a mesh scenario");
+  const std::string cache = (std::filesystem::temp_directory_path() / "hangarplan-bench-cache").string();
+  std::vector<double> build, reload, plan_s;
+  nlohmann::ordered_json checks = nlohmann::ordered_json::array();
+  std::size_t triangles = 0, nodes = 0;
+  for (int r = 0; r < repeats; ++r) {
+    std::filesystem::remove_all(cache);
+    MeshWorldOptions options;
+    options.cache_dir = cache;
+    double t0 = now_s();
+    auto fresh = std::make_unique<MeshPlanWorld>(scenario, options);
+    build.push_back(fresh->timings().import_s + fresh->timings().voxelize_s);
+    triangles = fresh->imported().report.triangles;
+    nodes = fresh->timings().octree_nodes;
+    t0 = now_s();
+    auto cached = std::make_unique<MeshPlanWorld>(scenario, options);
+    reload.push_back(cached->timings().import_s + cached->timings().voxelize_s);
+
+    // Capsule checks: random segments of a fixed length at the layers, over the scene, for about a
+    // second per length (5 m: a lattice step; 50 m: a long output segment).
+    if (r == 0) {
+      const Rect area = cached->layers().begin()->second->bounds();
+      for (double length : {5.0, 50.0}) {
+        Rng rng(1);
+        std::size_t n = 0, hits = 0;
+        t0 = now_s();
+        while (now_s() - t0 < 1.0)
+          for (int k = 0; k < 1000; ++k, ++n) {
+            const double z = scenario.layers_m[rng.below(scenario.layers_m.size())];
+            const Vec3 a{area.min.x + rng.uniform() * area.width(), area.min.y + rng.uniform() * area.height(), z};
+            const double angle = 2 * M_PI * rng.uniform();
+            hits += cached->collision().capsule_hits(a, {a.x + length * std::cos(angle), a.y + length * std::sin(angle), z},
+                                                     cached->clearance_m());
+          }
+        checks.push_back({{"length_m", length}, {"per_s", n / (now_s() - t0)}, {"hit_share", static_cast<double>(hits) / n}});
+      }
+    }
+    t0 = now_s();
+    const ScenarioPlan plan = plan_in_world(scenario, std::move(cached), {});
+    plan_s.push_back(now_s() - t0);
+  }
+  nlohmann::ordered_json j = {{"scenario", file},
+                              {"repeats", repeats},
+                              {"triangles", triangles},
+                              {"resolution_m", scenario.mesh->resolution_m},
+                              {"octree_nodes", nodes},
+                              {"import_and_voxelize_s_median", median(build)},
+                              {"reload_from_cache_s_median", median(reload)},
+                              {"capsule_checks", checks},
+                              {"missions", scenario.missions.size()},
+                              {"plan_all_missions_s_median", median(plan_s)},
+                              {"peak_rss_mb", peak_rss_mb()}};
+  out << j.dump(1) << "\n";
+  std::filesystem::remove_all(cache);
+  return 0;
+}
+
+}  // namespace hp
