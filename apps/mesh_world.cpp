@@ -316,7 +316,7 @@ std::string MeshPlanWorld::summary() const {
   const ImportReport& r = imported_.report;
   char buffer[512];
   std::snprintf(buffer, sizeof buffer,
-                "mesh world: %zu files, %zu triangles (%zu degenerate and %zu non-triangle faces dropped), %.0f x %.0f x %.0f m; "
+                "mesh world: %zu file(s), %zu triangles (%zu degenerate and %zu non-triangle faces dropped), %.0f x %.0f x %.0f m; "
                 "octree of %zu nodes at %.2f m, %s in %.2f s; import %.2f s, layers %.2f s",
                 r.files.size(), r.triangles, r.dropped_degenerate, r.dropped_non_triangle, r.bounds.max.x - r.bounds.min.x,
                 r.bounds.max.y - r.bounds.min.y, r.bounds.max.z - r.bounds.min.z, timings_.octree_nodes, scenario_.mesh->resolution_m,
