@@ -1,5 +1,6 @@
 add_library(hp_planning
   src/altitude_assignment.cpp
+  src/goal_connection.cpp
   src/grid_layer_space.cpp
   src/hangar_graph.cpp
   src/hangar_layout.cpp

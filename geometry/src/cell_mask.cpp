@@ -32,6 +32,18 @@ bool column_blocked(const CellMask& mask, Int col, Int row_lo, Int row_hi) {
   return false;
 }
 
+// The segment's y values over column col's x-range [col S, (col + 1) S] (clipped to the segment),
+// multiplied by dx (> 0) so that they stay integers: (lowest, highest).
+template <class Int>
+std::pair<Int, Int> column_y_span(GridPoint a, GridPoint b, Int dx, Int dy, Int col) {
+  const Int S = kGridUnitsPerCell;
+  const Int lo = std::max<Int>(a.x, col * S);
+  const Int hi = std::min<Int>(b.x, (col + 1) * S);
+  const Int y_at_lo = Int{a.y} * dx + (lo - a.x) * dy;
+  const Int y_at_hi = Int{a.y} * dx + (hi - a.x) * dy;
+  return {std::min(y_at_lo, y_at_hi), std::max(y_at_lo, y_at_hi)};
+}
+
 // The test in integer type Int, which must hold the products of two coordinate differences.
 template <class Int>
 bool crosses(const CellMask& mask, GridPoint a, GridPoint b) {
@@ -65,12 +77,7 @@ bool crosses(const CellMask& mask, GridPoint a, GridPoint b) {
   }
   const Int scale = S * dx;
   for (Int col = col_first; col <= col_last; ++col) {
-    const Int lo = std::max<Int>(a.x, col * S);
-    const Int hi = std::min<Int>(b.x, (col + 1) * S);
-    const Int y_at_lo = Int{a.y} * dx + (lo - a.x) * dy;
-    const Int y_at_hi = Int{a.y} * dx + (hi - a.x) * dy;
-    const Int ya = std::min(y_at_lo, y_at_hi);
-    const Int yb = std::max(y_at_lo, y_at_hi);
+    const auto [ya, yb] = column_y_span<Int>(a, b, dx, dy, col);
     if (column_blocked<Int>(mask, col, floor_div<Int>(ya, scale), ceil_div<Int>(yb, scale) - 1)) return true;
   }
   return false;
@@ -91,20 +98,8 @@ bool touches(const CellMask& mask, GridPoint a, GridPoint b) {
   };
   const auto [col_lo, col_hi] = range(a.x, b.x, S);
   for (Int col = std::max<Int>(col_lo, 0); col <= std::min<Int>(col_hi, mask.cols() - 1); ++col) {
-    Int ya, yb, scale;
-    if (dx == 0) {
-      ya = std::min(a.y, b.y);
-      yb = std::max(a.y, b.y);
-      scale = S;
-    } else {
-      const Int lo = std::max<Int>(a.x, col * S);
-      const Int hi = std::min<Int>(b.x, (col + 1) * S);
-      const Int y_at_lo = Int{a.y} * dx + (lo - a.x) * dy;
-      const Int y_at_hi = Int{a.y} * dx + (hi - a.x) * dy;
-      ya = std::min(y_at_lo, y_at_hi);
-      yb = std::max(y_at_lo, y_at_hi);
-      scale = S * dx;
-    }
+    const auto [ya, yb] = dx == 0 ? std::pair<Int, Int>{std::min(a.y, b.y), std::max(a.y, b.y)} : column_y_span<Int>(a, b, dx, dy, col);
+    const Int scale = dx == 0 ? S : S * dx;
     const auto [row_lo, row_hi] = range(ya, yb, scale);
     if (column_blocked<Int>(mask, col, row_lo, row_hi)) return true;
   }

@@ -6,6 +6,7 @@
 
 #include "hangarplan/geometry/rng.h"
 #include "hangarplan/planning/corridor.h"
+#include "hangarplan/planning/goal_connection.h"
 #include "hangarplan/planning/layer_space.h"
 #include "hangarplan/planning/path_shortcut.h"
 #include "hangarplan/planning/search_tree.h"
@@ -56,19 +57,8 @@ LegSolution Irrt::solve(const LegQuery& query, const Termination& termination) {
     if (root_index) by_key[lattice.key(*root_index)] = kRoot;
   };
   // Tries the direct connection to the goal from node k; on success stores the path.
-  auto try_goal = [&](int k) {
-    const Vec2 p = tree.node(k).p;
-    if (distance(p, query.goal) > threshold_m || !space_.segment_free(p, query.goal)) return false;
-    const double length = tree.node(k).cost + distance(p, query.goal);
-    ++best.paths_found;
-    if (!best.solved || length < best.length_m) {
-      best.solved = true;
-      best.length_m = length;
-      best.path = tree.path_to(k);
-      best.path.push_back(query.goal);
-    }
-    return true;
-  };
+  auto try_goal = [&](int k) { return connect_to_goal(space_, tree, k, query.goal, threshold_m, best); };
+
 
   restart();
   if (query.start == query.goal) {
@@ -82,11 +72,7 @@ LegSolution Irrt::solve(const LegQuery& query, const Termination& termination) {
   std::vector<LatticeIndex> node_index{LatticeIndex{}};  // per node; unused for an off-lattice root
   std::size_t it = 0;
   for (; best.paths_found < params_.paths; ++it) {
-    if (termination.out_of_iterations(it)) break;
-    if ((it & 255) == 0 && termination.out_of_time()) {
-      best.stopped_by_time = true;
-      break;
-    }
+    if (termination.should_stop(it, best.stopped_by_time)) break;
     const Vec2 q_rand = rng.uniform() < p_goal
                             ? query.goal
                             : lattice.point({static_cast<int>(rng.between(corridor.lo.i, corridor.hi.i)),

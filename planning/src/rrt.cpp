@@ -5,6 +5,7 @@
 
 #include "hangarplan/geometry/rng.h"
 #include "hangarplan/planning/corridor.h"
+#include "hangarplan/planning/goal_connection.h"
 #include "hangarplan/planning/layer_space.h"
 #include "hangarplan/planning/search_tree.h"
 
@@ -24,28 +25,13 @@ LegSolution Rrt::solve(const LegQuery& query, const Termination& termination) {
   SearchTree tree;
   tree.reset(query.start, 2.0 * max_step);
 
-  auto try_goal = [&](int k) {
-    const Vec2 p = tree.node(k).p;
-    if (distance(p, query.goal) > threshold_m || !space_.segment_free(p, query.goal)) return false;
-    const double length = tree.node(k).cost + distance(p, query.goal);
-    ++best.paths_found;
-    if (!best.solved || length < best.length_m) {
-      best.solved = true;
-      best.length_m = length;
-      best.path = tree.path_to(k);
-      best.path.push_back(query.goal);
-    }
-    return true;
-  };
+  auto try_goal = [&](int k) { return connect_to_goal(space_, tree, k, query.goal, threshold_m, best); };
+
   if (try_goal(SearchTree::kRoot)) return best;
 
   std::size_t it = 0;
   for (; best.paths_found < params_.paths; ++it) {
-    if (termination.out_of_iterations(it)) break;
-    if ((it & 255) == 0 && termination.out_of_time()) {
-      best.stopped_by_time = true;
-      break;
-    }
+    if (termination.should_stop(it, best.stopped_by_time)) break;
     const Vec2 q_rand = rng.uniform() < params_.goal_bias
                             ? query.goal
                             : Vec2{corridor.rect.min.x + rng.uniform() * corridor.rect.width(),

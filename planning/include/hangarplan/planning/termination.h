@@ -17,6 +17,13 @@ class Termination {
   std::size_t max_iterations() const { return max_iterations_; }
   bool out_of_iterations(std::size_t done) const { return done >= max_iterations_; }
   bool out_of_time() const { return std::chrono::steady_clock::now() >= deadline_; }
+  // The check at the top of a planner's loop: the budget, and every 256 iterations the clock (which
+  // sets stopped_by_time).
+  bool should_stop(std::size_t iteration, bool& stopped_by_time) const {
+    if (out_of_iterations(iteration)) return true;
+    if ((iteration & 255) == 0 && out_of_time()) return stopped_by_time = true;
+    return false;
+  }
 
  private:
   std::size_t max_iterations_;
