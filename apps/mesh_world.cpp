@@ -175,8 +175,10 @@ std::map<int, const LayerSpace*> MeshPlanWorld::layers() const {
 
 double MeshPlanWorld::pad_height(Vec2 xy) const { return std::max(0.0, distance_->top_at(xy.x, xy.y).value_or(0.0)); }
 
+double MeshPlanWorld::pad_lift_m() const { return clearance_m_ + 2.0 * scenario_.mesh->resolution_m; }
+
 bool MeshPlanWorld::climb_free(Vec3 pad) const {
-  const double start = pad.z + clearance_m_ + scenario_.mesh->resolution_m;
+  const double start = pad.z + pad_lift_m();
   return !collision_->capsule_hits({pad.x, pad.y, start}, {pad.x, pad.y, top_layer_m_}, clearance_m_);
 }
 
@@ -261,10 +263,8 @@ void MeshPlanWorld::place_hangars(const Scenario& s) {
 }
 
 std::vector<Vec3> MeshPlanWorld::checked_path(const std::vector<Vec3>& w) const {
-  // The pads themselves stand on a roof or the ground: the check starts one voxel and the clearance
-  // above them (the take-off and landing zone is the hangar's own).
   std::vector<Vec3> path = w;
-  const double lift = clearance_m_ + scenario_.mesh->resolution_m;
+  const double lift = pad_lift_m();
   if (path.size() >= 2) {
     path.front().z = std::min(path.front().z + lift, std::max(path.front().z, path[1].z));
     path.back().z = std::min(path.back().z + lift, std::max(path.back().z, path[path.size() - 2].z));
@@ -309,6 +309,11 @@ nlohmann::ordered_json MeshPlanWorld::world_json() const {
   const Box3 b = imported_.report.bounds;
   w["bounds_m"] = {{b.min.x, b.min.y, b.min.z}, {b.max.x, b.max.y, b.max.z}};
   w["triangles"] = imported_.report.triangles;
+  nlohmann::ordered_json files = nlohmann::ordered_json::array();
+  for (const ImportedFile& f : imported_.report.files)
+    files.push_back({{"path", f.path}, {"meshes", f.meshes}, {"triangles", f.triangles}, {"dropped_degenerate", f.dropped_degenerate},
+                     {"dropped_non_triangle", f.dropped_non_triangle}});
+  w["import"] = files;
   return w;
 }
 

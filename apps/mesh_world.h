@@ -63,6 +63,10 @@ class MeshPlanWorld final : public PlanWorld {
   double pad_height(Vec2 xy) const;
   // Whether a drone can climb from a pad at p to the top layer without touching anything.
   bool climb_free(Vec3 pad) const;
+  // The pads stand on a roof or the ground, whose surface voxels reach up to a voxel above it: the
+  // checks of a climb start the clearance and two voxels above the pad (the take-off and landing zone
+  // is the hangar's own).
+  double pad_lift_m() const;
 
  private:
   void place_hangars(const Scenario& s);

@@ -8,6 +8,8 @@
 
 #include <octomap/OcTree.h>
 
+#include "hangarplan/geometry/city_generator.h"
+#include "input_error.h"
 #include "mesh_world.h"
 #include "scenario.h"
 #include "support/geometry_reference.h"
@@ -155,4 +157,39 @@ TEST_CASE("validate reports the grid abstraction against the real city", "[cli][
   // A grid world is refused.
   test::run_command(kCli + " validate " + kSource + "/data/scenarios/paper.json", &code);
   CHECK(code == 2);
+}
+
+TEST_CASE("listed mesh hangars stand on the roof or the ground under them", "[mesh][hangars]") {
+  // Two 40 m towers with a flat 12 m block between them; one hangar on the block's roof, one on the
+  // ground on each side.
+  TriangleMesh city;
+  add_box(city, {0, 0}, {20, 20}, 0.0, 0.0, 12.0);
+  add_box(city, {0, 60}, {10, 10}, 0.0, 0.0, 40.0);
+  const std::string mesh = test::temp_path("roof.stl");
+  REQUIRE(write_binary_stl(city, mesh));
+  nlohmann::json doc = {
+      {"format", "hangarplan.scenario/1"},
+      {"world", {{"kind", "mesh"}, {"sources", {mesh}}, {"resolution_m", 1.0}, {"lattice_m", 5.0}}},
+      {"drone", {{"preset", "city-tile"}, {"radius_m", 0.5}, {"safety_margin_m", 1.0}}},
+      {"hangars", {{{"id", "roof"}, {"x_m", 0.0}, {"y_m", 0.0}}, {{"id", "west"}, {"x_m", -60.0}, {"y_m", 0.0}},
+                   {{"id", "north"}, {"x_m", 0.0}, {"y_m", 120.0}}}},
+      {"missions", {{{"id", "a"}, {"start", {{"hangar", "west"}}}, {"goal", {{"hangar", "north"}}}, {"layer_m", 30}}}}};
+  const std::string path = test::temp_path("roof.json");
+  std::ofstream(path) << doc.dump();
+  const Scenario s = load_scenario(path);
+  const MeshPlanWorld world(s, {});
+  REQUIRE(world.hangars().size() == 3);
+  CHECK(world.hangars()[0].position_m.z == Approx(12.0).margin(1e-6));
+  CHECK(world.hangars()[1].position_m.z == 0.0);
+  // A hangar inside the tower's footprint has no free climb: a clear error naming the hangar.
+  doc["hangars"][1]["x_m"] = 0.0;
+  doc["hangars"][1]["y_m"] = 60.0;
+  doc["hangars"][1]["z_m"] = 20.0;
+  std::ofstream(path) << doc.dump();
+  const Scenario bad = load_scenario(path);
+  CHECK_THROWS_WITH(MeshPlanWorld(bad, {}), Catch::Contains("hangars[1]") && Catch::Contains("no free climb"));
+  // Cells are grid-only.
+  doc["hangars"][1] = {{"id", "west"}, {"cell", {1, 1}}};
+  std::ofstream(path) << doc.dump();
+  CHECK_THROWS_WITH(load_scenario(path), Catch::Contains("hangars[1].cell") && Catch::Contains("grid worlds"));
 }
