@@ -1,5 +1,18 @@
 # Scenario loading, plan output and the commands, shared by the CLI and the tests.
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
+find_package(assimp 5.2 REQUIRED)
+
 add_library(hp_app
+  export/export_command.cpp
+  export/export_common.cpp
+  export/export_geojson.cpp
+  export/export_gltf.cpp
+  export/export_kml.cpp
+  export/export_mavlink.cpp
+  export/export_svg.cpp
+  export/georef.cpp
+  export/plan_reader.cpp
   atomic_file.cpp
   charge_table.cpp
   demo_command.cpp
@@ -14,7 +27,8 @@ add_library(hp_app
   validate_command.cpp
 )
 target_include_directories(hp_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hp_app PUBLIC hp_planning hp_charging hp_exact nlohmann_json::nlohmann_json)
+target_include_directories(hp_app PRIVATE ${GeographicLib_INCLUDE_DIRS})
+target_link_libraries(hp_app PUBLIC hp_planning hp_charging hp_exact nlohmann_json::nlohmann_json PRIVATE ${GeographicLib_LIBRARIES} assimp::assimp)
 
 add_executable(hangarplan main.cpp)
 target_link_libraries(hangarplan PRIVATE hp_app CLI11::CLI11)

@@ -9,6 +9,7 @@
 
 #include "input_error.h"
 #include "demo_command.h"
+#include "export/export_command.h"
 #include "plan_command.h"
 #include "progress_bar.h"
 #include "validate_command.h"
@@ -47,6 +48,12 @@ int main(int argc, char** argv) {
   validate->add_option("--json", validate_options.json, "write the report here");
   validate->add_option("--cache-dir", validate_options.cache_dir, "voxel cache folder");
 
+  hp::ExportOptions export_options;
+  CLI::App* exporter = app.add_subcommand("export", "Write a plan as GeoJSON, KML, QGC plans, MAVLink WPL, CSV, SVG or glTF");
+  exporter->add_option("plan", export_options.plan, "plan.json")->required();
+  exporter->add_option("--format", export_options.format, "geojson, kml, qgc, wpl, csv, svg, gltf or glb")->required();
+  exporter->add_option("-o,--output", export_options.output, "output file (a folder for qgc and wpl)")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -60,6 +67,7 @@ int main(int argc, char** argv) {
     if (*charge) return hp::run_charge_command(charge_options, std::cout);
     demo_options.plan.progress = &bar;
     if (*demo) return hp::run_demo_command(demo_options, std::cout, std::cerr);
+    if (*exporter) return hp::run_export_command(export_options, std::cout);
     validate_options.progress = &bar;
     if (*validate) return hp::run_validate_command(validate_options, std::cout, std::cerr);
   } catch (const hp::InputError& e) {
