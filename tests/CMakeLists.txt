@@ -7,6 +7,7 @@ add_executable(hp_tests
   test_altitude.cpp
   test_cell_mask.cpp
   test_charging.cpp
+  test_export.cpp
   test_grid_generator.cpp
   test_hangar_graph.cpp
   test_hangar_layout.cpp
@@ -26,7 +27,10 @@ add_executable(hp_tests
 )
 target_include_directories(hp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(assimp 5.2 REQUIRED)
-target_link_libraries(hp_tests PRIVATE hp_app assimp::assimp Catch2::Catch2WithMain)
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
+target_include_directories(hp_tests PRIVATE ${GeographicLib_INCLUDE_DIRS})
+target_link_libraries(hp_tests PRIVATE hp_app assimp::assimp ${GeographicLib_LIBRARIES} Catch2::Catch2WithMain)
 target_compile_definitions(hp_tests PRIVATE
   HANGARPLAN_CLI="$<TARGET_FILE:hangarplan>"
   HANGARPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

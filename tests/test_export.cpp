@@ -1,0 +1,290 @@
+#include <catch2/catch.hpp>
+
+#include <GeographicLib/LocalCartesian.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/scene.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "support/plan_check.h"
+
+using namespace hp;
+
+namespace {
+
+const std::string kCli = HANGARPLAN_CLI;
+const std::string kPaper = std::string(HANGARPLAN_SOURCE_DIR) + "/data/scenarios/paper.json";
+
+struct Fixture {
+  std::string dir = test::temp_path("export");
+  std::string plan_file = dir + "/plan.json";
+  nlohmann::json plan;
+  double lat0 = 31.2304, lon0 = 121.4737, alt0 = 0.0;  // the documented default origin
+  GeographicLib::LocalCartesian frame{lat0, lon0, 0.0};
+
+  Fixture() {
+    std::filesystem::create_directories(dir);
+    int code = -1;
+    if (!std::filesystem::exists(plan_file)) test::run_command(kCli + " plan " + kPaper + " -o " + plan_file, &code);
+    plan = nlohmann::json::parse(test::read_text(plan_file));
+  }
+  std::string run(const std::string& format, const std::string& out) {
+    int code = -1;
+    const std::string log = test::run_command(kCli + " export " + plan_file + " --format " + format + " -o " + out, &code);
+    INFO(log);
+    REQUIRE(code == 0);
+    return log;
+  }
+  // The expected WGS84 position of a plan point, computed here with GeographicLib directly.
+  void expect(const nlohmann::json& p, double lon, double lat, double alt) {
+    double elat, elon, h;
+    frame.Reverse(p[0].get<double>(), p[1].get<double>(), 0.0, elat, elon, h);
+    CHECK(lat == Approx(elat).margin(1e-7));
+    CHECK(lon == Approx(elon).margin(1e-7));
+    CHECK(alt == Approx(alt0 + p[2].get<double>()).margin(0.01));
+    // And back to the local frame.
+    double x, y, z, hh = h;
+    frame.Forward(lat, lon, hh, x, y, z);
+    CHECK(x == Approx(p[0].get<double>()).margin(0.01));
+    CHECK(y == Approx(p[1].get<double>()).margin(0.01));
+  }
+};
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string field;
+  std::istringstream in(s);
+  while (std::getline(in, field, sep)) out.push_back(field);
+  return out;
+}
+
+// A minimal XML well-formedness check: every tag closed in order, attributes quoted, one root.
+bool well_formed_xml(const std::string& text, std::string& why) {
+  std::vector<std::string> stack;
+  int roots = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '<') continue;
+    const std::size_t end = text.find('>', i);
+    if (end == std::string::npos) return why = "unclosed tag", false;
+    const std::string tag = text.substr(i + 1, end - i - 1);
+    i = end;
+    if (tag.empty()) return why = "empty tag", false;
+    if (tag[0] == '?' || tag[0] == '!') continue;
+    if (std::count(tag.begin(), tag.end(), '"') % 2) return why = "unbalanced quotes in <" + tag + ">", false;
+    if (tag[0] == '/') {
+      if (stack.empty() || stack.back() != tag.substr(1)) return why = "mismatched </" + tag.substr(1) + ">", false;
+      stack.pop_back();
+      continue;
+    }
+    const std::string name = tag.substr(0, tag.find_first_of(" \t\n/"));
+    if (stack.empty()) ++roots;
+    if (tag.back() != '/') stack.push_back(name);
+  }
+  if (!stack.empty()) return why = "unclosed <" + stack.back() + ">", false;
+  return roots == 1 || (why = "not one root element", false);
+}
+
+}  // namespace
+
+TEST_CASE("GeoJSON round trip: every waypoint within 1e-7 degrees and 0.01 m", "[export]") {
+  Fixture f;
+  f.run("geojson", f.dir + "/plan.geojson");
+  const auto doc = nlohmann::json::parse(test::read_text(f.dir + "/plan.geojson"));
+  CHECK(doc.at("type") == "FeatureCollection");
+  std::size_t legs = 0, hangars = 0;
+  for (const auto& feature : doc.at("features")) {
+    const auto& props = feature.at("properties");
+    if (props.at("kind") == "hangar") {
+      ++hangars;
+      continue;
+    }
+    const auto& mission = *std::find_if(f.plan.at("missions").begin(), f.plan.at("missions").end(),
+                                        [&](const auto& m) { return m.at("id") == props.at("mission"); });
+    const auto& waypoints = mission.at("legs")[props.at("leg").get<int>() - 1].at("waypoints_m");
+    const auto& coordinates = feature.at("geometry").at("coordinates");
+    REQUIRE(coordinates.size() == waypoints.size());
+    for (std::size_t k = 0; k < waypoints.size(); ++k) f.expect(waypoints[k], coordinates[k][0], coordinates[k][1], coordinates[k][2]);
+    CHECK(props.at("layer_m") == mission.at("layer_m"));
+    ++legs;
+  }
+  std::size_t plan_legs = 0;
+  for (const auto& m : f.plan.at("missions")) plan_legs += m.at("legs").size();
+  CHECK(legs == plan_legs);
+  CHECK(hangars == f.plan.at("hangars").size());
+}
+
+TEST_CASE("KML round trip: a placemark per mission with absolute altitudes", "[export]") {
+  Fixture f;
+  f.run("kml", f.dir + "/plan.kml");
+  const std::string kml = test::read_text(f.dir + "/plan.kml");
+  std::string why;
+  CHECK(well_formed_xml(kml, why));
+  INFO(why);
+  std::size_t at = 0;
+  for (const auto& m : f.plan.at("missions")) {
+    at = kml.find("<LineString><altitudeMode>absolute</altitudeMode><coordinates>", at);
+    REQUIRE(at != std::string::npos);
+    const std::size_t begin = kml.find("<coordinates>", at) + 13, end = kml.find("</coordinates>", begin);
+    std::vector<nlohmann::json> waypoints;
+    for (std::size_t k = 0; k < m.at("legs").size(); ++k)
+      for (std::size_t i = (k == 0 ? 0 : 1); i < m.at("legs")[k].at("waypoints_m").size(); ++i) waypoints.push_back(m.at("legs")[k].at("waypoints_m")[i]);
+    const auto lines = split(kml.substr(begin, end - begin), '\n');
+    std::vector<std::string> coordinates;
+    for (const auto& l : lines)
+      if (!l.empty()) coordinates.push_back(l);
+    REQUIRE(coordinates.size() == waypoints.size());
+    for (std::size_t k = 0; k < waypoints.size(); ++k) {
+      const auto v = split(coordinates[k], ',');
+      f.expect(waypoints[k], std::stod(v[0]), std::stod(v[1]), std::stod(v[2]));
+    }
+    at = end;
+  }
+}
+
+TEST_CASE("QGC plans: one per flight, every required key, TAKEOFF, WAYPOINT..., LAND", "[export]") {
+  Fixture f;
+  const std::string out = f.dir + "/qgc";
+  f.run("qgc", out);
+  std::size_t flights = 0;
+  for (const auto& m : f.plan.at("missions"))
+    for (std::size_t k = 0; k < m.at("legs").size(); ++k) {
+      const auto& leg = m.at("legs")[k];
+      const std::string name = "mission-" + m.at("id").get<std::string>() + "-leg-" + std::to_string(k + 1) + "-" +
+                               leg.at("from").get<std::string>() + "-" + leg.at("to").get<std::string>() + ".plan";
+      const auto doc = nlohmann::json::parse(test::read_text(out + "/" + name));
+      ++flights;
+      CHECK(doc.at("fileType") == "Plan");
+      CHECK(doc.at("version") == 1);
+      CHECK(doc.contains("groundStation"));
+      CHECK(doc.at("geoFence").at("circles").empty());
+      CHECK(doc.at("geoFence").at("polygons").empty());
+      CHECK(doc.at("rallyPoints").at("points").empty());
+      const auto& mission = doc.at("mission");
+      for (const char* key : {"cruiseSpeed", "firmwareType", "hoverSpeed", "vehicleType", "version", "globalPlanAltitudeMode"})
+        CHECK(mission.contains(key));
+      const auto& w = leg.at("waypoints_m");
+      const auto& home = mission.at("plannedHomePosition");
+      f.expect(w[0], home[1], home[0], home[2]);
+      const auto& items = mission.at("items");
+      REQUIRE(items.size() == w.size() - 1);
+      CHECK(items.front().at("command") == 22);
+      CHECK(items.back().at("command") == 21);
+      for (std::size_t i = 1; i + 1 < items.size(); ++i) CHECK(items[i].at("command") == 16);
+      for (std::size_t i = 0; i < items.size(); ++i) {
+        const auto& item = items[i];
+        CHECK(item.at("type") == "SimpleItem");
+        CHECK(item.at("frame") == 3);
+        CHECK(item.at("AltitudeMode") == 1);
+        const double relative = item.at("params")[6];
+        CHECK(relative == Approx(w[i + 1][2].get<double>() - w[0][2].get<double>()).margin(0.01));
+        f.expect(w[i + 1], item.at("params")[5], item.at("params")[4], relative + w[0][2].get<double>());
+      }
+    }
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(out)) files += e.path().extension() == ".plan";
+  CHECK(files == flights);
+}
+
+TEST_CASE("MAVLink WPL: tab-separated, lat in P5 and lon in P6, home first", "[export]") {
+  Fixture f;
+  const std::string out = f.dir + "/wpl";
+  f.run("wpl", out);
+  const auto& m = f.plan.at("missions")[0];
+  const auto& leg = m.at("legs")[0];
+  const std::string name = "mission-" + m.at("id").get<std::string>() + "-leg-1-" + leg.at("from").get<std::string>() + "-" +
+                           leg.at("to").get<std::string>() + ".waypoints";
+  const auto lines = split(test::read_text(out + "/" + name), '\n');
+  REQUIRE(lines.size() == leg.at("waypoints_m").size() + 1);
+  CHECK(lines[0] == "QGC WPL 110");
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const auto v = split(lines[i], '\t');
+    REQUIRE(v.size() == 12);
+    CHECK(std::stoi(v[0]) == static_cast<int>(i - 1));
+    const auto& w = leg.at("waypoints_m")[i - 1];
+    const double home_z = leg.at("waypoints_m")[0][2];
+    const double alt = std::stod(v[10]) + (i == 1 ? 0.0 : home_z);
+    f.expect(w, std::stod(v[9]), std::stod(v[8]), alt);
+  }
+  CHECK(split(lines[2], '\t')[3] == "22");
+  CHECK(split(lines.back(), '\t')[3] == "21");
+}
+
+TEST_CASE("CSV, SVG and glTF: one row per waypoint, one route element per mission, a scene that re-imports", "[export]") {
+  Fixture f;
+  f.run("csv", f.dir + "/plan.csv");
+  const auto rows = split(test::read_text(f.dir + "/plan.csv"), '\n');
+  std::size_t waypoints = 0;
+  for (const auto& m : f.plan.at("missions"))
+    for (const auto& leg : m.at("legs")) waypoints += leg.at("waypoints_m").size();
+  CHECK(rows.size() == waypoints + 1);
+  CHECK(rows[0] == "mission,leg,index,x_m,y_m,z_m,lat,lon,alt_amsl_m,time_s");
+
+  f.run("svg", f.dir + "/plan.svg");
+  const std::string svg = test::read_text(f.dir + "/plan.svg");
+  std::string why;
+  CHECK(well_formed_xml(svg, why));
+  INFO(why);
+  std::size_t routes = 0;
+  for (std::size_t at = svg.find("class=\"route\""); at != std::string::npos; at = svg.find("class=\"route\"", at + 1)) ++routes;
+  CHECK(routes == f.plan.at("missions").size());
+  for (const char* part : {"id=\"legend\"", "id=\"scale-bar\"", "id=\"north-arrow\"", "id=\"buildings\"", "id=\"hangars\""})
+    CHECK(svg.find(part) != std::string::npos);
+  const std::string soc = test::read_text(f.dir + "/plan-soc.svg");
+  CHECK(well_formed_xml(soc, why));
+  std::size_t soc_lines = 0;
+  for (std::size_t at = soc.find("class=\"soc\""); at != std::string::npos; at = soc.find("class=\"soc\"", at + 1)) ++soc_lines;
+  CHECK(soc_lines == f.plan.at("missions").size());
+
+  for (const std::string format : {"glb", "gltf"}) {
+    const std::string path = f.dir + "/plan." + format;
+    f.run(format, path);
+    Assimp::Importer importer;
+    const aiScene* scene = importer.ReadFile(path, 0);
+    REQUIRE(scene);
+    std::set<std::string> names;
+    for (unsigned k = 0; k < scene->mNumMeshes; ++k) names.insert(scene->mMeshes[k]->mName.C_Str());
+    CHECK(names.count("world") == 1);
+    for (const auto& m : f.plan.at("missions")) CHECK(names.count("route-" + m.at("id").get<std::string>()) == 1);
+  }
+}
+
+TEST_CASE("export refuses a plan with an unverified leg and writes nothing", "[export][errors]") {
+  Fixture f;
+  auto bad = f.plan;
+  bad["missions"][1]["legs"][2]["verified"]["collision_free"] = false;
+  const std::string file = f.dir + "/unverified.json";
+  std::ofstream(file) << bad.dump();
+  for (const std::string format : {"geojson", "qgc"}) {
+    const std::string out = f.dir + "/refused." + format;
+    std::filesystem::remove_all(out);
+    int code = -1;
+    const std::string log = test::run_command(kCli + " export " + file + " --format " + format + " -o " + out, &code);
+    CHECK(code == 2);
+    CHECK_THAT(log, Catch::Contains("missions[1].legs[2].verified.collision_free") && Catch::Contains("not verified"));
+    CHECK_FALSE(std::filesystem::exists(out));
+  }
+  int code = -1;
+  test::run_command(kCli + " export " + f.plan_file + " --format shp -o " + f.dir + "/x.shp", &code);
+  CHECK(code == 2);
+}
+
+TEST_CASE("a mesh plan exports its city as the picture and the scene", "[export][mesh]") {
+  const std::string dir = test::temp_path("export-demo");
+  int code = -1;
+  test::run_command(kCli + " demo --dir " + dir + " --cache-dir " + test::temp_path("export-cache"), &code);
+  REQUIRE(code == 0);
+  test::run_command(kCli + " export " + dir + "/plan.json --format svg -o " + dir + "/city.svg", &code);
+  CHECK(code == 0);
+  const std::string svg = test::read_text(dir + "/city.svg");
+  CHECK(svg.find("<polygon") != std::string::npos);  // roofs
+  test::run_command(kCli + " export " + dir + "/plan.json --format glb -o " + dir + "/city.glb", &code);
+  CHECK(code == 0);
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(dir + "/city.glb", 0);
+  REQUIRE(scene);
+  CHECK(scene->mNumMeshes == 1 + 4);
+}
