@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   plan->add_option("--planner", plan_options.planner, "local planner: irrt, irrt-paper, rrt, rrtstar or optimal");
   plan->add_flag("--compare-strategies", plan_options.compare_strategies, "print Table 6 (all four strategies) per mission");
   plan->add_option("--cache-dir", plan_options.cache_dir, "voxel cache folder for mesh worlds (default ~/.cache/hangarplan)");
+  plan->add_option("--max-memory", plan_options.max_memory_gib, "GiB: refuse voxel grids estimated above this")->capture_default_str();
 
   hp::ChargeCommandOptions charge_options;
   CLI::App* charge = app.add_subcommand("charge", "Charging times of the four strategies for given leg lengths (Table 6)");

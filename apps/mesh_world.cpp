@@ -125,7 +125,7 @@ MeshPlanWorld::MeshPlanWorld(const Scenario& s, const MeshWorldOptions& options)
     VoxelizeConfig config;
     config.resolution_m = r;
     config.fill_interior = m.fill_interior;
-    config.max_voxels = options.max_voxels;
+    config.max_memory_bytes = options.max_memory_bytes;
     VoxelGrid grid;
     try {
       grid = voxelize(local, config, options.progress);

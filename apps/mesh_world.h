@@ -22,7 +22,7 @@ namespace hp {
 struct MeshWorldOptions {
   std::string cache_dir;   // empty: no cache
   Progress* progress = nullptr;
-  std::size_t max_voxels = 400'000'000;
+  std::uint64_t max_memory_bytes = std::uint64_t{8} << 30;  // the voxelizer's limit (--max-memory)
 };
 
 // Where the run's time went, for the CLI and the benchmark.

@@ -57,6 +57,8 @@ int run_plan_command(const PlanCommandOptions& options, std::ostream& out, std::
   PlanOptions plan_options{options.seed, options.strategy, options.planner, {}};
   plan_options.mesh.cache_dir = options.cache_dir.value_or(default_cache_dir());
   plan_options.mesh.progress = options.progress;
+  if (!(options.max_memory_gib > 0.0)) throw InputError("--max-memory", "", "expected a positive size in GiB");
+  plan_options.mesh.max_memory_bytes = static_cast<std::uint64_t>(options.max_memory_gib * (1 << 30));
   const ScenarioPlan plan = plan_scenario(scenario, plan_options);
   const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const auto& hangars = plan.world->hangars();

@@ -19,6 +19,7 @@ struct PlanCommandOptions {
   std::optional<std::string> planner;
   bool compare_strategies = false;
   std::optional<std::string> cache_dir;  // mesh worlds: the voxel cache (default: default_cache_dir())
+  double max_memory_gib = 8.0;           // mesh worlds: refuse voxel grids estimated above this
   Progress* progress = nullptr;
 };
 

@@ -92,8 +92,8 @@ TEST_CASE("the octree holds exactly the voxels, and the voxelizer refuses grids 
         const auto* node = tree->search(g.origin.x + (i + 0.5) * 0.5, g.origin.y + (j + 0.5) * 0.5, g.origin.z + (k + 0.5) * 0.5);
         REQUIRE((node != nullptr && tree->isNodeOccupied(node)) == g.occupied(i, j, k));
       }
-  config.max_voxels = 1000;
-  CHECK_THROWS_WITH(voxelize(m, config), Catch::Contains("more than the limit"));
+  config.max_memory_bytes = 1000;
+  CHECK_THROWS_WITH(voxelize(m, config), Catch::Contains("cells, about") && Catch::Contains("more than the memory limit"));
 }
 
 TEST_CASE("FCL finds a segment through a building and clears one beside it", "[voxels][collision]") {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -73,10 +74,16 @@ VoxelGrid voxelize(const TriangleMesh& mesh, const VoxelizeConfig& config, Progr
   if (!(r > 0.0) || !std::isfinite(r)) throw std::invalid_argument("the voxel resolution must be positive");
   const Box3 bounds = mesh.bounds();
   if (bounds.empty()) throw std::invalid_argument("the mesh has no triangles");
-  const std::uint64_t estimate = estimate_voxel_grid(bounds, r);
-  if (estimate > config.max_voxels)
-    throw std::invalid_argument("a " + std::to_string(r) + " m voxel grid over this mesh has " + std::to_string(estimate) +
-                                " cells, more than the limit of " + std::to_string(config.max_voxels));
+  const std::uint64_t cells = estimate_voxel_grid(bounds, r);
+  const double bytes = kBytesPerGridCell * static_cast<double>(cells);
+  if (bytes > static_cast<double>(config.max_memory_bytes)) {
+    char message[256];
+    std::snprintf(message, sizeof message,
+                  "a %g m voxel grid over this mesh has %llu cells, about %.2f GiB, more than the memory limit of %.2f GiB "
+                  "(choose a coarser resolution_m or raise --max-memory)",
+                  r, static_cast<unsigned long long>(cells), bytes / (1 << 30), static_cast<double>(config.max_memory_bytes) / (1 << 30));
+    throw std::invalid_argument(message);
+  }
 
   VoxelGrid grid;
   grid.resolution_m = r;

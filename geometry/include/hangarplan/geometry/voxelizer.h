@@ -29,8 +29,11 @@ namespace hp {
 struct VoxelizeConfig {
   double resolution_m = 1.0;
   bool fill_interior = true;
-  std::size_t max_voxels = 400'000'000;  // refuse a grid larger than this (see estimate_voxel_grid)
+  // Refuse a grid whose estimated peak memory exceeds this: kBytesPerGridCell per cell of the scene's
+  // voxel grid (measured: NYC Midtown East at 1 m, 223 M cells, 347 MB peak for the whole process).
+  std::uint64_t max_memory_bytes = std::uint64_t{8} << 30;
 };
+inline constexpr double kBytesPerGridCell = 1.5;
 
 struct VoxelGrid {
   Vec3 origin;  // min corner of voxel (0, 0, 0), in the octree's frame
@@ -46,8 +49,8 @@ struct VoxelGrid {
 // The grid a mesh needs at a resolution (nx * ny * nz cells), without building it.
 std::uint64_t estimate_voxel_grid(const Box3& bounds, double resolution_m);
 
-// The mesh must already be in the octree's frame (see MeshFrame). Throws std::invalid_argument if the
-// grid would exceed config.max_voxels.
+// The mesh must already be in the octree's frame (see MeshFrame). Throws std::invalid_argument, with
+// the numbers, if the grid's estimated memory exceeds config.max_memory_bytes.
 VoxelGrid voxelize(const TriangleMesh& mesh, const VoxelizeConfig& config, Progress* progress = nullptr);
 
 std::shared_ptr<octomap::OcTree> build_octree(const VoxelGrid& grid, Progress* progress = nullptr);
