@@ -113,6 +113,8 @@ nlohmann::json parse_json_file(const std::string& file) {
     const std::size_t at = std::min<std::size_t>(e.byte, s.size());
     const long line = 1 + static_cast<long>(std::count(s.begin(), s.begin() + static_cast<long>(at), '\n'));
     throw InputError(file, "line " + std::to_string(line), std::string("invalid JSON: ") + e.what());
+  } catch (const nlohmann::json::exception& e) {  // e.g. a number too large for a double
+    throw InputError(file, "", std::string("invalid JSON: ") + e.what());
   }
 }
 

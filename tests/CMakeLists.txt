@@ -5,6 +5,7 @@ include(Catch)
 # the main library) and every test file only includes the declarations.
 add_executable(hp_tests
   test_altitude.cpp
+  test_bad_inputs.cpp
   test_cell_mask.cpp
   test_charging.cpp
   test_export.cpp

@@ -1,0 +1,171 @@
+// The table of bad inputs: each case gives the command a bad file (scenario, heights, mesh or plan)
+// and asserts the exit code, the file or key path in the message, and that no output exists after.
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
+#include "hangarplan/geometry/city_generator.h"
+#include "support/plan_check.h"
+
+using namespace hp;
+using json = nlohmann::json;
+
+namespace {
+
+const std::string kCli = HANGARPLAN_CLI;
+const std::string kPaper = std::string(HANGARPLAN_SOURCE_DIR) + "/data/scenarios/paper.json";
+
+json paper() { return json::parse(test::read_text(kPaper)); }
+
+json small_grid() {
+  return {{"format", "hangarplan.scenario/1"},
+          {"world", {{"kind", "grid"}, {"rows", 2}, {"cols", 3}, {"cell_m", 100.0}, {"heights_m", {{0, 30, 0}, {0, 60, 0}}}}},
+          {"drone", {{"speed_mps", 10.0}, {"endurance_s", 100.0}}},
+          {"hangars", {{{"id", "A"}, {"cell", {1, 1}}}, {{"id", "B"}, {"cell", {2, 3}}}}},
+          {"missions", {{{"id", "m"}, {"start", {{"hangar", "A"}}}, {"goal", {{"hangar", "B"}}}}}}};
+}
+
+std::string box_stl() {
+  const std::string path = test::temp_path("bad-box.stl");
+  TriangleMesh m;
+  add_box(m, {0, 0}, {10, 10}, 0.0, 0.0, 40.0);
+  write_binary_stl(m, path);
+  return path;
+}
+
+json mesh_scenario(const std::string& source) {
+  return {{"format", "hangarplan.scenario/1"},
+          {"world", {{"kind", "mesh"}, {"sources", {source}}, {"resolution_m", 1.0}, {"lattice_m", 5.0}}},
+          {"drone", {{"preset", "city-tile"}, {"radius_m", 0.5}}},
+          {"hangars", {{{"id", "A"}, {"x_m", -40.0}, {"y_m", 0.0}}, {{"id", "B"}, {"x_m", 40.0}, {"y_m", 0.0}}}},
+          {"missions", {{{"id", "m"}, {"start", {{"hangar", "A"}}}, {"goal", {{"hangar", "B"}}}}}}};
+}
+
+std::string write(const std::string& name, const std::string& text) {
+  const std::string path = test::temp_path(name);
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+std::string good_plan() {
+  static std::string path;
+  if (path.empty()) {
+    path = test::temp_path("good-plan.json");
+    int code = -1;
+    test::run_command(kCli + " plan " + kPaper + " -o " + path, &code);
+  }
+  return path;
+}
+
+struct Case {
+  std::string name;
+  std::function<std::string()> make;  // writes the bad input, returns the command's arguments before "-o OUT"
+  int exit_code;
+  std::vector<std::string> message;
+};
+
+std::string plan_of(const std::string& name, const json& doc) { return "plan " + write(name + ".json", doc.dump()); }
+std::string plan_text(const std::string& name, const std::string& text) { return "plan " + write(name + ".json", text); }
+std::string with(const std::string& name, const std::function<void(json&)>& edit) {
+  json doc = paper();
+  edit(doc);
+  return plan_of(name, doc);
+}
+std::string with_grid(const std::string& name, const std::function<void(json&)>& edit) {
+  json doc = small_grid();
+  edit(doc);
+  return plan_of(name, doc);
+}
+std::string with_mesh(const std::string& name, const std::string& source, const std::function<void(json&)>& edit) {
+  json doc = mesh_scenario(source);
+  edit(doc);
+  return plan_of(name, doc) + " --cache-dir " + test::temp_path("bad-cache");
+}
+std::string export_of(const std::string& name, const std::function<void(json&)>& edit) {
+  json doc = json::parse(test::read_text(good_plan()));
+  edit(doc);
+  return "export " + write(name + ".json", doc.dump()) + " --format geojson";
+}
+
+}  // namespace
+
+TEST_CASE("bad inputs: exit code, where in the message, and no output left", "[errors][table]") {
+  const std::vector<Case> cases = {
+      // Scenario files.
+      {"missing file", [] { return std::string("plan /nonexistent/scenario.json"); }, 2, {"/nonexistent/scenario.json", "cannot open"}},
+      {"broken JSON", [] { return plan_text("broken", "{\n \"format\": \"hangarplan.scenario/1\",\n \"seed\": }\n"); }, 2, {"broken.json", "line 3", "invalid JSON"}},
+      {"top level array", [] { return plan_text("array", "[1, 2]"); }, 2, {"array.json", "expected an object"}},
+      {"unknown key", [] { return with("unknown", [](json& d) { d["wolrd"] = 1; }); }, 2, {"wolrd", "unknown key"}},
+      {"wrong format", [] { return with("format", [](json& d) { d["format"] = "other/1"; }); }, 2, {"format", "hangarplan.scenario/1"}},
+      {"missing world", [] { return with("noworld", [](json& d) { d.erase("world"); }); }, 2, {"missing key \"world\""}},
+      {"bad world kind", [] { return with("kind", [](json& d) { d["world"]["kind"] = "voxels"; }); }, 2, {"world.kind"}},
+      {"zero rows", [] { return with("rows", [](json& d) { d["world"]["rows"] = 0; }); }, 2, {"world.rows"}},
+      {"negative cell", [] { return with("cell", [](json& d) { d["world"]["cell_m"] = -5; }); }, 2, {"world.cell_m", "positive"}},
+      {"cell as text", [] { return with("celltext", [](json& d) { d["world"]["cell_m"] = "2 km"; }); }, 2, {"world.cell_m", "expected a number"}},
+      {"too many buildings", [] { return with("buildings", [](json& d) { d["world"]["buildings"]["30"] = 2400; }); }, 2, {"world.buildings", "cells"}},
+      {"building height not a layer", [] { return with("b45", [](json& d) { d["world"]["buildings"]["45"] = 3; }); }, 2, {"world.buildings.45"}},
+      {"layers not increasing", [] { return with("layers", [](json& d) { d["layers_m"] = {30, 90, 60}; }); }, 2, {"layers_m[2]", "increasing"}},
+      {"layer over the ceiling", [] { return with("ceiling", [](json& d) { d["layers_m"] = {30, 60, 90, 150}; }); }, 2, {"layers_m[3]", "120"}},
+      {"zero speed", [] { return with("speed", [](json& d) { d["drone"]["speed_mps"] = 0; }); }, 2, {"drone.speed_mps", "positive"}},
+      {"negative endurance", [] { return with("endurance", [](json& d) { d["drone"]["endurance_s"] = -1; }); }, 2, {"drone.endurance_s"}},
+      {"charge factor over 1", [] { return with("factor", [](json& d) { d["drone"]["charge_range_factor"] = 1.5; }); }, 2, {"drone.charge_range_factor"}},
+      {"SOC thresholds out of order", [] { return with("thresholds", [](json& d) { d["charging"]["thresholds"] = {0.9, 0.7}; }); }, 2, {"charging", "thresholds"}},
+      {"unknown strategy", [] { return with("strategy", [](json& d) { d["charging"]["strategy"] = "FAST"; }); }, 2, {"charging.strategy", "FAST"}},
+      {"reserve of a full battery", [] { return with("reserve", [](json& d) { d["charging"]["reserve_soc"] = 1.0; }); }, 2, {"charging.reserve_soc"}},
+      {"no missions", [] { return with("nomissions", [](json& d) { d["missions"] = json::array(); }); }, 2, {"missions", "at least one"}},
+      {"start off the map", [] { return with("offmap", [](json& d) { d["missions"][0]["start"]["cell"] = {0, 3}; }); }, 2, {"missions[0].start.cell[0]"}},
+      {"goal equals start", [] { return with("same", [](json& d) { d["missions"][2]["goal"] = d["missions"][2]["start"]; }); }, 2, {"missions[2].goal", "equals the start"}},
+      {"duplicate mission id", [] { return with("dupid", [](json& d) { d["missions"][3]["id"] = "2"; }); }, 2, {"missions[3].id", "duplicate"}},
+      {"endpoint given twice", [] { return with("twice", [](json& d) { d["missions"][0]["start"]["xy_m"] = {1.0, 1.0}; }); }, 2, {"missions[0].start", "exactly one"}},
+      {"infinite number", [] { return plan_text("inf", test::read_text(kPaper).replace(test::read_text(kPaper).find("2000.0"), 6, "1e999")); }, 2, {"inf.json"}},
+      {"negative seed", [] { return with("seed", [](json& d) { d["seed"] = -3; }); }, 2, {"seed"}},
+      {"pinned layer not a layer", [] { return with("pin", [](json& d) { d["missions"][1]["layer_m"] = 45; }); }, 2, {"missions[1].layer_m"}},
+      // Explicit heights.
+      {"heights row too short", [] { return with_grid("short", [](json& d) { d["world"]["heights_m"][1] = {0, 0}; }); }, 2, {"world.heights_m[1]", "expected 3 values"}},
+      {"height not a layer", [] { return with_grid("h45", [](json& d) { d["world"]["heights_m"][0][1] = 45; }); }, 2, {"world.heights_m[0][1]"}},
+      {"height not an integer", [] { return with_grid("hfrac", [](json& d) { d["world"]["heights_m"][0][0] = 0.5; }); }, 2, {"world.heights_m[0][0]", "integer"}},
+      {"too few rows", [] { return with_grid("rowsmissing", [](json& d) { d["world"]["heights_m"].erase(1); }); }, 2, {"world.heights_m", "expected 2 rows"}},
+      {"hangar in a building", [] { return with_grid("inbuilding", [](json& d) { d["hangars"][1]["cell"] = {2, 2}; }); }, 2, {"hangars[1]", "60 m building"}},
+      {"unknown hangar", [] { return with_grid("nohangar", [](json& d) { d["missions"][0]["goal"]["hangar"] = "Z"; }); }, 2, {"missions[0].goal.hangar", "unknown hangar"}},
+      {"duplicate hangar id", [] { return with_grid("duphangar", [](json& d) { d["hangars"][1]["id"] = "A"; }); }, 2, {"hangars[1].id", "duplicate"}},
+      // Mesh files and mesh worlds.
+      {"mesh file missing", [] { return with_mesh("nomesh", "/nonexistent/city.stl", [](json&) {}); }, 2, {"world.sources", "/nonexistent/city.stl"}},
+      {"empty mesh file", [] { return with_mesh("emptymesh", write("empty.stl", ""), [](json&) {}); }, 2, {"empty.stl", "empty"}},
+      {"garbage mesh", [] { return with_mesh("garbage", write("garbage.glb", std::string(300, '\x07')), [](json&) {}); }, 2, {"garbage.glb", "assimp cannot read"}},
+      {"truncated STL", [] {
+         const std::string full = test::read_text(box_stl());
+         return with_mesh("truncated", write("truncated.stl", full.substr(0, 84 + 50 * 3 + 17)), [](json&) {});
+       }, 2, {"truncated.stl"}},
+      {"NaN vertices only", [] { return with_mesh("nan", write("nan.obj", "v nan 0 0\nv 1 nan 0\nv 0 1 nan\nf 1 2 3\n"), [](json&) {}); }, 2, {"nan.obj", "no triangles"}},
+      {"huge vertices", [] { return with_mesh("huge", write("huge.obj", "v 0 0 0\nv 1e9 0 0\nv 0 1e9 50\nf 1 2 3\n"), [](json&) {}); }, 2, {"memory limit"}},
+      {"zero clearance", [] { return with_mesh("clearance", box_stl(), [](json& d) { d["drone"]["radius_m"] = 0; d["drone"]["safety_margin_m"] = 0; }); }, 2, {"drone", "capsule"}},
+      {"cell in a mesh world", [] { return with_mesh("meshcell", box_stl(), [](json& d) { d["missions"][0]["goal"] = {{"cell", {1, 1}}}; }); }, 2, {"missions[0].goal.cell", "grid worlds"}},
+      {"hangar inside a building", [] { return with_mesh("meshinside", box_stl(), [](json& d) { d["hangars"][0]["x_m"] = 0.0; d["hangars"][0]["z_m"] = 5.0; }); }, 2, {"hangars[0]", "no free climb"}},
+      {"mesh resolution zero", [] { return with_mesh("res0", box_stl(), [](json& d) { d["world"]["resolution_m"] = 0; }); }, 2, {"world.resolution_m"}},
+      // Plan files read back by export.
+      {"plan missing", [] { return std::string("export /nonexistent/plan.json --format kml"); }, 2, {"/nonexistent/plan.json"}},
+      {"plan of another format", [] { return export_of("planformat", [](json& d) { d["format"] = "hangarplan.plan/9"; }); }, 2, {"format"}},
+      {"plan waypoint not a point", [] { return export_of("planpoint", [](json& d) { d["missions"][0]["legs"][0]["waypoints_m"][1] = {1, 2}; }); }, 2, {"missions[0].legs[0].waypoints_m[1]"}},
+      {"plan leg from an unknown hangar", [] { return export_of("planhangar", [](json& d) { d["missions"][0]["legs"][0]["from"] = "H999"; }); }, 2, {"missions[0].legs[0].from", "H999"}},
+      {"plan leg unverified", [] { return export_of("planunverified", [](json& d) { d["missions"][2]["legs"][1]["verified"]["collision_free"] = false; }); }, 2, {"missions[2].legs[1].verified.collision_free"}},
+      // Usage.
+      {"unknown command", [] { return std::string("fly " + kPaper); }, 2, {}},
+      {"seed not a number", [] { return std::string("plan " + kPaper + " --seed many"); }, 2, {"--seed"}},
+  };
+  REQUIRE(cases.size() >= 30);
+  for (const Case& c : cases) {
+    INFO("case: " << c.name);
+    const std::string out = test::temp_path("bad-output-" + std::to_string(&c - cases.data()));
+    std::filesystem::remove_all(out);
+    int code = -1;
+    const std::string log = test::run_command(kCli + " " + c.make() + " -o " + out, &code);
+    INFO(log);
+    CHECK(code == c.exit_code);
+    for (const std::string& part : c.message) CHECK_THAT(log, Catch::Contains(part));
+    CHECK_FALSE(std::filesystem::exists(out));
+    CHECK(log.find("internal error") == std::string::npos);
+  }
+}
