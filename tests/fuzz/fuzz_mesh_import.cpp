@@ -1,0 +1,14 @@
+// libFuzzer target: the mesh import front-end (assimp behind it), for each format by the first byte.
+#include "fuzz/fuzz_support.h"
+#include "hangarplan/geometry/mesh_import.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size < 1) return 0;
+  static const char* extensions[] = {".stl", ".obj", ".ply", ".glb", ".gltf", ".off"};
+  const std::string path = hp::fuzz::write_input(data + 1, size - 1, extensions[data[0] % 6]);
+  try {
+    hp::import_meshes({{path}, 1.0, data[0] & 0x80 ? hp::UpAxis::y : hp::UpAxis::z, {}});
+  } catch (const hp::MeshImportError&) {
+  }
+  return 0;
+}
