@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages hangarplan builds against. Idempotent: packages already
 # present are skipped, and apt-get is only called when something is missing.
+# --dev adds what the sanitizer and fuzzing build needs (clang with its sanitizer and libFuzzer runtimes).
 set -euo pipefail
 
 packages=(
@@ -9,6 +10,10 @@ packages=(
   catch2 nlohmann-json3-dev libcli11-dev libompl-dev libboost-filesystem-dev
   libgeographiclib-dev
 )
+
+if [ "${1:-}" = "--dev" ]; then
+  packages+=(clang libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <fstream>
 
 #include "hangarplan/geometry/city_generator.h"
@@ -77,4 +78,23 @@ TEST_CASE("missing, empty and unreadable mesh files are errors naming the file",
   const std::string garbage = test::temp_path("garbage.glb");
   std::ofstream(garbage) << "this is not a mesh at all \x01\x02\x03";
   CHECK_THROWS_WITH(import_meshes({{garbage}, 1.0, UpAxis::z, {}}), Catch::Contains("garbage.glb"));
+}
+
+TEST_CASE("a file that crashes assimp is an error naming it, not a crash of ours", "[mesh][import][errors][fuzz]") {
+  // Found by fuzz_mesh_import: a malformed PLY header on which assimp 5.2.5 segfaults. The import
+  // runs each file in a child process, so whatever assimp does, the caller gets an error.
+  const std::string path = std::string(HANGARPLAN_SOURCE_DIR) + "/tests/data/assimp-5.2-ply-crash.ply";
+  CHECK_THROWS_AS(import_meshes({{path}, 1.0, UpAxis::z, {}}), MeshImportError);
+  CHECK_THROWS_WITH(import_meshes({{path}, 1.0, UpAxis::z, {}}), Catch::Contains("assimp-5.2-ply-crash.ply"));
+}
+
+TEST_CASE("an import that does not finish in time is stopped with an error", "[mesh][import][errors]") {
+  // No assimp hang on demand: a time-out far shorter than any import stands in for one.
+  TriangleMesh box;
+  add_box(box, {0, 0}, {1, 1}, 0.0, 0.0, 1.0);
+  MeshImportConfig config{{test::write_mesh(box, "slow", "obj")}, 1.0, UpAxis::z, {}};
+  config.timeout_s = 1e-6;
+  CHECK_THROWS_WITH(import_meshes(config), Catch::Contains("slow.obj") && Catch::Contains("did not finish"));
+  config.timeout_s = 60.0;
+  CHECK(import_meshes(config).report.triangles == 12);
 }

@@ -4,7 +4,14 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
+#include <cstring>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -105,6 +112,139 @@ void collect(const aiScene& scene, const aiNode& node, const Transform& parent, 
   for (unsigned c = 0; c < node.mNumChildren; ++c) collect(scene, *node.mChildren[c], global, config, source_shift, out, report);
 }
 
+// One file, in this process: assimp, then our own filtering in double precision.
+std::pair<TriangleMesh, ImportedFile> import_file(const std::string& path, const MeshImportConfig& config) {
+  Assimp::Importer importer;
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
+  // Triangulate only: points and lines stay as they are, so that they can be counted and dropped.
+  const unsigned flags = aiProcess_Triangulate;
+  const aiScene* scene = nullptr;
+  Vec3 shift{};
+  if (lower_extension(path) == ".obj") {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    const std::string shifted = recentred_obj(text.str(), shift);
+    scene = importer.ReadFileFromMemory(shifted.data(), shifted.size(), flags, "obj");
+  } else {
+    scene = importer.ReadFile(path, flags);
+  }
+  if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
+    throw MeshImportError(path, std::string("assimp cannot read it: ") + importer.GetErrorString());
+  ImportedFile file;
+  file.path = path;
+  TriangleMesh mesh;
+  Transform identity{};
+  for (int i = 0; i < 4; ++i) identity.m[i][i] = 1.0;
+  collect(*scene, *scene->mRootNode, identity, config, shift, mesh, file);
+  return {std::move(mesh), file};
+}
+
+// The child's answer on the pipe: an error message, or the mesh and the file's counts.
+template <class T>
+void put(std::string& out, const T& v) {
+  out.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+template <class T>
+bool get(const std::string& in, std::size_t& at, T& v) {
+  if (at + sizeof v > in.size()) return false;
+  std::memcpy(&v, in.data() + at, sizeof v);
+  at += sizeof v;
+  return true;
+}
+
+std::string encode(const TriangleMesh& mesh, const ImportedFile& f) {
+  std::string out(1, 'M');
+  for (std::uint64_t v : {std::uint64_t{f.meshes}, std::uint64_t{f.triangles}, std::uint64_t{f.dropped_degenerate},
+                          std::uint64_t{f.dropped_non_triangle}, std::uint64_t{mesh.vertices.size()}, std::uint64_t{mesh.triangles.size()}})
+    put(out, v);
+  for (const Vec3& v : mesh.vertices) put(out, v);
+  for (const auto& t : mesh.triangles) put(out, t);
+  return out;
+}
+
+bool decode(const std::string& in, TriangleMesh& mesh, ImportedFile& f) {
+  std::size_t at = 1;
+  std::uint64_t n[6];
+  for (auto& x : n)
+    if (!get(in, at, x)) return false;
+  f.meshes = n[0];
+  f.triangles = n[1];
+  f.dropped_degenerate = n[2];
+  f.dropped_non_triangle = n[3];
+  if (in.size() != at + n[4] * sizeof(Vec3) + n[5] * sizeof(std::array<std::uint32_t, 3>)) return false;
+  mesh.vertices.resize(n[4]);
+  mesh.triangles.resize(n[5]);
+  for (auto& v : mesh.vertices) get(in, at, v);
+  for (auto& t : mesh.triangles) get(in, at, t);
+  for (const auto& t : mesh.triangles)
+    for (std::uint32_t i : t)
+      if (i >= mesh.vertices.size()) return false;
+  return true;
+}
+
+// assimp crashes and hangs on some malformed files (fuzzing found both in 5.2.5), so each file is
+// read in a child process: a crash or a time-out becomes an error naming the file, never ours.
+std::pair<TriangleMesh, ImportedFile> import_file_isolated(const std::string& path, const MeshImportConfig& config) {
+  int fds[2];
+  if (::pipe(fds) != 0) return import_file(path, config);
+  std::fflush(nullptr);
+  const pid_t child = ::fork();
+  if (child < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return import_file(path, config);
+  }
+  if (child == 0) {
+    ::close(fds[0]);
+    std::string answer;
+    try {
+      auto [mesh, file] = import_file(path, config);
+      answer = encode(mesh, file);
+    } catch (const MeshImportError& e) {
+      answer = std::string("E") + e.what();
+    } catch (const std::exception& e) {
+      answer = std::string("E") + path + ": " + e.what();
+    }
+    for (std::size_t at = 0; at < answer.size();) {
+      const ssize_t n = ::write(fds[1], answer.data() + at, answer.size() - at);
+      if (n <= 0) break;
+      at += static_cast<std::size_t>(n);
+    }
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::string answer;
+  char buffer[1 << 16];
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(config.timeout_s);
+  bool timed_out = false;
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
+    if (left <= 0) {
+      timed_out = true;
+      break;
+    }
+    pollfd p{fds[0], POLLIN, 0};
+    if (::poll(&p, 1, static_cast<int>(std::min<long long>(left, 1000))) <= 0) continue;
+    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
+    if (n <= 0) break;
+    answer.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(fds[0]);
+  if (timed_out) ::kill(child, SIGKILL);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  if (timed_out) throw MeshImportError(path, "assimp did not finish reading it within " + std::to_string(static_cast<int>(config.timeout_s)) + " s");
+  if (WIFSIGNALED(status)) throw MeshImportError(path, "assimp crashed reading it (signal " + std::to_string(WTERMSIG(status)) + "): the file is malformed");
+  if (!answer.empty() && answer[0] == 'E') throw MeshImportError(path, answer.substr(1 + path.size() + 2));
+  TriangleMesh mesh;
+  ImportedFile file;
+  if (answer.empty() || answer[0] != 'M' || !decode(answer, mesh, file))
+    throw MeshImportError(path, "the import of this file ended without a result (exit status " + std::to_string(WEXITSTATUS(status)) + ")");
+  file.path = path;
+  return {std::move(mesh), file};
+}
+
 }  // namespace
 
 Vec3 to_z_up(Vec3 v, UpAxis up) { return up == UpAxis::y ? Vec3{v.x, -v.z, v.y} : v; }
@@ -116,34 +256,10 @@ ImportedMesh import_meshes(const MeshImportConfig& config) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) throw MeshImportError(path, "no such file");
     if (std::filesystem::file_size(path, ec) == 0) throw MeshImportError(path, "the file is empty");
-
-    Assimp::Importer importer;
-    // Points and lines stay as they are so that they can be counted and dropped.
-    importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
-    const unsigned flags = aiProcess_Triangulate;
-    const aiScene* scene = nullptr;
-    Vec3 shift{};
-    if (lower_extension(path) == ".obj") {
-      std::ifstream in(path, std::ios::binary);
-      std::ostringstream text;
-      text << in.rdbuf();
-      const std::string shifted = recentred_obj(text.str(), shift);
-      scene = importer.ReadFileFromMemory(shifted.data(), shifted.size(), flags, "obj");
-    } else {
-      scene = importer.ReadFile(path, flags);
-    }
-    if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
-      throw MeshImportError(path, std::string("assimp cannot read it: ") + importer.GetErrorString());
-
-    ImportedFile file;
-    file.path = path;
-    TriangleMesh mesh;
-    Transform identity{};
-    for (int i = 0; i < 4; ++i) identity.m[i][i] = 1.0;
-    collect(*scene, *scene->mRootNode, identity, config, shift, mesh, file);
-    if (file.triangles == 0) throw MeshImportError(path, "no triangles (after dropping " +
-                                                             std::to_string(file.dropped_degenerate + file.dropped_non_triangle) +
-                                                             " degenerate or non-triangle faces)");
+    auto [mesh, file] = config.isolate ? import_file_isolated(path, config) : import_file(path, config);
+    if (file.triangles == 0)
+      throw MeshImportError(path, "no triangles (after dropping " + std::to_string(file.dropped_degenerate + file.dropped_non_triangle) +
+                                      " degenerate or non-triangle faces)");
     result.mesh.append(mesh);
     result.report.triangles += file.triangles;
     result.report.dropped_degenerate += file.dropped_degenerate;

@@ -7,7 +7,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const char* extensions[] = {".stl", ".obj", ".ply", ".glb", ".gltf", ".off"};
   const std::string path = hp::fuzz::write_input(data + 1, size - 1, extensions[data[0] % 6]);
   try {
-    hp::import_meshes({{path}, 1.0, data[0] & 0x80 ? hp::UpAxis::y : hp::UpAxis::z, {}});
+    hp::MeshImportConfig config{{path}, 1.0, data[0] & 0x80 ? hp::UpAxis::y : hp::UpAxis::z, {}};
+    config.timeout_s = 3.0;  // a hang is found as a time-out error, well inside libFuzzer's own limit
+    hp::import_meshes(config);
   } catch (const hp::MeshImportError&) {
   }
   return 0;

@@ -19,6 +19,8 @@ struct MeshImportConfig {
   double scale = 1.0;  // source units to metres
   UpAxis up = UpAxis::z;
   Vec3 offset_m;       // subtracted after scaling: defines the planning frame
+  bool isolate = true;     // read each file in a child process (assimp can crash or hang on bad files)
+  double timeout_s = 120.0;  // per file, when isolated
 };
 
 struct ImportedFile {
