@@ -94,10 +94,33 @@ MeshPlanWorld::MeshPlanWorld(const Scenario& s, const MeshWorldOptions& options)
   clearance_m_ = s.drone.clearance_m();
   top_layer_m_ = s.layers_m.back();
   auto t0 = std::chrono::steady_clock::now();
-  try {
-    imported_ = import_meshes({m.sources, m.scale, m.up == "y" ? UpAxis::y : UpAxis::z, m.offset_m});
-  } catch (const MeshImportError& e) {
-    throw InputError(s.file, "world.sources", e.what());
+  // The cache keeps the imported triangles beside the octree: a cached scene is not parsed again.
+  const std::string dir = options.cache_dir;
+  const std::string key = dir.empty() ? "" : cache_key(m, m.fill_interior);
+  const std::string file = dir.empty() ? "" : dir + "/" + key + ".bt";
+  const std::string mesh_file = dir.empty() ? "" : dir + "/" + key + ".mesh";
+  std::optional<ImportedMesh> cached_mesh;
+  if (!mesh_file.empty() && std::filesystem::exists(mesh_file)) {
+    std::ifstream in(mesh_file, std::ios::binary);
+    cached_mesh = deserialize(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
+  }
+  if (cached_mesh) {
+    imported_ = std::move(*cached_mesh);
+  } else {
+    try {
+      imported_ = import_meshes({m.sources, m.scale, m.up == "y" ? UpAxis::y : UpAxis::z, m.offset_m});
+    } catch (const MeshImportError& e) {
+      throw InputError(s.file, "world.sources", e.what());
+    }
+    if (!mesh_file.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(dir, ec);
+      try {
+        write_file_atomically(mesh_file, serialize(imported_));
+      } catch (const InputError& e) {
+        std::cerr << "warning: mesh cache not written: " << e.what() << "\n";
+      }
+    }
   }
   timings_.import_s = seconds_since(t0);
   const Box3 bounds = imported_.report.bounds;
@@ -106,8 +129,6 @@ MeshPlanWorld::MeshPlanWorld(const Scenario& s, const MeshWorldOptions& options)
   tree_offset_ = {std::round(0.5 * (bounds.min.x + bounds.max.x) / r) * r, std::round(0.5 * (bounds.min.y + bounds.max.y) / r) * r, 0.0};
 
   t0 = std::chrono::steady_clock::now();
-  const std::string dir = options.cache_dir;
-  const std::string file = dir.empty() ? "" : dir + "/" + cache_key(m, m.fill_interior) + ".bt";
   if (!file.empty() && std::filesystem::exists(file)) {
     auto tree = std::make_shared<octomap::OcTree>(r);
     QuietStreams quiet;

@@ -98,3 +98,17 @@ TEST_CASE("an import that does not finish in time is stopped with an error", "[m
   config.timeout_s = 60.0;
   CHECK(import_meshes(config).report.triangles == 12);
 }
+
+TEST_CASE("an imported mesh round-trips through its cache form", "[mesh][import][cache]") {
+  const ImportedMesh m = import_meshes({{test::write_mesh(box_mesh({1, 2}, {3, 4}, 5, 0.3), "cached", "obj")}, 1.0, UpAxis::z, {}});
+  const std::string bytes = serialize(m);
+  const auto back = deserialize(bytes);
+  REQUIRE(back);
+  CHECK(back->mesh.vertices == m.mesh.vertices);
+  CHECK(back->mesh.triangles == m.mesh.triangles);
+  CHECK(back->report.triangles == m.report.triangles);
+  REQUIRE(back->report.files.size() == 1);
+  CHECK(back->report.files[0].path == m.report.files[0].path);
+  CHECK_FALSE(deserialize(bytes.substr(0, bytes.size() - 3)).has_value());
+  CHECK_FALSE(deserialize("not a mesh").has_value());
+}

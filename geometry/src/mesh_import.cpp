@@ -270,4 +270,45 @@ ImportedMesh import_meshes(const MeshImportConfig& config) {
   return result;
 }
 
+std::string serialize(const ImportedMesh& m) {
+  std::string out = "hangarplan-mesh/1";
+  put(out, std::uint64_t{m.report.files.size()});
+  for (const ImportedFile& f : m.report.files) {
+    put(out, std::uint64_t{f.path.size()});
+    out += f.path;
+    out += encode(TriangleMesh{}, f);
+  }
+  out += encode(m.mesh, ImportedFile{});
+  return out;
+}
+
+std::optional<ImportedMesh> deserialize(const std::string& bytes) {
+  const std::string magic = "hangarplan-mesh/1";
+  if (bytes.compare(0, magic.size(), magic) != 0) return std::nullopt;
+  std::size_t at = magic.size();
+  std::uint64_t files = 0;
+  if (!get(bytes, at, files) || files > 100000) return std::nullopt;
+  ImportedMesh m;
+  constexpr std::size_t kEmptyRecord = 1 + 6 * sizeof(std::uint64_t);  // encode() of a file's counts
+  for (std::uint64_t k = 0; k < files; ++k) {
+    std::uint64_t length = 0;
+    if (!get(bytes, at, length) || at + length + kEmptyRecord > bytes.size()) return std::nullopt;
+    ImportedFile f;
+    TriangleMesh none;
+    const std::string path = bytes.substr(at, length);
+    at += length;
+    if (!decode(bytes.substr(at, kEmptyRecord), none, f)) return std::nullopt;
+    at += kEmptyRecord;
+    f.path = path;
+    m.report.files.push_back(f);
+    m.report.triangles += f.triangles;
+    m.report.dropped_degenerate += f.dropped_degenerate;
+    m.report.dropped_non_triangle += f.dropped_non_triangle;
+  }
+  ImportedFile ignored;
+  if (at >= bytes.size() || !decode(bytes.substr(at), m.mesh, ignored)) return std::nullopt;
+  m.report.bounds = m.mesh.bounds();
+  return m;
+}
+
 }  // namespace hp

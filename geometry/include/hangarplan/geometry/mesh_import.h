@@ -4,6 +4,7 @@
 // assimp parses it (assimp stores float32, which at 447 000 m keeps only 3 cm), so OBJ coordinates
 // keep their full precision; binary formats (STL, glTF) are float32 in the file already.
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -47,6 +48,11 @@ struct ImportedMesh {
 // Throws MeshImportError naming the file on a missing, unreadable or empty file, or a format that
 // assimp cannot read.
 ImportedMesh import_meshes(const MeshImportConfig& config);
+
+// A compact binary form of an imported mesh and its report (the voxel cache keeps one beside the
+// octree, so that a cached scene is not parsed again); deserialize returns nothing if it is damaged.
+std::string serialize(const ImportedMesh& mesh);
+std::optional<ImportedMesh> deserialize(const std::string& bytes);
 
 // to_z_up of DESIGN.md: a Y-up (x, y, z) becomes (x, -z, y); Z-up stays.
 Vec3 to_z_up(Vec3 v, UpAxis up);
