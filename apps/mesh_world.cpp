@@ -112,6 +112,10 @@ MeshPlanWorld::MeshPlanWorld(const Scenario& s, const MeshWorldOptions& options)
     } catch (const MeshImportError& e) {
       throw InputError(s.file, "world.sources", e.what());
     }
+    for (const ImportedFile& f : imported_.report.files)
+      if (f.unused_vertices > 10 * f.triangles)
+        std::cerr << "warning: " << f.path << ": " << f.unused_vertices << " vertices are used by no triangle (meshes sharing one "
+                  << "buffer?); they were skipped, but assimp read them all: a welded copy loads far faster\n";
     if (!mesh_file.empty()) {
       std::error_code ec;
       std::filesystem::create_directories(dir, ec);
@@ -333,7 +337,7 @@ nlohmann::ordered_json MeshPlanWorld::world_json() const {
   nlohmann::ordered_json files = nlohmann::ordered_json::array();
   for (const ImportedFile& f : imported_.report.files)
     files.push_back({{"path", f.path}, {"meshes", f.meshes}, {"triangles", f.triangles}, {"dropped_degenerate", f.dropped_degenerate},
-                     {"dropped_non_triangle", f.dropped_non_triangle}});
+                     {"dropped_non_triangle", f.dropped_non_triangle}, {"unused_vertices", f.unused_vertices}});
   w["import"] = files;
   return w;
 }

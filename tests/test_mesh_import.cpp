@@ -112,3 +112,16 @@ TEST_CASE("an imported mesh round-trips through its cache form", "[mesh][import]
   CHECK_FALSE(deserialize(bytes.substr(0, bytes.size() - 3)).has_value());
   CHECK_FALSE(deserialize("not a mesh").has_value());
 }
+
+TEST_CASE("vertices that no triangle uses are skipped and counted", "[mesh][import]") {
+  // As in glTF files whose meshes share one vertex buffer (assimp hands each mesh all of them).
+  const std::string path = test::temp_path("unused.ply");
+  std::ofstream(path) << "ply\nformat ascii 1.0\nelement vertex 6\nproperty float x\nproperty float y\nproperty float z\n"
+                         "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                         "0 0 0\n9 9 9\n1 0 0\n8 8 8\n0 1 0\n7 7 7\n3 0 2 4\n";
+  const ImportedMesh m = import_meshes({{path}, 1.0, UpAxis::z, {}});
+  CHECK(m.report.triangles == 1);
+  CHECK(m.mesh.vertices.size() == 3);
+  CHECK(m.report.files[0].unused_vertices == 3);
+  CHECK(m.report.bounds.max.x == Approx(1.0));
+}

@@ -84,30 +84,38 @@ void collect(const aiScene& scene, const aiNode& node, const Transform& parent, 
   for (unsigned k = 0; k < node.mNumMeshes; ++k) {
     const aiMesh& mesh = *scene.mMeshes[node.mMeshes[k]];
     ++report.meshes;
-    const auto base = static_cast<std::uint32_t>(out.vertices.size());
-    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
-      const aiVector3D& p = mesh.mVertices[v];
-      const Vec3 source = global.apply({p.x + source_shift.x, p.y + source_shift.y, p.z + source_shift.z});
-      const Vec3 up = to_z_up(source, config.up);
-      out.vertices.push_back({up.x * config.scale - config.offset_m.x, up.y * config.scale - config.offset_m.y,
-                              up.z * config.scale - config.offset_m.z});
-    }
+    // Only the vertices that a kept triangle uses are transformed and kept: glTF files whose meshes
+    // share one buffer hand every mesh all the scene's vertices (assimp copies them), and those must
+    // not multiply here too.
+    std::vector<std::uint32_t> index(mesh.mNumVertices, UINT32_MAX);
+    auto vertex = [&](unsigned v) {
+      if (index[v] == UINT32_MAX) {
+        const aiVector3D& p = mesh.mVertices[v];
+        const Vec3 source = global.apply({p.x + source_shift.x, p.y + source_shift.y, p.z + source_shift.z});
+        const Vec3 up = to_z_up(source, config.up);
+        index[v] = static_cast<std::uint32_t>(out.vertices.size());
+        out.vertices.push_back({up.x * config.scale - config.offset_m.x, up.y * config.scale - config.offset_m.y,
+                                up.z * config.scale - config.offset_m.z});
+      }
+      return out.vertices[index[v]];
+    };
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
-      if (face.mNumIndices != 3) {
+      if (face.mNumIndices != 3 || face.mIndices[0] >= mesh.mNumVertices || face.mIndices[1] >= mesh.mNumVertices ||
+          face.mIndices[2] >= mesh.mNumVertices) {
         ++report.dropped_non_triangle;
         continue;
       }
-      const std::array<std::uint32_t, 3> t{base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]};
-      const Vec3 a = out.vertices[t[0]], b = out.vertices[t[1]], c = out.vertices[t[2]];
+      const Vec3 a = vertex(face.mIndices[0]), b = vertex(face.mIndices[1]), c = vertex(face.mIndices[2]);
       const bool finite = std::isfinite(a.x + a.y + a.z + b.x + b.y + b.z + c.x + c.y + c.z);
       if (!finite || !(doubled_area(a, b, c) > 1e-12)) {
         ++report.dropped_degenerate;
         continue;
       }
-      out.triangles.push_back(t);
+      out.triangles.push_back({index[face.mIndices[0]], index[face.mIndices[1]], index[face.mIndices[2]]});
       ++report.triangles;
     }
+    report.unused_vertices += mesh.mNumVertices - static_cast<std::size_t>(std::count_if(index.begin(), index.end(), [](std::uint32_t i) { return i != UINT32_MAX; }));
   }
   for (unsigned c = 0; c < node.mNumChildren; ++c) collect(scene, *node.mChildren[c], global, config, source_shift, out, report);
 }
@@ -156,7 +164,8 @@ bool get(const std::string& in, std::size_t& at, T& v) {
 std::string encode(const TriangleMesh& mesh, const ImportedFile& f) {
   std::string out(1, 'M');
   for (std::uint64_t v : {std::uint64_t{f.meshes}, std::uint64_t{f.triangles}, std::uint64_t{f.dropped_degenerate},
-                          std::uint64_t{f.dropped_non_triangle}, std::uint64_t{mesh.vertices.size()}, std::uint64_t{mesh.triangles.size()}})
+                          std::uint64_t{f.dropped_non_triangle}, std::uint64_t{f.unused_vertices}, std::uint64_t{mesh.vertices.size()},
+                          std::uint64_t{mesh.triangles.size()}})
     put(out, v);
   for (const Vec3& v : mesh.vertices) put(out, v);
   for (const auto& t : mesh.triangles) put(out, t);
@@ -165,16 +174,17 @@ std::string encode(const TriangleMesh& mesh, const ImportedFile& f) {
 
 bool decode(const std::string& in, TriangleMesh& mesh, ImportedFile& f) {
   std::size_t at = 1;
-  std::uint64_t n[6];
+  std::uint64_t n[7];
   for (auto& x : n)
     if (!get(in, at, x)) return false;
   f.meshes = n[0];
   f.triangles = n[1];
   f.dropped_degenerate = n[2];
   f.dropped_non_triangle = n[3];
-  if (in.size() != at + n[4] * sizeof(Vec3) + n[5] * sizeof(std::array<std::uint32_t, 3>)) return false;
-  mesh.vertices.resize(n[4]);
-  mesh.triangles.resize(n[5]);
+  f.unused_vertices = n[4];
+  if (n[5] > in.size() || n[6] > in.size() || in.size() != at + n[5] * sizeof(Vec3) + n[6] * sizeof(std::array<std::uint32_t, 3>)) return false;
+  mesh.vertices.resize(n[5]);
+  mesh.triangles.resize(n[6]);
   for (auto& v : mesh.vertices) get(in, at, v);
   for (auto& t : mesh.triangles) get(in, at, t);
   for (const auto& t : mesh.triangles)
@@ -271,7 +281,7 @@ ImportedMesh import_meshes(const MeshImportConfig& config) {
 }
 
 std::string serialize(const ImportedMesh& m) {
-  std::string out = "hangarplan-mesh/1";
+  std::string out = "hangarplan-mesh/2";
   put(out, std::uint64_t{m.report.files.size()});
   for (const ImportedFile& f : m.report.files) {
     put(out, std::uint64_t{f.path.size()});
@@ -283,13 +293,13 @@ std::string serialize(const ImportedMesh& m) {
 }
 
 std::optional<ImportedMesh> deserialize(const std::string& bytes) {
-  const std::string magic = "hangarplan-mesh/1";
+  const std::string magic = "hangarplan-mesh/2";
   if (bytes.compare(0, magic.size(), magic) != 0) return std::nullopt;
   std::size_t at = magic.size();
   std::uint64_t files = 0;
   if (!get(bytes, at, files) || files > 100000) return std::nullopt;
   ImportedMesh m;
-  constexpr std::size_t kEmptyRecord = 1 + 6 * sizeof(std::uint64_t);  // encode() of a file's counts
+  constexpr std::size_t kEmptyRecord = 1 + 7 * sizeof(std::uint64_t);  // encode() of a file's counts
   for (std::uint64_t k = 0; k < files; ++k) {
     std::uint64_t length = 0;
     if (!get(bytes, at, length) || at + length + kEmptyRecord > bytes.size()) return std::nullopt;

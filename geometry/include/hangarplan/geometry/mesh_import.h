@@ -30,6 +30,7 @@ struct ImportedFile {
   std::size_t triangles = 0;       // kept
   std::size_t dropped_degenerate = 0;
   std::size_t dropped_non_triangle = 0;  // points and lines
+  std::size_t unused_vertices = 0;       // vertices no triangle uses (meshes sharing one buffer)
 };
 
 struct ImportReport {
