@@ -14,23 +14,27 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 echo "== the test suite under AddressSanitizer and UndefinedBehaviorSanitizer"
 ctest --test-dir build-fuzz --output-on-failure -j2
 
+root=$(pwd)
 for target in scenario heights mesh_import plan_reader; do
   corpus="tests/fuzz/corpus/${target%_import}"
   [ "$target" = plan_reader ] && corpus=tests/fuzz/corpus/plan
-  work=$(mktemp -d)
-  cp "$corpus"/* "$work"/
+  # Everything a run writes (its growing corpus, crash units, the reports of mesh-import children,
+  # which assimp may crash on purpose-built files) stays in a scratch folder, not in the checkout.
+  scratch=$(mktemp -d)
+  mkdir "$scratch/corpus"
+  cp "$corpus"/* "$scratch/corpus/"
   echo "== fuzz_$target for ${seconds} s (seed corpus $corpus)"
-  log=$(mktemp)
   set +e
-  build-fuzz/tests/fuzz/fuzz_"$target" -max_total_time="$seconds" -print_final_stats=1 -close_fd_mask=3 "$work" > "$log" 2>&1
+  (cd "$scratch" && "$root/build-fuzz/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -print_final_stats=1 -close_fd_mask=3 \
+     -artifact_prefix="$scratch/" corpus > "$scratch/log" 2>&1)
   status=$?
   set -e
-  grep -E "stat::number_of_executed_units|stat::new_units_added" "$log" || true
-  rm -rf "$work"
+  grep -E "stat::number_of_executed_units|stat::new_units_added" "$scratch/log" || true
   if [ "$status" -ne 0 ]; then
-    tail -n 60 "$log"
+    tail -n 60 "$scratch/log"
     echo "fuzz_$target failed (exit $status)"
+    rm -rf "$scratch"
     exit 1
   fi
-  rm -f "$log"
+  rm -rf "$scratch"
 done
