@@ -182,7 +182,8 @@ GridSetup build_grid_setup(const Scenario& s) {
   return setup;
 }
 
-GridPlanWorld::GridPlanWorld(GridSetup setup, const std::vector<int>& layers_m) : setup_(std::move(setup)) {
+GridPlanWorld::GridPlanWorld(GridSetup setup, const std::vector<int>& layers_m, std::optional<GeoOriginSpec> origin)
+    : setup_(std::move(setup)), origin_(origin) {
   for (int h : layers_m) spaces_.push_back(std::make_unique<GridLayerSpace>(setup_.world, h));
 }
 
@@ -209,7 +210,9 @@ nlohmann::ordered_json GridPlanWorld::world_json() const {
     for (int c = 0; c < w.cols(); ++c) row.push_back(w.height_m({r, c}));
     heights.push_back(std::move(row));
   }
-  return {{"kind", "grid"}, {"rows", w.rows()}, {"cols", w.cols()}, {"cell_m", w.cell_m()}, {"heights_m", heights}};
+  nlohmann::ordered_json out = {{"kind", "grid"}, {"rows", w.rows()}, {"cols", w.cols()}, {"cell_m", w.cell_m()}, {"heights_m", heights}};
+  if (origin_) out["origin"] = {{"lat", origin_->lat}, {"lon", origin_->lon}, {"alt_m", origin_->alt_m}};
+  return out;
 }
 
 std::string GridPlanWorld::summary() const {

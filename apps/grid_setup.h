@@ -27,7 +27,7 @@ GridSetup build_grid_setup(const Scenario& scenario);
 // The grid world for the pipeline: layer spaces over the cells, legs checked by the exact cell rule.
 class GridPlanWorld final : public PlanWorld {
  public:
-  GridPlanWorld(GridSetup setup, const std::vector<int>& layers_m);
+  GridPlanWorld(GridSetup setup, const std::vector<int>& layers_m, std::optional<GeoOriginSpec> origin = std::nullopt);
   const std::vector<Hangar>& hangars() const override { return setup_.hangars; }
   const std::vector<MissionEnds>& mission_ends() const override { return setup_.missions; }
   std::map<int, const LayerSpace*> layers() const override;
@@ -40,6 +40,7 @@ class GridPlanWorld final : public PlanWorld {
  private:
   GridSetup setup_;
   std::vector<std::unique_ptr<GridLayerSpace>> spaces_;  // ascending layers
+  std::optional<GeoOriginSpec> origin_;
 };
 
 }  // namespace hp

@@ -330,7 +330,7 @@ nlohmann::ordered_json MeshPlanWorld::world_json() const {
                               {"lattice_m", m.lattice_m},
                               {"fill", m.fill_interior ? "solid" : "surface"},
                               {"clearance_m", clearance_m_}};
-  if (m.origin_lat) w["origin"] = {{"lat", *m.origin_lat}, {"lon", *m.origin_lon}, {"alt_m", m.origin_alt_m}};
+  if (const auto& o = scenario_.origin) w["origin"] = {{"lat", o->lat}, {"lon", o->lon}, {"alt_m", o->alt_m}};
   const Box3 b = imported_.report.bounds;
   w["bounds_m"] = {{b.min.x, b.min.y, b.min.z}, {b.max.x, b.max.y, b.max.z}};
   w["triangles"] = imported_.report.triangles;

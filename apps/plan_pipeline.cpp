@@ -21,7 +21,7 @@ std::vector<double> leg_lengths_m(const MissionPlan& plan) {
 
 std::unique_ptr<PlanWorld> make_world(const Scenario& s, const MeshWorldOptions& mesh) {
   if (s.is_mesh()) return std::make_unique<MeshPlanWorld>(s, mesh);
-  return std::make_unique<GridPlanWorld>(build_grid_setup(s), s.layers_m);
+  return std::make_unique<GridPlanWorld>(build_grid_setup(s), s.layers_m, s.origin);
 }
 
 ScenarioPlan plan_scenario(const Scenario& s, const PlanOptions& options) {

@@ -64,7 +64,7 @@ std::string layer_list(const std::vector<int>& layers) {
 }
 
 GridSpec read_grid(const JsonView& v, const std::vector<int>& layers) {
-  v.only_keys({"kind", "rows", "cols", "cell_m", "buildings", "heights_m"});
+  v.only_keys({"kind", "rows", "cols", "cell_m", "buildings", "heights_m", "origin"});
   GridSpec g;
   g.rows = int_in(v.at("rows"), 1, 10000, "a row count");
   g.cols = int_in(v.at("cols"), 1, 10000, "a column count");
@@ -108,6 +108,15 @@ GridSpec read_grid(const JsonView& v, const std::vector<int>& layers) {
   return g;
 }
 
+GeoOriginSpec read_origin(const JsonView& o) {
+  o.only_keys({"lat", "lon", "alt_m"});
+  GeoOriginSpec g{o.at("lat").number(), o.at("lon").number(), 0.0};
+  if (std::fabs(g.lat) > 90.0) o.at("lat").fail("expected a latitude in [-90, 90]");
+  if (std::fabs(g.lon) > 180.0) o.at("lon").fail("expected a longitude in [-180, 180]");
+  if (auto a = o.find("alt_m")) g.alt_m = a->number();
+  return g;
+}
+
 MeshSpec read_mesh(const JsonView& v) {
   v.only_keys({"kind", "sources", "scale", "up", "offset_m", "resolution_m", "lattice_m", "fill", "origin"});
   MeshSpec m;
@@ -134,14 +143,6 @@ MeshSpec read_mesh(const JsonView& v) {
     const std::string fill = x->string();
     if (fill != "solid" && fill != "surface") x->fail("expected \"solid\" or \"surface\"");
     m.fill_interior = fill == "solid";
-  }
-  if (auto o = v.find("origin")) {
-    o->only_keys({"lat", "lon", "alt_m"});
-    m.origin_lat = o->at("lat").number();
-    m.origin_lon = o->at("lon").number();
-    if (std::fabs(*m.origin_lat) > 90.0) o->at("lat").fail("expected a latitude in [-90, 90]");
-    if (std::fabs(*m.origin_lon) > 180.0) o->at("lon").fail("expected a longitude in [-180, 180]");
-    if (auto a = o->find("alt_m")) m.origin_alt_m = a->number();
   }
   return m;
 }
@@ -274,6 +275,7 @@ Scenario load_scenario(const std::string& file) {
   if (kind == "grid") s.world = read_grid(world, s.layers_m);
   else if (kind == "mesh") s.mesh = read_mesh(world);
   else world.at("kind").fail("expected \"grid\" or \"mesh\", got \"" + kind + "\"");
+  if (auto o = world.find("origin")) s.origin = read_origin(*o);
   if (auto x = top.find("drone")) s.drone = read_drone(*x);
   if (s.is_mesh() && !(s.drone.clearance_m() > 0.0))
     top.at("drone").fail("radius_m + safety_margin_m must be positive in a mesh world (the drone is a capsule)");

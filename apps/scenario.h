@@ -39,8 +39,13 @@ struct MeshSpec {
   double resolution_m = 1.0;  // voxels
   double lattice_m = 5.0;     // the planners' lattice
   bool fill_interior = true;
-  std::optional<double> origin_lat, origin_lon;  // WGS84 of the planning frame's (0, 0, 0)
-  double origin_alt_m = 0.0;
+};
+
+// WGS84 position of the planning frame's (0, 0, 0): world.origin, grid or mesh.
+struct GeoOriginSpec {
+  double lat = 0.0;
+  double lon = 0.0;
+  double alt_m = 0.0;  // above mean sea level
 };
 
 struct DroneSpec {
@@ -95,6 +100,7 @@ struct Scenario {
   std::uint64_t seed = 0;
   GridSpec world;               // grid mode
   std::optional<MeshSpec> mesh; // mesh mode
+  std::optional<GeoOriginSpec> origin;
   bool is_mesh() const { return mesh.has_value(); }
   std::vector<int> layers_m{30, 60, 90, 120};
   DroneSpec drone;

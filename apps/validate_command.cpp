@@ -109,7 +109,7 @@ int run_validate_command(const ValidateOptions& options, std::ostream& out, std:
   std::vector<Hangar> hangars = mesh.hangars();
   for (Hangar& h : hangars) h.position_m = {h.position_m.x - grid.origin.x, h.position_m.y - grid.origin.y, 0.0};
   GridSetup setup{grid.world, hangars, mesh.mission_ends()};
-  const ScenarioPlan plan = plan_in_world(scenario, std::make_unique<GridPlanWorld>(setup, scenario.layers_m), {});
+  const ScenarioPlan plan = plan_in_world(scenario, std::make_unique<GridPlanWorld>(setup, scenario.layers_m, scenario.origin), {});
 
   Table routes({"mission", "layer", "legs", "legs colliding", "min clearance m", "first collision"});
   nlohmann::ordered_json missions_json = nlohmann::ordered_json::array();

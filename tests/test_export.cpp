@@ -288,3 +288,31 @@ TEST_CASE("a mesh plan exports its city as the picture and the scene", "[export]
   REQUIRE(scene);
   CHECK(scene->mNumMeshes == 1 + 4);
 }
+
+TEST_CASE("a grid scenario's origin reaches the exports; CSV quotes ids with commas", "[export]") {
+  auto scenario = nlohmann::json::parse(test::read_text(kPaper));
+  scenario["world"]["origin"] = {{"lat", 52.0}, {"lon", 4.36}, {"alt_m", 2.5}};
+  scenario["missions"][0]["id"] = "north, then \"west\"";
+  const std::string dir = test::temp_path("origin");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/scenario.json") << scenario.dump();
+  int code = -1;
+  test::run_command(kCli + " plan " + dir + "/scenario.json -o " + dir + "/plan.json", &code);
+  REQUIRE(code == 0);
+  const auto plan = nlohmann::json::parse(test::read_text(dir + "/plan.json"));
+  CHECK(plan.at("world").at("origin").at("lat") == 52.0);
+  const std::string log = test::run_command(kCli + " export " + dir + "/plan.json --format geojson -o " + dir + "/plan.geojson", &code);
+  CHECK(code == 0);
+  CHECK(log.find("no WGS84 origin") == std::string::npos);
+  const auto doc = nlohmann::json::parse(test::read_text(dir + "/plan.geojson"));
+  GeographicLib::LocalCartesian frame(52.0, 4.36, 0.0);
+  const auto& hangar = doc.at("features")[0];
+  double lat, lon, h;
+  const auto& first = plan.at("hangars")[0];
+  frame.Reverse(first.at("x_m").get<double>(), first.at("y_m").get<double>(), 0.0, lat, lon, h);
+  CHECK(hangar.at("geometry").at("coordinates")[1].get<double>() == Approx(lat).margin(1e-7));
+  CHECK(hangar.at("geometry").at("coordinates")[2].get<double>() == Approx(2.5 + first.at("z_m").get<double>()).margin(0.01));
+  test::run_command(kCli + " export " + dir + "/plan.json --format csv -o " + dir + "/plan.csv", &code);
+  CHECK(code == 0);
+  CHECK_THAT(test::read_text(dir + "/plan.csv"), Catch::Contains("\n\"north, then \"\"west\"\"\",1,0,"));
+}

@@ -89,6 +89,14 @@ std::vector<ExportFile> export_wpl(const PlanDoc& plan, const Georef& geo) {
   return files;
 }
 
+// RFC 4180: a field with a comma, a quote or a line break goes in quotes, its quotes doubled.
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
 std::string export_csv(const PlanDoc& plan, const Georef& geo) {
   std::string out = "mission,leg,index,x_m,y_m,z_m,lat,lon,alt_amsl_m,time_s\n";
   char line[320];
@@ -98,9 +106,9 @@ std::string export_csv(const PlanDoc& plan, const Georef& geo) {
       for (std::size_t i = 0; i < m.legs[k].waypoints_m.size(); ++i) {
         const Vec3 p = m.legs[k].waypoints_m[i];
         const LatLonAlt g = geo.to_wgs84(p);
-        std::snprintf(line, sizeof line, "%s,%zu,%zu,%.3f,%.3f,%.3f,%.10f,%.10f,%.3f,%.3f\n", m.id.c_str(), k + 1, i, p.x, p.y, p.z, g.lat, g.lon,
-                      g.alt_m, times[i]);
-        out += line;
+        std::snprintf(line, sizeof line, ",%zu,%zu,%.3f,%.3f,%.3f,%.10f,%.10f,%.3f,%.3f\n", k + 1, i, p.x, p.y, p.z, g.lat, g.lon, g.alt_m,
+                      times[i]);
+        out += csv_field(m.id) + line;
       }
     }
   return out;
