@@ -19,47 +19,10 @@ namespace {
 const std::string kCli = HANGARPLAN_CLI;
 const std::string kPaper = std::string(HANGARPLAN_SOURCE_DIR) + "/data/scenarios/paper.json";
 
-struct Fixture {
-  std::string dir = test::temp_path("export");
-  std::string plan_file = dir + "/plan.json";
-  nlohmann::json plan;
-  double lat0 = 31.2304, lon0 = 121.4737, alt0 = 0.0;  // the documented default origin
-  GeographicLib::LocalCartesian frame{lat0, lon0, 0.0};
-
-  Fixture() {
-    std::filesystem::create_directories(dir);
-    int code = -1;
-    if (!std::filesystem::exists(plan_file)) test::run_command(kCli + " plan " + kPaper + " -o " + plan_file, &code);
-    plan = nlohmann::json::parse(test::read_text(plan_file));
-  }
-  std::string run(const std::string& format, const std::string& out) {
-    int code = -1;
-    const std::string log = test::run_command(kCli + " export " + plan_file + " --format " + format + " -o " + out, &code);
-    INFO(log);
-    REQUIRE(code == 0);
-    return log;
-  }
-  // The expected WGS84 position of a plan point, computed here with GeographicLib directly.
-  void expect(const nlohmann::json& p, double lon, double lat, double alt) {
-    double elat, elon, h;
-    frame.Reverse(p[0].get<double>(), p[1].get<double>(), 0.0, elat, elon, h);
-    CHECK(lat == Approx(elat).margin(1e-7));
-    CHECK(lon == Approx(elon).margin(1e-7));
-    CHECK(alt == Approx(alt0 + p[2].get<double>()).margin(0.01));
-    // And back to the local frame.
-    double x, y, z, hh = h;
-    frame.Forward(lat, lon, hh, x, y, z);
-    CHECK(x == Approx(p[0].get<double>()).margin(0.01));
-    CHECK(y == Approx(p[1].get<double>()).margin(0.01));
-  }
-};
-
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::string field;
-  std::istringstream in(s);
-  while (std::getline(in, field, sep)) out.push_back(field);
-  return out;
+std::size_t occurrences(const std::string& text, const std::string& part) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
 }
 
 // A minimal XML well-formedness check: every tag closed in order, attributes quoted, one root.
@@ -86,6 +49,64 @@ bool well_formed_xml(const std::string& text, std::string& why) {
   }
   if (!stack.empty()) return why = "unclosed <" + stack.back() + ">", false;
   return roots == 1 || (why = "not one root element", false);
+}
+
+// Checks that text is well-formed XML, naming it and what is wrong otherwise.
+void check_well_formed(const std::string& text, const std::string& name) {
+  std::string why;
+  const bool ok = well_formed_xml(text, why);
+  INFO(name << ": " << why);
+  CHECK(ok);
+}
+
+struct Fixture {
+  std::string dir = test::temp_path("export");
+  std::string plan_file = dir + "/plan.json";
+  nlohmann::json plan;
+  double lat0 = 31.2304, lon0 = 121.4737, alt0 = 0.0;  // the documented default origin
+  GeographicLib::LocalCartesian frame{lat0, lon0, 0.0};
+
+  Fixture() {
+    std::filesystem::create_directories(dir);
+    int code = -1;
+    if (!std::filesystem::exists(plan_file)) test::run_command(kCli + " plan " + kPaper + " -o " + plan_file, &code);
+    plan = nlohmann::json::parse(test::read_text(plan_file));
+  }
+  std::string run(const std::string& format, const std::string& out) {
+    int code = -1;
+    const std::string log = test::run_command(kCli + " export " + plan_file + " --format " + format + " -o " + out, &code);
+    INFO(log);
+    REQUIRE(code == 0);
+    return log;
+  }
+  // Exports in an XML format and returns the text, checked to be well-formed.
+  std::string exported_xml(const std::string& format, const std::string& out) {
+    run(format, out);
+    const std::string text = test::read_text(out);
+    check_well_formed(text, out);
+    return text;
+  }
+  // The expected WGS84 position of a plan point, computed here with GeographicLib directly.
+  void expect(const nlohmann::json& p, double lon, double lat, double alt) {
+    double elat, elon, h;
+    frame.Reverse(p[0].get<double>(), p[1].get<double>(), 0.0, elat, elon, h);
+    CHECK(lat == Approx(elat).margin(1e-7));
+    CHECK(lon == Approx(elon).margin(1e-7));
+    CHECK(alt == Approx(alt0 + p[2].get<double>()).margin(0.01));
+    // And back to the local frame.
+    double x, y, z, hh = h;
+    frame.Forward(lat, lon, hh, x, y, z);
+    CHECK(x == Approx(p[0].get<double>()).margin(0.01));
+    CHECK(y == Approx(p[1].get<double>()).margin(0.01));
+  }
+};
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string field;
+  std::istringstream in(s);
+  while (std::getline(in, field, sep)) out.push_back(field);
+  return out;
 }
 
 }  // namespace
@@ -119,11 +140,7 @@ TEST_CASE("GeoJSON round trip: every waypoint within 1e-7 degrees and 0.01 m", "
 
 TEST_CASE("KML round trip: a placemark per mission with absolute altitudes", "[export]") {
   Fixture f;
-  f.run("kml", f.dir + "/plan.kml");
-  const std::string kml = test::read_text(f.dir + "/plan.kml");
-  std::string why;
-  CHECK(well_formed_xml(kml, why));
-  INFO(why);
+  const std::string kml = f.exported_xml("kml", f.dir + "/plan.kml");
   std::size_t at = 0;
   for (const auto& m : f.plan.at("missions")) {
     at = kml.find("<LineString><altitudeMode>absolute</altitudeMode><coordinates>", at);
@@ -223,21 +240,13 @@ TEST_CASE("CSV, SVG and glTF: one row per waypoint, one route element per missio
   CHECK(rows.size() == waypoints + 1);
   CHECK(rows[0] == "mission,leg,index,x_m,y_m,z_m,lat,lon,alt_amsl_m,time_s");
 
-  f.run("svg", f.dir + "/plan.svg");
-  const std::string svg = test::read_text(f.dir + "/plan.svg");
-  std::string why;
-  CHECK(well_formed_xml(svg, why));
-  INFO(why);
-  std::size_t routes = 0;
-  for (std::size_t at = svg.find("class=\"route\""); at != std::string::npos; at = svg.find("class=\"route\"", at + 1)) ++routes;
-  CHECK(routes == f.plan.at("missions").size());
+  const std::string svg = f.exported_xml("svg", f.dir + "/plan.svg");
+  CHECK(occurrences(svg, "class=\"route\"") == f.plan.at("missions").size());
   for (const char* part : {"id=\"legend\"", "id=\"scale-bar\"", "id=\"north-arrow\"", "id=\"buildings\"", "id=\"hangars\""})
     CHECK(svg.find(part) != std::string::npos);
   const std::string soc = test::read_text(f.dir + "/plan-soc.svg");
-  CHECK(well_formed_xml(soc, why));
-  std::size_t soc_lines = 0;
-  for (std::size_t at = soc.find("class=\"soc\""); at != std::string::npos; at = soc.find("class=\"soc\"", at + 1)) ++soc_lines;
-  CHECK(soc_lines == f.plan.at("missions").size());
+  check_well_formed(soc, "plan-soc.svg");
+  CHECK(occurrences(soc, "class=\"soc\"") == f.plan.at("missions").size());
 
   for (const std::string format : {"glb", "gltf"}) {
     const std::string path = f.dir + "/plan." + format;

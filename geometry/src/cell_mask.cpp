@@ -32,6 +32,13 @@ bool column_blocked(const CellMask& mask, Int col, Int row_lo, Int row_hi) {
   return false;
 }
 
+// Both walks go west to east: swaps the ends so that a.x <= b.x and returns (dx >= 0, dy).
+template <class Int>
+std::pair<Int, Int> order_west_to_east(GridPoint& a, GridPoint& b) {
+  if (a.x > b.x) std::swap(a, b);
+  return {Int{b.x} - a.x, Int{b.y} - a.y};
+}
+
 // The segment's y values over column col's x-range [col S, (col + 1) S] (clipped to the segment),
 // multiplied by dx (> 0) so that they stay integers: (lowest, highest).
 template <class Int>
@@ -48,9 +55,7 @@ std::pair<Int, Int> column_y_span(GridPoint a, GridPoint b, Int dx, Int dy, Int 
 template <class Int>
 bool crosses(const CellMask& mask, GridPoint a, GridPoint b) {
   const Int S = kGridUnitsPerCell;
-  if (a.x > b.x) std::swap(a, b);
-  const Int dx = Int{b.x} - a.x;
-  const Int dy = Int{b.y} - a.y;
+  const auto [dx, dy] = order_west_to_east<Int>(a, b);
 
   if (dx == 0 && dy == 0) {
     if (a.x % S == 0 || a.y % S == 0) return false;  // on a grid line
@@ -87,9 +92,7 @@ bool crosses(const CellMask& mask, GridPoint a, GridPoint b) {
 template <class Int>
 bool touches(const CellMask& mask, GridPoint a, GridPoint b) {
   const Int S = kGridUnitsPerCell;
-  if (a.x > b.x) std::swap(a, b);
-  const Int dx = Int{b.x} - a.x;
-  const Int dy = Int{b.y} - a.y;
+  const auto [dx, dy] = order_west_to_east<Int>(a, b);
   // Cells [lo, hi] touched by the closed interval [v0, v1] (scaled by `scale`): a value on a line
   // between two cells touches both.
   auto range = [](Int v0, Int v1, Int scale) {
