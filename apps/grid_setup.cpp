@@ -64,6 +64,12 @@ GridSetup build_grid_setup(const Scenario& s) {
     hangar_cells.push_back(site.cell);
   }
 
+  auto hangar_at = [&](Vec2 xy) -> std::optional<int> {
+    for (std::size_t k = 0; k < hangars.size(); ++k)
+      if (hangars[k].xy() == xy) return static_cast<int>(k);
+    return std::nullopt;
+  };
+
   // Mission endpoints: an existing hangar, or a site that becomes one.
   struct PendingEnd {
     std::optional<int> hangar;
@@ -82,8 +88,7 @@ GridSetup build_grid_setup(const Scenario& s) {
       p.site = {hangars[f->second].xy(), *resolve.shape().cell_at(hangars[f->second].xy())};
     } else {
       p.site = resolve.site_of(e, e.cell ? "cell" : "xy_m");
-      for (std::size_t k = 0; k < hangars.size(); ++k)
-        if (hangars[k].xy() == p.site.xy) p.hangar = static_cast<int>(k);
+      p.hangar = hangar_at(p.site.xy);
     }
     return p;
   };
@@ -147,15 +152,12 @@ GridSetup build_grid_setup(const Scenario& s) {
       hangar_cells.push_back(candidate_cells[k]);
     }
     for (auto& [a, b] : ends)
-      for (PendingEnd* p : {&a, &b})
-        for (std::size_t k = 0; k < hangars.size(); ++k)
-          if (hangars[k].xy() == p->site.xy) p->hangar = static_cast<int>(k);
+      for (PendingEnd* p : {&a, &b}) p->hangar = hangar_at(p->site.xy);
   } else {
     for (auto& [a, b] : ends)
       for (PendingEnd* p : {&a, &b})
         if (!p->hangar) {
-          for (std::size_t k = 0; k < hangars.size(); ++k)
-            if (hangars[k].xy() == p->site.xy) p->hangar = static_cast<int>(k);
+          p->hangar = hangar_at(p->site.xy);
           if (!p->hangar) {
             p->hangar = static_cast<int>(hangars.size());
             std::string id = "H" + std::to_string(hangars.size() + 1);

@@ -19,12 +19,6 @@ constexpr int kRoot = SearchTree::kRoot;
 
 }  // namespace
 
-double polyline_length(const std::vector<Vec2>& path) {
-  double length = 0.0;
-  for (std::size_t k = 1; k < path.size(); ++k) length += distance(path[k - 1], path[k]);
-  return length;
-}
-
 Irrt::Irrt(const LayerSpace& space, IrrtParams params)
     : space_(space), params_(params), tree_(std::make_unique<SearchTree>()) {}
 

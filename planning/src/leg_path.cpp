@@ -1,5 +1,7 @@
 #include "hangarplan/planning/leg_path.h"
 
+#include "hangarplan/planning/local_planner.h"
+
 namespace hp {
 
 std::vector<Vec2> drop_collinear_points(const std::vector<Vec2>& path) {
@@ -26,6 +28,12 @@ std::vector<Vec3> leg_waypoints(const std::vector<Vec2>& horizontal, double star
   for (Vec2 p : path) out.push_back({p.x, p.y, altitude_m});
   if (goal_z_m != altitude_m) out.push_back({path.back().x, path.back().y, goal_z_m});
   return out;
+}
+
+double polyline_length(const std::vector<Vec2>& path) {
+  double length = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k) length += distance(path[k - 1], path[k]);
+  return length;
 }
 
 double polyline_length(const std::vector<Vec3>& path) {
