@@ -303,7 +303,7 @@ LegCheck MeshPlanWorld::check_leg(const std::vector<Vec3>& waypoints_m) const {
   const std::vector<Vec3> path = checked_path(waypoints_m);
   double clearance = 1e9;
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-    if (collision_->capsule_hits(path[k], path[k + 1], clearance_m_)) {
+    if (collision_->fcl_capsule_hits(path[k], path[k + 1], clearance_m_)) {  // FCL alone: the authority, independent of the index
       char buffer[200];
       std::snprintf(buffer, sizeof buffer, "segment %zu from (%.1f, %.1f, %.1f) to (%.1f, %.1f, %.1f) touches the octree", k, path[k].x,
                     path[k].y, path[k].z, path[k + 1].x, path[k + 1].y, path[k + 1].z);

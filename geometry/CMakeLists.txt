@@ -13,6 +13,7 @@ add_library(hp_geometry
   src/mesh_import.cpp
   src/octree_collision.cpp
   src/triangle_mesh.cpp
+  src/voxel_columns.cpp
   src/voxelizer.cpp
 )
 target_include_directories(hp_geometry PUBLIC include)

@@ -7,6 +7,8 @@
 #include "hangarplan/geometry/city_generator.h"
 #include "hangarplan/geometry/mesh_distance.h"
 #include "hangarplan/geometry/octree_collision.h"
+#include "hangarplan/geometry/rng.h"
+#include "hangarplan/geometry/voxel_columns.h"
 #include "hangarplan/geometry/voxelizer.h"
 
 using namespace hp;
@@ -101,25 +103,102 @@ TEST_CASE("FCL finds a segment through a building and clears one beside it", "[v
   add_box(m, {0, 0}, {10, 10}, 0.0, 0.0, 50.0);  // [-10, 10]^2 x [0, 50]
   VoxelizeConfig config;
   const auto tree = build_octree(voxelize(m, config));
-  const OctreeCollision fcl(tree, {0, 0, 0});
+  const OctreeCollision collision(tree, {0, 0, 0});
   const MeshDistance exact(m);
-  // Straight through the building.
-  CHECK(fcl.capsule_hits({-30, 0, 25}, {30, 0, 25}, 1.5));
+  // Both ways of asking: FCL alone, and through the voxel index.
+  for (auto hits : {&OctreeCollision::fcl_capsule_hits, &OctreeCollision::capsule_hits}) {
+    auto hit = [&](Vec3 a, Vec3 b) { return (collision.*hits)(a, b, 1.5); };
+    // Straight through the building.
+    CHECK(hit({-30, 0, 25}, {30, 0, 25}));
+    // Beside it, 4 m from the wall: free with a 1.5 m capsule (voxels add at most one voxel).
+    CHECK_FALSE(hit({-30, 14, 25}, {30, 14, 25}));
+    // Beside it, 1 m from the wall: the 1.5 m capsule touches, though the segment stays outside.
+    CHECK(hit({-30, 11, 25}, {30, 11, 25}));
+    // Over the roof, and a climb next to the wall.
+    CHECK_FALSE(hit({-30, 0, 55}, {30, 0, 55}));
+    CHECK(hit({-30, 0, 51}, {30, 0, 51}));
+    CHECK_FALSE(hit({14, 0, 1}, {14, 0, 120}));
+    CHECK(hit({11, 0, 1}, {11, 0, 120}));
+    // A hover (zero length) beside the wall and inside the building.
+    CHECK_FALSE(hit({13, 0, 20}, {13, 0, 20}));
+    CHECK(hit({0, 0, 20}, {0, 0, 20}));
+  }
   CHECK(exact.segment_distance({-30, 0, 25}, {30, 0, 25}, 100) == 0.0);
-  // Beside it, 4 m from the wall: free with a 1.5 m capsule (voxels add at most one voxel).
-  CHECK_FALSE(fcl.capsule_hits({-30, 14, 25}, {30, 14, 25}, 1.5));
   CHECK(exact.segment_distance({-30, 14, 25}, {30, 14, 25}, 100) == Approx(4.0));
-  // Beside it, 1 m from the wall: the 1.5 m capsule touches.
-  CHECK(fcl.capsule_hits({-30, 11, 25}, {30, 11, 25}, 1.5));
-  // Over the roof, and a climb next to the wall.
-  CHECK_FALSE(fcl.capsule_hits({-30, 0, 55}, {30, 0, 55}, 1.5));
-  CHECK(fcl.capsule_hits({-30, 0, 51}, {30, 0, 51}, 1.5));
-  CHECK_FALSE(fcl.capsule_hits({14, 0, 1}, {14, 0, 120}, 1.5));
   CHECK(exact.top_at(0, 0) == Approx(50.0));
   CHECK_FALSE(exact.top_at(30, 30).has_value());
+}
+
+TEST_CASE("the voxel index holds exactly the voxels FCL can touch", "[voxels][collision]") {
+  TriangleMesh m;
+  add_box(m, {3.2, 4.1}, {2.5, 1.5}, 0.3, 0.0, 7.3);
+  add_box(m, {12.0, 4.0}, {1.0, 1.0}, 0.0, 2.0, 20.0);  // floats above the ground
+  add_box(m, {-6.0, -2.0}, {4.0, 4.0}, 0.0, 0.0, 16.0);  // solid enough for pruned cubes
+  VoxelizeConfig config;
+  config.resolution_m = 0.5;
+  const VoxelGrid g = voxelize(m, config);
+  const auto tree = build_octree(g);
+  const VoxelColumns columns(*tree);
+  // Every voxel of the grid and a margin around it, by its centre.
+  for (int k = -2; k < g.nz + 2; ++k)
+    for (int j = -2; j < g.ny + 2; ++j)
+      for (int i = -2; i < g.nx + 2; ++i) {
+        const Vec3 c{g.origin.x + (i + 0.5) * 0.5, g.origin.y + (j + 0.5) * 0.5, g.origin.z + (k + 0.5) * 0.5};
+        const bool in_grid = i >= 0 && j >= 0 && k >= 0 && i < g.nx && j < g.ny && k < g.nz;
+        REQUIRE(columns.occupied_at(c) == (in_grid && g.occupied(i, j, k)));
+      }
+  // Boxes against a brute-force scan of the voxels they meet (closed: a shared face counts).
+  Rng rng(3);
+  int met = 0;
+  for (int n = 0; n < 3000; ++n) {
+    auto coordinate = [&](double lo, double span) { return lo + 0.5 * std::floor(rng.uniform() * span * 2 * 4) / 4; };
+    Vec3 lo{coordinate(g.origin.x - 1, g.nx * 0.5 + 2), coordinate(g.origin.y - 1, g.ny * 0.5 + 2), coordinate(g.origin.z - 1, g.nz * 0.5 + 2)};
+    const Vec3 hi{lo.x + 0.5 * std::floor(rng.uniform() * 8) / 4, lo.y + 0.5 * std::floor(rng.uniform() * 8) / 4, lo.z + 0.5 * std::floor(rng.uniform() * 8) / 4};
+    bool expected = false;
+    for (int k = 0; k < g.nz && !expected; ++k)
+      for (int j = 0; j < g.ny && !expected; ++j)
+        for (int i = 0; i < g.nx && !expected; ++i) {
+          const double x0 = g.origin.x + i * 0.5, y0 = g.origin.y + j * 0.5, z0 = g.origin.z + k * 0.5;
+          expected = g.occupied(i, j, k) && x0 <= hi.x && x0 + 0.5 >= lo.x && y0 <= hi.y && y0 + 0.5 >= lo.y && z0 <= hi.z && z0 + 0.5 >= lo.z;
+        }
+    met += expected;
+    INFO("box (" << lo.x << ", " << lo.y << ", " << lo.z << ") - (" << hi.x << ", " << hi.y << ", " << hi.z << ")");
+    REQUIRE(columns.any_occupied(lo, hi) == expected);
+  }
+  CHECK(met > 300);
+  CHECK(met < 2700);
+}
+
+TEST_CASE("capsule checks through the voxel index give FCL's answer", "[voxels][collision]") {
+  CityConfig city;
+  city.blocks = 3;
+  const TriangleMesh m = generate_city(city);
+  const auto tree = build_octree(voxelize(m, VoxelizeConfig{}));
+  const Vec3 offset{-40.0, 25.0, 0.0};  // a tree frame that is not the planning frame
+  const OctreeCollision collision(tree, offset);
+  const double tile_m = 3 * (city.block_m + city.street_m);
+  Rng rng(11);
+  int hits = 0, n = 0;
+  for (double length : {0.0, 3.0, 12.0, 60.0, 250.0})
+    for (int k = 0; k < 1500; ++k, ++n) {
+      const Vec3 a{offset.x + rng.uniform() * tile_m, offset.y + rng.uniform() * tile_m, rng.uniform() * 130};
+      // Level, slanted and vertical segments.
+      const double heading = 2 * M_PI * rng.uniform(), climb = k % 3 == 0 ? 0.0 : (k % 3 == 1 ? 0.3 : M_PI / 2) * (rng.uniform() - 0.5) * 2;
+      const Vec3 b{a.x + length * std::cos(climb) * std::cos(heading), a.y + length * std::cos(climb) * std::sin(heading),
+                   a.z + length * std::sin(climb)};
+      const double radius = 0.5 + 2.5 * rng.uniform();
+      const bool expected = collision.fcl_capsule_hits(a, b, radius);
+      hits += expected;
+      INFO("segment (" << a.x << ", " << a.y << ", " << a.z << ") - (" << b.x << ", " << b.y << ", " << b.z << "), radius " << radius);
+      REQUIRE(collision.capsule_hits(a, b, radius) == expected);
+    }
+  CHECK(hits > n / 10);
+  CHECK(hits < n * 9 / 10);
 }
 
 TEST_CASE("an empty octree is never handed to FCL", "[voxels][collision]") {
   const OctreeCollision fcl(std::make_shared<octomap::OcTree>(1.0), {0, 0, 0});
   CHECK_FALSE(fcl.capsule_hits({0, 0, 0}, {10, 0, 0}, 1.0));
+  CHECK_FALSE(fcl.fcl_capsule_hits({0, 0, 0}, {10, 0, 0}, 1.0));
+  CHECK(VoxelColumns(octomap::OcTree(1.0)).intervals() == 0);
 }

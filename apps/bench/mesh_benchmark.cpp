@@ -29,7 +29,7 @@ int run_mesh_benchmark(const std::string& file, int repeats, std::ostream& out) 
   const Scenario scenario = load_scenario(file);
   if (!scenario.is_mesh()) throw InputError(file, "world.kind", "--mesh-timings needs a mesh scenario");
   const std::string cache = (std::filesystem::temp_directory_path() / "hangarplan-bench-cache").string();
-  std::vector<double> build, reload, plan_s;
+  std::vector<double> build, reload, ready, plan_s;
   nlohmann::ordered_json checks = nlohmann::ordered_json::array();
   std::size_t triangles = 0, nodes = 0;
   for (int r = 0; r < repeats; ++r) {
@@ -43,26 +43,30 @@ int run_mesh_benchmark(const std::string& file, int repeats, std::ostream& out) 
     nodes = fresh->timings().octree_nodes;
     t0 = now_s();
     auto cached = std::make_unique<MeshPlanWorld>(scenario, options);
+    ready.push_back(now_s() - t0);
     reload.push_back(cached->timings().import_s + cached->timings().voxelize_s);
 
     // Capsule checks: random segments of a fixed length at the layers, over the scene, for about a
-    // second per length (5 m: a lattice step; 50 m: a long output segment).
+    // second per length (5 m: a lattice step; 50 m: a long output segment), through the voxel index
+    // and by FCL alone.
     if (r == 0) {
       const Rect area = cached->layers().begin()->second->bounds();
-      for (double length : {5.0, 50.0}) {
-        Rng rng(1);
-        std::size_t n = 0, hits = 0;
-        t0 = now_s();
-        while (now_s() - t0 < 1.0)
-          for (int k = 0; k < 1000; ++k, ++n) {
-            const double z = scenario.layers_m[rng.below(scenario.layers_m.size())];
-            const Vec3 a{area.min.x + rng.uniform() * area.width(), area.min.y + rng.uniform() * area.height(), z};
-            const double angle = 2 * M_PI * rng.uniform();
-            hits += cached->collision().capsule_hits(a, {a.x + length * std::cos(angle), a.y + length * std::sin(angle), z},
-                                                     cached->clearance_m());
-          }
-        checks.push_back({{"length_m", length}, {"per_s", n / (now_s() - t0)}, {"hit_share", static_cast<double>(hits) / n}});
-      }
+      const OctreeCollision& collision = cached->collision();
+      for (auto [way, hits_fn] : {std::pair{"index+fcl", &OctreeCollision::capsule_hits}, std::pair{"fcl", &OctreeCollision::fcl_capsule_hits}})
+        for (double length : {5.0, 50.0}) {
+          Rng rng(1);
+          std::size_t n = 0, hits = 0;
+          t0 = now_s();
+          while (now_s() - t0 < 1.0)
+            for (int k = 0; k < 1000; ++k, ++n) {
+              const double z = scenario.layers_m[rng.below(scenario.layers_m.size())];
+              const Vec3 a{area.min.x + rng.uniform() * area.width(), area.min.y + rng.uniform() * area.height(), z};
+              const double angle = 2 * M_PI * rng.uniform();
+              hits += (collision.*hits_fn)(a, {a.x + length * std::cos(angle), a.y + length * std::sin(angle), z}, cached->clearance_m());
+            }
+          checks.push_back(
+              {{"check", way}, {"length_m", length}, {"per_s", n / (now_s() - t0)}, {"hit_share", static_cast<double>(hits) / n}});
+        }
     }
     t0 = now_s();
     const ScenarioPlan plan = plan_in_world(scenario, std::move(cached), {});
@@ -75,6 +79,7 @@ int run_mesh_benchmark(const std::string& file, int repeats, std::ostream& out) 
                               {"octree_nodes", nodes},
                               {"import_and_voxelize_s_median", median(build)},
                               {"reload_from_cache_s_median", median(reload)},
+                              {"world_ready_from_cache_s_median", median(ready)},
                               {"capsule_checks", checks},
                               {"missions", scenario.missions.size()},
                               {"plan_all_missions_s_median", median(plan_s)},

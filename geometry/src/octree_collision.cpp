@@ -6,16 +6,33 @@
 #include <fcl/narrowphase/collision_object.h>
 #include <octomap/OcTree.h>
 
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "hangarplan/geometry/voxel_columns.h"
+
 namespace hp {
+namespace {
+
+Vec3 lerp(Vec3 a, Vec3 b, double t) { return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)}; }
+
+}  // namespace
 
 struct OctreeCollision::Impl {
   std::shared_ptr<const octomap::OcTree> tree;
   Vec3 offset;
   std::unique_ptr<fcl::CollisionObjectd> object;  // null for an empty tree
+  std::unique_ptr<VoxelColumns> columns;
   // One capsule reused for every query (reshaped in place): building FCL objects per query costs
   // about a third of the check.
   std::shared_ptr<fcl::Capsuled> capsule = std::make_shared<fcl::Capsuled>(1.0, 1.0);
   std::unique_ptr<fcl::CollisionObjectd> drone = std::make_unique<fcl::CollisionObjectd>(capsule);
+
+  std::vector<std::pair<int, int>> undecided;  // reused by capsule_hits
+
+  bool fcl_hits(Vec3 a, Vec3 b, double radius) const;  // tree frame
 };
 
 OctreeCollision::OctreeCollision(std::shared_ptr<const octomap::OcTree> tree, Vec3 tree_offset_m)
@@ -26,32 +43,67 @@ OctreeCollision::OctreeCollision(std::shared_ptr<const octomap::OcTree> tree, Ve
     auto geometry = std::make_shared<fcl::OcTreed>(impl_->tree);
     impl_->object = std::make_unique<fcl::CollisionObjectd>(geometry);
     impl_->object->computeAABB();
+    impl_->columns = std::make_unique<VoxelColumns>(*impl_->tree);
   }
 }
 
 OctreeCollision::~OctreeCollision() = default;
 
-bool OctreeCollision::capsule_hits(Vec3 a, Vec3 b, double radius) const {
-  if (!impl_->object) return false;
-  const Eigen::Vector3d pa(a.x - impl_->offset.x, a.y - impl_->offset.y, a.z - impl_->offset.z);
-  const Eigen::Vector3d pb(b.x - impl_->offset.x, b.y - impl_->offset.y, b.z - impl_->offset.z);
+bool OctreeCollision::Impl::fcl_hits(Vec3 a, Vec3 b, double radius) const {
+  const Eigen::Vector3d pa(a.x, a.y, a.z), pb(b.x, b.y, b.z);
   const Eigen::Vector3d axis = pb - pa;
   const double length = axis.norm();
   // FCL's capsule lies along its local z axis, centred on the origin; a zero-length one is a sphere.
-  impl_->capsule->radius = radius;
-  impl_->capsule->lz = length;
-  impl_->capsule->computeLocalAABB();
+  capsule->radius = radius;
+  capsule->lz = length;
+  capsule->computeLocalAABB();
   fcl::Transform3d pose = fcl::Transform3d::Identity();
   pose.translation() = 0.5 * (pa + pb);
   if (length > 0.0) pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis / length).toRotationMatrix();
-  fcl::CollisionObjectd& drone = *impl_->drone;
-  drone.setTransform(pose);
-  drone.computeAABB();
+  drone->setTransform(pose);
+  drone->computeAABB();
   fcl::CollisionRequestd request;
   request.gjk_solver_type = fcl::GJKSolverType::GST_INDEP;  // FCL's own GJK: faster than libccd here
   fcl::CollisionResultd result;
-  fcl::collide(&drone, impl_->object.get(), request, result);
+  fcl::collide(drone.get(), object.get(), request, result);
   return result.isCollision();
+}
+
+bool OctreeCollision::fcl_capsule_hits(Vec3 a, Vec3 b, double radius) const {
+  return impl_->object && impl_->fcl_hits(a - impl_->offset, b - impl_->offset, radius);
+}
+
+bool OctreeCollision::capsule_hits(Vec3 a, Vec3 b, double radius) const {
+  if (!impl_->object) return false;
+  const Vec3 pa = a - impl_->offset, pb = b - impl_->offset;
+  const double voxel_m = impl_->tree->getResolution();
+  // The capsule is the union of the capsules around the pieces of its segment; short pieces keep
+  // each piece's bounding box tight around a slanted segment.
+  const int pieces = std::max(1, static_cast<int>(std::ceil(distance(pa, pb) / std::max(2.0 * radius, 4.0 * voxel_m))));
+  auto point = [&](int k) { return k == pieces ? pb : lerp(pa, pb, static_cast<double>(k) / pieces); };
+  // A hair over the radius, so that no contact FCL's tolerances could report lies outside the box.
+  const double grow = radius + 1e-3 * voxel_m;
+  std::vector<std::pair<int, int>>& undecided = impl_->undecided;  // runs of pieces [first, last)
+  undecided.clear();
+  for (int k = 0; k < pieces; ++k) {
+    const Vec3 p = point(k), q = point(k + 1);
+    const Vec3 lo{std::min(p.x, q.x) - grow, std::min(p.y, q.y) - grow, std::min(p.z, q.z) - grow};
+    const Vec3 hi{std::max(p.x, q.x) + grow, std::max(p.y, q.y) + grow, std::max(p.z, q.z) + grow};
+    if (!impl_->columns->any_occupied(lo, hi)) continue;  // no occupied voxel near: FCL has nothing to find
+    // A point of the segment inside an occupied voxel: the capsule around it overlaps that voxel by
+    // its whole radius, a contact FCL reports.
+    const int samples = static_cast<int>(std::ceil(distance(p, q) / (0.5 * voxel_m)));
+    for (int i = 0; i <= samples; ++i)
+      if (impl_->columns->occupied_at(lerp(p, q, samples ? static_cast<double>(i) / samples : 0.0))) return true;
+    if (!undecided.empty() && undecided.back().second == k)
+      undecided.back().second = k + 1;
+    else
+      undecided.emplace_back(k, k + 1);
+  }
+  // Near a building but not through it: FCL decides.
+  for (auto [first, last] : undecided)
+    if (impl_->fcl_hits(point(first), point(last), radius)) return true;
+  return false;
 }
 
 }  // namespace hp

@@ -3,6 +3,11 @@
 // capsule of the given radius around each flown segment; a segment is free iff FCL finds no contact
 // with an occupied voxel (unknown space counts as free, as in FCL). An empty tree is never handed
 // to FCL (its distance query crashes on one).
+//
+// capsule_hits gives FCL's answer faster: an index of the voxels FCL can report (VoxelColumns)
+// settles the pieces of the segment with no occupied voxel in reach (free) and those that pass
+// through an occupied voxel (a hit); FCL decides the rest, the pieces that pass near a building.
+// fcl_capsule_hits asks FCL alone, for the independent re-check of output legs.
 
 #include <memory>
 
@@ -24,6 +29,7 @@ class OctreeCollision {
 
   // Segment a-b in the planning frame; radius > 0. Not for concurrent use (one capsule is reused).
   bool capsule_hits(Vec3 a, Vec3 b, double radius) const;
+  bool fcl_capsule_hits(Vec3 a, Vec3 b, double radius) const;
 
  private:
   struct Impl;

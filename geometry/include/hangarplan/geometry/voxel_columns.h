@@ -1,0 +1,45 @@
+#pragma once
+// The occupied voxels of an octree as z intervals per (x, y) column, in the tree's own frame. It
+// holds exactly the leaves FCL can report a contact with: FCL descends only through nodes at or
+// over the occupancy threshold and reports only such leaves, and this index is built by the same
+// rule. So "no occupied voxel meets this box" here means FCL cannot find a contact inside the box,
+// and "this point lies in an occupied voxel" means any capsule around the point touches one.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "hangarplan/geometry/vec.h"
+
+namespace octomap {
+class OcTree;
+}
+
+namespace hp {
+
+class VoxelColumns {
+ public:
+  explicit VoxelColumns(const octomap::OcTree& tree);
+
+  // Does an occupied (closed) voxel meet the closed box [lo, hi]? Tree frame, metres.
+  bool any_occupied(Vec3 lo, Vec3 hi) const;
+  // Is the voxel that holds p occupied? (A point on a voxel face belongs to one of its two voxels.)
+  bool occupied_at(Vec3 p) const;
+
+  std::size_t intervals() const { return runs_.size(); }
+  std::size_t bytes() const { return runs_.size() * sizeof(Run) + first_run_.size() * sizeof(std::uint32_t); }
+
+  struct Run {  // voxel keys lo..hi along z, both included
+    std::uint16_t lo, hi;
+  };
+
+ private:
+  int key(double voxels) const;  // a key from a whole number of voxels off the origin, clamped to -1..65536
+
+  double resolution_m_;
+  int x0_ = 0, y0_ = 0, nx_ = 0, ny_ = 0;  // the columns cover keys x0_..x0_+nx_-1, y0_..y0_+ny_-1
+  std::vector<std::uint32_t> first_run_;    // column (x, y) holds runs first_run_[c]..first_run_[c+1]-1, sorted, disjoint
+  std::vector<Run> runs_;
+};
+
+}  // namespace hp
