@@ -19,6 +19,7 @@ add_library(hp_app
   mesh_world.cpp
   plan_pipeline.cpp
   grid_setup.cpp
+  huge_page_heap.cpp
   json_view.cpp
   plan_command.cpp
   plan_json.cpp

@@ -10,11 +10,13 @@
 #include "input_error.h"
 #include "demo_command.h"
 #include "export/export_command.h"
+#include "huge_page_heap.h"
 #include "plan_command.h"
 #include "progress_bar.h"
 #include "validate_command.h"
 
 int main(int argc, char** argv) {
+  hp::restart_with_huge_page_heap(argv);
   CLI::App app{"hangarplan: spatiotemporal route planning for drone hangar networks"};
   app.require_subcommand(1);
   hp::PlanCommandOptions plan_options;

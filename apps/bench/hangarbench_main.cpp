@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "atomic_file.h"
+#include "huge_page_heap.h"
 #include "plan_pipeline.h"
 #include "hangarplan/planning/hangar_graph.h"
 #include "hangarplan/planning/leg_path.h"
@@ -153,6 +154,7 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  hp::restart_with_huge_page_heap(argv);
   CLI::App app{"hangarbench: leg planners on one mission, against the optimum (the paper's Table 5)"};
   Options o;
   app.add_option("--scenario", o.scenario, "scenario.json")->capture_default_str();
