@@ -122,6 +122,9 @@ TEST_CASE("FCL finds a segment through a building and clears one beside it", "[v
     // A hover (zero length) beside the wall and inside the building.
     CHECK_FALSE(hit({13, 0, 20}, {13, 0, 20}));
     CHECK(hit({0, 0, 20}, {0, 0, 20}));
+    // Far longer than any city.
+    CHECK(hit({-1e6, 0, 25}, {1e6, 0, 25}));
+    CHECK_FALSE(hit({-1e6, 40, 25}, {1e6, 40, 25}));
   }
   CHECK(exact.segment_distance({-30, 0, 25}, {30, 0, 25}, 100) == 0.0);
   CHECK(exact.segment_distance({-30, 14, 25}, {30, 14, 25}, 100) == Approx(4.0));

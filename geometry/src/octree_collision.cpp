@@ -79,7 +79,9 @@ bool OctreeCollision::capsule_hits(Vec3 a, Vec3 b, double radius) const {
   const double voxel_m = impl_->tree->getResolution();
   // The capsule is the union of the capsules around the pieces of its segment; short pieces keep
   // each piece's bounding box tight around a slanted segment.
-  const int pieces = std::max(1, static_cast<int>(std::ceil(distance(pa, pb) / std::max(2.0 * radius, 4.0 * voxel_m))));
+  const double pieces_real = std::ceil(distance(pa, pb) / std::max(2.0 * radius, 4.0 * voxel_m));
+  if (!(pieces_real <= 1e5)) return impl_->fcl_hits(pa, pb, radius);  // beyond any city (or not a number): FCL alone
+  const int pieces = std::max(1, static_cast<int>(pieces_real));
   auto point = [&](int k) { return k == pieces ? pb : lerp(pa, pb, static_cast<double>(k) / pieces); };
   // A hair over the radius, so that no contact FCL's tolerances could report lies outside the box.
   const double grow = radius + 1e-3 * voxel_m;
