@@ -80,6 +80,12 @@ TEST_CASE("hangarplan demo plans the generated city, and every leg clears the tr
   CHECK(code == 0);
   CHECK_THAT(again, Catch::Contains("loaded from the cache"));
   CHECK(nlohmann::json::parse(test::read_text(dir + "/again.json")).at("missions") == plan.at("missions"));
+  // Without the restart onto a huge-page heap: the heap's layout does not change the plan.
+  const std::string small = test::run_command("HANGARPLAN_SMALL_PAGES=1 " + kCli + " plan " + dir + "/demo_city.json --cache-dir " + cache +
+                                                  " -o " + dir + "/small.json",
+                                              &code);
+  CHECK(code == 0);
+  CHECK(test::read_text(dir + "/small.json") == test::read_text(dir + "/again.json"));
 }
 
 TEST_CASE("the voxel cache reloads the same octree", "[mesh][cache]") {
