@@ -182,6 +182,7 @@ TEST_CASE("capsule checks through the voxel index give FCL's answer", "[voxels][
   const double tile_m = 3 * (city.block_m + city.street_m);
   Rng rng(11);
   int hits = 0, n = 0;
+  std::uint64_t index_fcl_queries = 0;
   for (double length : {0.0, 3.0, 12.0, 60.0, 250.0})
     for (int k = 0; k < 1500; ++k, ++n) {
       const Vec3 a{offset.x + rng.uniform() * tile_m, offset.y + rng.uniform() * tile_m, rng.uniform() * 130};
@@ -193,10 +194,15 @@ TEST_CASE("capsule checks through the voxel index give FCL's answer", "[voxels][
       const bool expected = collision.fcl_capsule_hits(a, b, radius);
       hits += expected;
       INFO("segment (" << a.x << ", " << a.y << ", " << a.z << ") - (" << b.x << ", " << b.y << ", " << b.z << "), radius " << radius);
+      const std::uint64_t before = collision.fcl_queries();
       REQUIRE(collision.capsule_hits(a, b, radius) == expected);
+      index_fcl_queries += collision.fcl_queries() - before;
     }
   CHECK(hits > n / 10);
   CHECK(hits < n * 9 / 10);
+  // FCL still decides some pieces (near a wall), but the index settles most checks.
+  CHECK(index_fcl_queries > 0);
+  CHECK(index_fcl_queries < static_cast<std::uint64_t>(n) / 3);
 }
 
 TEST_CASE("an empty octree is never handed to FCL", "[voxels][collision]") {

@@ -56,6 +56,7 @@ int run_mesh_benchmark(const std::string& file, int repeats, std::ostream& out) 
         for (double length : {5.0, 50.0}) {
           Rng rng(1);
           std::size_t n = 0, hits = 0;
+          const std::uint64_t queries = collision.fcl_queries();
           t0 = now_s();
           while (now_s() - t0 < 1.0)
             for (int k = 0; k < 1000; ++k, ++n) {
@@ -65,7 +66,8 @@ int run_mesh_benchmark(const std::string& file, int repeats, std::ostream& out) 
               hits += (collision.*hits_fn)(a, {a.x + length * std::cos(angle), a.y + length * std::sin(angle), z}, cached->clearance_m());
             }
           checks.push_back(
-              {{"check", way}, {"length_m", length}, {"per_s", n / (now_s() - t0)}, {"hit_share", static_cast<double>(hits) / n}});
+              {{"check", way}, {"length_m", length}, {"per_s", n / (now_s() - t0)}, {"hit_share", static_cast<double>(hits) / n},
+               {"fcl_queries_per_check", static_cast<double>(collision.fcl_queries() - queries) / n}});
         }
     }
     t0 = now_s();

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -31,8 +32,9 @@ struct OctreeCollision::Impl {
   std::unique_ptr<fcl::CollisionObjectd> drone = std::make_unique<fcl::CollisionObjectd>(capsule);
 
   std::vector<std::pair<int, int>> undecided;  // reused by capsule_hits
+  std::uint64_t fcl_queries = 0;
 
-  bool fcl_hits(Vec3 a, Vec3 b, double radius) const;  // tree frame
+  bool fcl_hits(Vec3 a, Vec3 b, double radius);  // tree frame
 };
 
 OctreeCollision::OctreeCollision(std::shared_ptr<const octomap::OcTree> tree, Vec3 tree_offset_m)
@@ -49,7 +51,10 @@ OctreeCollision::OctreeCollision(std::shared_ptr<const octomap::OcTree> tree, Ve
 
 OctreeCollision::~OctreeCollision() = default;
 
-bool OctreeCollision::Impl::fcl_hits(Vec3 a, Vec3 b, double radius) const {
+std::uint64_t OctreeCollision::fcl_queries() const { return impl_->fcl_queries; }
+
+bool OctreeCollision::Impl::fcl_hits(Vec3 a, Vec3 b, double radius) {
+  ++fcl_queries;
   const Eigen::Vector3d pa(a.x, a.y, a.z), pb(b.x, b.y, b.z);
   const Eigen::Vector3d axis = pb - pa;
   const double length = axis.norm();

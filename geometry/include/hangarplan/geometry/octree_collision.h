@@ -9,6 +9,7 @@
 // through an occupied voxel (a hit); FCL decides the rest, the pieces that pass near a building.
 // fcl_capsule_hits asks FCL alone, for the independent re-check of output legs.
 
+#include <cstdint>
 #include <memory>
 
 #include "hangarplan/geometry/vec.h"
@@ -30,6 +31,8 @@ class OctreeCollision {
   // Segment a-b in the planning frame; radius > 0. Not for concurrent use (one capsule is reused).
   bool capsule_hits(Vec3 a, Vec3 b, double radius) const;
   bool fcl_capsule_hits(Vec3 a, Vec3 b, double radius) const;
+
+  std::uint64_t fcl_queries() const;  // FCL collision queries so far, by both checks
 
  private:
   struct Impl;
