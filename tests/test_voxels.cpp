@@ -173,10 +173,15 @@ TEST_CASE("the voxel index holds exactly the voxels FCL can touch", "[voxels][co
 }
 
 TEST_CASE("capsule checks through the voxel index give FCL's answer", "[voxels][collision]") {
+  // 0.7 m: voxel faces that are not whole numbers, as FCL's halved boxes and the index's keys compute them.
+  const double resolution_m = GENERATE(1.0, 0.7);
+  INFO("resolution " << resolution_m);
   CityConfig city;
   city.blocks = 3;
   const TriangleMesh m = generate_city(city);
-  const auto tree = build_octree(voxelize(m, VoxelizeConfig{}));
+  VoxelizeConfig config;
+  config.resolution_m = resolution_m;
+  const auto tree = build_octree(voxelize(m, config));
   const Vec3 offset{-40.0, 25.0, 0.0};  // a tree frame that is not the planning frame
   const OctreeCollision collision(tree, offset);
   const double tile_m = 3 * (city.block_m + city.street_m);
