@@ -20,6 +20,7 @@ add_executable(hp_tests
   test_cli_plan.cpp
   test_cli_mesh.cpp
   test_mesh_import.cpp
+  test_mesh_layer_space.cpp
   test_voxels.cpp
   support/geometry_reference.cpp
   support/mesh_files.cpp
