@@ -184,9 +184,9 @@ MeshPlanWorld::MeshPlanWorld(const Scenario& s, const MeshWorldOptions& options)
   const Rect area = padded_xy(bounds, std::max(2.0 * m.lattice_m, 2.0 * clearance_m_ + r), m.lattice_m);
   for (int h : s.layers_m)
     spaces_.push_back(std::make_unique<MeshLayerSpace>(
-        rasterize_layer(*tree_, tree_offset_, area, r, h - clearance_m_, h + clearance_m_, clearance_m_), h, m.lattice_m));
+        rasterize_layer(collision_->voxels(), tree_offset_, area, r, h - clearance_m_, h + clearance_m_, clearance_m_), h, m.lattice_m));
   // For the priority's building share: footprints of anything over 2 m.
-  footprint_ = std::make_unique<MeshLayerSpace>(rasterize_layer(*tree_, tree_offset_, area, r, 2.0, 1e6, clearance_m_), 0.0, m.lattice_m);
+  footprint_ = std::make_unique<MeshLayerSpace>(rasterize_layer(collision_->voxels(), tree_offset_, area, r, 2.0, 1e6, clearance_m_), 0.0, m.lattice_m);
   timings_.layers_s = seconds_since(t0);
 
   place_hangars(s);

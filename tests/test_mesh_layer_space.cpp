@@ -7,6 +7,7 @@
 #include "hangarplan/geometry/layer_raster.h"
 #include "hangarplan/geometry/octree_collision.h"
 #include "hangarplan/geometry/rng.h"
+#include "hangarplan/geometry/voxel_columns.h"
 #include "hangarplan/geometry/voxelizer.h"
 #include "hangarplan/planning/mesh_layer_space.h"
 
@@ -23,7 +24,7 @@ TEST_CASE("a layer raster marks the cells over voxels in the layer's band and gr
   const Vec3 offset{100.0, -50.0, 0.0};  // planning frame = tree frame + offset
   const Rect area{{60.0, -90.0}, {140.0, -10.0}};
   const double z_lo = 28.5, z_hi = 31.5, clearance_m = 1.5;
-  const LayerRaster r = rasterize_layer(*tree, offset, area, 1.0, z_lo, z_hi, clearance_m);
+  const LayerRaster r = rasterize_layer(VoxelColumns(*tree), offset, area, 1.0, z_lo, z_hi, clearance_m);
   REQUIRE(r.occupied.cols() == 80);
   REQUIRE(r.occupied.rows() == 80);
   CHECK(r.grow_cells == 2);
@@ -71,7 +72,7 @@ TEST_CASE("a segment the mesh layer space calls free is free for FCL", "[mesh][r
   Rng rng(5);
   for (int h : {30, 60, 90, 120}) {
     INFO("layer " << h);
-    const MeshLayerSpace space(rasterize_layer(*tree, offset, area, 1.0, h - clearance_m, h + clearance_m, clearance_m), h, 5.0);
+    const MeshLayerSpace space(rasterize_layer(collision.voxels(), offset, area, 1.0, h - clearance_m, h + clearance_m, clearance_m), h, 5.0);
     int free = 0, fcl_free = 0;
     for (int k = 0; k < 2000; ++k) {
       const Vec2 a{area.min.x + rng.uniform() * area.width(), area.min.y + rng.uniform() * area.height()};

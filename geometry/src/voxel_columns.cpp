@@ -10,7 +10,6 @@ namespace hp {
 namespace {
 
 constexpr int kKeyCount = 1 << 16;  // octomap's keys: 16 bits per axis, 0 at -32768 voxels
-constexpr int kKeyOrigin = kKeyCount / 2;
 
 // The tree walked column block by column block (x and y halved at each depth, z kept whole), so
 // each column's runs come out in z order in one pass. An entry is a node at the current depth or

@@ -6,10 +6,7 @@
 
 #include "hangarplan/geometry/cell_mask.h"
 #include "hangarplan/geometry/vec.h"
-
-namespace octomap {
-class OcTree;
-}
+#include "hangarplan/geometry/voxel_columns.h"
 
 namespace hp {
 
@@ -23,9 +20,9 @@ struct LayerRaster {
   GridPoint to_units(Vec2 p) const;
 };
 
-// bounds: the planning-frame rectangle to cover; the octree's frame is the planning frame minus
-// tree_offset_m. grow_cells = floor(clearance_m / cell) + 1.
-LayerRaster rasterize_layer(const octomap::OcTree& tree, Vec3 tree_offset_m, const Rect& bounds, double cell_m,
-                            double z_lo, double z_hi, double clearance_m);
+// bounds: the planning-frame rectangle to cover; the voxels' (the octree's) frame is the planning
+// frame minus tree_offset_m. grow_cells = floor(clearance_m / cell) + 1.
+LayerRaster rasterize_layer(const VoxelColumns& voxels, Vec3 tree_offset_m, const Rect& bounds, double cell_m, double z_lo,
+                            double z_hi, double clearance_m);
 
 }  // namespace hp

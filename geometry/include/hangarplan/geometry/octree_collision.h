@@ -20,6 +20,8 @@ class OcTree;
 
 namespace hp {
 
+class VoxelColumns;
+
 class OctreeCollision {
  public:
   // tree_offset_m: the octree's frame is the planning frame minus this offset.
@@ -33,6 +35,7 @@ class OctreeCollision {
   bool fcl_capsule_hits(Vec3 a, Vec3 b, double radius) const;
 
   std::uint64_t fcl_queries() const;  // FCL collision queries so far, by both checks
+  const VoxelColumns& voxels() const;  // the index of the voxels FCL can touch (also what the layer rasters are made of)
 
  private:
   struct Impl;

@@ -5,6 +5,7 @@
 // rule. So "no occupied voxel meets this box" here means FCL cannot find a contact inside the box,
 // and "this point lies in an occupied voxel" means any capsule around the point touches one.
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -26,6 +27,12 @@ class VoxelColumns {
   // Is the voxel that holds p occupied? (A point on a voxel face belongs to one of its two voxels.)
   bool occupied_at(Vec3 p) const;
 
+  // f(lo, hi) with the footprint (tree frame, metres) of every column that holds an occupied voxel
+  // meeting the closed band z_lo..z_hi, row by row.
+  template <class F>
+  void for_each_column_meeting(double z_lo, double z_hi, F&& f) const;
+
+  double resolution_m() const { return resolution_m_; }
   std::size_t intervals() const { return runs_.size(); }
   std::size_t bytes() const { return runs_.size() * sizeof(Run) + first_run_.size() * sizeof(std::uint32_t); }
 
@@ -34,6 +41,7 @@ class VoxelColumns {
   };
 
  private:
+  static constexpr int kKeyOrigin = 1 << 15;  // octomap's key of the voxel at the origin
   int key(double voxels) const;  // a key from a whole number of voxels off the origin, clamped to -1..65536
 
   double resolution_m_;
@@ -41,5 +49,20 @@ class VoxelColumns {
   std::vector<std::uint32_t> first_run_;    // column (x, y) holds runs first_run_[c]..first_run_[c+1]-1, sorted, disjoint
   std::vector<Run> runs_;
 };
+
+template <class F>
+void VoxelColumns::for_each_column_meeting(double z_lo, double z_hi, F&& f) const {
+  const int za = key(std::ceil(z_lo / resolution_m_) - 1.0), zb = key(std::floor(z_hi / resolution_m_));
+  for (int y = 0; y < ny_; ++y)
+    for (int x = 0; x < nx_; ++x) {
+      const std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
+      for (std::uint32_t r = first_run_[c], e = first_run_[c + 1]; r < e && runs_[r].lo <= zb; ++r)
+        if (runs_[r].hi >= za) {
+          const double x0 = (x + x0_ - kKeyOrigin) * resolution_m_, y0 = (y + y0_ - kKeyOrigin) * resolution_m_;
+          f(Vec2{x0, y0}, Vec2{x0 + resolution_m_, y0 + resolution_m_});
+          break;
+        }
+    }
+}
 
 }  // namespace hp
