@@ -41,7 +41,11 @@ OctreeCollision::OctreeCollision(std::shared_ptr<const octomap::OcTree> tree, Ve
     : impl_(std::make_unique<Impl>()) {
   impl_->tree = std::move(tree);
   impl_->offset = tree_offset_m;
-  impl_->columns = std::make_unique<VoxelColumns>(impl_->tree ? *impl_->tree : octomap::OcTree(1.0));
+  // (Not a ?: between the tree and an empty one: that would copy the tree.)
+  if (impl_->tree)
+    impl_->columns = std::make_unique<VoxelColumns>(*impl_->tree);
+  else
+    impl_->columns = std::make_unique<VoxelColumns>(octomap::OcTree(1.0));
   if (impl_->tree && impl_->tree->getRoot()) {
     auto geometry = std::make_shared<fcl::OcTreed>(impl_->tree);
     impl_->object = std::make_unique<fcl::CollisionObjectd>(geometry);
