@@ -25,7 +25,7 @@ struct OctreeCollision::Impl {
   std::shared_ptr<const octomap::OcTree> tree;
   Vec3 offset;
   std::unique_ptr<fcl::CollisionObjectd> object;  // null for an empty tree
-  std::unique_ptr<VoxelColumns> columns;
+  VoxelColumns columns;
   // One capsule reused for every query (reshaped in place): building FCL objects per query costs
   // about a third of the check.
   std::shared_ptr<fcl::Capsuled> capsule = std::make_shared<fcl::Capsuled>(1.0, 1.0);
@@ -41,11 +41,7 @@ OctreeCollision::OctreeCollision(std::shared_ptr<const octomap::OcTree> tree, Ve
     : impl_(std::make_unique<Impl>()) {
   impl_->tree = std::move(tree);
   impl_->offset = tree_offset_m;
-  // (Not a ?: between the tree and an empty one: that would copy the tree.)
-  if (impl_->tree)
-    impl_->columns = std::make_unique<VoxelColumns>(*impl_->tree);
-  else
-    impl_->columns = std::make_unique<VoxelColumns>(octomap::OcTree(1.0));
+  if (impl_->tree) impl_->columns = VoxelColumns(*impl_->tree);
   if (impl_->tree && impl_->tree->getRoot()) {
     auto geometry = std::make_shared<fcl::OcTreed>(impl_->tree);
     impl_->object = std::make_unique<fcl::CollisionObjectd>(geometry);
@@ -53,7 +49,7 @@ OctreeCollision::OctreeCollision(std::shared_ptr<const octomap::OcTree> tree, Ve
   }
 }
 
-const VoxelColumns& OctreeCollision::voxels() const { return *impl_->columns; }
+const VoxelColumns& OctreeCollision::voxels() const { return impl_->columns; }
 
 OctreeCollision::~OctreeCollision() = default;
 
@@ -102,12 +98,12 @@ bool OctreeCollision::capsule_hits(Vec3 a, Vec3 b, double radius) const {
     const Vec3 p = point(k), q = point(k + 1);
     const Vec3 lo{std::min(p.x, q.x) - grow, std::min(p.y, q.y) - grow, std::min(p.z, q.z) - grow};
     const Vec3 hi{std::max(p.x, q.x) + grow, std::max(p.y, q.y) + grow, std::max(p.z, q.z) + grow};
-    if (!impl_->columns->any_occupied(lo, hi)) continue;  // no occupied voxel near: FCL has nothing to find
+    if (!impl_->columns.any_occupied(lo, hi)) continue;  // no occupied voxel near: FCL has nothing to find
     // A point of the segment inside an occupied voxel: the capsule around it overlaps that voxel by
     // its whole radius, a contact FCL reports.
     const int samples = static_cast<int>(std::ceil(distance(p, q) / (0.5 * voxel_m)));
     for (int i = 0; i <= samples; ++i)
-      if (impl_->columns->occupied_at(lerp(p, q, samples ? static_cast<double>(i) / samples : 0.0))) return true;
+      if (impl_->columns.occupied_at(lerp(p, q, samples ? static_cast<double>(i) / samples : 0.0))) return true;
     if (!undecided.empty() && undecided.back().second == k)
       undecided.back().second = k + 1;
     else

@@ -48,7 +48,7 @@ struct ColumnWalk {
     std::vector<Entry>& next = level[depth + 1];
     for (unsigned quadrant = 0; quadrant < 4; ++quadrant) {  // octomap's child index: bit 0 x, bit 1 y, bit 2 z
       next.clear();
-      for (const Entry& e : level[depth]) {
+      for (const Entry& e : set) {
         if (!e.node || !tree.nodeHasChildren(e.node)) {
           next.push_back({nullptr, e.z, e.size});
           continue;
@@ -68,7 +68,6 @@ struct ColumnWalk {
 }  // namespace
 
 VoxelColumns::VoxelColumns(const octomap::OcTree& tree) : resolution_m_(tree.getResolution()) {
-  first_run_.assign(1, 0);
   const octomap::OcTreeNode* root = tree.getRoot();
   if (!root || root->getLogOdds() < tree.getOccupancyThresLog()) return;
   std::vector<Run> morton_runs;  // in the walk's order
@@ -102,20 +101,16 @@ int VoxelColumns::key(double voxels) const {
 }
 
 bool VoxelColumns::any_occupied(Vec3 lo, Vec3 hi) const {
-  // Voxel k spans [k, k + 1] resolutions: it meets [lo, hi] iff k + 1 >= lo and k <= hi.
-  auto lowest = [&](double m) { return key(std::ceil(m / resolution_m_) - 1.0); };
-  auto highest = [&](double m) { return key(std::floor(m / resolution_m_)); };
-  const int xa = std::max(lowest(lo.x), x0_) - x0_, xb = std::min(highest(hi.x), x0_ + nx_ - 1) - x0_;
-  const int ya = std::max(lowest(lo.y), y0_) - y0_, yb = std::min(highest(hi.y), y0_ + ny_ - 1) - y0_;
-  const int za = std::max(lowest(lo.z), 0), zb = std::min(highest(hi.z), kKeyCount - 1);
+  const int xa = std::max(lowest_key(lo.x), x0_) - x0_, xb = std::min(highest_key(hi.x), x0_ + nx_ - 1) - x0_;
+  const int ya = std::max(lowest_key(lo.y), y0_) - y0_, yb = std::min(highest_key(hi.y), y0_ + ny_ - 1) - y0_;
+  const int za = std::max(lowest_key(lo.z), 0), zb = std::min(highest_key(hi.z), kKeyCount - 1);
   if (xa > xb || ya > yb || za > zb) return false;
   for (int y = ya; y <= yb; ++y) {
     const std::size_t row = static_cast<std::size_t>(y) * nx_;
     const std::uint32_t end = first_run_[row + xb + 1];
     if (first_run_[row + xa] == end) continue;  // no runs at all in this stretch of the row
     for (int x = xa; x <= xb; ++x)
-      for (std::uint32_t r = first_run_[row + x], e = first_run_[row + x + 1]; r < e && runs_[r].lo <= zb; ++r)
-        if (runs_[r].hi >= za) return true;
+      if (column_meets(row + x, za, zb)) return true;
   }
   return false;
 }
@@ -123,11 +118,7 @@ bool VoxelColumns::any_occupied(Vec3 lo, Vec3 hi) const {
 bool VoxelColumns::occupied_at(Vec3 p) const {
   const int x = key(std::floor(p.x / resolution_m_)) - x0_, y = key(std::floor(p.y / resolution_m_)) - y0_,
             z = key(std::floor(p.z / resolution_m_));
-  if (x < 0 || y < 0 || x >= nx_ || y >= ny_) return false;
-  const std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
-  for (std::uint32_t r = first_run_[c], e = first_run_[c + 1]; r < e && runs_[r].lo <= z; ++r)
-    if (runs_[r].hi >= z) return true;
-  return false;
+  return x >= 0 && y >= 0 && x < nx_ && y < ny_ && column_meets(static_cast<std::size_t>(y) * nx_ + x, z, z);
 }
 
 }  // namespace hp

@@ -20,6 +20,7 @@ namespace hp {
 
 class VoxelColumns {
  public:
+  VoxelColumns() = default;  // no occupied voxel
   explicit VoxelColumns(const octomap::OcTree& tree);
 
   // Does an occupied (closed) voxel meet the closed box [lo, hi]? Tree frame, metres.
@@ -32,7 +33,6 @@ class VoxelColumns {
   template <class F>
   void for_each_column_meeting(double z_lo, double z_hi, F&& f) const;
 
-  double resolution_m() const { return resolution_m_; }
   std::size_t intervals() const { return runs_.size(); }
   std::size_t bytes() const { return runs_.size() * sizeof(Run) + first_run_.size() * sizeof(std::uint32_t); }
 
@@ -43,26 +43,31 @@ class VoxelColumns {
  private:
   static constexpr int kKeyOrigin = 1 << 15;  // octomap's key of the voxel at the origin
   int key(double voxels) const;  // a key from a whole number of voxels off the origin, clamped to -1..65536
+  // Voxel k spans [k, k + 1] resolutions: the keys of the closed voxels that meet [lo, hi] along an axis.
+  int lowest_key(double lo_m) const { return key(std::ceil(lo_m / resolution_m_) - 1.0); }
+  int highest_key(double hi_m) const { return key(std::floor(hi_m / resolution_m_)); }
+  // Does column c (row-major index) hold an occupied voxel with a z key in za..zb?
+  bool column_meets(std::size_t c, int za, int zb) const {
+    for (std::uint32_t r = first_run_[c], e = first_run_[c + 1]; r < e && runs_[r].lo <= zb; ++r)
+      if (runs_[r].hi >= za) return true;
+    return false;
+  }
 
-  double resolution_m_;
+  double resolution_m_ = 1.0;
   int x0_ = 0, y0_ = 0, nx_ = 0, ny_ = 0;  // the columns cover keys x0_..x0_+nx_-1, y0_..y0_+ny_-1
-  std::vector<std::uint32_t> first_run_;    // column (x, y) holds runs first_run_[c]..first_run_[c+1]-1, sorted, disjoint
+  std::vector<std::uint32_t> first_run_{0};  // column (x, y) holds runs first_run_[c]..first_run_[c+1]-1, sorted, disjoint
   std::vector<Run> runs_;
 };
 
 template <class F>
 void VoxelColumns::for_each_column_meeting(double z_lo, double z_hi, F&& f) const {
-  const int za = key(std::ceil(z_lo / resolution_m_) - 1.0), zb = key(std::floor(z_hi / resolution_m_));
+  const int za = lowest_key(z_lo), zb = highest_key(z_hi);
   for (int y = 0; y < ny_; ++y)
-    for (int x = 0; x < nx_; ++x) {
-      const std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
-      for (std::uint32_t r = first_run_[c], e = first_run_[c + 1]; r < e && runs_[r].lo <= zb; ++r)
-        if (runs_[r].hi >= za) {
-          const double x0 = (x + x0_ - kKeyOrigin) * resolution_m_, y0 = (y + y0_ - kKeyOrigin) * resolution_m_;
-          f(Vec2{x0, y0}, Vec2{x0 + resolution_m_, y0 + resolution_m_});
-          break;
-        }
-    }
+    for (int x = 0; x < nx_; ++x)
+      if (column_meets(static_cast<std::size_t>(y) * nx_ + x, za, zb)) {
+        const double x0 = (x + x0_ - kKeyOrigin) * resolution_m_, y0 = (y + y0_ - kKeyOrigin) * resolution_m_;
+        f(Vec2{x0, y0}, Vec2{x0 + resolution_m_, y0 + resolution_m_});
+      }
 }
 
 }  // namespace hp
