@@ -5,8 +5,8 @@
 namespace hp {
 namespace {
 
-nlohmann::ordered_json verified_json(const LegCheck& c) {
-  nlohmann::ordered_json v = {{"collision_free", c.collision_free}, {"within_range", true}, {"checker", c.checker}};
+nlohmann::ordered_json verified_json(const LegCheck& c, bool within_range) {
+  nlohmann::ordered_json v = {{"collision_free", c.collision_free}, {"within_range", within_range}, {"checker", c.checker}};
   if (c.min_clearance_m) v["min_clearance_m"] = *c.min_clearance_m;
   return v;
 }
@@ -18,7 +18,8 @@ nlohmann::ordered_json leg_json(const PlannedLeg& leg, const std::vector<Hangar>
           {"to", hangars[leg.to].id},
           {"length_m", leg.length_m},
           {"planner", leg.planner},
-          {"verified", verified_json(leg.check)},
+          {"stopped_by", stop_reason_name(leg.stopped_by)},
+          {"verified", verified_json(leg.check, leg.within_range)},
           {"waypoints_m", points}};
 }
 

@@ -91,12 +91,14 @@ ScenarioPlan plan_in_world(const Scenario& scenario, std::unique_ptr<PlanWorld> 
     MissionResult& r = result.missions[k];
     r.outcome = planner.plan({m.id, ends.start, ends.goal, layer_of[k]});
     if (!r.outcome.plan) continue;
-    for (const PlannedLeg& leg : r.outcome.plan->legs)
-      if (!leg.check.collision_free || polyline_length(leg.waypoints_m) > config.max_leg_m) {
+    for (PlannedLeg& leg : r.outcome.plan->legs) {
+      leg.within_range = polyline_length(leg.waypoints_m) <= config.max_leg_m;
+      if (!leg.check.collision_free || !leg.within_range) {
         r.outcome.failure = "mission " + m.id + ": internal error, a planned leg fails its re-check";
         r.outcome.plan.reset();
         break;
       }
+    }
     if (!r.outcome.plan) continue;
     Schedule schedule = schedule_mission(leg_lengths_m(*r.outcome.plan), m.release_s, result.energy, result.strategy);
     if (!schedule.feasible()) {

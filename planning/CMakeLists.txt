@@ -11,6 +11,7 @@ add_library(hp_planning
   src/planner_registry.cpp
   src/rrt.cpp
   src/search_tree.cpp
+  src/termination.cpp
   src/leg_path.cpp
   src/mesh_layer_space.cpp
   src/mission_planner.cpp

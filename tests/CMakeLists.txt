@@ -17,6 +17,7 @@ add_executable(hp_tests
   test_planners.cpp
   test_scenario.cpp
   test_search_tree.cpp
+  test_same_plans.cpp
   test_cli_plan.cpp
   test_cli_mesh.cpp
   test_mesh_import.cpp
@@ -26,6 +27,7 @@ add_executable(hp_tests
   support/mesh_files.cpp
   support/brute_force_grid.cpp
   support/plan_check.cpp
+  support/city_data.cpp
 )
 target_include_directories(hp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(assimp 5.2 REQUIRED)
@@ -37,4 +39,5 @@ target_compile_definitions(hp_tests PRIVATE
   HANGARPLAN_CLI="$<TARGET_FILE:hangarplan>"
   HANGARPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(hp_tests hangarplan)
-catch_discover_tests(hp_tests)
+# A test that needs the city data and does not find it prints this line: ctest counts it as skipped.
+catch_discover_tests(hp_tests PROPERTIES SKIP_REGULAR_EXPRESSION "HANGARPLAN-SKIP:")

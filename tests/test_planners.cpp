@@ -127,7 +127,7 @@ TEST_CASE("optimal scales to a 500 x 500 grid", "[optimal]") {
   const Vec2 a = centre(0, 0), b = centre(249, 249);
   const LegSolution s = p.solve({a, b, 0}, Termination(100000000, 600.0));
   REQUIRE(s.solved);
-  CHECK_FALSE(s.stopped_by_time);
+  CHECK(s.stopped_by == StopReason::completed);
   CHECK(path_free(w, s.path));
   CHECK(s.length_m >= distance(a, b));
   CHECK(s.length_m <= p.lattice_path({a, b, 0}, Termination(100000000), true).length_m);
@@ -237,4 +237,29 @@ TEST_CASE("legs whose climbs alone exceed the range are dropped before fine plan
   REQUIRE(o.plan);
   CHECK(o.plan->hangar_sequence == std::vector<int>{0, 2, 1});
   CHECK(o.plan->replans == 0);
+}
+
+TEST_CASE("every planner honours the termination rule and says what stopped it", "[planners][termination]") {
+  // A wall across the west half of the map: no planner gets round it in its first few iterations.
+  std::initializer_list<Cell> wall{{5, 0}, {5, 1}, {5, 2}, {5, 3}, {5, 4}};
+  const GridWorld w = world_of(11, 11, wall);
+  const GridLayerSpace space(w, 30);
+  const PlannerParams params;
+  for (const std::string& name : planner_names()) {
+    INFO(name);
+    const auto planner = make_planner(name, space, params);
+    const LegQuery query{centre(0, 1), centre(10, 1), 5};
+    const LegSolution by_iterations = planner->solve(query, Termination(3, 600.0));
+    CHECK(by_iterations.stopped_by == StopReason::iterations);
+    CHECK(by_iterations.iterations <= 3);
+    planner->clear();
+    const LegSolution by_clock = planner->solve(query, Termination(100000000, 0.0));
+    CHECK(by_clock.stopped_by == StopReason::clock);
+    planner->clear();
+    const GridWorld open = world_of(11, 11, {});
+    const GridLayerSpace open_space(open, 30);
+    const LegSolution done = make_planner(name, open_space, params)->solve(query, Termination(200000, 600.0));
+    CHECK(done.solved);
+    CHECK(done.stopped_by == StopReason::completed);
+  }
 }

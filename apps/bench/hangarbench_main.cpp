@@ -93,8 +93,9 @@ int run(const Options& o) {
   seed_ompl(static_cast<std::uint32_t>(o.seed));
 
   std::map<std::string, std::vector<MissionRun>> results;
-  auto run_one = [&](const std::string& name, const PlannerMaker& make) {
-    results[name] = run_planner(space, legs, make, o.runs, o.seed, o.iterations, 60.0, [&](int r) {
+  // Our planners stop on their iteration budget (the clock, 60 s, is a safety net); OMPL's on the clock.
+  auto run_one = [&](const std::string& name, const PlannerMaker& make, double time_cap_s = 60.0) {
+    results[name] = run_planner(space, legs, make, o.runs, o.seed, o.iterations, time_cap_s, [&](int r) {
       std::cerr << "\r" << name << ": run " << r << "/" << o.runs << std::flush;
     });
     std::cerr << "\n";
@@ -106,7 +107,7 @@ int run(const Options& o) {
         if (!results.count("irrt")) run_one("irrt", [&](const LayerSpace& s) { return make_planner("irrt", s, params); });
         ompl_budget = summarise("irrt", results["irrt"], range_m, optimum_m).median_leg_time_s;
       }
-      run_one(name, [&](const LayerSpace& s) { return make_ompl_planner(name, s, ompl_budget); });
+      run_one(name, [&](const LayerSpace& s) { return make_ompl_planner(name, s); }, ompl_budget);
     } else if (!results.count(name)) {
       run_one(name, [&](const LayerSpace& s) { return make_planner(name, s, params); });
     }

@@ -48,12 +48,11 @@ class ExactMotionValidator final : public ob::MotionValidator {
 
 class OmplPlanner final : public LocalPlanner {
  public:
-  OmplPlanner(std::string name, const LayerSpace& space, double budget_s)
-      : name_(std::move(name)), space_(space), budget_s_(budget_s) {}
+  OmplPlanner(std::string name, const LayerSpace& space) : name_(std::move(name)), space_(space) {}
   std::string_view name() const override { return name_; }
   void clear() override {}
 
-  LegSolution solve(const LegQuery& query, const Termination&) override {
+  LegSolution solve(const LegQuery& query, const Termination& termination) override {
     const Corridor corridor = make_corridor(space_, query.start, query.goal, 2);
     auto state_space = std::make_shared<ob::RealVectorStateSpace>(2);
     ob::RealVectorBounds bounds(2);
@@ -84,8 +83,18 @@ class OmplPlanner final : public LocalPlanner {
     planner->setProblemDefinition(pdef);
     planner->setup();
 
+    // Our termination rule as OMPL's condition: OMPL evaluates it once per planner iteration. Its
+    // budgets are fractions of a millisecond, so the clock is read on every evaluation.
     LegSolution out;
-    const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(budget_s_));
+    std::size_t evaluations = 0;
+    const ob::PlannerTerminationCondition ptc([&] {
+      if (evaluations++ >= termination.max_iterations()) out.stopped_by = StopReason::iterations;
+      else if (termination.out_of_time()) out.stopped_by = StopReason::clock;
+      else return false;
+      return true;
+    });
+    const ob::PlannerStatus status = planner->solve(ptc);
+    out.iterations = evaluations;
     if (status != ob::PlannerStatus::EXACT_SOLUTION) return out;
     const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
     for (std::size_t k = 0; k < path->getStateCount(); ++k) out.path.push_back(to_vec(path->getState(k)));
@@ -93,7 +102,10 @@ class OmplPlanner final : public LocalPlanner {
     out.path.front() = query.start;
     out.path.back() = query.goal;
     for (std::size_t k = 1; k < out.path.size(); ++k)
-      if (!space_.segment_free(out.path[k - 1], out.path[k])) return LegSolution{};
+      if (!space_.segment_free(out.path[k - 1], out.path[k])) {
+        out.path.clear();
+        return out;
+      }
     out.solved = true;
     out.paths_found = 1;
     out.length_m = polyline_length(out.path);
@@ -103,7 +115,6 @@ class OmplPlanner final : public LocalPlanner {
  private:
   std::string name_;
   const LayerSpace& space_;
-  double budget_s_;
 };
 
 }  // namespace
@@ -112,8 +123,8 @@ bool is_ompl_planner(const std::string& name) {
   return name == "ompl-rrt" || name == "ompl-rrtstar" || name == "ompl-informed-rrtstar" || name == "ompl-bitstar";
 }
 
-std::unique_ptr<LocalPlanner> make_ompl_planner(const std::string& name, const LayerSpace& space, double budget_s) {
-  return std::make_unique<OmplPlanner>(name, space, budget_s);
+std::unique_ptr<LocalPlanner> make_ompl_planner(const std::string& name, const LayerSpace& space) {
+  return std::make_unique<OmplPlanner>(name, space);
 }
 
 void seed_ompl(std::uint32_t seed) {

@@ -66,7 +66,7 @@ LegSolution Irrt::solve(const LegQuery& query, const Termination& termination) {
   std::vector<LatticeIndex> node_index{LatticeIndex{}};  // per node; unused for an off-lattice root
   std::size_t it = 0;
   for (; best.paths_found < params_.paths; ++it) {
-    if (termination.should_stop(it, best.stopped_by_time)) break;
+    if (termination.should_stop(it, best.stopped_by)) break;
     const Vec2 q_rand = rng.uniform() < p_goal
                             ? query.goal
                             : lattice.point({static_cast<int>(rng.between(corridor.lo.i, corridor.hi.i)),

@@ -42,7 +42,7 @@ const MissionPlanner::CachedLeg& MissionPlanner::leg(int layer_m, int from, int 
     leg.waypoints_m = leg_waypoints(solution.path, a.position_m.z, b.position_m.z, space.altitude_m());
     leg.length_m = polyline_length(leg.waypoints_m);
     leg.iterations = solution.iterations;
-    leg.stopped_by_time = solution.stopped_by_time;
+    leg.stopped_by = solution.stopped_by;
     if (config_.check_leg) leg.check = config_.check_leg(leg.waypoints_m);
     cached.leg = std::move(leg);
   }

@@ -74,11 +74,11 @@ LegSolution OptimalPlanner::lattice_path(const LegQuery& query, const Terminatio
     if (closed[u]) continue;
     closed[u] = 1;
     if (u == goal) break;
-    if (termination.out_of_iterations(++expansions) || ((expansions & 1023) == 0 && termination.out_of_time())) {
-      out.stopped_by_time = termination.out_of_time();
+    if (termination.should_stop(expansions, out.stopped_by)) {
       out.iterations = expansions;
       return out;
     }
+    ++expansions;
     if (joins_goal[u]) relax(u, goal);
     const LatticeIndex k{static_cast<int>(u % (lattice.nx + 1)), static_cast<int>(u / (lattice.nx + 1))};
     for (LatticeIndex d : kDirections) {
@@ -210,11 +210,11 @@ LegSolution OptimalPlanner::solve(const LegQuery& query, const Termination& term
     if (closed[u]) continue;
     closed[u] = 1;
     if (u == 1) break;
-    if (termination.out_of_iterations(++expansions) || ((expansions & 255) == 0 && termination.out_of_time())) {
+    if (termination.should_stop(expansions, bound.stopped_by)) {
       bound.iterations = expansions;  // fall back to the feasible (taut lattice) path
-      bound.stopped_by_time = termination.out_of_time();
       return bound;
     }
+    ++expansions;
     // Successors v must satisfy g(u) + |uv| + |vg| <= upper: the ellipse with foci u and the goal.
     relax(u, 1);
     for_each_in_ellipse(lattice, nodes[u], query.goal, upper - g[u], [&](LatticeIndex k) {

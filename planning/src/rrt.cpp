@@ -31,7 +31,7 @@ LegSolution Rrt::solve(const LegQuery& query, const Termination& termination) {
 
   std::size_t it = 0;
   for (; best.paths_found < params_.paths; ++it) {
-    if (termination.should_stop(it, best.stopped_by_time)) break;
+    if (termination.should_stop(it, best.stopped_by)) break;
     const Vec2 q_rand = rng.uniform() < params_.goal_bias
                             ? query.goal
                             : Vec2{corridor.rect.min.x + rng.uniform() * corridor.rect.width(),

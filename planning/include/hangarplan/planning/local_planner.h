@@ -27,7 +27,7 @@ struct LegSolution {
   double length_m = 0.0;   // horizontal length of path
   std::size_t iterations = 0;
   int paths_found = 0;
-  bool stopped_by_time = false;
+  StopReason stopped_by = StopReason::completed;  // its own rule, or the limit that ended it
 };
 
 class LocalPlanner {

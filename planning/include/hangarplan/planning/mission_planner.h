@@ -43,8 +43,9 @@ struct PlannedLeg {
   std::vector<Vec3> waypoints_m;  // take-off, the horizontal path at the layer, landing
   double length_m = 0.0;          // 3-D length of waypoints_m
   std::size_t iterations = 0;
-  bool stopped_by_time = false;
+  StopReason stopped_by = StopReason::completed;  // its own rule, or the limit that ended it
   LegCheck check;
+  bool within_range = false;  // set by the pipeline's re-check of the length against the range
 };
 
 struct MissionPlan {
