@@ -4,9 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "atomic_file.h"
+#include "hangarplan/geometry/atomic_file.h"
 #include "hangarplan/geometry/city_generator.h"
-#include "input_error.h"
+#include "hangarplan/geometry/errors.h"
 
 namespace hp {
 
@@ -30,23 +30,23 @@ std::string demo_scenario_json(const std::string& mesh_file, std::uint64_t seed)
   return s.dump(1) + "\n";
 }
 
-int run_demo_command(DemoOptions options, std::ostream& out, std::ostream& err) {
+int run_demo_command(DemoOptions options, TerminalDiagnostics& diagnostics, std::ostream& out, std::ostream& err) {
   std::error_code ec;
   std::filesystem::create_directories(options.dir, ec);
-  if (ec) throw InputError(options.dir, "", "cannot create the demo folder: " + ec.message());
+  if (ec) throw OutputError(options.dir, "cannot create the demo folder: " + ec.message());
   CityConfig city;
   city.seed = options.seed;
   const std::string mesh = options.dir + "/demo_city.stl";
   const std::string tmp = mesh + ".tmp";
-  if (!write_binary_stl(generate_city(city), tmp)) throw InputError(mesh, "", "cannot write the demo city");
+  if (!write_binary_stl(generate_city(city), tmp)) throw OutputError(mesh, "cannot write the demo city");
   std::filesystem::rename(tmp, mesh, ec);
-  if (ec) throw InputError(mesh, "", "cannot write the demo city: " + ec.message());
+  if (ec) throw OutputError(mesh, "cannot write the demo city: " + ec.message());
   const std::string scenario = options.dir + "/demo_city.json";
   write_file_atomically(scenario, demo_scenario_json("demo_city.stl", options.seed));
   out << "demo city: " << mesh << ", scenario: " << scenario << "\n";
   options.plan.scenario = scenario;
   if (options.plan.output.empty()) options.plan.output = options.dir + "/plan.json";
-  return run_plan_command(options.plan, out, err);
+  return run_plan_command(options.plan, diagnostics, out, err);
 }
 
 }  // namespace hp

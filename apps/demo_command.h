@@ -17,7 +17,7 @@ struct DemoOptions {
   PlanCommandOptions plan;   // scenario and output are filled in
 };
 
-int run_demo_command(DemoOptions options, std::ostream& out, std::ostream& err);
+int run_demo_command(DemoOptions options, TerminalDiagnostics& diagnostics, std::ostream& out, std::ostream& err);
 
 // The demo scenario for a city mesh file name (relative to the scenario).
 std::string demo_scenario_json(const std::string& mesh_file, std::uint64_t seed);

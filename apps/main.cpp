@@ -1,18 +1,20 @@
 // hangarplan: plans drone routes through a network of charging hangars.
-// Exit codes: 0 planned, 1 infeasible (some mission cannot be planned), 2 bad input or usage,
-// 3 internal error.
+// Exit codes (README: "Errors"): 0 planned, 1 infeasible (some mission cannot be planned), 2 bad
+// input or usage, 3 internal error, 4 an output file could not be written. Only here are the
+// libraries' typed errors turned into them.
 
 #include <cstdio>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
-#include "input_error.h"
+#include "charge_command.h"
 #include "demo_command.h"
-#include "export/export_command.h"
+#include "export_command.h"
+#include "hangarplan/geometry/errors.h"
 #include "huge_page_heap.h"
 #include "plan_command.h"
-#include "progress_bar.h"
+#include "terminal_diagnostics.h"
 #include "validate_command.h"
 
 int main(int argc, char** argv) {
@@ -23,9 +25,9 @@ int main(int argc, char** argv) {
   CLI::App* plan = app.add_subcommand("plan", "Plan every mission of a scenario");
   plan->add_option("scenario", plan_options.scenario, "scenario.json")->required();
   plan->add_option("-o,--output", plan_options.output, "write plan.json here");
-  plan->add_option("--seed", plan_options.seed, "random seed (overrides the scenario's)");
-  plan->add_option("--strategy", plan_options.strategy, "charging strategy: CC100, DCC, MCC100, DMCC or <cc|mcc>+<full|dynamic>");
-  plan->add_option("--planner", plan_options.planner, "local planner: irrt, irrt-paper, rrt, rrtstar or optimal");
+  plan->add_option("--seed", plan_options.overrides.seed, "random seed (overrides the scenario's)");
+  plan->add_option("--strategy", plan_options.overrides.strategy, "charging strategy: CC100, DCC, MCC100, DMCC or <cc|mcc>+<full|dynamic>");
+  plan->add_option("--planner", plan_options.overrides.planner, "local planner: irrt, irrt-paper, rrt, rrtstar or optimal");
   plan->add_flag("--compare-strategies", plan_options.compare_strategies, "print Table 6 (all four strategies) per mission");
   plan->add_option("--cache-dir", plan_options.cache_dir, "voxel cache folder for mesh worlds (default ~/.cache/hangarplan)");
   plan->add_option("--max-memory", plan_options.max_memory_gib, "GiB: refuse voxel grids estimated above this")->capture_default_str();
@@ -41,7 +43,7 @@ int main(int argc, char** argv) {
   CLI::App* demo = app.add_subcommand("demo", "Generate a city, write it as a mesh scenario and plan it (no outside data)");
   demo->add_option("--dir", demo_options.dir, "folder for demo_city.stl, demo_city.json and plan.json")->capture_default_str();
   demo->add_option("--seed", demo_options.seed, "seed of the city and the plan")->capture_default_str();
-  demo->add_option("--planner", demo_options.plan.planner, "local planner");
+  demo->add_option("--planner", demo_options.plan.overrides.planner, "local planner");
   demo->add_option("--cache-dir", demo_options.plan.cache_dir, "voxel cache folder");
 
   hp::ValidateOptions validate_options;
@@ -64,18 +66,21 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
-    hp::StderrProgressBar bar;
-    plan_options.progress = &bar;
-    if (*plan) return hp::run_plan_command(plan_options, std::cout, std::cerr);
+    hp::TerminalDiagnostics diagnostics;
+    if (*plan) return hp::run_plan_command(plan_options, diagnostics, std::cout, std::cerr);
     if (*charge) return hp::run_charge_command(charge_options, std::cout);
-    demo_options.plan.progress = &bar;
-    if (*demo) return hp::run_demo_command(demo_options, std::cout, std::cerr);
+    if (*demo) return hp::run_demo_command(demo_options, diagnostics, std::cout, std::cerr);
     if (*exporter) return hp::run_export_command(export_options, std::cout);
-    validate_options.progress = &bar;
-    if (*validate) return hp::run_validate_command(validate_options, std::cout, std::cerr);
+    if (*validate) return hp::run_validate_command(validate_options, diagnostics, std::cout, std::cerr);
   } catch (const hp::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
+  } catch (const hp::InfeasibleError& e) {
+    std::cerr << "infeasible: " << e.what() << "\n";
+    return 1;
+  } catch (const hp::OutputError& e) {
+    std::cerr << "error: cannot write the output: " << e.what() << "\n";
+    return 4;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << "\n";
     return 3;

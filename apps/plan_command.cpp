@@ -2,20 +2,45 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
+#include <cstdio>
 
-#include "atomic_file.h"
-#include "charge_table.h"
-#include "plan_pipeline.h"
-#include "hangarplan/charging/strategy.h"
-#include "input_error.h"
-#include "plan_json.h"
+#include "charge_command.h"
+#include "hangarplan/charging/strategy_comparison.h"
+#include "hangarplan/data/plan_writer.h"
+#include "hangarplan/geometry/atomic_file.h"
+#include "hangarplan/geometry/errors.h"
+#include "hangarplan/geometry/voxel_cache.h"
+#include "hangarplan/planning/grid_plan_world.h"
+#include "hangarplan/planning/mesh_plan_world.h"
+#include "hangarplan/planning/pipeline.h"
 #include "table.h"
 
 namespace hp {
 namespace {
 
-std::string route_table(const ScenarioPlan& plan) {
+// One line for the terminal: what the world is and how it was built.
+std::string world_summary(const World& world, const TerminalDiagnostics& d) {
+  if (const auto* g = dynamic_cast<const GridPlanWorld*>(&world)) {
+    const GridWorld& w = g->grid();
+    return "grid world: " + std::to_string(w.rows()) + " x " + std::to_string(w.cols()) + " cells of " +
+           std::to_string(static_cast<long long>(std::llround(w.cell_m()))) + " m, " + std::to_string(w.buildings().count_blocked()) +
+           " buildings";
+  }
+  const auto& m = dynamic_cast<const MeshPlanWorld&>(world);
+  const ImportReport& r = m.imported().report;
+  const bool cached = m.stats().from_cache;
+  char buffer[512];
+  std::snprintf(buffer, sizeof buffer,
+                "mesh world: %zu file(s), %zu triangles (%zu degenerate and %zu non-triangle faces dropped), %.0f x %.0f x %.0f m; "
+                "octree of %zu nodes at %.2f m, %s in %.2f s; import %.2f s, layers %.2f s",
+                r.files.size(), r.triangles, r.dropped_degenerate, r.dropped_non_triangle, r.bounds.max.x - r.bounds.min.x,
+                r.bounds.max.y - r.bounds.min.y, r.bounds.max.z - r.bounds.min.z, m.stats().octree_nodes, m.config().mesh.resolution_m,
+                cached ? "loaded from the cache" : "voxelized", d.seconds(cached ? "voxel cache load" : "voxelize"), d.seconds("import"),
+                d.seconds("layers"));
+  return buffer;
+}
+
+std::string route_table(const MissionsPlan& plan) {
   Table table({"mission", "layer", "stops", "coarse km", "fine km", "longest leg km", "re-plans", "flight min",
                "charge min", "total min"});
   for (const MissionResult& r : plan.missions) {
@@ -34,14 +59,15 @@ std::string route_table(const ScenarioPlan& plan) {
 }
 
 // Table 4 of the paper: the coarse path's characteristics, the priority and the layer.
-std::string priority_table(const Scenario& s, const ScenarioPlan& plan) {
+std::string priority_table(const Scenario& s, const ScenarioPlan& result) {
   Table table({"mission", "coarse km", "L", "C", "T", "P", "layer"});
-  for (std::size_t k = 0; k < plan.missions.size(); ++k) {
-    const MissionResult& r = plan.missions[k];
+  const auto& hangars = result.world().hangars();
+  for (std::size_t k = 0; k < result.plan.missions.size(); ++k) {
+    const MissionResult& r = result.plan.missions[k];
     if (!r.priority || !r.coarse_sequence) continue;
     double coarse = 0.0;
     for (std::size_t i = 1; i < r.coarse_sequence->size(); ++i)
-      coarse += distance(plan.world->hangars()[(*r.coarse_sequence)[i - 1]].xy(), plan.world->hangars()[(*r.coarse_sequence)[i]].xy());
+      coarse += distance(hangars[(*r.coarse_sequence)[i - 1]].xy(), hangars[(*r.coarse_sequence)[i]].xy());
     const std::string layer = r.outcome.plan ? std::to_string(r.outcome.plan->layer_m) + " m" : "-";
     table.add_row({s.missions[k].id, fixed(coarse / 1000.0, 2), fixed(r.priority->L, 4), fixed(r.priority->C, 4),
                    fixed(r.priority->T, 4), fixed(r.priority->P, 4), layer + (r.layer_pinned ? " (pinned)" : "")});
@@ -51,20 +77,21 @@ std::string priority_table(const Scenario& s, const ScenarioPlan& plan) {
 
 }  // namespace
 
-int run_plan_command(const PlanCommandOptions& options, std::ostream& out, std::ostream& err) {
+int run_plan_command(const PlanCommandOptions& options, TerminalDiagnostics& diagnostics, std::ostream& out, std::ostream& err) {
   const auto t0 = std::chrono::steady_clock::now();
-  const Scenario scenario = load_scenario(options.scenario);
-  PlanOptions plan_options{options.seed, options.strategy, options.planner, {}};
-  plan_options.mesh.cache_dir = options.cache_dir.value_or(default_cache_dir());
-  plan_options.mesh.progress = options.progress;
+  Scenario scenario = load_scenario(options.scenario);
+  apply_overrides(scenario, options.overrides);
   if (!(options.max_memory_gib > 0.0)) throw InputError("--max-memory", "", "expected a positive size in GiB");
-  plan_options.mesh.max_memory_bytes = static_cast<std::uint64_t>(options.max_memory_gib * (1 << 30));
-  const ScenarioPlan plan = plan_scenario(scenario, plan_options);
+  WorldBuildOptions build;
+  build.cache_dir = options.cache_dir.value_or(default_voxel_cache_dir());
+  build.max_memory_bytes = static_cast<std::uint64_t>(options.max_memory_gib * (1 << 30));
+  const ScenarioPlan result = plan_scenario(scenario, build, diagnostics);
+  const MissionsPlan& plan = result.plan;
   const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  const auto& hangars = plan.world->hangars();
+  const auto& hangars = result.world().hangars();
 
-  out << plan.world->summary() << "\n\n";
-  out << "Priorities and layers (Table 4):\n" << priority_table(scenario, plan) << "\n";
+  out << world_summary(result.world(), diagnostics) << "\n\n";
+  out << "Priorities and layers (Table 4):\n" << priority_table(scenario, result) << "\n";
   out << "Routes (charging strategy " << plan.strategy.name << "):\n" << route_table(plan);
   for (const MissionResult& r : plan.missions) {
     if (!r.outcome.plan) continue;
@@ -76,10 +103,10 @@ int run_plan_command(const PlanCommandOptions& options, std::ostream& out, std::
     for (const MissionResult& r : plan.missions) {
       if (!r.outcome.plan) continue;
       out << "\nCharging strategies for mission " << r.outcome.plan->id << " (Table 6):\n"
-          << comparison_markdown(compare_strategies(leg_lengths_m(*r.outcome.plan), plan.energy,
-                                                    scenario.charging.preset, scenario.charging.dynamic));
+          << comparison_markdown(compare_strategies(leg_lengths_m(*r.outcome.plan), plan.energy, scenario.charging.preset,
+                                                    scenario.charging.dynamic));
     }
-  out << "\n" << plan.missions.size() << " missions, " << hangars.size() << " hangars, seed " << plan.seed << ", "
+  out << "\n" << plan.missions.size() << " missions, " << hangars.size() << " hangars, seed " << scenario.seed << ", "
       << fixed(elapsed_ms, 1) << " ms\n";
 
   if (!plan.all_planned()) {
@@ -89,29 +116,9 @@ int run_plan_command(const PlanCommandOptions& options, std::ostream& out, std::
     return 1;
   }
   if (!options.output.empty()) {
-    write_file_atomically(options.output, plan_to_json(scenario, plan).dump(1) + "\n");
+    write_file_atomically(options.output, plan_json(plan_document(scenario, result)));
     out << "wrote " << options.output << "\n";
   }
-  return 0;
-}
-
-int run_charge_command(const ChargeCommandOptions& options, std::ostream& out) {
-  if (options.legs_km.empty()) throw InputError("--legs-km", "", "expected at least one leg length");
-  for (double d : options.legs_km)
-    if (!(d > 0.0) || !std::isfinite(d)) throw InputError("--legs-km", "", "leg lengths must be positive numbers");
-  if (!is_charging_preset(options.preset)) throw InputError("--preset", options.preset, "expected paper or physical");
-  if (!(options.range_km > 0.0)) throw InputError("--range-km", "", "expected a positive range");
-  if (!(options.reserve_soc >= 0.0 && options.reserve_soc < 1.0)) throw InputError("--reserve-soc", "", "expected a value in [0, 1)");
-  std::vector<double> legs_m;
-  for (double d : options.legs_km) legs_m.push_back(d * 1000.0);
-  const EnergyModel energy{options.range_km * 1000.0, 10.0, options.reserve_soc, 1.0};
-  const StrategyComparison c = compare_strategies(legs_m, energy, options.preset, SocPolicy::dynamic());
-  out << comparison_markdown(c);
-  for (const Schedule& s : c.schedules)
-    if (!s.feasible()) {
-      out << s.strategy << ": " << s.failure << "\n";
-      return 1;
-    }
   return 0;
 }
 

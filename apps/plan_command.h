@@ -1,38 +1,26 @@
 #pragma once
-// The CLI's commands, callable in-process (the tests do).
+// hangarplan plan: every mission of a scenario, as tables on the terminal and plan.json.
 
 #include <cstdint>
 #include <optional>
 #include <ostream>
 #include <string>
-#include <vector>
 
-#include "hangarplan/geometry/progress.h"
+#include "hangarplan/data/scenario_reader.h"
+#include "terminal_diagnostics.h"
 
 namespace hp {
 
 struct PlanCommandOptions {
   std::string scenario;
   std::string output;  // empty: print the tables only
-  std::optional<std::uint64_t> seed;
-  std::optional<std::string> strategy;
-  std::optional<std::string> planner;
+  ScenarioOverrides overrides;
   bool compare_strategies = false;
-  std::optional<std::string> cache_dir;  // mesh worlds: the voxel cache (default: default_cache_dir())
+  std::optional<std::string> cache_dir;  // mesh worlds: the voxel cache (default: default_voxel_cache_dir())
   double max_memory_gib = 8.0;           // mesh worlds: refuse voxel grids estimated above this
-  Progress* progress = nullptr;
 };
 
 // Returns the exit code: 0 every mission planned, 1 some mission infeasible (nothing is written).
-int run_plan_command(const PlanCommandOptions& options, std::ostream& out, std::ostream& err);
-
-struct ChargeCommandOptions {
-  std::vector<double> legs_km;
-  std::string preset = "paper";
-  double range_km = 24.0;
-  double reserve_soc = 0.0;
-};
-
-int run_charge_command(const ChargeCommandOptions& options, std::ostream& out);
+int run_plan_command(const PlanCommandOptions& options, TerminalDiagnostics& diagnostics, std::ostream& out, std::ostream& err);
 
 }  // namespace hp

@@ -9,7 +9,7 @@
 #include <ostream>
 #include <string>
 
-#include "hangarplan/geometry/progress.h"
+#include "hangarplan/geometry/diagnostics.h"
 
 namespace hp {
 
@@ -18,11 +18,10 @@ struct ValidateOptions {
   double cell_m = 20.0;
   std::string json;  // report file; empty: print only
   std::optional<std::string> cache_dir;
-  Progress* progress = nullptr;
 };
 
 // 0: validated (whether or not routes collide: that is the finding), 1: no grid route could be
-// planned, 2 (by exception): bad input.
-int run_validate_command(const ValidateOptions& options, std::ostream& out, std::ostream& err);
+// planned; errors by exception.
+int run_validate_command(const ValidateOptions& options, Diagnostics& diagnostics, std::ostream& out, std::ostream& err);
 
 }  // namespace hp

@@ -3,6 +3,7 @@ add_library(hp_charging
   src/charge_profile.cpp
   src/soc_policy.cpp
   src/strategy.cpp
+  src/strategy_comparison.cpp
   src/timeline.cpp
 )
 target_include_directories(hp_charging PUBLIC include)

@@ -4,7 +4,10 @@ find_package(fcl REQUIRED)
 find_package(CGAL REQUIRED)
 
 add_library(hp_geometry
+  src/atomic_file.cpp
   src/cell_mask.cpp
+  src/diagnostics.cpp
+  src/grid_abstraction.cpp
   src/city_generator.cpp
   src/grid_world.cpp
   src/grid_generator.cpp
@@ -13,6 +16,7 @@ add_library(hp_geometry
   src/mesh_import.cpp
   src/octree_collision.cpp
   src/triangle_mesh.cpp
+  src/voxel_cache.cpp
   src/voxel_columns.cpp
   src/voxelizer.cpp
 )

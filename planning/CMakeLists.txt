@@ -1,20 +1,27 @@
+# The planners, the World interface, its grid and mesh worlds, hangar placement and the pipeline.
+# The scenario and result types they work on live here too; data/ only reads and writes them.
 add_library(hp_planning
   src/altitude_assignment.cpp
+  src/corridor.cpp
   src/goal_connection.cpp
   src/grid_layer_space.cpp
+  src/grid_plan_world.cpp
+  src/grid_validation.cpp
   src/hangar_graph.cpp
   src/hangar_layout.cpp
-  src/corridor.cpp
+  src/hangar_placement.cpp
   src/irrt.cpp
+  src/leg_path.cpp
+  src/mesh_layer_space.cpp
+  src/mesh_plan_world.cpp
+  src/mission_planner.cpp
   src/optimal_planner.cpp
   src/path_shortcut.cpp
+  src/pipeline.cpp
   src/planner_registry.cpp
   src/rrt.cpp
   src/search_tree.cpp
   src/termination.cpp
-  src/leg_path.cpp
-  src/mesh_layer_space.cpp
-  src/mission_planner.cpp
 )
 target_include_directories(hp_planning PUBLIC include)
-target_link_libraries(hp_planning PUBLIC hp_geometry)
+target_link_libraries(hp_planning PUBLIC hp_geometry hp_exact hp_charging)

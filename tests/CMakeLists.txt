@@ -34,7 +34,7 @@ find_package(assimp 5.2 REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 target_include_directories(hp_tests PRIVATE ${GeographicLib_INCLUDE_DIRS})
-target_link_libraries(hp_tests PRIVATE hp_app assimp::assimp ${GeographicLib_LIBRARIES} Catch2::Catch2WithMain)
+target_link_libraries(hp_tests PRIVATE hp_commands assimp::assimp ${GeographicLib_LIBRARIES} Catch2::Catch2WithMain)
 target_compile_definitions(hp_tests PRIVATE
   HANGARPLAN_CLI="$<TARGET_FILE:hangarplan>"
   HANGARPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -146,7 +146,7 @@ TEST_CASE("every planner's path is collision-free and no shorter than the optimu
     const double best = optimum(w, centre(a.row, a.col), centre(b.row, b.col));
     for (const std::string& name : planner_names()) {
       INFO(name << " round " << round);
-      auto planner = make_planner(name, space, params);
+      auto planner = make_planner(*parse_planner(name), space, params);
       const LegSolution s = planner->solve({centre(a.row, a.col), centre(b.row, b.col), 7}, Termination(50000));
       if (!s.solved) continue;  // allowed for the continuous baselines; reported, not hidden
       CHECK(path_free(w, s.path));
@@ -164,8 +164,8 @@ TEST_CASE("every planner reproduces its path from the same seed", "[planners][de
   const GridLayerSpace space(w, 30);
   for (const std::string& name : planner_names()) {
     INFO(name);
-    const LegSolution a = make_planner(name, space, {})->solve({centre(0, 0), centre(14, 14), 5}, Termination(50000));
-    const LegSolution b = make_planner(name, space, {})->solve({centre(0, 0), centre(14, 14), 5}, Termination(50000));
+    const LegSolution a = make_planner(*parse_planner(name), space, {})->solve({centre(0, 0), centre(14, 14), 5}, Termination(50000));
+    const LegSolution b = make_planner(*parse_planner(name), space, {})->solve({centre(0, 0), centre(14, 14), 5}, Termination(50000));
     CHECK(a.solved == b.solved);
     CHECK(a.path == b.path);
   }
@@ -188,7 +188,7 @@ TEST_CASE("the mission planner never returns a leg over the range", "[mission][p
       MissionPlannerConfig config;
       config.max_leg_m = range;
       config.leg_iterations = 20000;
-      MissionPlanner planner(graph, {{30, &space}}, [&](const LayerSpace& s) { return make_planner(name, s, {}); }, config);
+      MissionPlanner planner(graph, {{30, &space}}, [&](const LayerSpace& s) { return make_planner(*parse_planner(name), s, {}); }, config);
       const MissionOutcome o = planner.plan({"m", 0, static_cast<int>(hangars.size()) - 1, 30});
       if (!o.plan) {
         CHECK_THAT(o.failure, Catch::Contains("mission m"));
@@ -211,7 +211,7 @@ TEST_CASE("a leg over the range makes the mission planner take another chain", "
   const HangarGraph graph(hangars, 8500.0);
   MissionPlannerConfig config;
   config.max_leg_m = 8300.0;
-  MissionPlanner planner(graph, {{30, &space}}, [](const LayerSpace& s) { return make_planner("optimal", s, {}); }, config);
+  MissionPlanner planner(graph, {{30, &space}}, [](const LayerSpace& s) { return make_planner(PlannerKind::optimal, s, {}); }, config);
   const MissionOutcome o = planner.plan({"m", 0, 1, 30});
   REQUIRE(o.plan);
   CHECK(o.plan->hangar_sequence == std::vector<int>{0, 2, 1});
@@ -219,7 +219,7 @@ TEST_CASE("a leg over the range makes the mission planner take another chain", "
   for (const PlannedLeg& leg : o.plan->legs) CHECK(leg.length_m <= 8300.0);
   // With nothing in between, the failure names the mission, the leg and why.
   const HangarGraph two({hangars[0], hangars[1]}, 8500.0);
-  MissionPlanner alone(two, {{30, &space}}, [](const LayerSpace& s) { return make_planner("optimal", s, {}); }, config);
+  MissionPlanner alone(two, {{30, &space}}, [](const LayerSpace& s) { return make_planner(PlannerKind::optimal, s, {}); }, config);
   const MissionOutcome f = alone.plan({"m", 0, 1, 30});
   REQUIRE_FALSE(f.plan);
   CHECK_THAT(f.failure, Catch::Contains("mission m") && Catch::Contains("A->B") && Catch::Contains("> range 8300 m"));
@@ -232,7 +232,7 @@ TEST_CASE("legs whose climbs alone exceed the range are dropped before fine plan
   const HangarGraph graph(hangars, 8500.0);
   MissionPlannerConfig config;
   config.max_leg_m = 8100.0;  // 8 km + 240 m of climbs does not fit; 4.1 km + 240 m does
-  MissionPlanner planner(graph, {{120, &space}}, [](const LayerSpace& s) { return make_planner("optimal", s, {}); }, config);
+  MissionPlanner planner(graph, {{120, &space}}, [](const LayerSpace& s) { return make_planner(PlannerKind::optimal, s, {}); }, config);
   const MissionOutcome o = planner.plan({"m", 0, 1, 120});
   REQUIRE(o.plan);
   CHECK(o.plan->hangar_sequence == std::vector<int>{0, 2, 1});
@@ -247,7 +247,7 @@ TEST_CASE("every planner honours the termination rule and says what stopped it",
   const PlannerParams params;
   for (const std::string& name : planner_names()) {
     INFO(name);
-    const auto planner = make_planner(name, space, params);
+    const auto planner = make_planner(*parse_planner(name), space, params);
     const LegQuery query{centre(0, 1), centre(10, 1), 5};
     const LegSolution by_iterations = planner->solve(query, Termination(3, 600.0));
     CHECK(by_iterations.stopped_by == StopReason::iterations);
@@ -258,7 +258,7 @@ TEST_CASE("every planner honours the termination rule and says what stopped it",
     planner->clear();
     const GridWorld open = world_of(11, 11, {});
     const GridLayerSpace open_space(open, 30);
-    const LegSolution done = make_planner(name, open_space, params)->solve(query, Termination(200000, 600.0));
+    const LegSolution done = make_planner(*parse_planner(name), open_space, params)->solve(query, Termination(200000, 600.0));
     CHECK(done.solved);
     CHECK(done.stopped_by == StopReason::completed);
   }

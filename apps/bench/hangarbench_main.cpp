@@ -8,14 +8,18 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "atomic_file.h"
-#include "huge_page_heap.h"
-#include "plan_pipeline.h"
+#include <unistd.h>
+
+#include "hangarplan/data/scenario_reader.h"
+#include "hangarplan/geometry/atomic_file.h"
+#include "hangarplan/geometry/errors.h"
+#include "hangarplan/geometry/voxel_cache.h"
 #include "hangarplan/planning/hangar_graph.h"
 #include "hangarplan/planning/leg_path.h"
 #include "hangarplan/planning/optimal_planner.h"
+#include "hangarplan/planning/pipeline.h"
 #include "hangarplan/planning/planner_registry.h"
-#include "input_error.h"
+#include "huge_page_heap.h"
 #include "mesh_benchmark.h"
 #include "ompl_planner.h"
 #include "planner_benchmark.h"
@@ -56,9 +60,10 @@ nlohmann::ordered_json summary_json(const PlannerSummary& s) {
 
 int run(const Options& o) {
   const Scenario scenario = load_scenario(o.scenario);
-  MeshWorldOptions mesh_options;
-  mesh_options.cache_dir = default_cache_dir();
-  const std::unique_ptr<PlanWorld> world = make_world(scenario, mesh_options);
+  WorldBuildOptions build;
+  build.cache_dir = default_voxel_cache_dir();
+  const BuiltWorld built = build_world(scenario, build, silent_diagnostics());
+  const World& world = *built.world;
   std::size_t mission = scenario.missions.size();
   for (std::size_t k = 0; k < scenario.missions.size(); ++k)
     if (scenario.missions[k].id == o.mission) mission = k;
@@ -66,16 +71,16 @@ int run(const Options& o) {
   if (std::find(scenario.layers_m.begin(), scenario.layers_m.end(), o.layer_m) == scenario.layers_m.end())
     throw InputError(o.scenario, "--layer", "not one of the scenario's layers");
   for (const std::string& p : o.planners)
-    if (!is_planner_name(p) && !is_ompl_planner(p)) throw InputError("--planners", p, "unknown planner");
+    if (!parse_planner(p) && !is_ompl_planner(p)) throw InputError("--planners", p, "unknown planner");
 
-  const LayerSpace& space = *world->layers().at(o.layer_m);
-  const HangarGraph graph(world->hangars(), scenario.drone.charge_range_m());
-  const auto sequence = hangar_astar(graph, world->mission_ends()[mission].start, world->mission_ends()[mission].goal);
-  if (!sequence) throw InputError(o.scenario, "--mission", "the mission has no hangar chain within the charge range");
+  const LayerSpace& space = *world.layers().at(o.layer_m);
+  const HangarGraph graph(world.hangars(), scenario.drone.charge_range_m());
+  const auto sequence = hangar_astar(graph, built.mission_ends[mission].start, built.mission_ends[mission].goal);
+  if (!sequence) throw InfeasibleError("mission " + o.mission + " of " + o.scenario + " has no hangar chain within the charge range");
   std::vector<BenchLeg> legs;
   for (std::size_t k = 0; k + 1 < sequence->size(); ++k) {
-    const Hangar& a = world->hangars()[(*sequence)[k]];
-    const Hangar& b = world->hangars()[(*sequence)[k + 1]];
+    const Hangar& a = world.hangars()[(*sequence)[k]];
+    const Hangar& b = world.hangars()[(*sequence)[k + 1]];
     legs.push_back({a.id, b.id, a.xy(), b.xy(), a.position_m.z, b.position_m.z});
   }
 
@@ -88,28 +93,31 @@ int run(const Options& o) {
     optimum_legs.push_back(polyline_length(leg_waypoints(s.path, leg.start_z_m, leg.goal_z_m, o.layer_m)));
     optimum_m += optimum_legs.back();
   }
-  const double range_m = scenario.drone.range_m();
+  // A leg longer than this is a failed leg, as in the plan (the range less any reserve).
+  const double range_m = scenario.drone.range_m() * (1.0 - scenario.charging.reserve_soc);
   const PlannerParams params = scenario.planner.params;
   seed_ompl(static_cast<std::uint32_t>(o.seed));
 
   std::map<std::string, std::vector<MissionRun>> results;
   // Our planners stop on their iteration budget (the clock, 60 s, is a safety net); OMPL's on the clock.
+  // Progress is one updating line on a terminal, and nothing in a log.
+  const bool terminal = ::isatty(2) != 0;
   auto run_one = [&](const std::string& name, const PlannerMaker& make, double time_cap_s = 60.0) {
-    results[name] = run_planner(space, legs, make, o.runs, o.seed, o.iterations, time_cap_s, [&](int r) {
-      std::cerr << "\r" << name << ": run " << r << "/" << o.runs << std::flush;
+    results[name] = run_planner(space, legs, make, o.runs, o.seed, o.iterations, time_cap_s, range_m, [&](int r) {
+      if (terminal) std::cerr << "\r" << name << ": run " << r << "/" << o.runs << std::flush;
     });
-    std::cerr << "\n";
+    if (terminal) std::cerr << "\r\033[K" << std::flush;
   };
   double ompl_budget = o.ompl_time_s;
   for (const std::string& name : o.planners) {
     if (is_ompl_planner(name)) {
       if (ompl_budget <= 0.0) {
-        if (!results.count("irrt")) run_one("irrt", [&](const LayerSpace& s) { return make_planner("irrt", s, params); });
+        if (!results.count("irrt")) run_one("irrt", [&](const LayerSpace& s) { return make_planner(PlannerKind::irrt, s, params); });
         ompl_budget = summarise("irrt", results["irrt"], range_m, optimum_m).median_leg_time_s;
       }
       run_one(name, [&](const LayerSpace& s) { return make_ompl_planner(name, s); }, ompl_budget);
     } else if (!results.count(name)) {
-      run_one(name, [&](const LayerSpace& s) { return make_planner(name, s, params); });
+      run_one(name, [&](const LayerSpace& s) { return make_planner(*parse_planner(name), s, params); });
     }
   }
 
@@ -179,6 +187,12 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
+  } catch (const InfeasibleError& e) {
+    std::cerr << "infeasible: " << e.what() << "\n";
+    return 1;
+  } catch (const OutputError& e) {
+    std::cerr << "error: cannot write the output: " << e.what() << "\n";
+    return 4;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << "\n";
     return 3;

@@ -7,9 +7,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "hangarplan/data/scenario_reader.h"
+#include "hangarplan/geometry/errors.h"
 #include "hangarplan/geometry/rng.h"
-#include "input_error.h"
-#include "plan_pipeline.h"
+#include "hangarplan/planning/mesh_plan_world.h"
+#include "hangarplan/planning/pipeline.h"
 #include "planner_benchmark.h"
 
 namespace hp {
@@ -23,28 +25,44 @@ double peak_rss_mb() {
   return usage.ru_maxrss / 1024.0;
 }
 
+// The stages' times of one world build: up to the octree (import, then voxelizing or the cache load).
+class StageTimes final : public Diagnostics {
+ public:
+  void timing(std::string_view stage, double seconds) override {
+    if (stage != "layers") up_to_octree_s_ += seconds;
+  }
+  double up_to_octree_s() const { return up_to_octree_s_; }
+
+ private:
+  double up_to_octree_s_ = 0.0;
+};
+
 }  // namespace
 
 int run_mesh_benchmark(const std::string& file, int repeats, std::ostream& out) {
   const Scenario scenario = load_scenario(file);
-  if (!scenario.is_mesh()) throw InputError(file, "world.kind", "--mesh-timings needs a mesh scenario");
+  if (!scenario.mesh()) throw InputError(file, "world.kind", "--mesh-timings needs a mesh scenario");
   const std::string cache = (std::filesystem::temp_directory_path() / "hangarplan-bench-cache").string();
   std::vector<double> build, reload, ready, plan_s;
   nlohmann::ordered_json checks = nlohmann::ordered_json::array();
   std::size_t triangles = 0, nodes = 0;
   for (int r = 0; r < repeats; ++r) {
     std::filesystem::remove_all(cache);
-    MeshWorldOptions options;
+    WorldBuildOptions options;
     options.cache_dir = cache;
+    // Import and voxelize (a cold cache), then the same from the cache; up to the octree, then ready to plan.
+    StageTimes fresh_times, cached_times;
     double t0 = now_s();
-    auto fresh = std::make_unique<MeshPlanWorld>(scenario, options);
-    build.push_back(fresh->timings().import_s + fresh->timings().voxelize_s);
-    triangles = fresh->imported().report.triangles;
-    nodes = fresh->timings().octree_nodes;
+    const BuiltWorld fresh_world = build_world(scenario, options, fresh_times);
+    const auto& fresh = dynamic_cast<const MeshPlanWorld&>(*fresh_world.world);
+    triangles = fresh.imported().report.triangles;
+    nodes = fresh.stats().octree_nodes;
     t0 = now_s();
-    auto cached = std::make_unique<MeshPlanWorld>(scenario, options);
+    BuiltWorld cached_world = build_world(scenario, options, cached_times);
     ready.push_back(now_s() - t0);
-    reload.push_back(cached->timings().import_s + cached->timings().voxelize_s);
+    build.push_back(fresh_times.up_to_octree_s());
+    reload.push_back(cached_times.up_to_octree_s());
+    const auto* cached = dynamic_cast<const MeshPlanWorld*>(cached_world.world.get());
 
     // Capsule checks: random segments of a fixed length at the layers, over the scene, for about a
     // second per length (5 m: a lattice step; 50 m: a long output segment), through the voxel index
@@ -71,13 +89,13 @@ int run_mesh_benchmark(const std::string& file, int repeats, std::ostream& out) 
         }
     }
     t0 = now_s();
-    const ScenarioPlan plan = plan_in_world(scenario, std::move(cached), {});
+    const MissionsPlan plan = plan_missions(scenario, *cached, cached_world.mission_ends);
     plan_s.push_back(now_s() - t0);
   }
   nlohmann::ordered_json j = {{"scenario", file},
                               {"repeats", repeats},
                               {"triangles", triangles},
-                              {"resolution_m", scenario.mesh->resolution_m},
+                              {"resolution_m", scenario.mesh()->resolution_m},
                               {"octree_nodes", nodes},
                               {"import_and_voxelize_s_median", median(build)},
                               {"reload_from_cache_s_median", median(reload)},

@@ -31,7 +31,7 @@ double median(std::vector<double> values) {
 }
 
 std::vector<MissionRun> run_planner(const LayerSpace& space, const std::vector<BenchLeg>& legs, const PlannerMaker& make,
-                                    int runs, std::uint64_t base_seed, std::size_t iterations, double time_cap_s,
+                                    int runs, std::uint64_t base_seed, std::size_t iterations, double time_cap_s, double max_leg_m,
                                     const std::function<void(int)>& progress) {
   std::vector<MissionRun> out;
   for (int r = 0; r < runs; ++r) {
@@ -44,8 +44,9 @@ std::vector<MissionRun> run_planner(const LayerSpace& space, const std::vector<B
       const LegSolution s = planner->solve({leg.start, leg.goal, run.seed * 1000003ULL + k}, Termination(iterations, time_cap_s));
       LegRun l;
       l.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      l.solved = s.solved;
+      l.found = s.solved;
       if (s.solved) l.length_m = polyline_length(leg_waypoints(s.path, leg.start_z_m, leg.goal_z_m, space.altitude_m()));
+      l.solved = l.found && l.length_m <= max_leg_m;
       run.legs.push_back(l);
     }
     out.push_back(std::move(run));
@@ -66,7 +67,7 @@ PlannerSummary summarise(const std::string& planner, const std::vector<MissionRu
     bool over = false;
     for (const LegRun& l : r.legs) {
       leg_times.push_back(l.time_s);
-      if (!l.solved) continue;
+      if (!l.found) continue;
       s.longest_leg_km = std::max(s.longest_leg_km, l.length_m / 1000.0);
       if (l.length_m > range_m) {
         ++s.legs_over_range;

@@ -20,8 +20,9 @@ struct BenchLeg {
 };
 
 struct LegRun {
-  bool solved = false;
-  double length_m = 0.0;  // 3-D, climbs included (as plan.json)
+  bool solved = false;      // a path within the range: a leg the drone can fly
+  bool found = false;       // a path, within the range or not
+  double length_m = 0.0;  // 3-D, climbs included (as plan.json), of the path found
   double time_s = 0.0;
 };
 
@@ -36,7 +37,7 @@ struct MissionRun {
 struct PlannerSummary {
   std::string planner;
   int runs = 0;
-  double success_rate = 0.0;       // runs with every leg solved
+  double success_rate = 0.0;       // runs with every leg solved within the range
   double mean_time_s = 0.0;        // per mission
   double median_time_s = 0.0;
   double mean_length_km = 0.0;     // over solved runs
@@ -50,9 +51,9 @@ struct PlannerSummary {
 
 using PlannerMaker = std::function<std::unique_ptr<LocalPlanner>(const LayerSpace&)>;
 
-// progress(run) is called after every run.
+// progress(run) is called after every run. A path longer than max_leg_m is a failed leg, as in a plan.
 std::vector<MissionRun> run_planner(const LayerSpace& space, const std::vector<BenchLeg>& legs, const PlannerMaker& make,
-                                    int runs, std::uint64_t base_seed, std::size_t iterations, double time_cap_s,
+                                    int runs, std::uint64_t base_seed, std::size_t iterations, double time_cap_s, double max_leg_m,
                                     const std::function<void(int)>& progress);
 
 PlannerSummary summarise(const std::string& planner, const std::vector<MissionRun>& runs, double range_m,

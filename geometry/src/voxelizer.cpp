@@ -69,7 +69,7 @@ bool VoxelGrid::occupied(int i, int j, int k) const {
   return false;
 }
 
-VoxelGrid voxelize(const TriangleMesh& mesh, const VoxelizeConfig& config, Progress* progress) {
+VoxelGrid voxelize(const TriangleMesh& mesh, const VoxelizeConfig& config, Diagnostics& diagnostics) {
   const double r = config.resolution_m;
   if (!(r > 0.0) || !std::isfinite(r)) throw std::invalid_argument("the voxel resolution must be positive");
   const Box3 bounds = mesh.bounds();
@@ -99,7 +99,7 @@ VoxelGrid voxelize(const TriangleMesh& mesh, const VoxelizeConfig& config, Progr
 
   const std::size_t total = mesh.triangles.size();
   for (std::size_t t = 0; t < total; ++t) {
-    if (progress && (t & 4095) == 0) progress->update("voxelizing", static_cast<double>(t) / total);
+    if ((t & 4095) == 0) diagnostics.progress("voxelizing", static_cast<double>(t) / total);
     const auto [a, b, c] = mesh.triangle(t);
     Box3 tb;
     tb.add(a);
@@ -135,7 +135,7 @@ VoxelGrid voxelize(const TriangleMesh& mesh, const VoxelizeConfig& config, Progr
 
   grid.columns.resize(column_count);
   for (std::size_t col = 0; col < column_count; ++col) {
-    if (progress && (col & 65535) == 0) progress->update("filling", static_cast<double>(col) / column_count);
+    if ((col & 65535) == 0) diagnostics.progress("filling", static_cast<double>(col) / column_count);
     std::vector<int>& ks = surface[col];
     auto& z = crossings[col];
     if (!z.empty()) {
@@ -157,7 +157,7 @@ VoxelGrid voxelize(const TriangleMesh& mesh, const VoxelizeConfig& config, Progr
     }
     std::vector<int>().swap(ks);
   }
-  if (progress) progress->update("voxelizing", 1.0);
+  diagnostics.progress("voxelizing", 1.0);
   return grid;
 }
 
@@ -240,7 +240,7 @@ BitLevel coarsen(const BitLevel& fine) {
 
 }  // namespace
 
-std::shared_ptr<octomap::OcTree> build_octree(const VoxelGrid& grid, Progress* progress) {
+std::shared_ptr<octomap::OcTree> build_octree(const VoxelGrid& grid, Diagnostics& diagnostics) {
   auto tree = std::make_shared<CubeOcTree>(grid.resolution_m);
   const double r = grid.resolution_m;
   octomap::OcTreeKey first;
@@ -267,7 +267,7 @@ std::shared_ptr<octomap::OcTree> build_octree(const VoxelGrid& grid, Progress* p
         for (int k = lo + sz; k < hi + sz; ++k) col[k >> 6] |= std::uint64_t{1} << (k & 63);
     }
   while (static_cast<int>(levels.size()) <= top) levels.push_back(coarsen(levels.back()));
-  if (progress) progress->update("octree", 0.5);
+  diagnostics.progress("octree", 0.5);
 
   // Emit every full cube whose parent is not full, from the largest down.
   const octomap::OcTreeKey base(static_cast<octomap::key_type>(first[0] - sx), static_cast<octomap::key_type>(first[1] - sy),
@@ -291,7 +291,7 @@ std::shared_ptr<octomap::OcTree> build_octree(const VoxelGrid& grid, Progress* p
   }
   tree->updateInnerOccupancy();
   tree->prune();
-  if (progress) progress->update("octree", 1.0);
+  diagnostics.progress("octree", 1.0);
   return tree;
 }
 

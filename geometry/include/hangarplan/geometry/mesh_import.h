@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "hangarplan/geometry/errors.h"
 #include "hangarplan/geometry/triangle_mesh.h"
 
 namespace hp {
@@ -58,9 +59,10 @@ std::optional<ImportedMesh> deserialize(const std::string& bytes);
 // to_z_up of DESIGN.md: a Y-up (x, y, z) becomes (x, -z, y); Z-up stays.
 Vec3 to_z_up(Vec3 v, UpAxis up);
 
-class MeshImportError : public std::runtime_error {
+// A mesh file that cannot be read: an input error naming the file.
+class MeshImportError : public InputError {
  public:
-  MeshImportError(const std::string& file, const std::string& what) : std::runtime_error(file + ": " + what), file_(file) {}
+  MeshImportError(const std::string& file, const std::string& what) : InputError(file, "", what), file_(file) {}
   const std::string& file() const { return file_; }
 
  private:

@@ -17,7 +17,7 @@
 #include <utility>
 #include <vector>
 
-#include "hangarplan/geometry/progress.h"
+#include "hangarplan/geometry/diagnostics.h"
 #include "hangarplan/geometry/triangle_mesh.h"
 
 namespace octomap {
@@ -51,9 +51,9 @@ std::uint64_t estimate_voxel_grid(const Box3& bounds, double resolution_m);
 
 // The mesh must already be in the octree's frame (see MeshFrame). Throws std::invalid_argument, with
 // the numbers, if the grid's estimated memory exceeds config.max_memory_bytes.
-VoxelGrid voxelize(const TriangleMesh& mesh, const VoxelizeConfig& config, Progress* progress = nullptr);
+VoxelGrid voxelize(const TriangleMesh& mesh, const VoxelizeConfig& config, Diagnostics& diagnostics = silent_diagnostics());
 
-std::shared_ptr<octomap::OcTree> build_octree(const VoxelGrid& grid, Progress* progress = nullptr);
+std::shared_ptr<octomap::OcTree> build_octree(const VoxelGrid& grid, Diagnostics& diagnostics = silent_diagnostics());
 
 // The exact separating-axis triangle / axis-aligned box overlap test (closed sets).
 bool triangle_box_overlap(Vec3 box_centre, Vec3 box_half, Vec3 a, Vec3 b, Vec3 c);

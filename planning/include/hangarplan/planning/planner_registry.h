@@ -1,5 +1,6 @@
 #pragma once
-// The local planners by name, so that scenarios, the CLI and the benchmark pick them the same way.
+// The local planners by kind and name, so that scenarios, the CLI and the benchmark pick them the
+// same way: a name is parsed once (parse_planner) at the edge.
 
 #include <memory>
 #include <optional>
@@ -12,6 +13,8 @@
 
 namespace hp {
 
+enum class PlannerKind { irrt, irrt_paper, rrt, rrtstar, optimal };
+
 struct PlannerParams {
   IrrtParams irrt;
   RrtParams rrt;
@@ -19,8 +22,8 @@ struct PlannerParams {
 
 // irrt, irrt-paper, rrt, rrtstar, optimal.
 const std::vector<std::string>& planner_names();
-bool is_planner_name(const std::string& name);
-// Throws std::invalid_argument for an unknown name.
-std::unique_ptr<LocalPlanner> make_planner(const std::string& name, const LayerSpace& space, const PlannerParams& params);
+std::optional<PlannerKind> parse_planner(const std::string& name);
+const char* planner_name(PlannerKind kind);
+std::unique_ptr<LocalPlanner> make_planner(PlannerKind kind, const LayerSpace& space, const PlannerParams& params);
 
 }  // namespace hp

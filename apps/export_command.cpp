@@ -1,0 +1,28 @@
+#include "export_command.h"
+
+#include "hangarplan/data/export.h"
+#include "hangarplan/data/georef.h"
+#include "hangarplan/data/plan_reader.h"
+#include "hangarplan/geometry/errors.h"
+
+namespace hp {
+
+int run_export_command(const ExportOptions& o, std::ostream& out) {
+  const auto format = parse_export_format(o.format);
+  if (!format) throw InputError("--format", o.format, "expected geojson, kml, qgc, wpl, csv, svg, gltf or glb");
+  if (o.output.empty()) throw InputError("-o", "", "an output path is needed");
+  const PlanDoc plan = read_plan(o.plan);
+  if (!plan.origin) {
+    const GeoOrigin d = default_geo_origin();
+    out << "note: the plan has no WGS84 origin; using the default " << d.lat << ", " << d.lon << "\n";
+  }
+  const ExportResult result = write_export(plan, *format, o.output);
+  if (result.flights > 0 || *format == ExportFormat::qgc || *format == ExportFormat::wpl) {
+    out << "wrote " << result.flights << " flights into " << o.output << "\n";
+    return 0;
+  }
+  for (std::size_t k = result.paths.size(); k-- > 0;) out << "wrote " << result.paths[k] << "\n";
+  return 0;
+}
+
+}  // namespace hp

@@ -1,0 +1,24 @@
+# Everything that reads or writes files: scenario.json, plan.json (writer and reader side by side),
+# the validation report and the export formats with their georeferencing.
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
+find_package(assimp 5.2 REQUIRED)
+
+add_library(hp_data
+  src/export/export.cpp
+  src/export/export_common.cpp
+  src/export/export_geojson.cpp
+  src/export/export_gltf.cpp
+  src/export/export_kml.cpp
+  src/export/export_mavlink.cpp
+  src/export/export_svg.cpp
+  src/export/georef.cpp
+  src/json_view.cpp
+  src/plan_reader.cpp
+  src/plan_writer.cpp
+  src/scenario_reader.cpp
+  src/validation_report.cpp
+)
+target_include_directories(hp_data PUBLIC include)
+target_include_directories(hp_data PRIVATE ${GeographicLib_INCLUDE_DIRS})
+target_link_libraries(hp_data PUBLIC hp_planning nlohmann_json::nlohmann_json PRIVATE ${GeographicLib_LIBRARIES} assimp::assimp)

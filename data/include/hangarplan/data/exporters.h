@@ -1,0 +1,49 @@
+#pragma once
+// The route exports: each reads a PlanDoc (plan.json read back) and returns what to write.
+
+#include <string>
+#include <vector>
+
+#include "hangarplan/data/georef.h"
+#include "hangarplan/data/plan_document.h"
+
+namespace hp {
+
+struct ExportFile {
+  std::string name;  // file name inside the output folder
+  std::string content;
+};
+
+// RFC 7946 GeoJSON: [lon, lat, alt AMSL]; a LineString per leg, a Point per hangar.
+std::string export_geojson(const PlanDoc& plan, const Georef& geo);
+// KML: a Placemark per mission (absolute altitudes), one style per layer, hangars as placemarks.
+std::string export_kml(const PlanDoc& plan, const Georef& geo);
+// QGroundControl .plan files, one per flight (hangar to hangar), altitudes relative to the start pad.
+std::vector<ExportFile> export_qgc(const PlanDoc& plan, const Georef& geo);
+// MAVLink plain-text missions (QGC WPL 110), one per flight.
+std::vector<ExportFile> export_wpl(const PlanDoc& plan, const Georef& geo);
+// One row per waypoint: mission, leg, index, x, y, z, lat, lon, alt, time.
+std::string export_csv(const PlanDoc& plan, const Georef& geo);
+// A top view (buildings, hangars, routes by layer, legend, scale bar, north arrow) and, when the plan
+// has schedules, the SOC over time of each mission (second file; empty otherwise).
+struct SvgPictures {
+  std::string map;
+  std::string soc;
+};
+SvgPictures export_svg(const PlanDoc& plan);
+// A 3-D scene (the world and the routes as tubes coloured by layer) written by assimp's glTF 2
+// exporter to path (binary: .glb).
+void export_gltf(const PlanDoc& plan, const std::string& path, bool binary);
+
+// Altitude references, stated in every format.
+inline constexpr const char* kAmslNote = "altitudes AMSL: origin alt_m + z of the planning frame";
+inline constexpr const char* kRelativeNote = "altitudes relative to the flight's start pad (home)";
+
+// The colour of a layer (#rrggbb), from the lowest to the highest.
+std::string layer_colour(const PlanDoc& plan, int layer_m);
+// Waypoint times along a leg: depart + cumulative 3-D length / speed.
+std::vector<double> waypoint_times(const PlanMissionDoc& m, std::size_t leg, double speed_mps);
+// "mission-<id>-leg-<k>-<from>-<to>" with unsafe characters replaced.
+std::string flight_name(const PlanMissionDoc& m, std::size_t leg);
+
+}  // namespace hp

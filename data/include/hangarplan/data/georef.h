@@ -1,0 +1,36 @@
+#pragma once
+// Local planning frame (x east, y north, z up, metres) <-> WGS84 through GeographicLib's LocalCartesian
+// at the plan's origin. The frame is flat (a city, or the paper's grid, as the planner saw it), so a
+// point's latitude and longitude are those of its ground point (x, y, 0) on the tangent plane, and its
+// altitude is stated separately: AMSL = origin.alt_m + z, or relative to a hangar's pad.
+
+#include <memory>
+
+#include "hangarplan/data/plan_document.h"
+
+namespace hp {
+
+struct LatLonAlt {
+  double lat = 0.0;
+  double lon = 0.0;
+  double alt_m = 0.0;  // AMSL
+};
+
+// The origin of plans that give none: People's Square, Shanghai (the export says so).
+GeoOrigin default_geo_origin();
+
+class Georef {
+ public:
+  explicit Georef(const GeoOrigin& origin);
+  ~Georef();
+  LatLonAlt to_wgs84(Vec3 local) const;
+  Vec3 to_local(const LatLonAlt& g) const;
+  const GeoOrigin& origin() const { return origin_; }
+
+ private:
+  struct Impl;
+  GeoOrigin origin_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hp

@@ -1,0 +1,84 @@
+#include "hangarplan/data/export.h"
+
+#include <filesystem>
+
+#include <unistd.h>
+
+#include "hangarplan/geometry/atomic_file.h"
+#include "hangarplan/geometry/errors.h"
+
+namespace hp {
+
+std::optional<ExportFormat> parse_export_format(const std::string& f) {
+  if (f == "geojson") return ExportFormat::geojson;
+  if (f == "kml") return ExportFormat::kml;
+  if (f == "qgc") return ExportFormat::qgc;
+  if (f == "wpl") return ExportFormat::wpl;
+  if (f == "csv") return ExportFormat::csv;
+  if (f == "svg") return ExportFormat::svg;
+  if (f == "gltf") return ExportFormat::gltf;
+  if (f == "glb") return ExportFormat::glb;
+  return std::nullopt;
+}
+
+void write_folder_atomically(const std::string& folder, const std::vector<ExportFile>& files) {
+  namespace fs = std::filesystem;
+  const fs::path target(folder);
+  const fs::path tmp = target.string() + ".tmp" + std::to_string(::getpid());
+  const fs::path old = target.string() + ".old" + std::to_string(::getpid());
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+  fs::create_directories(tmp, ec);
+  if (ec) throw OutputError(folder, "cannot create the output folder: " + ec.message());
+  try {
+    for (const ExportFile& f : files) write_file_atomically((tmp / f.name).string(), f.content);
+  } catch (...) {
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+  if (fs::exists(target)) {
+    if (!fs::is_directory(target)) {
+      fs::remove_all(tmp, ec);
+      throw OutputError(folder, "exists and is not a folder");
+    }
+    fs::rename(target, old, ec);
+  }
+  fs::rename(tmp, target, ec);
+  if (ec) throw OutputError(folder, "cannot write: " + ec.message());
+  fs::remove_all(old, ec);
+}
+
+ExportResult write_export(const PlanDoc& plan, ExportFormat f, const std::string& output) {
+  ExportResult result;
+  result.default_origin = !plan.origin;
+  const Georef geo(plan.origin.value_or(default_geo_origin()));
+  switch (f) {
+    case ExportFormat::geojson: write_file_atomically(output, export_geojson(plan, geo)); break;
+    case ExportFormat::kml: write_file_atomically(output, export_kml(plan, geo)); break;
+    case ExportFormat::csv: write_file_atomically(output, export_csv(plan, geo)); break;
+    case ExportFormat::qgc:
+    case ExportFormat::wpl: {
+      const auto files = f == ExportFormat::qgc ? export_qgc(plan, geo) : export_wpl(plan, geo);
+      write_folder_atomically(output, files);
+      result.flights = files.size();
+      break;
+    }
+    case ExportFormat::svg: {
+      const SvgPictures pictures = export_svg(plan);
+      write_file_atomically(output, pictures.map);
+      if (!pictures.soc.empty()) {
+        const std::filesystem::path p(output);
+        const std::string soc = (p.parent_path() / (p.stem().string() + "-soc.svg")).string();
+        write_file_atomically(soc, pictures.soc);
+        result.paths.push_back(soc);
+      }
+      break;
+    }
+    case ExportFormat::gltf:
+    case ExportFormat::glb: export_gltf(plan, output, f == ExportFormat::glb); break;
+  }
+  result.paths.insert(result.paths.begin(), output);
+  return result;
+}
+
+}  // namespace hp

@@ -1,0 +1,29 @@
+#include <algorithm>
+#include <cctype>
+
+#include "hangarplan/data/exporters.h"
+
+namespace hp {
+
+std::string layer_colour(const PlanDoc& plan, int layer_m) {
+  static const char* palette[] = {"#d7301f", "#fc8d59", "#1a9850", "#2166ac", "#762a83", "#8c510a"};
+  const auto it = std::find(plan.layers_m.begin(), plan.layers_m.end(), layer_m);
+  const std::size_t k = it == plan.layers_m.end() ? 0 : static_cast<std::size_t>(it - plan.layers_m.begin());
+  return palette[k % 6];
+}
+
+std::vector<double> waypoint_times(const PlanMissionDoc& m, std::size_t leg, double speed_mps) {
+  const auto& w = m.legs[leg].waypoints_m;
+  std::vector<double> t{m.leg_depart_s(leg)};
+  for (std::size_t k = 1; k < w.size(); ++k) t.push_back(t.back() + distance(w[k - 1], w[k]) / speed_mps);
+  return t;
+}
+
+std::string flight_name(const PlanMissionDoc& m, std::size_t leg) {
+  std::string name = "mission-" + m.id + "-leg-" + std::to_string(leg + 1) + "-" + m.legs[leg].from + "-" + m.legs[leg].to;
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
+  return name;
+}
+
+}  // namespace hp

@@ -1,0 +1,35 @@
+#include <nlohmann/json.hpp>
+
+#include "hangarplan/data/exporters.h"
+
+namespace hp {
+
+std::string export_geojson(const PlanDoc& plan, const Georef& geo) {
+  using json = nlohmann::ordered_json;
+  auto position = [&](Vec3 p) {
+    const LatLonAlt g = geo.to_wgs84(p);
+    return json::array({g.lon, g.lat, g.alt_m});
+  };
+  json features = json::array();
+  for (const PlanHangarDoc& h : plan.hangars)
+    features.push_back({{"type", "Feature"},
+                        {"geometry", {{"type", "Point"}, {"coordinates", position(h.position_m)}}},
+                        {"properties", {{"kind", "hangar"}, {"id", h.id}, {"z_m", h.position_m.z}, {"altitude", kAmslNote}}}});
+  for (const PlanMissionDoc& m : plan.missions)
+    for (std::size_t k = 0; k < m.legs.size(); ++k) {
+      const PlanLegDoc& leg = m.legs[k];
+      json coordinates = json::array();
+      for (const Vec3& p : leg.waypoints_m) coordinates.push_back(position(p));
+      const auto times = waypoint_times(m, k, plan.drone.speed_mps);
+      features.push_back({{"type", "Feature"},
+                          {"geometry", {{"type", "LineString"}, {"coordinates", coordinates}}},
+                          {"properties",
+                           {{"kind", "leg"}, {"mission", m.id}, {"leg", k + 1}, {"from", leg.from}, {"to", leg.to},
+                            {"layer_m", m.layer_m}, {"length_m", leg.length_m}, {"depart_s", times.front()},
+                            {"arrive_s", times.back()}, {"stroke", layer_colour(plan, m.layer_m)}, {"altitude", kAmslNote}}}});
+    }
+  const json doc = {{"type", "FeatureCollection"}, {"features", features}};
+  return doc.dump(1) + "\n";
+}
+
+}  // namespace hp

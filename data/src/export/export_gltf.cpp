@@ -1,0 +1,144 @@
+#include <assimp/Exporter.hpp>
+#include <assimp/material.h>
+#include <assimp/scene.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include <unistd.h>
+
+#include "hangarplan/data/exporters.h"
+#include "hangarplan/geometry/city_generator.h"
+#include "hangarplan/geometry/mesh_import.h"
+#include "hangarplan/geometry/errors.h"
+
+namespace hp {
+namespace {
+
+aiMaterial* material(const std::string& name, double r, double g, double b) {
+  auto* m = new aiMaterial();
+  const aiString n(name);
+  m->AddProperty(&n, AI_MATKEY_NAME);
+  const aiColor4D colour(static_cast<float>(r), static_cast<float>(g), static_cast<float>(b), 1.0f);
+  m->AddProperty(&colour, 1, AI_MATKEY_COLOR_DIFFUSE);
+  m->AddProperty(&colour, 1, AI_MATKEY_BASE_COLOR);
+  return m;
+}
+
+// glTF is Y-up: the planning frame's (x, y, z) becomes (x, z, -y).
+aiMesh* to_ai_mesh(const TriangleMesh& mesh, const std::string& name, unsigned material_index) {
+  auto* m = new aiMesh();
+  m->mName = aiString(name);
+  m->mMaterialIndex = material_index;
+  m->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+  m->mNumVertices = static_cast<unsigned>(mesh.vertices.size());
+  m->mVertices = new aiVector3D[m->mNumVertices];
+  for (unsigned k = 0; k < m->mNumVertices; ++k) {
+    const Vec3 v = mesh.vertices[k];
+    m->mVertices[k] = aiVector3D(static_cast<float>(v.x), static_cast<float>(v.z), static_cast<float>(-v.y));
+  }
+  m->mNumFaces = static_cast<unsigned>(mesh.triangles.size());
+  m->mFaces = new aiFace[m->mNumFaces];
+  for (unsigned k = 0; k < m->mNumFaces; ++k) {
+    m->mFaces[k].mNumIndices = 3;
+    m->mFaces[k].mIndices = new unsigned[3]{mesh.triangles[k][0], mesh.triangles[k][1], mesh.triangles[k][2]};
+  }
+  return m;
+}
+
+// A square tube of side w along a-b (a box oriented along the segment).
+void add_tube(TriangleMesh& mesh, Vec3 a, Vec3 b, double w) {
+  const Vec3 d = b - a;
+  const double len = norm(d);
+  if (len <= 0.0) return;
+  const Vec3 e{d.x / len, d.y / len, d.z / len};
+  Vec3 u = std::fabs(e.z) < 0.9 ? Vec3{-e.y, e.x, 0.0} : Vec3{1.0, 0.0, 0.0};
+  const double un = norm(u);
+  u = {u.x / un * w / 2, u.y / un * w / 2, u.z / un * w / 2};
+  const Vec3 v{(e.y * u.z - e.z * u.y), (e.z * u.x - e.x * u.z), (e.x * u.y - e.y * u.x)};
+  const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+  for (Vec3 p : {a, b})
+    for (int s : {0, 1, 2, 3}) {
+      const double su = (s == 0 || s == 3) ? -1 : 1, sv = s < 2 ? -1 : 1;
+      mesh.vertices.push_back({p.x + su * u.x + sv * v.x, p.y + su * u.y + sv * v.y, p.z + su * u.z + sv * v.z});
+    }
+  const std::uint32_t faces[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                                      {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+  for (const auto& f : faces) mesh.triangles.push_back({base + f[0], base + f[1], base + f[2]});
+}
+
+}  // namespace
+
+void export_gltf(const PlanDoc& plan, const std::string& path, bool binary) {
+  TriangleMesh world;
+  double extent = 1.0;
+  if (const GridWorldDoc* g = plan.grid()) {
+    for (int r = 0; r < g->rows; ++r)
+      for (int c = 0; c < g->cols; ++c) {
+        const int h = g->height_m(r, c);
+        if (h > 0) add_box(world, {(c + 0.5) * g->cell_m, (r + 0.5) * g->cell_m}, {0.45 * g->cell_m, 0.45 * g->cell_m}, 0.0, 0.0, h);
+      }
+    extent = std::max(g->rows, g->cols) * g->cell_m;
+  } else {
+    const MeshSource& m = plan.mesh()->source;
+    world = import_meshes({m.files, m.scale, m.up, m.offset_m}).mesh;
+    const Box3 b = world.bounds();
+    extent = std::max(b.max.x - b.min.x, b.max.y - b.min.y);
+  }
+  const double tube = std::max(1.0, extent / 800.0);
+
+  aiScene scene;
+  const unsigned n_layers = static_cast<unsigned>(plan.layers_m.size());
+  scene.mNumMaterials = 1 + n_layers;
+  scene.mMaterials = new aiMaterial*[scene.mNumMaterials];
+  scene.mMaterials[0] = material("buildings", 0.7, 0.7, 0.72);
+  for (unsigned k = 0; k < n_layers; ++k) {
+    const std::string c = layer_colour(plan, plan.layers_m[k]);
+    scene.mMaterials[1 + k] = material("layer-" + std::to_string(plan.layers_m[k]), std::stoi(c.substr(1, 2), nullptr, 16) / 255.0,
+                                       std::stoi(c.substr(3, 2), nullptr, 16) / 255.0, std::stoi(c.substr(5, 2), nullptr, 16) / 255.0);
+  }
+  std::vector<aiMesh*> meshes;
+  if (!world.triangles.empty()) meshes.push_back(to_ai_mesh(world, "world", 0));
+  for (const PlanMissionDoc& m : plan.missions) {
+    TriangleMesh route;
+    for (const PlanLegDoc& leg : m.legs)
+      for (std::size_t k = 1; k < leg.waypoints_m.size(); ++k) add_tube(route, leg.waypoints_m[k - 1], leg.waypoints_m[k], tube);
+    unsigned layer = 0;
+    for (unsigned k = 0; k < n_layers; ++k)
+      if (plan.layers_m[k] == m.layer_m) layer = k;
+    if (!route.triangles.empty()) meshes.push_back(to_ai_mesh(route, "route-" + m.id, 1 + layer));
+  }
+  scene.mNumMeshes = static_cast<unsigned>(meshes.size());
+  scene.mMeshes = new aiMesh*[meshes.size()];
+  scene.mRootNode = new aiNode("hangarplan");
+  scene.mRootNode->mNumChildren = scene.mNumMeshes;
+  scene.mRootNode->mChildren = new aiNode*[meshes.size()];
+  for (unsigned k = 0; k < scene.mNumMeshes; ++k) {
+    scene.mMeshes[k] = meshes[k];
+    auto* node = new aiNode(meshes[k]->mName.C_Str());
+    node->mParent = scene.mRootNode;
+    node->mNumMeshes = 1;
+    node->mMeshes = new unsigned[1]{k};
+    scene.mRootNode->mChildren[k] = node;
+  }
+  // Written into a fresh folder beside the target and moved out, so that nothing half-written is left
+  // behind (a .gltf comes with a .bin buffer named after it).
+  const std::filesystem::path target(path);
+  const std::filesystem::path folder = target.parent_path() / (".hangarplan-export-" + std::to_string(::getpid()));
+  std::error_code ec;
+  std::filesystem::remove_all(folder, ec);
+  std::filesystem::create_directories(folder, ec);
+  Assimp::Exporter exporter;
+  if (exporter.Export(&scene, binary ? "glb2" : "gltf2", (folder / target.filename()).string()) != AI_SUCCESS) {
+    std::filesystem::remove_all(folder, ec);
+    throw InputError(path, "", std::string("glTF export failed: ") + exporter.GetErrorString());
+  }
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+    std::filesystem::rename(entry.path(), target.parent_path() / entry.path().filename(), ec);
+  std::filesystem::remove_all(folder);
+  if (ec) throw InputError(path, "", "cannot write: " + ec.message());
+}
+
+}  // namespace hp

@@ -1,0 +1,166 @@
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "hangarplan/data/exporters.h"
+#include "hangarplan/geometry/mesh_import.h"
+
+namespace hp {
+namespace {
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : c == '"' ? "&quot;" : std::string(1, c);
+  return out;
+}
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f", v);
+  return b;
+}
+
+// Grey by height: light low buildings, dark towers.
+std::string grey(double height_m, double top_m) {
+  const int level = static_cast<int>(std::lround(225.0 - 160.0 * std::clamp(height_m / top_m, 0.0, 1.0)));
+  char b[16];
+  std::snprintf(b, sizeof b, "#%02x%02x%02x", level, level, level);
+  return b;
+}
+
+// A round length near a fifth of the width: 1, 2 or 5 times a power of ten.
+double scale_bar_m(double width_m) {
+  const double target = width_m / 5.0;
+  const double p = std::pow(10.0, std::floor(std::log10(target)));
+  for (double f : {5.0, 2.0, 1.0})
+    if (f * p <= target) return f * p;
+  return p;
+}
+
+}  // namespace
+
+SvgPictures export_svg(const PlanDoc& plan) {
+  // The mesh for mesh worlds (roof triangles as footprints), the extent in any case.
+  TriangleMesh mesh;
+  Box3 extent;
+  const GridWorldDoc* g = plan.grid();
+  if (g) {
+    extent.add({0, 0, 0});
+    extent.add({g->cols * g->cell_m, g->rows * g->cell_m, 0});
+  } else {
+    const MeshSource& m = plan.mesh()->source;
+    mesh = import_meshes({m.files, m.scale, m.up, m.offset_m}).mesh;
+    extent = mesh.bounds();
+  }
+  for (const auto& h : plan.hangars) extent.add(h.position_m);
+  const double top = plan.layers_m.empty() ? 120.0 : plan.layers_m.back();
+  const double width = extent.max.x - extent.min.x, height = extent.max.y - extent.min.y;
+  const double s = 1000.0 / std::max(width, height), margin = 40.0;
+  auto X = [&](double x) { return (x - extent.min.x) * s + margin; };
+  auto Y = [&](double y) { return (extent.max.y - y) * s + margin; };
+  const double w_px = width * s + 2 * margin + 160, h_px = height * s + 2 * margin + 30;
+
+  std::ostringstream svg;
+  svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(w_px) << "\" height=\""
+      << num(h_px) << "\" viewBox=\"0 0 " << num(w_px) << " " << num(h_px) << "\" font-family=\"sans-serif\">\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n<g id=\"buildings\" stroke=\"none\">\n";
+  if (g) {
+    for (int r = 0; r < g->rows; ++r)
+      for (int c = 0; c < g->cols; ++c) {
+        const int h = g->height_m(r, c);
+        if (h <= 0) continue;
+        // The paper's buildings fill 90 % of their cell.
+        const double inset = 0.05 * g->cell_m;
+        svg << "<rect x=\"" << num(X(c * g->cell_m + inset)) << "\" y=\"" << num(Y((r + 1) * g->cell_m - inset)) << "\" width=\""
+            << num(0.9 * g->cell_m * s) << "\" height=\"" << num(0.9 * g->cell_m * s) << "\" fill=\"" << grey(h, top) << "\"/>\n";
+      }
+  } else {
+    for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
+      const auto [a, b, c] = mesh.triangle(k);
+      const double nz = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+      if (std::fabs(nz) < 1e-9) continue;  // walls
+      const double z = std::max({a.z, b.z, c.z});
+      svg << "<polygon points=\"" << num(X(a.x)) << "," << num(Y(a.y)) << " " << num(X(b.x)) << "," << num(Y(b.y)) << " " << num(X(c.x)) << ","
+          << num(Y(c.y)) << "\" fill=\"" << grey(z, top) << "\"/>\n";
+    }
+  }
+  svg << "</g>\n<g id=\"routes\" fill=\"none\" stroke-width=\"2.5\" stroke-linejoin=\"round\">\n";
+  for (const PlanMissionDoc& m : plan.missions) {
+    svg << "<polyline class=\"route\" data-mission=\"" << escape(m.id) << "\" data-layer-m=\"" << m.layer_m << "\" stroke=\""
+        << layer_colour(plan, m.layer_m) << "\" points=\"";
+    for (const PlanLegDoc& leg : m.legs)
+      for (const Vec3& p : leg.waypoints_m) svg << num(X(p.x)) << "," << num(Y(p.y)) << " ";
+    svg << "\"/>\n";
+  }
+  svg << "</g>\n<g id=\"hangars\" font-size=\"9\">\n";
+  for (const PlanHangarDoc& h : plan.hangars)
+    svg << "<circle cx=\"" << num(X(h.position_m.x)) << "\" cy=\"" << num(Y(h.position_m.y)) << "\" r=\"3.5\" fill=\"#ffffff\" stroke=\"#000000\"/>"
+        << "<text x=\"" << num(X(h.position_m.x) + 5) << "\" y=\"" << num(Y(h.position_m.y) - 4) << "\">" << escape(h.id) << "</text>\n";
+  svg << "</g>\n<g id=\"labels\" font-size=\"12\" font-weight=\"bold\">\n";
+  for (const PlanMissionDoc& m : plan.missions)
+    if (!m.legs.empty()) {
+      const Vec3 p = m.legs.front().waypoints_m.front();
+      svg << "<text x=\"" << num(X(p.x) - 12) << "\" y=\"" << num(Y(p.y) + 16) << "\" fill=\"" << layer_colour(plan, m.layer_m) << "\">M"
+          << escape(m.id) << "</text>\n";
+    }
+  // Legend, scale bar, north arrow.
+  const double lx = width * s + 2 * margin + 10;
+  svg << "</g>\n<g id=\"legend\" font-size=\"11\">\n<text x=\"" << num(lx) << "\" y=\"" << num(margin) << "\" font-weight=\"bold\">Layers</text>\n";
+  for (std::size_t k = 0; k < plan.layers_m.size(); ++k) {
+    const double y = margin + 18 + 16 * k;
+    svg << "<line x1=\"" << num(lx) << "\" y1=\"" << num(y) << "\" x2=\"" << num(lx + 24) << "\" y2=\"" << num(y) << "\" stroke=\""
+        << layer_colour(plan, plan.layers_m[k]) << "\" stroke-width=\"3\"/><text x=\"" << num(lx + 30) << "\" y=\"" << num(y + 4) << "\">"
+        << plan.layers_m[k] << " m</text>\n";
+  }
+  const double bar = scale_bar_m(width);
+  const double by = height * s + margin + 18;
+  svg << "<line id=\"scale-bar\" x1=\"" << num(margin) << "\" y1=\"" << num(by) << "\" x2=\"" << num(margin + bar * s) << "\" y2=\"" << num(by)
+      << "\" stroke=\"#000000\" stroke-width=\"3\"/><text x=\"" << num(margin + bar * s + 6) << "\" y=\"" << num(by + 4) << "\">"
+      << (bar >= 1000 ? num(bar / 1000) + " km" : num(bar) + " m") << "</text>\n";
+  const double nx = lx + 20, ny = margin + 40 + 16 * plan.layers_m.size();
+  svg << "<g id=\"north-arrow\"><polygon points=\"" << num(nx) << "," << num(ny) << " " << num(nx - 8) << "," << num(ny + 24) << " " << num(nx) << ","
+      << num(ny + 18) << " " << num(nx + 8) << "," << num(ny + 24) << "\" fill=\"#000000\"/><text x=\"" << num(nx - 4) << "\" y=\"" << num(ny - 4)
+      << "\">N</text></g>\n</g>\n</svg>\n";
+
+  SvgPictures out{svg.str(), ""};
+  // SOC over time, one line per mission, with its charging stops.
+  double t_max = 1.0;
+  bool any = false;
+  for (const PlanMissionDoc& m : plan.missions)
+    if (m.schedule) {
+      any = true;
+      t_max = std::max(t_max, m.schedule->release_s + m.schedule->total_s);
+    }
+  if (!any) return out;
+  const double W = 900, H = 360, L = 60, B = 40;
+  auto tx = [&](double t) { return L + t / t_max * (W - L - 150); };
+  auto sy = [&](double soc) { return H - B - soc * (H - B - 20); };
+  std::ostringstream soc;
+  soc << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
+      << "\" font-family=\"sans-serif\" font-size=\"11\">\n<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n"
+      << "<line x1=\"" << L << "\" y1=\"" << sy(0) << "\" x2=\"" << tx(t_max) << "\" y2=\"" << sy(0) << "\" stroke=\"#000000\"/>\n"
+      << "<line x1=\"" << L << "\" y1=\"" << sy(0) << "\" x2=\"" << L << "\" y2=\"" << sy(1) << "\" stroke=\"#000000\"/>\n";
+  for (double v : {0.0, 0.25, 0.5, 0.75, 1.0})
+    soc << "<text x=\"" << L - 35 << "\" y=\"" << num(sy(v) + 4) << "\">" << static_cast<int>(v * 100) << " %</text>\n";
+  soc << "<text x=\"" << num(tx(t_max) - 60) << "\" y=\"" << num(sy(0) + 28) << "\">time (min), max " << num(t_max / 60) << "</text>\n";
+  int row = 0;
+  for (const PlanMissionDoc& m : plan.missions) {
+    if (!m.schedule) continue;
+    const std::string colour = layer_colour(plan, m.layer_m);
+    soc << "<polyline class=\"soc\" data-mission=\"" << escape(m.id) << "\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\" points=\""
+        << num(tx(m.schedule->release_s)) << "," << num(sy(1.0)) << " ";
+    for (const PlanStopDoc& stop : m.schedule->stops)
+      soc << num(tx(stop.arrive_s)) << "," << num(sy(stop.soc_arrive)) << " " << num(tx(stop.depart_s)) << "," << num(sy(stop.soc_target)) << " ";
+    soc << num(tx(m.schedule->release_s + m.schedule->total_s)) << "," << num(sy(m.schedule->soc_at_goal)) << "\"/>\n";
+    for (const PlanStopDoc& stop : m.schedule->stops)
+      soc << "<circle class=\"charge\" cx=\"" << num(tx(stop.arrive_s)) << "\" cy=\"" << num(sy(stop.soc_arrive)) << "\" r=\"3\" fill=\"" << colour << "\"/>\n";
+    soc << "<text x=\"" << num(W - 140) << "\" y=\"" << 30 + 16 * row++ << "\" fill=\"" << colour << "\">mission " << escape(m.id) << " ("
+        << m.layer_m << " m, " << escape(m.schedule->strategy) << ")</text>\n";
+  }
+  soc << "</svg>\n";
+  out.soc = soc.str();
+  return out;
+}
+
+}  // namespace hp

@@ -1,0 +1,182 @@
+#include "hangarplan/data/plan_reader.h"
+
+#include <cmath>
+
+#include "hangarplan/data/json_view.h"
+
+namespace hp {
+namespace {
+
+Vec3 point3(const JsonView& v) {
+  if (v.size() != 3) v.fail("expected [x, y, z] in metres");
+  return {v[0].number(), v[1].number(), v[2].number()};
+}
+
+std::size_t count(const JsonView& v) {
+  const long long n = v.integer();
+  if (n < 0) v.fail("expected a count >= 0");
+  return static_cast<std::size_t>(n);
+}
+
+int small_int(const JsonView& v) {
+  const long long n = v.integer();
+  if (n < -1000000000LL || n > 1000000000LL) v.fail("expected an integer of at most 1e9 in size");
+  return static_cast<int>(n);
+}
+
+GridWorldDoc read_grid(const JsonView& world) {
+  GridWorldDoc g;
+  g.rows = small_int(world.at("rows"));
+  g.cols = small_int(world.at("cols"));
+  g.cell_m = world.at("cell_m").positive();
+  if (g.rows <= 0 || g.cols <= 0 || g.rows > 10000 || g.cols > 10000) world.fail("rows and cols must be in [1, 10000]");
+  const JsonView heights = world.at("heights_m");
+  if (heights.size() != static_cast<std::size_t>(g.rows)) heights.fail("expected one row per grid row");
+  for (int r = 0; r < g.rows; ++r) {
+    if (heights[r].size() != static_cast<std::size_t>(g.cols)) heights[r].fail("expected one value per grid column");
+    for (int c = 0; c < g.cols; ++c) g.heights_m.push_back(small_int(heights[r][c]));
+  }
+  return g;
+}
+
+MeshWorldDoc read_mesh(const JsonView& world) {
+  MeshWorldDoc m;
+  const JsonView sources = world.at("sources");
+  for (std::size_t k = 0; k < sources.size(); ++k) m.source.files.push_back(sources[k].string());
+  m.source.scale = world.at("scale").positive();
+  const std::string up = world.at("up").string();
+  if (up != "z" && up != "y") world.at("up").fail("expected \"z\" or \"y\"");
+  m.source.up = up == "y" ? UpAxis::y : UpAxis::z;
+  m.source.offset_m = point3(world.at("offset_m"));
+  m.resolution_m = world.at("resolution_m").positive();
+  m.lattice_m = world.at("lattice_m").positive();
+  const std::string fill = world.at("fill").string();
+  if (fill != "solid" && fill != "surface") world.at("fill").fail("expected \"solid\" or \"surface\"");
+  m.fill_interior = fill == "solid";
+  m.clearance_m = world.at("clearance_m").non_negative();
+  const JsonView bounds = world.at("bounds_m");
+  if (bounds.size() != 2) bounds.fail("expected [[x, y, z], [x, y, z]]");
+  m.bounds_m = {point3(bounds[0]), point3(bounds[1])};
+  m.triangles = count(world.at("triangles"));
+  const JsonView files = world.at("import");
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    const JsonView f = files[k];
+    m.import.push_back({f.at("path").string(), count(f.at("meshes")), count(f.at("triangles")), count(f.at("dropped_degenerate")),
+                        count(f.at("dropped_non_triangle")), count(f.at("unused_vertices"))});
+  }
+  return m;
+}
+
+PlanLegDoc read_leg(const JsonView& leg, const PlanDoc& p) {
+  PlanLegDoc d;
+  d.from = leg.at("from").string();
+  d.to = leg.at("to").string();
+  if (!p.hangar(d.from)) leg.at("from").fail("unknown hangar \"" + d.from + "\"");
+  if (!p.hangar(d.to)) leg.at("to").fail("unknown hangar \"" + d.to + "\"");
+  d.length_m = leg.at("length_m").non_negative();
+  d.planner = leg.at("planner").string();
+  d.stopped_by = leg.at("stopped_by").string();
+  if (d.stopped_by != "completed" && d.stopped_by != "iterations" && d.stopped_by != "clock")
+    leg.at("stopped_by").fail("expected \"completed\", \"iterations\" or \"clock\"");
+  const JsonView verified = leg.at("verified");
+  d.collision_free = verified.at("collision_free").boolean();
+  if (!d.collision_free) verified.at("collision_free").fail("this leg is not verified collision-free; refusing to export it");
+  d.within_range = verified.at("within_range").boolean();
+  if (!d.within_range) verified.at("within_range").fail("this leg is longer than the drone's range; refusing to export it");
+  d.checker = verified.at("checker").string();
+  if (auto c = verified.find("min_clearance_m")) d.min_clearance_m = c->number();
+  const JsonView w = leg.at("waypoints_m");
+  if (w.size() < 2) w.fail("expected at least two waypoints");
+  for (std::size_t i = 0; i < w.size(); ++i) d.waypoints_m.push_back(point3(w[i]));
+  return d;
+}
+
+PlanScheduleDoc read_schedule(const JsonView& s, std::size_t legs) {
+  PlanScheduleDoc d;
+  d.strategy = s.at("strategy").string();
+  d.release_s = s.at("release_s").number();
+  const JsonView stops = s.at("stops");
+  if (stops.size() + 1 != legs && legs != 0) stops.fail("expected one stop between consecutive legs");
+  for (std::size_t i = 0; i < stops.size(); ++i) {
+    const JsonView t = stops[i];
+    d.stops.push_back({t.at("hangar").string(), t.at("arrive_s").number(), t.at("soc_arrive").number(), t.at("soc_target").number(),
+                       t.at("charge_s").number(), t.at("depart_s").number()});
+  }
+  d.flight_s = s.at("flight_s").number();
+  d.charge_s = s.at("charge_s").number();
+  d.total_s = s.at("total_s").number();
+  d.arrive_s = s.at("arrive_s").number();
+  d.soc_at_goal = s.at("soc_at_goal").number();
+  return d;
+}
+
+PlanMissionDoc read_mission(const JsonView& m, const PlanDoc& p) {
+  PlanMissionDoc d;
+  d.id = m.at("id").string();
+  d.start = m.at("start").string();
+  d.goal = m.at("goal").string();
+  d.release_s = m.at("release_s").non_negative();
+  d.layer_m = small_int(m.at("layer_m"));
+  d.layer_pinned = m.at("layer_pinned").boolean();
+  const JsonView pr = m.at("priority");
+  d.priority = {pr.at("L").number(), pr.at("C").number(), pr.at("T").number(), pr.at("G").number(), pr.at("P").number()};
+  const JsonView sequence = m.at("hangar_sequence");
+  for (std::size_t k = 0; k < sequence.size(); ++k) d.hangar_sequence.push_back(sequence[k].string());
+  d.coarse_length_m = m.at("coarse_length_m").non_negative();
+  d.length_m = m.at("length_m").non_negative();
+  d.replans = small_int(m.at("replans"));
+  const JsonView legs = m.at("legs");
+  for (std::size_t l = 0; l < legs.size(); ++l) d.legs.push_back(read_leg(legs[l], p));
+  if (auto s = m.find("schedule")) d.schedule = read_schedule(*s, d.legs.size());
+  return d;
+}
+
+}  // namespace
+
+double PlanMissionDoc::leg_depart_s(std::size_t k) const {
+  if (!schedule) return 0.0;
+  return k == 0 ? schedule->release_s : schedule->stops.at(k - 1).depart_s;
+}
+
+const PlanHangarDoc* PlanDoc::hangar(const std::string& id) const {
+  for (const auto& h : hangars)
+    if (h.id == id) return &h;
+  return nullptr;
+}
+
+PlanDoc parse_plan(const std::string& text, const std::string& file) {
+  const nlohmann::json doc = parse_json_text(text, file);
+  const JsonView top(doc, file);
+  PlanDoc p;
+  p.file = file;
+  if (top.at("format").string() != kPlanFormat) top.at("format").fail("expected \"" + std::string(kPlanFormat) + "\"");
+  const JsonView seed = top.at("seed");
+  if (!seed.raw().is_number_unsigned()) seed.fail("expected a seed >= 0");
+  p.seed = seed.raw().get<std::uint64_t>();
+  const JsonView world = top.at("world");
+  const std::string kind = world.at("kind").string();
+  if (kind == "grid") p.world = read_grid(world);
+  else if (kind == "mesh") p.world = read_mesh(world);
+  else world.at("kind").fail("expected \"grid\" or \"mesh\"");
+  if (auto o = world.find("origin")) {
+    p.origin = GeoOrigin{o->at("lat").number(), o->at("lon").number(), o->at("alt_m").number()};
+    if (std::abs(p.origin->lat) > 90 || std::abs(p.origin->lon) > 180) o->fail("latitude or longitude out of range");
+  }
+  const JsonView layers = top.at("layers_m");
+  for (std::size_t k = 0; k < layers.size(); ++k) p.layers_m.push_back(small_int(layers[k]));
+  const JsonView d = top.at("drone");
+  p.drone = {d.at("speed_mps").positive(),      d.at("endurance_s").positive(), d.at("range_m").positive(),
+             d.at("charge_range_m").positive(), d.at("radius_m").non_negative(), d.at("safety_margin_m").non_negative()};
+  const JsonView hangars = top.at("hangars");
+  for (std::size_t k = 0; k < hangars.size(); ++k)
+    p.hangars.push_back({hangars[k].at("id").string(), {hangars[k].at("x_m").number(), hangars[k].at("y_m").number(), hangars[k].at("z_m").number()}});
+  const JsonView c = top.at("charging");
+  p.charging = {c.at("preset").string(), c.at("strategy").string(), c.at("t_1c_s").positive(), c.at("reserve_soc").non_negative()};
+  const JsonView missions = top.at("missions");
+  for (std::size_t k = 0; k < missions.size(); ++k) p.missions.push_back(read_mission(missions[k], p));
+  return p;
+}
+
+PlanDoc read_plan(const std::string& file) { return parse_plan(read_json_text(file), file); }
+
+}  // namespace hp

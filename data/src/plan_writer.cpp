@@ -1,0 +1,178 @@
+#include "hangarplan/data/plan_writer.h"
+
+#include <nlohmann/json.hpp>
+
+#include "hangarplan/planning/grid_plan_world.h"
+#include "hangarplan/planning/mesh_plan_world.h"
+
+namespace hp {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::variant<GridWorldDoc, MeshWorldDoc> world_document(const World& world) {
+  if (const auto* g = dynamic_cast<const GridPlanWorld*>(&world)) {
+    const GridWorld& w = g->grid();
+    GridWorldDoc d{w.rows(), w.cols(), w.cell_m(), {}};
+    for (int r = 0; r < w.rows(); ++r)
+      for (int c = 0; c < w.cols(); ++c) d.heights_m.push_back(w.height_m({r, c}));
+    return d;
+  }
+  if (const auto* m = dynamic_cast<const MeshPlanWorld*>(&world)) {
+    const MeshSpec& spec = m->config().mesh;
+    const ImportReport& report = m->imported().report;
+    return MeshWorldDoc{spec.source, spec.resolution_m, spec.lattice_m, spec.fill_interior, m->clearance_m(), report.bounds,
+                        report.triangles, report.files};
+  }
+  throw std::logic_error("plan.json describes grid and mesh worlds only");
+}
+
+PlanLegDoc leg_document(const PlannedLeg& leg, const std::vector<Hangar>& hangars) {
+  return {hangars[leg.from].id, hangars[leg.to].id, leg.length_m, leg.planner, stop_reason_name(leg.stopped_by),
+          leg.check.collision_free, leg.within_range, leg.check.checker, leg.check.min_clearance_m, leg.waypoints_m};
+}
+
+PlanScheduleDoc schedule_document(const Schedule& s, const MissionPlan& m, const std::vector<Hangar>& hangars) {
+  PlanScheduleDoc d{s.strategy, s.release_s, {}, s.flight_s, s.charge_s, s.total_s, s.arrive_goal_s, s.soc_at_goal};
+  for (const ScheduleStop& stop : s.stops)
+    d.stops.push_back({hangars[m.hangar_sequence[stop.hangar_index]].id, stop.arrive_s, stop.soc_arrive, stop.soc_target, stop.charge_s,
+                       stop.depart_s});
+  return d;
+}
+
+Json point(Vec3 p) { return {p.x, p.y, p.z}; }
+
+Json world_json(const PlanDoc& plan) {
+  Json w;
+  if (const GridWorldDoc* g = plan.grid()) {
+    Json heights = Json::array();
+    for (int r = 0; r < g->rows; ++r) {
+      Json row = Json::array();
+      for (int c = 0; c < g->cols; ++c) row.push_back(g->height_m(r, c));
+      heights.push_back(std::move(row));
+    }
+    w = {{"kind", "grid"}, {"rows", g->rows}, {"cols", g->cols}, {"cell_m", g->cell_m}, {"heights_m", heights}};
+  }
+  const MeshWorldDoc* m = plan.mesh();
+  if (m)
+    w = {{"kind", "mesh"},
+         {"sources", m->source.files},
+         {"scale", m->source.scale},
+         {"up", m->source.up == UpAxis::y ? "y" : "z"},
+         {"offset_m", point(m->source.offset_m)},
+         {"resolution_m", m->resolution_m},
+         {"lattice_m", m->lattice_m},
+         {"fill", m->fill_interior ? "solid" : "surface"},
+         {"clearance_m", m->clearance_m}};
+  if (plan.origin) w["origin"] = {{"lat", plan.origin->lat}, {"lon", plan.origin->lon}, {"alt_m", plan.origin->alt_m}};
+  if (m) {
+    w["bounds_m"] = {point(m->bounds_m.min), point(m->bounds_m.max)};
+    w["triangles"] = m->triangles;
+    Json files = Json::array();
+    for (const ImportedFile& f : m->import)
+      files.push_back({{"path", f.path}, {"meshes", f.meshes}, {"triangles", f.triangles}, {"dropped_degenerate", f.dropped_degenerate},
+                       {"dropped_non_triangle", f.dropped_non_triangle}, {"unused_vertices", f.unused_vertices}});
+    w["import"] = files;
+  }
+  return w;
+}
+
+Json leg_json(const PlanLegDoc& leg) {
+  Json verified = {{"collision_free", leg.collision_free}, {"within_range", leg.within_range}, {"checker", leg.checker}};
+  if (leg.min_clearance_m) verified["min_clearance_m"] = *leg.min_clearance_m;
+  Json points = Json::array();
+  for (const Vec3& p : leg.waypoints_m) points.push_back(point(p));
+  return {{"from", leg.from},       {"to", leg.to}, {"length_m", leg.length_m}, {"planner", leg.planner}, {"stopped_by", leg.stopped_by},
+          {"verified", verified}, {"waypoints_m", points}};
+}
+
+Json schedule_json(const PlanScheduleDoc& s) {
+  Json stops = Json::array();
+  for (const PlanStopDoc& stop : s.stops)
+    stops.push_back({{"hangar", stop.hangar}, {"arrive_s", stop.arrive_s}, {"soc_arrive", stop.soc_arrive}, {"soc_target", stop.soc_target},
+                     {"charge_s", stop.charge_s}, {"depart_s", stop.depart_s}});
+  return {{"strategy", s.strategy}, {"release_s", s.release_s}, {"stops", stops},           {"flight_s", s.flight_s},
+          {"charge_s", s.charge_s}, {"total_s", s.total_s},     {"arrive_s", s.arrive_s}, {"soc_at_goal", s.soc_at_goal}};
+}
+
+Json mission_json(const PlanMissionDoc& m) {
+  const Priority& p = m.priority;
+  Json legs = Json::array();
+  for (const PlanLegDoc& leg : m.legs) legs.push_back(leg_json(leg));
+  Json out = {{"id", m.id},
+              {"start", m.start},
+              {"goal", m.goal},
+              {"release_s", m.release_s},
+              {"layer_m", m.layer_m},
+              {"layer_pinned", m.layer_pinned},
+              {"priority", {{"L", p.L}, {"C", p.C}, {"T", p.T}, {"G", p.G}, {"P", p.P}}},
+              {"hangar_sequence", m.hangar_sequence},
+              {"coarse_length_m", m.coarse_length_m},
+              {"length_m", m.length_m},
+              {"replans", m.replans},
+              {"legs", legs}};
+  if (m.schedule) out["schedule"] = schedule_json(*m.schedule);
+  return out;
+}
+
+}  // namespace
+
+PlanDoc plan_document(const Scenario& s, const ScenarioPlan& result) {
+  const World& world = result.world();
+  const MissionsPlan& plan = result.plan;
+  const auto& hangars = world.hangars();
+  PlanDoc doc;
+  doc.seed = s.seed;
+  doc.world = world_document(world);
+  doc.origin = s.origin;
+  doc.layers_m = s.layers_m;
+  doc.drone = {s.drone.speed_mps, s.drone.endurance_s, s.drone.range_m(), s.drone.charge_range_m(), s.drone.radius_m, s.drone.safety_margin_m};
+  for (const Hangar& h : hangars) doc.hangars.push_back({h.id, h.position_m});
+  doc.charging = {charging_preset_name(s.charging.preset), plan.strategy.name, plan.strategy.profile.t_1c_s(), plan.energy.reserve_soc};
+  for (std::size_t k = 0; k < plan.missions.size(); ++k) {
+    const MissionResult& r = plan.missions[k];
+    if (!r.outcome.plan) continue;
+    const MissionPlan& m = *r.outcome.plan;
+    PlanMissionDoc md;
+    md.id = m.id;
+    md.start = hangars[m.hangar_sequence.front()].id;
+    md.goal = hangars[m.hangar_sequence.back()].id;
+    md.release_s = s.missions[k].release_s;
+    md.layer_m = m.layer_m;
+    md.layer_pinned = r.layer_pinned;
+    md.priority = *r.priority;
+    for (int h : m.hangar_sequence) md.hangar_sequence.push_back(hangars[h].id);
+    md.coarse_length_m = m.coarse_length_m;
+    for (const PlannedLeg& leg : m.legs) {
+      md.legs.push_back(leg_document(leg, hangars));
+      md.length_m += leg.length_m;
+    }
+    md.replans = m.replans;
+    md.schedule = schedule_document(*r.schedule, m, hangars);
+    doc.missions.push_back(std::move(md));
+  }
+  return doc;
+}
+
+std::string plan_json(const PlanDoc& plan) {
+  Json out;
+  out["format"] = kPlanFormat;
+  out["seed"] = plan.seed;
+  out["world"] = world_json(plan);
+  out["layers_m"] = plan.layers_m;
+  const PlanDroneDoc& d = plan.drone;
+  out["drone"] = {{"speed_mps", d.speed_mps}, {"endurance_s", d.endurance_s},   {"range_m", d.range_m},
+                  {"charge_range_m", d.charge_range_m}, {"radius_m", d.radius_m}, {"safety_margin_m", d.safety_margin_m}};
+  Json hangars = Json::array();
+  for (const PlanHangarDoc& h : plan.hangars)
+    hangars.push_back({{"id", h.id}, {"x_m", h.position_m.x}, {"y_m", h.position_m.y}, {"z_m", h.position_m.z}});
+  out["hangars"] = hangars;
+  out["charging"] = {{"preset", plan.charging.preset}, {"strategy", plan.charging.strategy}, {"t_1c_s", plan.charging.t_1c_s},
+                     {"reserve_soc", plan.charging.reserve_soc}};
+  Json missions = Json::array();
+  for (const PlanMissionDoc& m : plan.missions) missions.push_back(mission_json(m));
+  out["missions"] = missions;
+  return out.dump(1) + "\n";
+}
+
+}  // namespace hp

@@ -1,0 +1,39 @@
+#pragma once
+// The paper's grid abstraction of a real city: per square cell, the tallest geometry in it rounded up
+// to the next layer (the top layer if taller than all), as the paper models buildings; and, per
+// layer, which cells hold geometry within the drone's clearance of that layer's altitude, to tell how
+// far the abstraction agrees with the city. Cells where hangars stand are cleared, as the paper's
+// hangars stand on building-free cells.
+
+#include <map>
+#include <vector>
+
+#include "hangarplan/geometry/cell_mask.h"
+#include "hangarplan/geometry/grid_world.h"
+#include "hangarplan/geometry/vec.h"
+
+namespace octomap {
+class OcTree;
+}
+
+namespace hp {
+
+struct GridAbstraction {
+  Vec2 origin;  // planning frame of the grid's south-west corner
+  GridWorld world;
+  int cleared = 0;                      // hangar cells forced free
+  std::map<int, CellMask> geometry_at;  // per layer: cells holding geometry within the clearance of it
+};
+
+struct GridAbstractionConfig {
+  Rect area;                    // the planning frame's rectangle to cover (from its south-west corner)
+  double cell_m = 20.0;
+  std::vector<int> layers_m;    // ascending
+  double clearance_m = 0.0;     // the drone's radius + safety margin
+  std::vector<Vec2> hangars_xy; // cells holding one of these are cleared
+};
+
+// tree_offset: where the octree's origin lies in the planning frame.
+GridAbstraction rasterize_to_grid(const octomap::OcTree& tree, Vec3 tree_offset, const GridAbstractionConfig& config);
+
+}  // namespace hp

@@ -1,0 +1,52 @@
+#pragma once
+// The voxel cache: a city is imported and voxelized once, then loaded from a folder of entries keyed
+// by a hash of the mesh files' bytes and every parameter that changes the result. An entry is the
+// octree as an OctoMap .bt file (readable by OctoMap's own tools) and the imported triangles beside
+// it (".mesh"), so a cached scene is not parsed again. Files are written atomically; an entry that
+// cannot be read is treated as absent (and rebuilt), one that cannot be written is a warning.
+
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "hangarplan/geometry/diagnostics.h"
+#include "hangarplan/geometry/mesh_import.h"
+
+namespace octomap {
+class OcTree;
+}
+
+namespace hp {
+
+// $HANGARPLAN_CACHE_DIR, else $XDG_CACHE_HOME/hangarplan, else ~/.cache/hangarplan (empty: none).
+std::string default_voxel_cache_dir();
+
+// The key of an entry: the mesh files' contents, the import transform, the voxel size and the fill.
+std::string voxel_cache_key(const MeshImportConfig& import, double resolution_m, bool fill_interior);
+
+class VoxelCache {
+ public:
+  // folder empty: a cache that holds nothing and stores nothing.
+  VoxelCache(std::string folder, std::string key);
+
+  bool enabled() const { return !folder_.empty(); }
+  std::string octree_file() const;  // empty when disabled
+
+  std::optional<ImportedMesh> load_mesh() const;
+  std::shared_ptr<octomap::OcTree> load_octree(double resolution_m) const;  // null: absent or unreadable
+  void store_mesh(const ImportedMesh& mesh, Diagnostics& diagnostics) const;
+  void store_octree(const octomap::OcTree& tree, Diagnostics& diagnostics) const;
+
+ private:
+  void store(const std::string& file, const std::string& bytes, const char* what, Diagnostics& diagnostics) const;
+  std::string folder_;
+  std::string key_;
+};
+
+// OctoMap's .bt format, written and read without OctoMap's console output (its own writeBinary and
+// readBinary print progress on the terminal). The tree must be in its maximum-likelihood state.
+void write_octree_bt(const octomap::OcTree& tree, std::ostream& out);
+std::shared_ptr<octomap::OcTree> read_octree_bt(std::istream& in);  // null if it is not a .bt OcTree
+
+}  // namespace hp

@@ -1,0 +1,100 @@
+#pragma once
+// A real city as a World (mesh mode), built in Recast's stages, each a plain step: import the meshes
+// (assimp), voxelize them into an octree (or load both from the voxel cache), index the voxels FCL
+// can report, a raster LayerSpace per layer for the planners, hangars placed (hangar_placement.h)
+// where a pad has a free climb to the top layer. Every flown leg is checked by FCL against the octree
+// and by CGAL against the original triangles.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hangarplan/geometry/diagnostics.h"
+#include "hangarplan/geometry/mesh_distance.h"
+#include "hangarplan/geometry/mesh_import.h"
+#include "hangarplan/geometry/octree_collision.h"
+#include "hangarplan/planning/hangar_placement.h"
+#include "hangarplan/planning/mesh_layer_space.h"
+#include "hangarplan/planning/scenario.h"
+#include "hangarplan/planning/world.h"
+
+namespace octomap {
+class OcTree;
+}
+
+namespace hp {
+
+struct MeshWorldConfig {
+  std::string file;                 // the scenario, for error messages
+  MeshSpec mesh;
+  std::vector<int> layers_m;        // ascending
+  double clearance_m = 1.5;         // the drone's radius + safety margin
+  double hangar_spacing_m = 12000.0;  // a generated layout's spacing: its candidate sites are a sixth of it apart
+  std::string cache_dir;            // empty: no voxel cache
+  std::uint64_t max_memory_bytes = std::uint64_t{8} << 30;  // the voxelizer's limit (--max-memory)
+};
+
+// What was built, for the terminal and the benchmark (the times of the stages go to Diagnostics).
+struct MeshWorldStats {
+  bool from_cache = false;
+  std::string cache_file;
+  std::size_t occupied_voxels = 0;  // 0 when loaded from the cache
+  std::size_t octree_nodes = 0;
+};
+
+// Given where pads can stand, the hangars (the pipeline passes place_hangars over the scenario).
+using HangarPlacer = std::function<std::vector<Hangar>(const PadSites&)>;
+
+class MeshPlanWorld final : public World, private PadSites {
+ public:
+  // Throws InputError (file, key path) on bad meshes, hangars or endpoints.
+  MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& place, Diagnostics& diagnostics);
+  ~MeshPlanWorld() override;
+
+  const std::vector<Hangar>& hangars() const override { return hangars_; }
+  std::map<int, const LayerSpace*> layers() const override;
+  const LayerSpace& footprint() const override { return *footprint_; }
+  LegCheck check_leg(const std::vector<Vec3>& waypoints_m) const override;
+
+  const MeshWorldConfig& config() const { return config_; }
+  const ImportedMesh& imported() const { return imported_; }
+  const octomap::OcTree& octree() const { return *tree_; }
+  Vec3 tree_offset() const { return tree_offset_; }
+  const OctreeCollision& collision() const { return *collision_; }
+  const MeshDistance& distance() const { return *distance_; }
+  const MeshWorldStats& stats() const { return stats_; }
+  double clearance_m() const { return config_.clearance_m; }
+  // The pad height for a hangar at (x, y): the top surface there (a roof) or the ground (z = 0).
+  double pad_height(Vec2 xy) const;
+  // Whether a drone can climb from a pad at p to the top layer without touching anything.
+  bool climb_free(Vec3 pad) const;
+  // The pads stand on a roof or the ground, whose surface voxels reach up to a voxel above it: the
+  // checks of a climb start the clearance and two voxels above the pad (the take-off and landing zone
+  // is the hangar's own).
+  double pad_lift_m() const;
+
+ private:
+  // PadSites: free ground and flat low roofs with a free climb.
+  std::vector<Vec2> candidates() const override;
+  std::optional<Vec2> site_of(const Endpoint& where) const override { return where.xy_m; }
+  std::string extent() const override { return ""; }
+  Vec3 pad_at(Vec2 xy, std::optional<double> z_m) const override { return {xy.x, xy.y, z_m.value_or(pad_height(xy))}; }
+  std::string unusable(const Vec3& pad) const override;
+
+  std::vector<Vec3> checked_path(const std::vector<Vec3>& waypoints) const;
+
+  MeshWorldConfig config_;
+  ImportedMesh imported_;
+  Vec3 tree_offset_;
+  std::shared_ptr<octomap::OcTree> tree_;
+  std::unique_ptr<OctreeCollision> collision_;
+  std::unique_ptr<MeshDistance> distance_;
+  std::vector<std::unique_ptr<MeshLayerSpace>> spaces_;
+  std::unique_ptr<MeshLayerSpace> footprint_;
+  std::vector<Hangar> hangars_;
+  MeshWorldStats stats_;
+};
+
+}  // namespace hp

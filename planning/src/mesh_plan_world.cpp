@@ -1,0 +1,179 @@
+#include "hangarplan/planning/mesh_plan_world.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include <octomap/OcTree.h>
+
+#include "hangarplan/geometry/errors.h"
+#include "hangarplan/geometry/voxel_cache.h"
+#include "hangarplan/geometry/voxelizer.h"
+
+namespace hp {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The scene's footprint padded, with its corners on multiples of the lattice step (which is a multiple
+// of nothing in particular, so lattice points get round coordinates).
+Rect padded_xy(const Box3& b, double pad, double step) {
+  return {{std::floor((b.min.x - pad) / step) * step, std::floor((b.min.y - pad) / step) * step},
+          {std::ceil((b.max.x + pad) / step) * step, std::ceil((b.max.y + pad) / step) * step}};
+}
+
+MeshImportConfig import_config(const MeshSource& s) { return {s.files, s.scale, s.up, s.offset_m}; }
+
+}  // namespace
+
+MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& place, Diagnostics& diagnostics) : config_(config) {
+  const MeshSpec& m = config_.mesh;
+  const double r = m.resolution_m;
+
+  // Stage 1: import (or the triangles kept in the cache).
+  auto t0 = std::chrono::steady_clock::now();
+  const VoxelCache cache(config_.cache_dir, config_.cache_dir.empty() ? "" : voxel_cache_key(import_config(m.source), r, m.fill_interior));
+  if (auto cached = cache.load_mesh()) {
+    imported_ = std::move(*cached);
+  } else {
+    try {
+      imported_ = import_meshes(import_config(m.source));
+    } catch (const MeshImportError& e) {
+      throw InputError(config_.file, "world.sources", e.what());
+    }
+    for (const ImportedFile& f : imported_.report.files)
+      if (f.unused_vertices > 10 * f.triangles)
+        diagnostics.warning(f.path + ": " + std::to_string(f.unused_vertices) +
+                            " vertices are used by no triangle (meshes sharing one buffer?); they were skipped, but assimp read them "
+                            "all: a welded copy loads far faster");
+    cache.store_mesh(imported_, diagnostics);
+  }
+  diagnostics.timing("import", seconds_since(t0));
+  const Box3 bounds = imported_.report.bounds;
+  // The octree works in a frame centred on the scene (OctoMap covers +-32768 voxels around its origin).
+  tree_offset_ = {std::round(0.5 * (bounds.min.x + bounds.max.x) / r) * r, std::round(0.5 * (bounds.min.y + bounds.max.y) / r) * r, 0.0};
+
+  // Stage 2: voxelize (or load the octree from the cache).
+  t0 = std::chrono::steady_clock::now();
+  tree_ = cache.load_octree(r);
+  stats_.from_cache = tree_ != nullptr;
+  if (!tree_) {
+    TriangleMesh local = imported_.mesh;
+    for (Vec3& v : local.vertices) v = {v.x - tree_offset_.x, v.y - tree_offset_.y, v.z - tree_offset_.z};
+    VoxelizeConfig voxels;
+    voxels.resolution_m = r;
+    voxels.fill_interior = m.fill_interior;
+    voxels.max_memory_bytes = config_.max_memory_bytes;
+    try {
+      const VoxelGrid grid = voxelize(local, voxels, diagnostics);
+      tree_ = build_octree(grid, diagnostics);
+      stats_.occupied_voxels = grid.occupied();
+    } catch (const std::invalid_argument& e) {
+      throw InputError(config_.file, "world.resolution_m", e.what());
+    }
+    if (cache.enabled()) {
+      // The tree as the cache holds it, so that a plan does not depend on whether it came from there.
+      tree_->toMaxLikelihood();
+      tree_->prune();
+      cache.store_octree(*tree_, diagnostics);
+    }
+  }
+  diagnostics.timing(stats_.from_cache ? "voxel cache load" : "voxelize", seconds_since(t0));
+  stats_.cache_file = cache.octree_file();
+  stats_.octree_nodes = tree_->size();
+
+  // Stage 3: the voxel index, the layer rasters, the triangles' distance tree.
+  t0 = std::chrono::steady_clock::now();
+  const double clearance = config_.clearance_m;
+  collision_ = std::make_unique<OctreeCollision>(tree_, tree_offset_);
+  distance_ = std::make_unique<MeshDistance>(imported_.mesh);
+  const Rect area = padded_xy(bounds, std::max(2.0 * m.lattice_m, 2.0 * clearance + r), m.lattice_m);
+  for (int h : config_.layers_m)
+    spaces_.push_back(std::make_unique<MeshLayerSpace>(
+        rasterize_layer(collision_->voxels(), tree_offset_, area, r, h - clearance, h + clearance, clearance), h, m.lattice_m));
+  // For the priority's building share: footprints of anything over 2 m.
+  footprint_ = std::make_unique<MeshLayerSpace>(rasterize_layer(collision_->voxels(), tree_offset_, area, r, 2.0, 1e6, clearance), 0.0, m.lattice_m);
+  diagnostics.timing("layers", seconds_since(t0));
+
+  // Stage 4: the hangars.
+  hangars_ = place(*this);
+}
+
+MeshPlanWorld::~MeshPlanWorld() = default;
+
+std::map<int, const LayerSpace*> MeshPlanWorld::layers() const {
+  std::map<int, const LayerSpace*> out;
+  for (const auto& sp : spaces_) out[static_cast<int>(sp->altitude_m())] = sp.get();
+  return out;
+}
+
+double MeshPlanWorld::pad_height(Vec2 xy) const { return std::max(0.0, distance_->top_at(xy.x, xy.y).value_or(0.0)); }
+
+double MeshPlanWorld::pad_lift_m() const { return config_.clearance_m + 2.0 * config_.mesh.resolution_m; }
+
+bool MeshPlanWorld::climb_free(Vec3 pad) const {
+  const double start = pad.z + pad_lift_m();
+  return !collision_->capsule_hits({pad.x, pad.y, start}, {pad.x, pad.y, static_cast<double>(config_.layers_m.back())}, config_.clearance_m);
+}
+
+std::vector<Vec2> MeshPlanWorld::candidates() const {
+  // A coarse lattice over the scene, on free ground or on flat, low roofs.
+  const double clearance = config_.clearance_m;
+  const double step = std::max(config_.mesh.lattice_m, config_.hangar_spacing_m / 6.0);
+  const Rect area = spaces_.front()->bounds();
+  std::vector<Vec2> out;
+  for (double y = area.min.y + step; y < area.max.y - step * 0.5; y += step)
+    for (double x = area.min.x + step; x < area.max.x - step * 0.5; x += step) {
+      const Vec2 p{x, y};
+      const double z = pad_height(p);
+      bool flat = z < config_.layers_m.front() - clearance - config_.mesh.resolution_m;
+      for (Vec2 d : {Vec2{clearance, 0}, Vec2{-clearance, 0}, Vec2{0, clearance}, Vec2{0, -clearance}})
+        flat = flat && std::fabs(pad_height(p + d) - z) < 0.25;
+      if (flat && climb_free({x, y, z})) out.push_back(p);
+    }
+  return out;
+}
+
+std::string MeshPlanWorld::unusable(const Vec3& pad) const {
+  if (climb_free(pad)) return "";
+  return "no free climb from a pad at (" + std::to_string(pad.x) + ", " + std::to_string(pad.y) + ", " + std::to_string(pad.z) +
+         ") to the top layer with " + std::to_string(config_.clearance_m) + " m clearance";
+}
+
+std::vector<Vec3> MeshPlanWorld::checked_path(const std::vector<Vec3>& w) const {
+  std::vector<Vec3> path = w;
+  const double lift = pad_lift_m();
+  if (path.size() >= 2) {
+    path.front().z = std::min(path.front().z + lift, std::max(path.front().z, path[1].z));
+    path.back().z = std::min(path.back().z + lift, std::max(path.back().z, path[path.size() - 2].z));
+  }
+  return path;
+}
+
+LegCheck MeshPlanWorld::check_leg(const std::vector<Vec3>& waypoints_m) const {
+  LegCheck check;
+  check.checker = "fcl capsule vs octree + cgal distance to the triangles";
+  const std::vector<Vec3> path = checked_path(waypoints_m);
+  const double clearance_m = config_.clearance_m;
+  double clearance = 1e9;
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    if (collision_->fcl_capsule_hits(path[k], path[k + 1], clearance_m)) {  // FCL alone: the authority, independent of the index
+      char buffer[200];
+      std::snprintf(buffer, sizeof buffer, "segment %zu from (%.1f, %.1f, %.1f) to (%.1f, %.1f, %.1f) touches the octree", k, path[k].x,
+                    path[k].y, path[k].z, path[k + 1].x, path[k + 1].y, path[k + 1].z);
+      check.problem = buffer;
+      check.min_clearance_m = distance_->segment_distance(path[k], path[k + 1], 100.0);
+      return check;
+    }
+    clearance = std::min(clearance, distance_->segment_distance(path[k], path[k + 1], 100.0));
+  }
+  check.min_clearance_m = clearance;
+  check.collision_free = clearance >= clearance_m;
+  if (!check.collision_free) check.problem = "comes within " + std::to_string(clearance) + " m of a triangle";
+  return check;
+}
+
+}  // namespace hp
