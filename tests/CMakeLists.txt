@@ -1,43 +1,65 @@
 find_package(Catch2 REQUIRED)
 include(Catch)
+find_package(assimp 5.2 REQUIRED)
 
-# One executable for the whole suite: catch.hpp is expensive to compile, so it is compiled once (in
-# the main library) and every test file only includes the declarations.
-add_executable(hp_tests
-  test_altitude.cpp
-  test_bad_inputs.cpp
+# A test target per library and one for the command line, each over the library it tests (catch.hpp
+# is expensive to compile: its main is compiled once, in Catch2WithMain). Helpers the tests share
+# live in hp_test_support.
+add_library(hp_test_support STATIC
+  support/brute_force_grid.cpp
+  support/city_data.cpp
+  support/geometry_reference.cpp
+  support/mesh_files.cpp
+  support/plan_check.cpp
+)
+target_include_directories(hp_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hp_test_support PUBLIC hp_geometry nlohmann_json::nlohmann_json PRIVATE assimp::assimp)
+target_compile_definitions(hp_test_support PUBLIC HANGARPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# hangarplan_tests(NAME LIBS lib... SOURCES file...): ctest names its tests "NAME.test case".
+function(hangarplan_tests name)
+  cmake_parse_arguments(T "" "" "LIBS;SOURCES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} hp_test_support Catch2::Catch2WithMain)
+  target_compile_definitions(${name} PRIVATE HANGARPLAN_CLI="$<TARGET_FILE:hangarplan>" HANGARPLAN_BENCH="$<TARGET_FILE:hangarbench>")
+  # A test that needs the city data and does not find it prints this line: ctest counts it as skipped.
+  catch_discover_tests(${name} TEST_PREFIX "${name}." PROPERTIES SKIP_REGULAR_EXPRESSION "HANGARPLAN-SKIP:")
+endfunction()
+
+hangarplan_tests(geometry_tests LIBS hp_geometry hp_exact SOURCES
   test_cell_mask.cpp
-  test_charging.cpp
-  test_export.cpp
   test_grid_generator.cpp
+  test_mesh_import.cpp
+  test_voxels.cpp
+)
+hangarplan_tests(charging_tests LIBS hp_charging SOURCES
+  test_charging.cpp
+)
+hangarplan_tests(planning_tests LIBS hp_planning SOURCES
+  test_altitude.cpp
+  test_fake_world.cpp
   test_hangar_graph.cpp
   test_hangar_layout.cpp
   test_irrt.cpp
   test_leg_path.cpp
-  test_planners.cpp
-  test_scenario.cpp
-  test_search_tree.cpp
-  test_same_plans.cpp
-  test_cli_plan.cpp
-  test_cli_mesh.cpp
-  test_mesh_import.cpp
   test_mesh_layer_space.cpp
-  test_voxels.cpp
-  support/geometry_reference.cpp
-  support/mesh_files.cpp
-  support/brute_force_grid.cpp
-  support/plan_check.cpp
-  support/city_data.cpp
+  test_planners.cpp
+  test_search_tree.cpp
 )
-target_include_directories(hp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-find_package(assimp 5.2 REQUIRED)
+hangarplan_tests(data_tests LIBS hp_data SOURCES
+  test_plan_document.cpp
+  test_scenario.cpp
+)
+hangarplan_tests(cli_tests LIBS hp_data SOURCES
+  test_bad_inputs.cpp
+  test_cli_mesh.cpp
+  test_cli_plan.cpp
+  test_export.cpp
+  test_same_plans.cpp
+)
+# The exports are checked against GeographicLib's own conversions.
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
-target_include_directories(hp_tests PRIVATE ${GeographicLib_INCLUDE_DIRS})
-target_link_libraries(hp_tests PRIVATE hp_commands assimp::assimp ${GeographicLib_LIBRARIES} Catch2::Catch2WithMain)
-target_compile_definitions(hp_tests PRIVATE
-  HANGARPLAN_CLI="$<TARGET_FILE:hangarplan>"
-  HANGARPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(hp_tests hangarplan)
-# A test that needs the city data and does not find it prints this line: ctest counts it as skipped.
-catch_discover_tests(hp_tests PROPERTIES SKIP_REGULAR_EXPRESSION "HANGARPLAN-SKIP:")
+target_include_directories(cli_tests PRIVATE ${GeographicLib_INCLUDE_DIRS})
+target_link_libraries(cli_tests PRIVATE ${GeographicLib_LIBRARIES} assimp::assimp)
+add_dependencies(cli_tests hangarplan hangarbench)

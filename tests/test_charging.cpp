@@ -2,8 +2,8 @@
 
 #include <map>
 
-#include "charge_table.h"
 #include "hangarplan/charging/strategy.h"
+#include "hangarplan/charging/strategy_comparison.h"
 #include "hangarplan/charging/timeline.h"
 #include "hangarplan/geometry/rng.h"
 
@@ -20,8 +20,8 @@ const double kTable6[9][4] = {{20.3, 8.6, 20.3, 8.6},   {26.6, 15.8, 25.2, 13.9}
 const double kTable6Totals[4] = {223.5, 112.3, 215.9, 99.7};
 const int kTable6Targets[9] = {95, 95, 95, 95, 80, 95, 95, 80, 80};
 
-ChargingStrategy strategy(const std::string& name, const std::string& preset = "paper") {
-  return *make_strategy(name, preset);
+ChargingStrategy strategy(const std::string& name, ChargingPreset preset = ChargingPreset::paper) {
+  return make_strategy(*parse_strategy(name), preset);
 }
 
 }  // namespace
@@ -49,7 +49,7 @@ TEST_CASE("Table 6: every charge time of the four strategies within 0.1 min of t
 }
 
 TEST_CASE("Table 6: DMCC's reductions against the baselines", "[charging][paper]") {
-  const auto c = compare_strategies(kTable6Legs, EnergyModel{}, "paper", SocPolicy::dynamic());
+  const auto c = compare_strategies(kTable6Legs, EnergyModel{}, ChargingPreset::paper, SocPolicy::dynamic());
   CHECK(c.reduction("CC100") == Approx(-55.0).margin(1.0));
   CHECK(c.reduction("DCC") == Approx(-11.0).margin(1.0));
   CHECK(c.reduction("MCC100") == Approx(-54.0).margin(1.0));
@@ -156,9 +156,14 @@ TEST_CASE("a higher target never charges faster", "[charging][property]") {
 }
 
 TEST_CASE("strategies compose from a profile and a policy", "[charging]") {
-  CHECK(make_strategy("DMCC", "paper")->profile.name() == "MCC");
-  CHECK(make_strategy("DCC", "paper")->policy.kind == SocPolicy::Kind::dynamic);
-  CHECK(make_strategy("mcc+full", "physical")->profile.t_1c_s() == 3600.0);
-  CHECK_FALSE(make_strategy("XYZ", "paper").has_value());
-  CHECK_FALSE(make_strategy("DMCC", "nope").has_value());
+  CHECK(strategy("DMCC").profile.name() == "MCC");
+  CHECK(strategy("DCC").policy.kind == SocPolicy::Kind::dynamic);
+  CHECK(strategy("mcc+full", ChargingPreset::physical).profile.t_1c_s() == 3600.0);
+  CHECK(strategy("CC+Full").policy.kind == SocPolicy::Kind::full);
+  CHECK(strategy("Cc+Full").name == "Cc+Full");  // the name as written, for plan.json
+  CHECK_FALSE(parse_strategy("XYZ").has_value());
+  CHECK_FALSE(parse_strategy("mcc+half").has_value());
+  CHECK_FALSE(parse_strategy("dmcc").has_value());  // the paper's names are case-sensitive
+  CHECK(parse_charging_preset("physical") == ChargingPreset::physical);
+  CHECK_FALSE(parse_charging_preset("nope").has_value());
 }

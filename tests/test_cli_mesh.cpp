@@ -8,11 +8,13 @@
 
 #include <octomap/OcTree.h>
 
+#include "hangarplan/data/scenario_reader.h"
 #include "hangarplan/geometry/city_generator.h"
-#include "input_error.h"
-#include "mesh_world.h"
-#include "scenario.h"
+#include "hangarplan/geometry/errors.h"
+#include "hangarplan/planning/mesh_plan_world.h"
+#include "hangarplan/planning/pipeline.h"
 #include "support/geometry_reference.h"
+#include "support/city_data.h"
 #include "support/plan_check.h"
 
 using namespace hp;
@@ -22,9 +24,12 @@ namespace {
 const std::string kCli = HANGARPLAN_CLI;
 const std::string kSource = HANGARPLAN_SOURCE_DIR;
 
-std::string city_data() {
-  if (const char* d = std::getenv("HANGARPLAN_CITY_DATA"); d && *d) return d;
-  return kSource + "/../shared/data/cities";
+// The mesh world of a scenario, built as `plan` builds it.
+std::unique_ptr<MeshPlanWorld> mesh_world(const Scenario& s, const std::string& cache_dir = "") {
+  WorldBuildOptions options;
+  options.cache_dir = cache_dir;
+  BuiltWorld built = build_world(s, options, silent_diagnostics());
+  return std::unique_ptr<MeshPlanWorld>(dynamic_cast<MeshPlanWorld*>(built.world.release()));
 }
 
 // Every leg of a mesh plan.json, re-checked by the test alone: on its hangars, within range, flagged
@@ -94,25 +99,30 @@ TEST_CASE("the voxel cache reloads the same octree", "[mesh][cache]") {
   test::run_command(kCli + " demo --dir " + dir + " --cache-dir " + test::temp_path("unused-cache"), &code);
   REQUIRE(code == 0);
   const Scenario s = load_scenario(dir + "/demo_city.json");
-  MeshWorldOptions options;
-  options.cache_dir = test::temp_path("cache-reload");
-  std::filesystem::remove_all(options.cache_dir);
-  const MeshPlanWorld built(s, options);
-  const MeshPlanWorld loaded(s, options);
-  CHECK_FALSE(built.timings().from_cache);
-  CHECK(loaded.timings().from_cache);
+  const std::string cache = test::temp_path("cache-reload");
+  std::filesystem::remove_all(cache);
+  const auto built = mesh_world(s, cache);
+  const auto loaded = mesh_world(s, cache);
+  CHECK_FALSE(built->stats().from_cache);
+  CHECK(loaded->stats().from_cache);
   std::ostringstream a, b;
-  built.octree().writeBinaryConst(a);
-  loaded.octree().writeBinaryConst(b);
+  built->octree().writeBinaryConst(a);
+  loaded->octree().writeBinaryConst(b);
   CHECK(a.str() == b.str());
+  // The entry is an OctoMap .bt file that OctoMap's own reader takes.
+  octomap::OcTree reread(0.1);
+  CHECK(reread.readBinary(built->stats().cache_file));
+  CHECK(reread.size() == built->octree().size());
   // A different resolution is a different cache entry.
   Scenario coarse = s;
-  coarse.mesh->resolution_m = 2.0;
-  CHECK_FALSE(MeshPlanWorld(coarse, options).timings().from_cache);
+  std::get<MeshSpec>(coarse.world).resolution_m = 2.0;
+  CHECK_FALSE(mesh_world(coarse, cache)->stats().from_cache);
 }
 
 TEST_CASE("a plan over NYC Midtown East clears the real triangles on every leg", "[cli][e2e][mesh][city]") {
-  const std::string data = city_data() + "/nyc_midtown_east";
+  const auto folder = test::city_or_skip("nyc_midtown_east");
+  if (!folder) return;
+  const std::string data = *folder;
   REQUIRE(std::filesystem::exists(data + "/surroundings.stl"));
   auto scenario = nlohmann::json::parse(test::read_text(kSource + "/data/scenarios/nyc_midtown_east.json"));
   scenario["world"]["sources"] = {data + "/surroundings.stl", data + "/citicorp_tower.stl", data + "/citicorp_stilts.stl"};
@@ -183,17 +193,17 @@ TEST_CASE("listed mesh hangars stand on the roof or the ground under them", "[me
   const std::string path = test::temp_path("roof.json");
   std::ofstream(path) << doc.dump();
   const Scenario s = load_scenario(path);
-  const MeshPlanWorld world(s, {});
-  REQUIRE(world.hangars().size() == 3);
-  CHECK(world.hangars()[0].position_m.z == Approx(12.0).margin(1e-6));
-  CHECK(world.hangars()[1].position_m.z == 0.0);
+  const auto world = mesh_world(s);
+  REQUIRE(world->hangars().size() == 3);
+  CHECK(world->hangars()[0].position_m.z == Approx(12.0).margin(1e-6));
+  CHECK(world->hangars()[1].position_m.z == 0.0);
   // A hangar inside the tower's footprint has no free climb: a clear error naming the hangar.
   doc["hangars"][1]["x_m"] = 0.0;
   doc["hangars"][1]["y_m"] = 60.0;
   doc["hangars"][1]["z_m"] = 20.0;
   std::ofstream(path) << doc.dump();
   const Scenario bad = load_scenario(path);
-  CHECK_THROWS_WITH(MeshPlanWorld(bad, {}), Catch::Contains("hangars[1]") && Catch::Contains("no free climb"));
+  CHECK_THROWS_WITH(mesh_world(bad), Catch::Contains("hangars[1]") && Catch::Contains("no free climb"));
   // Cells are grid-only.
   doc["hangars"][1] = {{"id", "west"}, {"cell", {1, 1}}};
   std::ofstream(path) << doc.dump();

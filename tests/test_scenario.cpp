@@ -2,9 +2,9 @@
 
 #include <fstream>
 
-#include "grid_setup.h"
-#include "input_error.h"
-#include "scenario.h"
+#include "hangarplan/data/scenario_reader.h"
+#include "hangarplan/geometry/errors.h"
+#include "hangarplan/planning/grid_plan_world.h"
 #include "support/plan_check.h"
 
 using namespace hp;
@@ -25,7 +25,8 @@ nlohmann::json paper() { return nlohmann::json::parse(test::read_text(kPaper)); 
 std::string error_of(const nlohmann::json& doc) {
   const std::string path = write_scenario("bad.json", doc);
   try {
-    build_grid_setup(load_scenario(path));
+    const Scenario s = load_scenario(path);
+    if (const GridSpec* g = s.grid()) build_grid_world(s, *g);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -36,10 +37,10 @@ std::string error_of(const nlohmann::json& doc) {
 
 TEST_CASE("the paper scenario loads with its parameters", "[scenario]") {
   const Scenario s = load_scenario(kPaper);
-  CHECK(s.world.rows == 50);
-  CHECK(s.world.cols == 50);
-  CHECK(s.world.cell_m == 2000.0);
-  CHECK(s.world.building_counts == std::map<int, int>{{30, 275}, {60, 150}, {90, 50}, {120, 25}});
+  CHECK(s.grid()->rows == 50);
+  CHECK(s.grid()->cols == 50);
+  CHECK(s.grid()->cell_m == 2000.0);
+  CHECK(s.grid()->building_counts == std::map<int, int>{{30, 275}, {60, 150}, {90, 50}, {120, 25}});
   CHECK(s.drone.range_m() == 24000.0);
   CHECK(s.drone.charge_range_m() == Approx(20400.0));
   REQUIRE(s.missions.size() == 4);
@@ -132,9 +133,10 @@ TEST_CASE("a listed network with a new endpoint gives the endpoint a hangar", "[
                                    {"heights_m", {{0, 30, 0}, {0, 60, 0}}}}},
                         {"hangars", {{{"id", "A"}, {"cell", {1, 1}}}}},
                         {"missions", {{{"id", "m"}, {"start", {{"hangar", "A"}}}, {"goal", {{"xy_m", {250.0, 150.0}}}}}}}};
-  const GridSetup setup = build_grid_setup(load_scenario(write_scenario("new-end.json", doc)));
-  REQUIRE(setup.hangars.size() == 2);
-  CHECK(setup.hangars[1].xy() == Vec2{250.0, 150.0});
-  CHECK(setup.missions[0].start == 0);
-  CHECK(setup.missions[0].goal == 1);
+  const Scenario s = load_scenario(write_scenario("new-end.json", doc));
+  const GridBuild setup = build_grid_world(s, *s.grid());
+  REQUIRE(setup.world->hangars().size() == 2);
+  CHECK(setup.world->hangars()[1].xy() == Vec2{250.0, 150.0});
+  CHECK(setup.mission_ends[0].start == 0);
+  CHECK(setup.mission_ends[0].goal == 1);
 }

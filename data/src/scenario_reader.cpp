@@ -266,8 +266,10 @@ PlannerSpec read_planner(const JsonView& v) {
 
 }  // namespace
 
-Scenario load_scenario(const std::string& file) {
-  const nlohmann::json doc = parse_json_file(file);
+Scenario load_scenario(const std::string& file) { return parse_scenario(read_json_text(file), file); }
+
+Scenario parse_scenario(const std::string& text, const std::string& file) {
+  const nlohmann::json doc = parse_json_text(text, file);
   const JsonView top(doc, file);
   top.only_keys({"format", "description", "seed", "world", "layers_m", "drone", "charging", "priority", "hangars",
                  "missions", "planner"});

@@ -1,10 +1,10 @@
 // libFuzzer target: the explicit grid heights (world.heights_m) of a scenario.
-#include <cstring>
+#include <cstdint>
+#include <string>
 
-#include "fuzz/fuzz_support.h"
-#include "grid_setup.h"
-#include "input_error.h"
-#include "scenario.h"
+#include "hangarplan/data/scenario_reader.h"
+#include "hangarplan/geometry/errors.h"
+#include "hangarplan/planning/grid_plan_world.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // The input is the value of heights_m; rows and cols come from its first two bytes.
@@ -15,9 +15,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                            ", \"cols\": " + std::to_string(cols) + ", \"cell_m\": 100.0, \"heights_m\": " + heights +
                            "}, \"missions\": [{\"id\": \"m\", \"start\": {\"cell\": [1, 1]}, \"goal\": {\"cell\": [" + std::to_string(rows) +
                            ", " + std::to_string(cols) + "]}}]}";
-  const std::string path = hp::fuzz::write_input(reinterpret_cast<const std::uint8_t*>(text.data()), text.size(), ".json");
   try {
-    hp::build_grid_setup(hp::load_scenario(path));
+    const hp::Scenario s = hp::parse_scenario(text, "/tmp/fuzz/heights.json");
+    hp::build_grid_world(s, *s.grid());
   } catch (const hp::InputError&) {
   }
   return 0;

@@ -12,6 +12,9 @@ namespace hp {
 
 // Throws InputError naming the file and key path of the first problem.
 Scenario load_scenario(const std::string& file);
+// The same from the text itself; file names it in errors and is the folder relative mesh paths
+// are resolved against.
+Scenario parse_scenario(const std::string& text, const std::string& file);
 
 // What the command line may override; strategy and planner names are parsed as the scenario's are.
 struct ScenarioOverrides {
