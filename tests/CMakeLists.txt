@@ -40,6 +40,7 @@ hangarplan_tests(planning_tests LIBS hp_planning SOURCES
   test_fake_world.cpp
   test_hangar_graph.cpp
   test_hangar_layout.cpp
+  test_hangar_placement.cpp
   test_irrt.cpp
   test_leg_path.cpp
   test_mesh_layer_space.cpp
@@ -52,6 +53,7 @@ hangarplan_tests(data_tests LIBS hp_data SOURCES
 )
 hangarplan_tests(cli_tests LIBS hp_data SOURCES
   test_bad_inputs.cpp
+  test_cli_bench.cpp
   test_cli_mesh.cpp
   test_cli_plan.cpp
   test_export.cpp

@@ -162,3 +162,12 @@ TEST_CASE("a missing scenario file is a usage error naming the file, and writes 
   CHECK_THAT(log, Catch::Contains("/nonexistent/scenario.json") && Catch::Contains("cannot open"));
   CHECK_FALSE(std::filesystem::exists(out));
 }
+
+TEST_CASE("an output that cannot be written has its own exit code, not bad input's", "[cli][errors]") {
+  int code = -1;
+  const std::string log = test::run_command(kCli + " plan " + kPaper + " -o /nonexistent/folder/plan.json", &code);
+  CHECK(code == 4);
+  CHECK_THAT(log, Catch::Contains("cannot write") && Catch::Contains("/nonexistent/folder/plan.json"));
+  const std::string demo = test::run_command(kCli + " demo --dir /proc/hangarplan-demo", &code);
+  CHECK(code == 4);
+}

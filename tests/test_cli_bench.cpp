@@ -1,0 +1,60 @@
+#include <catch2/catch.hpp>
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "support/plan_check.h"
+
+// hangarbench end to end: its JSON, its progress (one updating line on a terminal, nothing in a log),
+// and a leg over the drone's range counted as failed, as in a plan.
+
+namespace {
+
+const std::string kBench = HANGARPLAN_BENCH;
+const std::string kSource = HANGARPLAN_SOURCE_DIR;
+
+}  // namespace
+
+TEST_CASE("hangarbench writes per-run JSON and keeps a log free of progress", "[bench][cli]") {
+  const std::string json = hp::test::temp_path("bench.json");
+  int code = -1;
+  const std::string log = hp::test::run_command(
+      kBench + " --scenario " + kSource + "/data/scenarios/paper.json --planners irrt,optimal --runs 3 --json " + json, &code);
+  INFO(log);
+  REQUIRE(code == 0);
+  CHECK(log.find("run 1/") == std::string::npos);
+  CHECK(log.find('\r') == std::string::npos);
+  const auto doc = nlohmann::json::parse(hp::test::read_text(json));
+  REQUIRE(doc.at("planners").size() == 2);
+  for (const auto& p : doc.at("planners")) {
+    CHECK(p.at("summary").at("success rate") == 1.0);
+    CHECK(p.at("runs").size() == 3);
+  }
+}
+
+TEST_CASE("hangarbench counts a leg longer than the range as a failed leg", "[bench][cli]") {
+  // Two hangars 800 m apart on an empty map (range 1000 m, hops up to 850 m): at the 120 m layer the
+  // climb and the descent make the leg 1040 m long.
+  const nlohmann::json scenario = {
+      {"format", "hangarplan.scenario/1"},
+      {"world", {{"kind", "grid"}, {"rows", 10}, {"cols", 10}, {"cell_m", 100.0}, {"buildings", nlohmann::json::object()}}},
+      {"drone", {{"speed_mps", 10.0}, {"endurance_s", 100.0}}},
+      {"hangars", {{{"id", "A"}, {"cell", {5, 1}}}, {{"id", "B"}, {"cell", {5, 9}}}}},
+      {"missions", {{{"id", "m"}, {"start", {{"hangar", "A"}}}, {"goal", {{"hangar", "B"}}}}}}};
+  const std::string path = hp::test::temp_path("climbs.json");
+  std::ofstream(path) << scenario.dump();
+  const std::string json = hp::test::temp_path("climbs-bench.json");
+  int code = -1;
+  const std::string log = hp::test::run_command(kBench + " --scenario " + path + " --mission m --layer 120 --planners optimal,irrt --runs 2 --json " + json, &code);
+  INFO(log);
+  REQUIRE(code == 0);
+  const auto doc = nlohmann::json::parse(hp::test::read_text(json));
+  for (const auto& planner : doc.at("planners")) {
+    const auto& summary = planner.at("summary");
+    CHECK(summary.at("success rate") == 0.0);
+    CHECK(summary.at("legs over range") == 2);
+    CHECK(summary.at("longest leg km").get<double>() == Approx(1.04));
+    for (const auto& run : planner.at("runs")) CHECK(run.at("solved") == false);
+  }
+}
