@@ -124,10 +124,7 @@ TEST_CASE("a plan over NYC Midtown East clears the real triangles on every leg",
   if (!folder) return;
   const std::string data = *folder;
   REQUIRE(std::filesystem::exists(data + "/surroundings.stl"));
-  auto scenario = nlohmann::json::parse(test::read_text(kSource + "/data/scenarios/nyc_midtown_east.json"));
-  scenario["world"]["sources"] = {data + "/surroundings.stl", data + "/citicorp_tower.stl", data + "/citicorp_stilts.stl"};
-  const std::string path = test::temp_path("nyc.json");
-  std::ofstream(path) << scenario.dump();
+  const std::string path = test::nyc_midtown_east_scenario(data);
   const std::string out = test::temp_path("nyc-plan.json");
   int code = -1;
   const std::string log = test::run_command(kCli + " plan " + path + " -o " + out + " --cache-dir " + test::temp_path("nyc-cache"), &code);

@@ -67,10 +67,7 @@ TEST_CASE("the demo plans exactly as committed", "[cli][e2e][regression][mesh]")
 TEST_CASE("the NYC Midtown East scenario plans exactly as committed", "[cli][e2e][regression][mesh][city]") {
   const auto data = test::city_or_skip("nyc_midtown_east");
   if (!data) return;
-  auto scenario = nlohmann::json::parse(test::read_text(kSource + "/data/scenarios/nyc_midtown_east.json"));
-  scenario["world"]["sources"] = {*data + "/surroundings.stl", *data + "/citicorp_tower.stl", *data + "/citicorp_stilts.stl"};
-  const std::string path = test::temp_path("same-nyc.json");
-  std::ofstream(path) << scenario.dump();
+  const std::string path = test::nyc_midtown_east_scenario(*data);
   const std::string out = test::temp_path("same-nyc-plan.json");
   int code = -1;
   const std::string log = test::run_command(kCli + " plan " + path + " -o " + out + " --cache-dir " + test::temp_path("same-cache"), &code);

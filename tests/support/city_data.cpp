@@ -2,7 +2,12 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "support/plan_check.h"
 
 namespace hp::test {
 
@@ -17,6 +22,14 @@ std::optional<std::string> city_or_skip(const std::string& city) {
   std::cout << "HANGARPLAN-SKIP: the city data folder " << folder
             << " is absent (set HANGARPLAN_CITY_DATA to the folder holding " << city << ")" << std::endl;
   return std::nullopt;
+}
+
+std::string nyc_midtown_east_scenario(const std::string& folder) {
+  auto scenario = nlohmann::json::parse(read_text(std::string(HANGARPLAN_SOURCE_DIR) + "/data/scenarios/nyc_midtown_east.json"));
+  scenario["world"]["sources"] = {folder + "/surroundings.stl", folder + "/citicorp_tower.stl", folder + "/citicorp_stilts.stl"};
+  const std::string path = temp_path("nyc_midtown_east.json");
+  std::ofstream(path) << scenario.dump();
+  return path;
 }
 
 }  // namespace hp::test
