@@ -10,13 +10,14 @@ using namespace hp;
 
 namespace {
 
-// Sites every 100 m along y = 0 and y = 100; pads stand 5 m up; nothing may stand at x = 300.
+// Sites every 100 m along y = 0 and y = 100 but at x = 300, where nothing may stand; pads stand 5 m up.
 class LineSites final : public PadSites {
  public:
   std::vector<Vec2> candidates() const override {
     std::vector<Vec2> out;
     for (double y : {100.0, 0.0})
-      for (double x = 0.0; x <= 600.0; x += 100.0) out.push_back({x, y});
+      for (double x = 0.0; x <= 600.0; x += 100.0)
+        if (x != 300.0) out.push_back({x, y});
     return out;
   }
   std::optional<Vec2> site_of(const Endpoint& e) const override {

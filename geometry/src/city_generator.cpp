@@ -37,7 +37,11 @@ TriangleMesh generate_city(const CityConfig& config) {
         if (rng.uniform() < config.open_lot_share) continue;
         const double rotation = rng.uniform() < 0.3 ? 0.25 * M_PI * rng.uniform() : 0.0;
         const double half = (rotation > 0.0 ? 0.34 : 0.45) * config.block_m;
-        add_box(mesh, {x0 + lot, y0 + lot}, {half, half * (0.6 + 0.4 * rng.uniform())}, rotation, 0.0, height());
+        // The draws in their own statements: the order of a call's arguments is the compiler's choice
+        // (GCC and clang differ), and the city must not depend on it.
+        const double top_m = height();
+        const double depth = half * (0.6 + 0.4 * rng.uniform());
+        add_box(mesh, {x0 + lot, y0 + lot}, {half, depth}, rotation, 0.0, top_m);
         continue;
       }
       for (int q = 0; q < 4; ++q) {  // four lots
