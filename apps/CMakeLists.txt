@@ -1,6 +1,7 @@
 # The command-line front-ends and nothing else: argument parsing, tables, progress, exit codes.
 add_library(hp_commands STATIC
   charge_command.cpp
+  check_command.cpp
   demo_command.cpp
   export_command.cpp
   huge_page_heap.cpp

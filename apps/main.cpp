@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "charge_command.h"
+#include "check_command.h"
 #include "demo_command.h"
 #include "export_command.h"
 #include "hangarplan/geometry/errors.h"
@@ -59,6 +60,10 @@ int main(int argc, char** argv) {
   exporter->add_option("--format", export_options.format, "geojson, kml, qgc, wpl, csv, svg, gltf or glb")->required();
   exporter->add_option("-o,--output", export_options.output, "output file (a folder for qgc and wpl)")->required();
 
+  std::string check_plan;
+  CLI::App* check = app.add_subcommand("check", "Check a plan's fleet: pad bookings and the separation of every pair of flights");
+  check->add_option("plan", check_plan, "plan.json")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -71,6 +76,7 @@ int main(int argc, char** argv) {
     if (*charge) return hp::run_charge_command(charge_options, std::cout);
     if (*demo) return hp::run_demo_command(demo_options, diagnostics, std::cout, std::cerr);
     if (*exporter) return hp::run_export_command(export_options, std::cout);
+    if (*check) return hp::run_check_command(check_plan, std::cout);
     if (*validate) return hp::run_validate_command(validate_options, diagnostics, std::cout, std::cerr);
   } catch (const hp::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -115,8 +115,13 @@ int run_plan_command(const PlanCommandOptions& options, TerminalDiagnostics& dia
     if (!options.output.empty()) err << "nothing written to " << options.output << "\n";
     return 1;
   }
+  const PlanDoc doc = plan_document(scenario, result);
+  if (doc.fleet.violations > 0)
+    err << "warning: the missions were planned each as if alone: the fleet check finds " << doc.fleet.violations
+        << " violation(s) of pad capacity or separation" << (options.output.empty() ? "" : " (hangarplan check " + options.output + " lists them)")
+        << "\n";
   if (!options.output.empty()) {
-    write_file_atomically(options.output, plan_json(plan_document(scenario, result)));
+    write_file_atomically(options.output, plan_json(doc));
     out << "wrote " << options.output << "\n";
   }
   return 0;

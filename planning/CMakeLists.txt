@@ -9,6 +9,8 @@ add_library(hp_planning
   src/grid_validation.cpp
   src/hangar_graph.cpp
   src/hangar_layout.cpp
+  src/fleet_check.cpp
+  src/fleet_timeline.cpp
   src/hangar_placement.cpp
   src/irrt.cpp
   src/leg_path.cpp

@@ -38,6 +38,7 @@ hangarplan_tests(charging_tests LIBS hp_charging SOURCES
 hangarplan_tests(planning_tests LIBS hp_planning SOURCES
   test_altitude.cpp
   test_fake_world.cpp
+  test_fleet_check.cpp
   test_hangar_graph.cpp
   test_hangar_layout.cpp
   test_hangar_placement.cpp

@@ -171,3 +171,47 @@ TEST_CASE("an output that cannot be written has its own exit code, not bad input
   const std::string demo = test::run_command(kCli + " demo --dir /proc/hangarplan-demo", &code);
   CHECK(code == 4);
 }
+
+TEST_CASE("check finds the pads the paper's isolated plans share, and none with two pads a hangar", "[cli][fleet][check]") {
+  const std::string out = test::temp_path("check-paper.json");
+  int code = -1;
+  std::string log = test::run_command(kCli + " plan " + kPaper + " -o " + out, &code);
+  REQUIRE(code == 0);
+  CHECK_THAT(log, Catch::Contains("warning: the missions were planned each as if alone") && Catch::Contains("4 violation"));
+  const auto plan = nlohmann::json::parse(test::read_text(out));
+  CHECK(plan.at("fleet").at("violations") == 4);
+  CHECK(plan.at("epoch_utc") == "2026-01-01T00:00:00Z");
+  // Every leg has a time per waypoint; every stop's charge and wait fill the time between legs.
+  for (const auto& m : plan.at("missions")) {
+    const auto& legs = m.at("legs");
+    for (std::size_t k = 0; k < legs.size(); ++k) {
+      CHECK(legs[k].at("times_s").size() == legs[k].at("waypoints_m").size());
+      if (k == 0) continue;
+      const auto& stop = m.at("schedule").at("stops")[k - 1];
+      CHECK(legs[k].at("times_s")[0].get<double>() == Approx(stop.at("depart_s").get<double>()));
+      CHECK(legs[k - 1].at("times_s").back().get<double>() == Approx(stop.at("arrive_s").get<double>()));
+    }
+  }
+  log = test::run_command(kCli + " check " + out, &code);
+  CHECK(code == 1);
+  // The double booking the isolated plans make at H22 (missions 4 and 1), listed with its times.
+  CHECK_THAT(log, Catch::Contains("pad 0 of H22 is held by missions 4 (90.1 min to 104.3 min") && Catch::Contains("1 (95.4 min to 108.7 min)"));
+  CHECK_THAT(log, Catch::Contains("4 violations: 4 of pad bookings, 0 stops outside a booking, 0 of separation"));
+
+  // Two pads at every hangar: the same routes, and nothing to report.
+  auto scenario = nlohmann::json::parse(test::read_text(kPaper));
+  scenario["hangars"]["pads"] = 2;
+  const std::string two = test::temp_path("two-pads.json");
+  std::ofstream(two) << scenario.dump();
+  const std::string out2 = test::temp_path("check-two-pads.json");
+  log = test::run_command(kCli + " plan " + two + " -o " + out2, &code);
+  REQUIRE(code == 0);
+  CHECK(log.find("warning") == std::string::npos);
+  log = test::run_command(kCli + " check " + out2, &code);
+  INFO(log);
+  CHECK(code == 0);
+  CHECK_THAT(log, Catch::Contains("0 violations"));
+  const auto plan2 = nlohmann::json::parse(test::read_text(out2));
+  CHECK(plan2.at("missions") == plan.at("missions"));
+  for (const auto& h : plan2.at("hangars")) CHECK(h.at("pads") == 2);
+}

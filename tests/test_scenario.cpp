@@ -140,3 +140,32 @@ TEST_CASE("a listed network with a new endpoint gives the endpoint a hangar", "[
   CHECK(setup.mission_ends[0].start == 0);
   CHECK(setup.mission_ends[0].goal == 1);
 }
+
+TEST_CASE("the fleet's keys: epoch, separation, pads, each checked under its key path", "[scenario][fleet]") {
+  nlohmann::json doc = paper();
+  doc["epoch_utc"] = "2026-06-01T08:30:00+02:00";
+  doc["fleet"] = {{"separation_m", 50.0}, {"vertical_separation_m", 10.0}, {"pad_turnaround_s", 120.0}, {"goal_dwell_s", 600.0}};
+  doc["hangars"]["pads"] = 3;
+  const Scenario s = load_scenario(write_scenario("fleet.json", doc));
+  CHECK(s.epoch_utc == "2026-06-01T08:30:00+02:00");
+  CHECK(s.fleet.separation_m == 50.0);
+  CHECK(s.fleet.vertical_separation_m == 10.0);
+  CHECK(s.fleet.pad_turnaround_s == 120.0);
+  CHECK(s.fleet.goal_dwell_s == 600.0);
+  CHECK(s.hangars.pads == 3);
+  CHECK(load_scenario(kPaper).epoch_utc == "2026-01-01T00:00:00Z");
+  for (const char* bad_time : {"2026-13-01T00:00:00Z", "2026-01-01 00:00:00Z", "2026-01-01T00:00:00", "yesterday"}) {
+    nlohmann::json bad = doc;
+    bad["epoch_utc"] = bad_time;
+    CHECK_THAT(error_of(bad), Catch::Contains("epoch_utc") && Catch::Contains("RFC 3339"));
+  }
+  nlohmann::json bad = doc;
+  bad["hangars"]["pads"] = 0;
+  CHECK_THAT(error_of(bad), Catch::Contains("hangars.pads") && Catch::Contains("number of pads"));
+  bad = doc;
+  bad["fleet"]["separation"] = 30.0;
+  CHECK_THAT(error_of(bad), Catch::Contains("fleet.separation") && Catch::Contains("unknown key"));
+  bad = doc;
+  bad["fleet"]["pad_turnaround_s"] = -1.0;
+  CHECK_THAT(error_of(bad), Catch::Contains("fleet.pad_turnaround_s"));
+}

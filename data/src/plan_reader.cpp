@@ -18,6 +18,11 @@ std::size_t count(const JsonView& v) {
   return static_cast<std::size_t>(n);
 }
 
+std::optional<double> optional_time(const JsonView& v) {
+  if (v.raw().is_null()) return std::nullopt;
+  return v.non_negative();
+}
+
 int small_int(const JsonView& v) {
   const long long n = v.integer();
   if (n < -1000000000LL || n > 1000000000LL) v.fail("expected an integer of at most 1e9 in size");
@@ -88,6 +93,12 @@ PlanLegDoc read_leg(const JsonView& leg, const PlanDoc& p) {
   const JsonView w = leg.at("waypoints_m");
   if (w.size() < 2) w.fail("expected at least two waypoints");
   for (std::size_t i = 0; i < w.size(); ++i) d.waypoints_m.push_back(point3(w[i]));
+  const JsonView t = leg.at("times_s");
+  if (t.size() != w.size()) t.fail("expected one time per waypoint (" + std::to_string(w.size()) + "), got " + std::to_string(t.size()));
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    d.times_s.push_back(t[i].non_negative());
+    if (i > 0 && d.times_s[i] < d.times_s[i - 1]) t[i].fail("times must not decrease along a leg");
+  }
   return d;
 }
 
@@ -100,7 +111,7 @@ PlanScheduleDoc read_schedule(const JsonView& s, std::size_t legs) {
   for (std::size_t i = 0; i < stops.size(); ++i) {
     const JsonView t = stops[i];
     d.stops.push_back({t.at("hangar").string(), t.at("arrive_s").number(), t.at("soc_arrive").number(), t.at("soc_target").number(),
-                       t.at("charge_s").number(), t.at("depart_s").number()});
+                       t.at("charge_s").number(), t.at("wait_s").non_negative(), t.at("depart_s").number()});
   }
   d.flight_s = s.at("flight_s").number();
   d.charge_s = s.at("charge_s").number();
@@ -133,11 +144,6 @@ PlanMissionDoc read_mission(const JsonView& m, const PlanDoc& p) {
 
 }  // namespace
 
-double PlanMissionDoc::leg_depart_s(std::size_t k) const {
-  if (!schedule) return 0.0;
-  return k == 0 ? schedule->release_s : schedule->stops.at(k - 1).depart_s;
-}
-
 const PlanHangarDoc* PlanDoc::hangar(const std::string& id) const {
   for (const auto& h : hangars)
     if (h.id == id) return &h;
@@ -153,6 +159,7 @@ PlanDoc parse_plan(const std::string& text, const std::string& file) {
   const JsonView seed = top.at("seed");
   if (!seed.raw().is_number_unsigned()) seed.fail("expected a seed >= 0");
   p.seed = seed.raw().get<std::uint64_t>();
+  p.epoch_utc = top.at("epoch_utc").string();
   const JsonView world = top.at("world");
   const std::string kind = world.at("kind").string();
   if (kind == "grid") p.world = read_grid(world);
@@ -167,13 +174,26 @@ PlanDoc parse_plan(const std::string& text, const std::string& file) {
   const JsonView d = top.at("drone");
   p.drone = {d.at("speed_mps").positive(),      d.at("endurance_s").positive(), d.at("range_m").positive(),
              d.at("charge_range_m").positive(), d.at("radius_m").non_negative(), d.at("safety_margin_m").non_negative()};
+  const JsonView f = top.at("fleet");
+  p.fleet = {f.at("separation_m").non_negative(), f.at("vertical_separation_m").non_negative(), small_int(f.at("pads")),
+             f.at("pad_turnaround_s").non_negative(), optional_time(f.at("goal_dwell_s")), f.at("planner").string(),
+             count(f.at("violations"))};
   const JsonView hangars = top.at("hangars");
-  for (std::size_t k = 0; k < hangars.size(); ++k)
-    p.hangars.push_back({hangars[k].at("id").string(), {hangars[k].at("x_m").number(), hangars[k].at("y_m").number(), hangars[k].at("z_m").number()}});
+  for (std::size_t k = 0; k < hangars.size(); ++k) {
+    const JsonView h = hangars[k];
+    p.hangars.push_back({h.at("id").string(), {h.at("x_m").number(), h.at("y_m").number(), h.at("z_m").number()}, small_int(h.at("pads"))});
+    if (p.hangars.back().pads < 1) h.at("pads").fail("expected at least one pad");
+  }
   const JsonView c = top.at("charging");
   p.charging = {c.at("preset").string(), c.at("strategy").string(), c.at("t_1c_s").positive(), c.at("reserve_soc").non_negative()};
   const JsonView missions = top.at("missions");
   for (std::size_t k = 0; k < missions.size(); ++k) p.missions.push_back(read_mission(missions[k], p));
+  const JsonView bookings = top.at("pad_bookings");
+  for (std::size_t k = 0; k < bookings.size(); ++k) {
+    const JsonView b = bookings[k];
+    p.pad_bookings.push_back({b.at("hangar").string(), small_int(b.at("pad")), b.at("mission").string(), b.at("from_s").non_negative(),
+                              optional_time(b.at("to_s"))});
+  }
   return p;
 }
 

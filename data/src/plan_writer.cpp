@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "hangarplan/planning/fleet_timeline.h"
 #include "hangarplan/planning/grid_plan_world.h"
 #include "hangarplan/planning/mesh_plan_world.h"
 
@@ -27,18 +28,23 @@ std::variant<GridWorldDoc, MeshWorldDoc> world_document(const World& world) {
   throw std::logic_error("plan.json describes grid and mesh worlds only");
 }
 
-PlanLegDoc leg_document(const PlannedLeg& leg, const std::vector<Hangar>& hangars) {
+PlanLegDoc leg_document(const PlannedLeg& leg, const std::vector<Hangar>& hangars, std::vector<double> times_s) {
   return {hangars[leg.from].id, hangars[leg.to].id, leg.length_m, leg.planner, stop_reason_name(leg.stopped_by),
-          leg.check.collision_free, leg.within_range, leg.check.checker, leg.check.min_clearance_m, leg.waypoints_m};
+          leg.check.collision_free, leg.within_range, leg.check.checker, leg.check.min_clearance_m, leg.waypoints_m, std::move(times_s)};
 }
 
-PlanScheduleDoc schedule_document(const Schedule& s, const MissionPlan& m, const std::vector<Hangar>& hangars) {
+PlanScheduleDoc schedule_document(const Schedule& s, const MissionPlan& m, const std::vector<Hangar>& hangars,
+                                  const std::vector<double>& wait_s) {
   PlanScheduleDoc d{s.strategy, s.release_s, {}, s.flight_s, s.charge_s, s.total_s, s.arrive_goal_s, s.soc_at_goal};
-  for (const ScheduleStop& stop : s.stops)
+  for (std::size_t k = 0; k < s.stops.size(); ++k) {
+    const ScheduleStop& stop = s.stops[k];
     d.stops.push_back({hangars[m.hangar_sequence[stop.hangar_index]].id, stop.arrive_s, stop.soc_arrive, stop.soc_target, stop.charge_s,
-                       stop.depart_s});
+                       wait_s[k], stop.depart_s});
+  }
   return d;
 }
+
+Json optional_number(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
 
 Json point(Vec3 p) { return {p.x, p.y, p.z}; }
 
@@ -82,15 +88,15 @@ Json leg_json(const PlanLegDoc& leg) {
   if (leg.min_clearance_m) verified["min_clearance_m"] = *leg.min_clearance_m;
   Json points = Json::array();
   for (const Vec3& p : leg.waypoints_m) points.push_back(point(p));
-  return {{"from", leg.from},       {"to", leg.to}, {"length_m", leg.length_m}, {"planner", leg.planner}, {"stopped_by", leg.stopped_by},
-          {"verified", verified}, {"waypoints_m", points}};
+  return {{"from", leg.from},       {"to", leg.to},         {"length_m", leg.length_m}, {"planner", leg.planner},
+          {"stopped_by", leg.stopped_by}, {"verified", verified}, {"waypoints_m", points}, {"times_s", leg.times_s}};
 }
 
 Json schedule_json(const PlanScheduleDoc& s) {
   Json stops = Json::array();
   for (const PlanStopDoc& stop : s.stops)
     stops.push_back({{"hangar", stop.hangar}, {"arrive_s", stop.arrive_s}, {"soc_arrive", stop.soc_arrive}, {"soc_target", stop.soc_target},
-                     {"charge_s", stop.charge_s}, {"depart_s", stop.depart_s}});
+                     {"charge_s", stop.charge_s}, {"wait_s", stop.wait_s}, {"depart_s", stop.depart_s}});
   return {{"strategy", s.strategy}, {"release_s", s.release_s}, {"stops", stops},           {"flight_s", s.flight_s},
           {"charge_s", s.charge_s}, {"total_s", s.total_s},     {"arrive_s", s.arrive_s}, {"soc_at_goal", s.soc_at_goal}};
 }
@@ -121,18 +127,23 @@ PlanDoc plan_document(const Scenario& s, const ScenarioPlan& result) {
   const World& world = result.world();
   const MissionsPlan& plan = result.plan;
   const auto& hangars = world.hangars();
+  const FleetTimeline timeline = isolated_timeline(s, world, plan);
   PlanDoc doc;
   doc.seed = s.seed;
+  doc.epoch_utc = s.epoch_utc;
   doc.world = world_document(world);
   doc.origin = s.origin;
   doc.layers_m = s.layers_m;
   doc.drone = {s.drone.speed_mps, s.drone.endurance_s, s.drone.range_m(), s.drone.charge_range_m(), s.drone.radius_m, s.drone.safety_margin_m};
-  for (const Hangar& h : hangars) doc.hangars.push_back({h.id, h.position_m});
+  doc.fleet = {s.fleet.separation_m, s.fleet.vertical_separation_m, s.hangars.pads, s.fleet.pad_turnaround_s, s.fleet.goal_dwell_s,
+               "isolated", 0};
+  for (const Hangar& h : hangars) doc.hangars.push_back({h.id, h.position_m, h.pads});
   doc.charging = {charging_preset_name(s.charging.preset), plan.strategy.name, plan.strategy.profile.t_1c_s(), plan.energy.reserve_soc};
   for (std::size_t k = 0; k < plan.missions.size(); ++k) {
     const MissionResult& r = plan.missions[k];
     if (!r.outcome.plan) continue;
     const MissionPlan& m = *r.outcome.plan;
+    const TimedMission& timed = *timeline.missions[k];
     PlanMissionDoc md;
     md.id = m.id;
     md.start = hangars[m.hangar_sequence.front()].id;
@@ -143,14 +154,16 @@ PlanDoc plan_document(const Scenario& s, const ScenarioPlan& result) {
     md.priority = *r.priority;
     for (int h : m.hangar_sequence) md.hangar_sequence.push_back(hangars[h].id);
     md.coarse_length_m = m.coarse_length_m;
-    for (const PlannedLeg& leg : m.legs) {
-      md.legs.push_back(leg_document(leg, hangars));
-      md.length_m += leg.length_m;
+    for (std::size_t leg = 0; leg < m.legs.size(); ++leg) {
+      md.legs.push_back(leg_document(m.legs[leg], hangars, timed.leg_times_s[leg]));
+      md.length_m += m.legs[leg].length_m;
     }
     md.replans = m.replans;
-    md.schedule = schedule_document(*r.schedule, m, hangars);
+    md.schedule = schedule_document(*r.schedule, m, hangars, timed.wait_s);
     doc.missions.push_back(std::move(md));
   }
+  doc.pad_bookings = timeline.bookings;
+  doc.fleet.violations = check_fleet(fleet_input(doc)).size();
   return doc;
 }
 
@@ -158,20 +171,29 @@ std::string plan_json(const PlanDoc& plan) {
   Json out;
   out["format"] = kPlanFormat;
   out["seed"] = plan.seed;
+  out["epoch_utc"] = plan.epoch_utc;
   out["world"] = world_json(plan);
   out["layers_m"] = plan.layers_m;
   const PlanDroneDoc& d = plan.drone;
   out["drone"] = {{"speed_mps", d.speed_mps}, {"endurance_s", d.endurance_s},   {"range_m", d.range_m},
                   {"charge_range_m", d.charge_range_m}, {"radius_m", d.radius_m}, {"safety_margin_m", d.safety_margin_m}};
+  const PlanFleetDoc& f = plan.fleet;
+  out["fleet"] = {{"separation_m", f.separation_m}, {"vertical_separation_m", f.vertical_separation_m}, {"pads", f.pads},
+                  {"pad_turnaround_s", f.pad_turnaround_s}, {"goal_dwell_s", optional_number(f.goal_dwell_s)}, {"planner", f.planner},
+                  {"violations", f.violations}};
   Json hangars = Json::array();
   for (const PlanHangarDoc& h : plan.hangars)
-    hangars.push_back({{"id", h.id}, {"x_m", h.position_m.x}, {"y_m", h.position_m.y}, {"z_m", h.position_m.z}});
+    hangars.push_back({{"id", h.id}, {"x_m", h.position_m.x}, {"y_m", h.position_m.y}, {"z_m", h.position_m.z}, {"pads", h.pads}});
   out["hangars"] = hangars;
   out["charging"] = {{"preset", plan.charging.preset}, {"strategy", plan.charging.strategy}, {"t_1c_s", plan.charging.t_1c_s},
                      {"reserve_soc", plan.charging.reserve_soc}};
   Json missions = Json::array();
   for (const PlanMissionDoc& m : plan.missions) missions.push_back(mission_json(m));
   out["missions"] = missions;
+  Json bookings = Json::array();
+  for (const PadBooking& b : plan.pad_bookings)
+    bookings.push_back({{"hangar", b.hangar}, {"pad", b.pad}, {"mission", b.mission}, {"from_s", b.from_s}, {"to_s", optional_number(b.to_s)}});
+  out["pad_bookings"] = bookings;
   return out.dump(1) + "\n";
 }
 

@@ -191,15 +191,16 @@ DroneSpec read_drone(const JsonView& v) {
 HangarSpec read_hangars(const JsonView& v, const GridSpec* grid) {
   HangarSpec h;
   if (v.is_object()) {
-    v.only_keys({"spacing_m"});
+    v.only_keys({"spacing_m", "pads"});
     if (auto s = v.find("spacing_m")) h.spacing_m = s->positive();
+    if (auto p = v.find("pads")) h.pads = int_in(*p, 1, 1000, "a number of pads");
     return h;
   }
   if (v.size() == 0) v.fail("expected a generator object or a non-empty list of hangars");
   std::set<std::string> ids;
   for (std::size_t k = 0; k < v.size(); ++k) {
     const JsonView e = v[k];
-    e.only_keys({"id", "cell", "x_m", "y_m", "z_m"});
+    e.only_keys({"id", "cell", "x_m", "y_m", "z_m", "pads"});
     HangarEntry entry;
     entry.id = e.at("id").string();
     if (entry.id.empty()) e.at("id").fail("expected a non-empty id");
@@ -209,9 +210,45 @@ HangarSpec read_hangars(const JsonView& v, const GridSpec* grid) {
     if (auto c = e.find("cell")) entry.where.cell = read_cell(*c, grid);
     else entry.where.xy_m = Vec2{e.at("x_m").number(), e.at("y_m").number()};
     if (auto z = e.find("z_m")) entry.z_m = z->number();
+    if (auto p = e.find("pads")) entry.pads = int_in(*p, 1, 1000, "a number of pads");
     h.list.push_back(std::move(entry));
   }
   return h;
+}
+
+// YYYY-MM-DDTHH:MM:SS[.fraction](Z|+HH:MM|-HH:MM), with the fields in range.
+bool is_rfc3339(const std::string& t) {
+  auto digits = [&](std::size_t at, std::size_t n, int lo, int hi) {
+    if (at + n > t.size()) return false;
+    int v = 0;
+    for (std::size_t k = at; k < at + n; ++k) {
+      if (t[k] < '0' || t[k] > '9') return false;
+      v = 10 * v + (t[k] - '0');
+    }
+    return v >= lo && v <= hi;
+  };
+  if (!(digits(0, 4, 0, 9999) && t.size() > 19 && t[4] == '-' && digits(5, 2, 1, 12) && t[7] == '-' && digits(8, 2, 1, 31) &&
+        (t[10] == 'T' || t[10] == 't') && digits(11, 2, 0, 23) && t[13] == ':' && digits(14, 2, 0, 59) && t[16] == ':' &&
+        digits(17, 2, 0, 60)))
+    return false;
+  std::size_t k = 19;
+  if (t[k] == '.') {
+    const std::size_t start = ++k;
+    while (k < t.size() && t[k] >= '0' && t[k] <= '9') ++k;
+    if (k == start) return false;
+  }
+  if (k < t.size() && (t[k] == 'Z' || t[k] == 'z')) return k + 1 == t.size();
+  return k + 6 == t.size() && (t[k] == '+' || t[k] == '-') && digits(k + 1, 2, 0, 23) && t[k + 3] == ':' && digits(k + 4, 2, 0, 59);
+}
+
+FleetSpec read_fleet(const JsonView& v) {
+  v.only_keys({"separation_m", "vertical_separation_m", "pad_turnaround_s", "goal_dwell_s"});
+  FleetSpec f;
+  if (auto x = v.find("separation_m")) f.separation_m = x->non_negative();
+  if (auto x = v.find("vertical_separation_m")) f.vertical_separation_m = x->non_negative();
+  if (auto x = v.find("pad_turnaround_s")) f.pad_turnaround_s = x->non_negative();
+  if (auto x = v.find("goal_dwell_s")) f.goal_dwell_s = x->non_negative();
+  return f;
 }
 
 double fraction(const JsonView& v) {
@@ -271,7 +308,7 @@ Scenario load_scenario(const std::string& file) { return parse_scenario(read_jso
 Scenario parse_scenario(const std::string& text, const std::string& file) {
   const nlohmann::json doc = parse_json_text(text, file);
   const JsonView top(doc, file);
-  top.only_keys({"format", "description", "seed", "world", "layers_m", "drone", "charging", "priority", "hangars",
+  top.only_keys({"format", "description", "seed", "epoch_utc", "fleet", "world", "layers_m", "drone", "charging", "priority", "hangars",
                  "missions", "planner"});
   Scenario s;
   s.file = file;
@@ -284,6 +321,11 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     s.seed = static_cast<std::uint64_t>(seed);
   }
   if (auto x = top.find("layers_m")) s.layers_m = read_layers(*x);
+  if (auto x = top.find("epoch_utc")) {
+    s.epoch_utc = x->string();
+    if (!is_rfc3339(s.epoch_utc)) x->fail("expected an RFC 3339 time such as \"2026-01-01T08:00:00Z\", got \"" + s.epoch_utc + "\"");
+  }
+  if (auto x = top.find("fleet")) s.fleet = read_fleet(*x);
   const JsonView world = top.at("world");
   const std::string kind = world.at("kind").string();
   if (kind == "grid") s.world = read_grid(world, s.layers_m);

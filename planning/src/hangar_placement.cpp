@@ -23,11 +23,11 @@ class Placer {
   }
 
   // A hangar on a usable pad, or the error at `where`.
-  int add(const std::string& id, Vec2 xy, std::optional<double> z_m, const std::string& where) {
+  int add(const std::string& id, Vec2 xy, std::optional<double> z_m, int pads, const std::string& where) {
     const Vec3 pad = sites_.pad_at(xy, z_m);
     if (const std::string why = sites_.unusable(pad); !why.empty()) fail(where, why);
     by_id_[id] = static_cast<int>(out_.hangars.size());
-    out_.hangars.push_back({id, pad});
+    out_.hangars.push_back({id, pad, pads});
     return static_cast<int>(out_.hangars.size()) - 1;
   }
 
@@ -67,7 +67,7 @@ struct PendingEnd {
 
 HangarPlacement place_hangars(const PadSites& sites, const Scenario& s) {
   Placer placer(sites, s);
-  for (const HangarEntry& e : s.hangars.list) placer.add(e.id, placer.site(e.where, e.where.path), e.z_m, e.where.path);
+  for (const HangarEntry& e : s.hangars.list) placer.add(e.id, placer.site(e.where, e.where.path), e.z_m, e.pads, e.where.path);
 
   std::vector<std::pair<PendingEnd, PendingEnd>> ends;
   auto pending = [&](const Endpoint& e) {
@@ -113,12 +113,12 @@ HangarPlacement place_hangars(const PadSites& sites, const Scenario& s) {
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
       return std::make_pair(candidates[a].y, candidates[a].x) < std::make_pair(candidates[b].y, candidates[b].x);
     });
-    for (std::size_t k : order) placer.add("H" + std::to_string(placer.out().hangars.size() + 1), candidates[k], std::nullopt, "hangars");
+    for (std::size_t k : order) placer.add("H" + std::to_string(placer.out().hangars.size() + 1), candidates[k], std::nullopt, s.hangars.pads, "hangars");
   }
   for (auto& [a, b] : ends)
     for (PendingEnd* p : {&a, &b}) {
       if (!p->hangar) p->hangar = placer.hangar_at(p->xy);
-      if (!p->hangar) p->hangar = placer.add(placer.next_free_id(), p->xy, std::nullopt, "hangars");
+      if (!p->hangar) p->hangar = placer.add(placer.next_free_id(), p->xy, std::nullopt, s.hangars.pads, "hangars");
     }
   for (const auto& [a, b] : ends) placer.out().mission_ends.push_back({*a.hangar, *b.hangar});
   return std::move(placer.out());

@@ -12,13 +12,6 @@ std::string layer_colour(const PlanDoc& plan, int layer_m) {
   return palette[k % 6];
 }
 
-std::vector<double> waypoint_times(const PlanMissionDoc& m, std::size_t leg, double speed_mps) {
-  const auto& w = m.legs[leg].waypoints_m;
-  std::vector<double> t{m.leg_depart_s(leg)};
-  for (std::size_t k = 1; k < w.size(); ++k) t.push_back(t.back() + distance(w[k - 1], w[k]) / speed_mps);
-  return t;
-}
-
 std::string flight_name(const PlanMissionDoc& m, std::size_t leg) {
   std::string name = "mission-" + m.id + "-leg-" + std::to_string(leg + 1) + "-" + m.legs[leg].from + "-" + m.legs[leg].to;
   for (char& c : name)

@@ -20,7 +20,7 @@ std::string export_geojson(const PlanDoc& plan, const Georef& geo) {
       const PlanLegDoc& leg = m.legs[k];
       json coordinates = json::array();
       for (const Vec3& p : leg.waypoints_m) coordinates.push_back(position(p));
-      const auto times = waypoint_times(m, k, plan.drone.speed_mps);
+      const auto& times = m.legs[k].times_s;
       features.push_back({{"type", "Feature"},
                           {"geometry", {{"type", "LineString"}, {"coordinates", coordinates}}},
                           {"properties",

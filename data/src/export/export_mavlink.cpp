@@ -102,7 +102,7 @@ std::string export_csv(const PlanDoc& plan, const Georef& geo) {
   char line[320];
   for (const PlanMissionDoc& m : plan.missions)
     for (std::size_t k = 0; k < m.legs.size(); ++k) {
-      const auto times = waypoint_times(m, k, plan.drone.speed_mps);
+      const auto& times = m.legs[k].times_s;
       for (std::size_t i = 0; i < m.legs[k].waypoints_m.size(); ++i) {
         const Vec3 p = m.legs[k].waypoints_m[i];
         const LatLonAlt g = geo.to_wgs84(p);

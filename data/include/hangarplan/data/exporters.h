@@ -41,8 +41,6 @@ inline constexpr const char* kRelativeNote = "altitudes relative to the flight's
 
 // The colour of a layer (#rrggbb), from the lowest to the highest.
 std::string layer_colour(const PlanDoc& plan, int layer_m);
-// Waypoint times along a leg: depart + cumulative 3-D length / speed.
-std::vector<double> waypoint_times(const PlanMissionDoc& m, std::size_t leg, double speed_mps);
 // "mission-<id>-leg-<k>-<from>-<to>" with unsafe characters replaced.
 std::string flight_name(const PlanMissionDoc& m, std::size_t leg);
 

@@ -11,6 +11,7 @@
 #include "hangarplan/geometry/mesh_import.h"
 #include "hangarplan/geometry/vec.h"
 #include "hangarplan/planning/altitude_assignment.h"
+#include "hangarplan/planning/fleet_check.h"
 #include "hangarplan/planning/scenario.h"
 
 namespace hp {
@@ -42,6 +43,16 @@ struct PlanDroneDoc {
 struct PlanHangarDoc {
   std::string id;
   Vec3 position_m;
+  int pads = 1;
+};
+
+struct PlanFleetDoc {
+  double separation_m = 30.0, vertical_separation_m = 15.0;
+  int pads = 1;  // of generated hangars (each hangar says its own)
+  double pad_turnaround_s = 60.0;
+  std::optional<double> goal_dwell_s;  // none: a drone holds its goal's pad to the end
+  std::string planner = "isolated";    // how the missions were planned: each as if alone
+  std::size_t violations = 0;          // what hangarplan check finds in this plan
 };
 
 struct PlanChargingDoc {
@@ -59,11 +70,12 @@ struct PlanLegDoc {
   std::string checker;
   std::optional<double> min_clearance_m;
   std::vector<Vec3> waypoints_m;
+  std::vector<double> times_s;  // one per waypoint, seconds from the plan's epoch, non-decreasing
 };
 
 struct PlanStopDoc {
   std::string hangar;
-  double arrive_s = 0, soc_arrive = 0, soc_target = 0, charge_s = 0, depart_s = 0;
+  double arrive_s = 0, soc_arrive = 0, soc_target = 0, charge_s = 0, wait_s = 0, depart_s = 0;
 };
 
 struct PlanScheduleDoc {
@@ -84,24 +96,30 @@ struct PlanMissionDoc {
   int replans = 0;
   std::vector<PlanLegDoc> legs;
   std::optional<PlanScheduleDoc> schedule;
-  // Departure time of leg k: the release, or the charge stop before it.
-  double leg_depart_s(std::size_t k) const;
 };
 
 struct PlanDoc {
   std::string file;  // where it was read from or is written to, for messages
   std::uint64_t seed = 0;
+  std::string epoch_utc;  // RFC 3339: the time every *_s counts from
   std::variant<GridWorldDoc, MeshWorldDoc> world;
   std::optional<GeoOrigin> origin;
   std::vector<int> layers_m;
   PlanDroneDoc drone;
+  PlanFleetDoc fleet;
   std::vector<PlanHangarDoc> hangars;
   PlanChargingDoc charging;
   std::vector<PlanMissionDoc> missions;
+  std::vector<PadBooking> pad_bookings;
 
   const GridWorldDoc* grid() const { return std::get_if<GridWorldDoc>(&world); }
   const MeshWorldDoc* mesh() const { return std::get_if<MeshWorldDoc>(&world); }
   const PlanHangarDoc* hangar(const std::string& id) const;
 };
+
+// The plan as the fleet check sees it: the rules, the pads, the timed flights, the bookings and the
+// times each drone stands on a hangar (from its release at the start, every stop, from landing at the
+// goal for goal_dwell_s or to the end).
+FleetInput fleet_input(const PlanDoc& plan);
 
 }  // namespace hp

@@ -14,6 +14,7 @@ namespace hp {
 struct Hangar {
   std::string id;
   Vec3 position_m;  // pad position; z is the pad height above the ground datum
+  int pads = 1;     // charging pads: how many drones it holds at once
   Vec2 xy() const { return {position_m.x, position_m.y}; }
 };
 

@@ -85,10 +85,12 @@ struct HangarEntry {
   std::string id;
   Endpoint where;               // cell or xy_m
   std::optional<double> z_m;    // pad height; mesh mode without it: the top surface there (roof or ground)
+  int pads = 1;
 };
 
 struct HangarSpec {
   double spacing_m = 12000.0;        // generator, when list is empty
+  int pads = 1;                      // pads of generated hangars and of endpoints that become hangars
   std::vector<HangarEntry> list;
   bool generated() const { return list.empty(); }
 };
@@ -102,6 +104,14 @@ struct MissionSpec {
   std::string path;
 };
 
+// The rules a fleet shares its pads and airspace by.
+struct FleetSpec {
+  double separation_m = 30.0;           // no two drones in flight closer horizontally ...
+  double vertical_separation_m = 15.0;  // ... while closer than this vertically
+  double pad_turnaround_s = 60.0;       // a pad is free again this long after a drone leaves it
+  std::optional<double> goal_dwell_s;   // how long a drone holds its goal's pad; none: to the end
+};
+
 struct PlannerSpec {
   PlannerKind kind = PlannerKind::irrt;
   PlannerParams params;
@@ -113,12 +123,14 @@ struct PlannerSpec {
 struct Scenario {
   std::string file;  // where it was read from, for messages
   std::uint64_t seed = 0;
+  std::string epoch_utc = "2026-01-01T00:00:00Z";  // RFC 3339: the time every *_s counts from
   WorldSpec world;
   std::optional<GeoOrigin> origin;
   std::vector<int> layers_m{30, 60, 90, 120};
   DroneSpec drone;
   ChargingSpec charging;
   HangarSpec hangars;
+  FleetSpec fleet;
   std::vector<MissionSpec> missions;
   PlannerSpec planner;
   PriorityWeights priority;

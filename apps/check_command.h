@@ -1,0 +1,14 @@
+#pragma once
+// hangarplan check PLAN.json: the fleet check of a plan from the file alone (fleet_check.h): pads
+// that exist and hold one drone at a time, every stop inside its mission's booking, and the exact
+// closest approach of every pair of flight segments against the separation rule. Prints every
+// violation; exit 0 if there is none, 1 if there are.
+
+#include <ostream>
+#include <string>
+
+namespace hp {
+
+int run_check_command(const std::string& plan_file, std::ostream& out);
+
+}  // namespace hp

@@ -1,0 +1,164 @@
+#include "hangarplan/planning/fleet_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+
+namespace hp {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string minutes(double s) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f min", s / 60.0);
+  return b;
+}
+
+std::string until(const std::optional<double>& to_s) { return to_s ? minutes(*to_s) : "the end"; }
+
+Vec3 position_at(const SegmentMotion& m, double t) {
+  if (!(m.t1 > m.t0)) return m.a;
+  const double f = (t - m.t0) / (m.t1 - m.t0);
+  return m.a + f * (m.b - m.a);
+}
+
+// The open interval of tau where A tau^2 + B tau + C < 0, or nothing.
+std::optional<std::pair<double, double>> below_zero(double A, double B, double C) {
+  if (A == 0.0) {
+    if (B == 0.0) return C < 0.0 ? std::optional<std::pair<double, double>>({-kInf, kInf}) : std::nullopt;
+    const double root = -C / B;
+    return B > 0.0 ? std::make_pair(-kInf, root) : std::make_pair(root, kInf);
+  }
+  const double disc = B * B - 4.0 * A * C;
+  if (!(disc > 0.0)) return std::nullopt;
+  const double s = std::sqrt(disc);
+  // The numerically stable pair of roots.
+  const double q = -0.5 * (B + (B >= 0.0 ? s : -s));
+  double r1 = q / A, r2 = q != 0.0 ? C / q : r1;
+  if (r1 > r2) std::swap(r1, r2);
+  return std::make_pair(r1, r2);
+}
+
+}  // namespace
+
+std::optional<Encounter> segment_conflict(const SegmentMotion& p, const SegmentMotion& q, const FleetRules& rules) {
+  const double lo = std::max(p.t0, q.t0), hi = std::min(p.t1, q.t1);
+  if (lo > hi) return std::nullopt;
+  const double T = hi - lo;
+  // r(tau) = P(lo + tau) - Q(lo + tau) = r0 + v tau on [0, T].
+  const Vec3 r0 = position_at(p, lo) - position_at(q, lo);
+  const Vec3 vp = p.t1 > p.t0 ? (1.0 / (p.t1 - p.t0)) * (p.b - p.a) : Vec3{};
+  const Vec3 vq = q.t1 > q.t0 ? (1.0 / (q.t1 - q.t0)) * (q.b - q.a) : Vec3{};
+  const Vec3 v = vp - vq;
+  const double S = rules.separation_m, V = rules.vertical_separation_m;
+  const auto horizontal = below_zero(v.x * v.x + v.y * v.y, 2.0 * (r0.x * v.x + r0.y * v.y), r0.x * r0.x + r0.y * r0.y - S * S);
+  if (!horizontal) return std::nullopt;
+  std::pair<double, double> vertical{-kInf, kInf};
+  if (v.z == 0.0) {
+    if (!(std::fabs(r0.z) < V)) return std::nullopt;
+  } else {
+    const double a = (-V - r0.z) / v.z, b = (V - r0.z) / v.z;
+    vertical = {std::min(a, b), std::max(a, b)};
+  }
+  const double a = std::max(horizontal->first, vertical.first), b = std::min(horizontal->second, vertical.second);
+  // The open interval (a, b) must meet the closed window [0, T].
+  if (!(a < b && a < T && b > 0.0)) return std::nullopt;
+  const double from = std::max(a, 0.0), to = std::min(b, T);
+  const double A = v.x * v.x + v.y * v.y;
+  const double tau = A > 0.0 ? std::clamp(-(r0.x * v.x + r0.y * v.y) / A, from, to) : from;
+  const Vec3 r = r0 + tau * v;
+  return Encounter{lo + from, lo + to, lo + tau, std::hypot(r.x, r.y), std::fabs(r.z)};
+}
+
+std::vector<FleetViolation> check_fleet(const FleetInput& in) {
+  std::vector<FleetViolation> out;
+  const double turnaround = in.rules.pad_turnaround_s;
+  std::map<std::string, int> pads(in.hangar_pads.begin(), in.hangar_pads.end());
+
+  // Bookings on pads that exist, one drone per pad at a time.
+  std::map<std::pair<std::string, int>, std::vector<const PadBooking*>> by_pad;
+  for (const PadBooking& b : in.bookings) {
+    const auto f = pads.find(b.hangar);
+    if (f == pads.end() || b.pad < 0 || b.pad >= f->second) {
+      out.push_back({FleetViolation::Kind::no_such_pad, {b.mission}, b.from_s, 0, 0,
+                     "mission " + b.mission + " books pad " + std::to_string(b.pad) + " of " + b.hangar + ", which " +
+                         (f == pads.end() ? std::string("is no hangar of the plan")
+                                          : "has " + std::to_string(f->second) + " pad(s), numbered from 0") +
+                         " (" + minutes(b.from_s) + " to " + until(b.to_s) + ")"});
+      continue;
+    }
+    by_pad[{b.hangar, b.pad}].push_back(&b);
+  }
+  for (auto& [key, list] : by_pad) {
+    std::sort(list.begin(), list.end(), [](const PadBooking* x, const PadBooking* y) { return x->from_s < y->from_s; });
+    const PadBooking* holder = nullptr;  // the booking whose hold (turnaround included) ends last so far
+    double held_until = -kInf;
+    for (const PadBooking* b : list) {
+      if (holder && b->from_s < held_until)
+        out.push_back({FleetViolation::Kind::pad_double_booked, {holder->mission, b->mission}, b->from_s, 0, 0,
+                       "pad " + std::to_string(key.second) + " of " + key.first + " is held by missions " + holder->mission + " (" +
+                           minutes(holder->from_s) + " to " + until(holder->to_s) + ", free " + std::to_string(static_cast<int>(turnaround)) +
+                           " s later) and " + b->mission + " (" + minutes(b->from_s) + " to " + until(b->to_s) + ") at once"});
+      const double end = b->to_s ? *b->to_s + turnaround : kInf;
+      if (end > held_until) {
+        held_until = end;
+        holder = b;
+      }
+    }
+  }
+
+  // Every time a drone stands on a hangar is inside a booking of its own there.
+  for (const PadStay& s : in.stays) {
+    const bool covered = std::any_of(in.bookings.begin(), in.bookings.end(), [&](const PadBooking& b) {
+      return b.mission == s.mission && b.hangar == s.hangar && b.from_s <= s.from_s &&
+             (!b.to_s || (s.to_s && *s.to_s <= *b.to_s));
+    });
+    if (!covered)
+      out.push_back({FleetViolation::Kind::stay_outside_booking, {s.mission}, s.from_s, 0, 0,
+                     "mission " + s.mission + " stands on " + s.hangar + " from " + minutes(s.from_s) + " to " + until(s.to_s) +
+                         " without a booking of its own there"});
+  }
+
+  // Separation: every pair of flight segments of different missions that overlap in time.
+  struct Segment {
+    std::size_t flight;
+    SegmentMotion motion;
+  };
+  std::vector<Segment> segments;
+  for (std::size_t f = 0; f < in.flights.size(); ++f) {
+    const auto& w = in.flights[f].waypoints;
+    for (std::size_t k = 0; k + 1 < w.size(); ++k)
+      segments.push_back({f, {w[k].position_m, w[k + 1].position_m, w[k].time_s, w[k + 1].time_s}});
+  }
+  std::sort(segments.begin(), segments.end(), [](const Segment& x, const Segment& y) { return x.motion.t0 < y.motion.t0; });
+  std::map<std::pair<std::size_t, std::size_t>, Encounter> worst;  // per pair of flights
+  for (std::size_t i = 0; i < segments.size(); ++i)
+    for (std::size_t j = i + 1; j < segments.size() && segments[j].motion.t0 <= segments[i].motion.t1; ++j) {
+      const FleetFlight& a = in.flights[segments[i].flight];
+      const FleetFlight& b = in.flights[segments[j].flight];
+      if (a.mission == b.mission) continue;
+      const auto e = segment_conflict(segments[i].motion, segments[j].motion, in.rules);
+      if (!e) continue;
+      const auto key = std::minmax(segments[i].flight, segments[j].flight);
+      const auto f = worst.find(key);
+      if (f == worst.end() || e->horizontal_m < f->second.horizontal_m) worst[key] = *e;
+    }
+  for (const auto& [key, e] : worst) {
+    const FleetFlight& a = in.flights[key.first];
+    const FleetFlight& b = in.flights[key.second];
+    char d[160];
+    std::snprintf(d, sizeof d, ": %.1f m apart horizontally and %.1f m vertically (closer than %.0f m and %.0f m from %s to %s)",
+                  e.horizontal_m, e.vertical_m, in.rules.separation_m, in.rules.vertical_separation_m, minutes(e.from_s).c_str(),
+                  minutes(e.to_s).c_str());
+    out.push_back({FleetViolation::Kind::separation, {a.mission, b.mission}, e.closest_s, e.horizontal_m, e.vertical_m,
+                   "missions " + a.mission + " (" + a.from + "->" + a.to + ") and " + b.mission + " (" + b.from + "->" + b.to + ") at " +
+                       minutes(e.closest_s) + d});
+  }
+  std::stable_sort(out.begin(), out.end(), [](const FleetViolation& x, const FleetViolation& y) { return x.time_s < y.time_s; });
+  return out;
+}
+
+}  // namespace hp

@@ -1,0 +1,117 @@
+#include <catch2/catch.hpp>
+
+#include "hangarplan/planning/fleet_check.h"
+
+// The fleet check on hand-made plans with known conflicts, and near misses that are not conflicts:
+// the separation is solved exactly, so a pass at 30.001 m is clean and one at 29.999 m is not.
+
+using namespace hp;
+
+namespace {
+
+FleetFlight flight(const std::string& mission, std::vector<TimedWaypoint> w) { return {mission, "A", "B", std::move(w)}; }
+
+FleetInput two_flights(FleetFlight a, FleetFlight b) {
+  FleetInput in;
+  in.flights = {std::move(a), std::move(b)};
+  return in;
+}
+
+std::vector<FleetViolation> separations(const FleetInput& in) {
+  std::vector<FleetViolation> out;
+  for (const FleetViolation& v : check_fleet(in))
+    if (v.kind == FleetViolation::Kind::separation) out.push_back(v);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("head-on at one layer: a conflict at the meeting time, 0 m apart", "[fleet][check]") {
+  const auto v = separations(two_flights(flight("a", {{{0, 0, 60}, 0}, {{1000, 0, 60}, 100}}),
+                                         flight("b", {{{1000, 0, 60}, 0}, {{0, 0, 60}, 100}})));
+  REQUIRE(v.size() == 1);
+  CHECK(v[0].time_s == Approx(50.0));
+  CHECK(v[0].horizontal_m == Approx(0.0).margin(1e-9));
+  CHECK(v[0].vertical_m == 0.0);
+  CHECK_THAT(v[0].description, Catch::Contains("missions a") && Catch::Contains("and b"));
+  // The same paths an hour apart: no conflict.
+  CHECK(separations(two_flights(flight("a", {{{0, 0, 60}, 0}, {{1000, 0, 60}, 100}}),
+                                flight("b", {{{1000, 0, 60}, 3600}, {{0, 0, 60}, 3700}})))
+            .empty());
+}
+
+TEST_CASE("crossing paths: the exact closest approach decides, at the boundary of the rule", "[fleet][check]") {
+  // a flies east through the origin at t = 50, b north; b's offset in time sets the closest distance.
+  // Relative motion (10, -10) m/s from (-500, 500 - 10 dt): the closest approach is |10 dt| / sqrt(2).
+  auto crossing = [](double dt) {
+    return two_flights(flight("a", {{{-500, 0, 30}, 0}, {{500, 0, 30}, 100}}),
+                       flight("b", {{{0, -500, 30}, dt}, {{0, 500, 30}, 100 + dt}}));
+  };
+  const double at_limit = 30.0 * std::sqrt(2.0) / 10.0;  // dt giving exactly 30 m
+  CHECK(separations(crossing(at_limit * 1.0001)).empty());
+  const auto v = separations(crossing(at_limit * 0.9999));
+  REQUIRE(v.size() == 1);
+  CHECK(v[0].horizontal_m == Approx(30.0).epsilon(1e-3));
+  CHECK(v[0].horizontal_m < 30.0);
+}
+
+TEST_CASE("overtaking on the same line: a conflict while the faster drone is within 30 m", "[fleet][check]") {
+  // a at 5 m/s, b at 10 m/s starting 100 m behind: b is within 30 m from t = 14 s to t = 26 s.
+  const auto v = separations(two_flights(flight("a", {{{0, 0, 90}, 0}, {{500, 0, 90}, 100}}),
+                                         flight("b", {{{-100, 0, 90}, 0}, {{900, 0, 90}, 100}})));
+  REQUIRE(v.size() == 1);
+  CHECK(v[0].horizontal_m == Approx(0.0).margin(1e-9));
+  CHECK(v[0].time_s == Approx(20.0));
+  CHECK_THAT(v[0].description, Catch::Contains("0.2 min") && Catch::Contains("0.4 min"));  // 14 s to 26 s
+}
+
+TEST_CASE("a climb through a layer under a cruiser conflicts; the same climb with time to spare does not", "[fleet][check]") {
+  // a cruises at 60 m over the pad at (0, 0) from t = 90 to t = 110 s (x from -100 to 100); b climbs
+  // there from the ground to 120 m at 2 m/s, passing 60 m at t = 30 + dt.
+  auto climb = [](double dt) {
+    return two_flights(flight("a", {{{-500, 0, 60}, 50}, {{500, 0, 60}, 150}}),
+                       flight("b", {{{0, 0, 0}, dt}, {{0, 0, 120}, 60 + dt}}));
+  };
+  const auto v = separations(climb(70.0));  // b at 60 m at t = 100 s, exactly under a
+  REQUIRE(v.size() == 1);
+  CHECK(v[0].horizontal_m == Approx(0.0).margin(1e-9));
+  CHECK(v[0].vertical_m == Approx(0.0).margin(1e-9));
+  CHECK(separations(climb(0.0)).empty());  // b is at 120 m by t = 60 s, before a comes
+  // Vertical separation alone is enough: 16 m below a cruiser is clean, 14 m is not.
+  CHECK(separations(two_flights(flight("a", {{{0, 0, 60}, 0}, {{1000, 0, 60}, 100}}),
+                                flight("b", {{{1000, 0, 44}, 0}, {{0, 0, 44}, 100}})))
+            .empty());
+  CHECK(separations(two_flights(flight("a", {{{0, 0, 60}, 0}, {{1000, 0, 60}, 100}}),
+                                flight("b", {{{1000, 0, 46}, 0}, {{0, 0, 46}, 100}})))
+            .size() == 1);
+}
+
+TEST_CASE("pads: a double booking, a booking of a pad that does not exist, a stay without a booking", "[fleet][check]") {
+  FleetInput in;
+  in.rules.pad_turnaround_s = 60.0;
+  in.hangar_pads = {{"H1", 1}, {"H2", 2}};
+  // H1 has one pad: b lands 30 s after a left, inside a's turnaround.
+  in.bookings = {{"H1", 0, "a", 0.0, 100.0}, {"H1", 0, "b", 130.0, 200.0},
+                 // H2: two pads, one drone each: fine; a third on pad 2, which does not exist.
+                 {"H2", 0, "a", 0.0, std::nullopt}, {"H2", 1, "b", 0.0, std::nullopt}, {"H2", 2, "c", 10.0, 20.0}};
+  in.stays = {{"a", "H1", 0.0, 100.0}, {"b", "H1", 130.0, 200.0}, {"c", "H1", 500.0, 600.0}};
+  const auto v = check_fleet(in);
+  REQUIRE(v.size() == 3);
+  int double_booked = 0, no_pad = 0, outside = 0;
+  for (const auto& x : v) {
+    double_booked += x.kind == FleetViolation::Kind::pad_double_booked;
+    no_pad += x.kind == FleetViolation::Kind::no_such_pad;
+    outside += x.kind == FleetViolation::Kind::stay_outside_booking;
+    if (x.kind == FleetViolation::Kind::pad_double_booked) CHECK_THAT(x.description, Catch::Contains("pad 0 of H1") && Catch::Contains("a (") && Catch::Contains("b ("));
+    if (x.kind == FleetViolation::Kind::no_such_pad) CHECK_THAT(x.description, Catch::Contains("pad 2 of H2") && Catch::Contains("2 pad(s)"));
+  }
+  CHECK(double_booked == 1);
+  CHECK(no_pad == 1);
+  CHECK(outside == 1);
+  // b 61 s after a: clean.
+  in.bookings[1].from_s = 161.0;
+  in.stays[1].from_s = 161.0;
+  in.bookings.pop_back();
+  in.stays.pop_back();
+  CHECK(check_fleet(in).empty());
+}
