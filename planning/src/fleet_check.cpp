@@ -67,8 +67,11 @@ std::optional<Encounter> segment_conflict(const SegmentMotion& p, const SegmentM
   // The open interval (a, b) must meet the closed window [0, T].
   if (!(a < b && a < T && b > 0.0)) return std::nullopt;
   const double from = std::max(a, 0.0), to = std::min(b, T);
+  // The closest horizontal approach within the conflict; where that is at an end of the (open)
+  // interval, its middle, so that the distances reported break both limits.
   const double A = v.x * v.x + v.y * v.y;
-  const double tau = A > 0.0 ? std::clamp(-(r0.x * v.x + r0.y * v.y) / A, from, to) : from;
+  const double closest = A > 0.0 ? -(r0.x * v.x + r0.y * v.y) / A : from;
+  const double tau = closest > from && closest < to ? closest : 0.5 * (from + to);
   const Vec3 r = r0 + tau * v;
   return Encounter{lo + from, lo + to, lo + tau, std::hypot(r.x, r.y), std::fabs(r.z)};
 }
