@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   plan->add_option("--strategy", plan_options.overrides.strategy, "charging strategy: CC100, DCC, MCC100, DMCC or <cc|mcc>+<full|dynamic>");
   plan->add_option("--planner", plan_options.overrides.planner, "local planner: irrt, irrt-paper, rrt, rrtstar or optimal");
   plan->add_flag("--compare-strategies", plan_options.compare_strategies, "print Table 6 (all four strategies) per mission");
+  plan->add_flag("--isolated", plan_options.isolated, "plan every mission as if alone (the paper's tables), not as a fleet");
+  plan->add_flag("--strict", plan_options.strict, "write no plan when a mission cannot be planned");
   plan->add_option("--cache-dir", plan_options.cache_dir, "voxel cache folder for mesh worlds (default ~/.cache/hangarplan)");
   plan->add_option("--max-memory", plan_options.max_memory_gib, "GiB: refuse voxel grids estimated above this")->capture_default_str();
 

@@ -85,7 +85,7 @@ int run_plan_command(const PlanCommandOptions& options, TerminalDiagnostics& dia
   WorldBuildOptions build;
   build.cache_dir = options.cache_dir.value_or(default_voxel_cache_dir());
   build.max_memory_bytes = static_cast<std::uint64_t>(options.max_memory_gib * (1 << 30));
-  const ScenarioPlan result = plan_scenario(scenario, build, diagnostics);
+  const ScenarioPlan result = plan_scenario(scenario, build, diagnostics, options.isolated ? FleetMode::isolated : FleetMode::fleet);
   const MissionsPlan& plan = result.plan;
   const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const auto& hangars = result.world().hangars();
@@ -109,20 +109,33 @@ int run_plan_command(const PlanCommandOptions& options, TerminalDiagnostics& dia
   out << "\n" << plan.missions.size() << " missions, " << hangars.size() << " hangars, seed " << scenario.seed << ", "
       << fixed(elapsed_ms, 1) << " ms\n";
 
-  if (!plan.all_planned()) {
-    for (const MissionResult& r : plan.missions)
-      if (!r.outcome.plan) err << "infeasible: " << r.outcome.failure << "\n";
+  std::size_t unplanned = 0;
+  for (const MissionResult& r : plan.missions)
+    if (!r.outcome.plan) {
+      err << "infeasible: " << r.outcome.failure << "\n";
+      ++unplanned;
+    }
+  if (unplanned > 0 && (options.strict || unplanned == plan.missions.size())) {
     if (!options.output.empty()) err << "nothing written to " << options.output << "\n";
     return 1;
   }
   const PlanDoc doc = plan_document(scenario, result);
+  if (result.mode == FleetMode::fleet)
+    out << "fleet: " << plan.missions.size() - unplanned << " of " << plan.missions.size() << " missions planned, delay against each alone "
+        << fixed(doc.fleet.total_delay_s / 60.0, 1) << " min in all\n";
   if (doc.fleet.violations > 0)
-    err << "warning: the missions were planned each as if alone: the fleet check finds " << doc.fleet.violations
-        << " violation(s) of pad capacity or separation" << (options.output.empty() ? "" : " (hangarplan check " + options.output + " lists them)")
-        << "\n";
+    err << (result.mode == FleetMode::isolated ? "warning: the missions were planned each as if alone: " : "internal error: ")
+        << "the fleet check finds " << doc.fleet.violations << " violation(s) of pad capacity or separation"
+        << (options.output.empty() ? "" : " (hangarplan check " + options.output + " lists them)") << "\n";
+  if (result.mode == FleetMode::fleet && doc.fleet.violations > 0) return 3;
   if (!options.output.empty()) {
     write_file_atomically(options.output, plan_json(doc));
     out << "wrote " << options.output << "\n";
+  }
+  if (unplanned > 0) {
+    err << unplanned << " of " << plan.missions.size() << " missions not planned"
+        << (options.output.empty() ? "" : "; " + options.output + " lists them under \"unplanned\"") << "\n";
+    return 1;
   }
   return 0;
 }

@@ -16,11 +16,14 @@ struct PlanCommandOptions {
   std::string output;  // empty: print the tables only
   ScenarioOverrides overrides;
   bool compare_strategies = false;
+  bool isolated = false;  // plan every mission as if alone (the paper's tables), not as a fleet
+  bool strict = false;    // all or nothing: write no plan when a mission cannot be planned
   std::optional<std::string> cache_dir;  // mesh worlds: the voxel cache (default: default_voxel_cache_dir())
   double max_memory_gib = 8.0;           // mesh worlds: refuse voxel grids estimated above this
 };
 
-// Returns the exit code: 0 every mission planned, 1 some mission infeasible (nothing is written).
+// Returns the exit code: 0 every mission planned, 1 some mission not planned (the others are written,
+// the rest listed under "unplanned"; with strict, nothing is written).
 int run_plan_command(const PlanCommandOptions& options, TerminalDiagnostics& diagnostics, std::ostream& out, std::ostream& err);
 
 }  // namespace hp

@@ -175,11 +175,12 @@ TEST_CASE("an output that cannot be written has its own exit code, not bad input
 TEST_CASE("check finds the pads the paper's isolated plans share, and none with two pads a hangar", "[cli][fleet][check]") {
   const std::string out = test::temp_path("check-paper.json");
   int code = -1;
-  std::string log = test::run_command(kCli + " plan " + kPaper + " -o " + out, &code);
+  std::string log = test::run_command(kCli + " plan " + kPaper + " --isolated -o " + out, &code);
   REQUIRE(code == 0);
   CHECK_THAT(log, Catch::Contains("warning: the missions were planned each as if alone") && Catch::Contains("4 violation"));
   const auto plan = nlohmann::json::parse(test::read_text(out));
   CHECK(plan.at("fleet").at("violations") == 4);
+  CHECK(plan.at("fleet").at("planner") == "isolated");
   CHECK(plan.at("epoch_utc") == "2026-01-01T00:00:00Z");
   // Every leg has a time per waypoint; every stop's charge and wait fill the time between legs.
   for (const auto& m : plan.at("missions")) {
@@ -204,7 +205,7 @@ TEST_CASE("check finds the pads the paper's isolated plans share, and none with 
   const std::string two = test::temp_path("two-pads.json");
   std::ofstream(two) << scenario.dump();
   const std::string out2 = test::temp_path("check-two-pads.json");
-  log = test::run_command(kCli + " plan " + two + " -o " + out2, &code);
+  log = test::run_command(kCli + " plan " + two + " --isolated -o " + out2, &code);
   REQUIRE(code == 0);
   CHECK(log.find("warning") == std::string::npos);
   log = test::run_command(kCli + " check " + out2, &code);
@@ -214,4 +215,35 @@ TEST_CASE("check finds the pads the paper's isolated plans share, and none with 
   const auto plan2 = nlohmann::json::parse(test::read_text(out2));
   CHECK(plan2.at("missions") == plan.at("missions"));
   for (const auto& h : plan2.at("hangars")) CHECK(h.at("pads") == 2);
+}
+
+TEST_CASE("the fleet planner plans the paper scenario and 40 missions on its map with nothing for check to find", "[cli][fleet]") {
+  for (const char* name : {"paper.json", "paper_fleet40.json"}) {
+    INFO(name);
+    const std::string scenario = std::string(HANGARPLAN_SOURCE_DIR) + "/data/scenarios/" + name;
+    const std::string out = test::temp_path(std::string("fleet-") + name);
+    int code = -1;
+    std::string log = test::run_command(kCli + " plan " + scenario + " -o " + out, &code);
+    INFO(log);
+    REQUIRE(code == 0);
+    CHECK(log.find("warning") == std::string::npos);
+    const auto plan = nlohmann::json::parse(test::read_text(out));
+    CHECK(plan.at("fleet").at("planner") == "fleet");
+    CHECK(plan.at("fleet").at("violations") == 0);
+    CHECK(plan.at("unplanned").empty());
+    double delay = 0.0;
+    for (const auto& m : plan.at("missions")) {
+      CHECK(m.at("delay_s").get<double>() >= -1e-6);
+      delay += m.at("delay_s").get<double>();
+    }
+    CHECK(plan.at("fleet").at("total_delay_s").get<double>() == Approx(delay));
+    CHECK(test::check_grid_plan(plan).empty());
+    log = test::run_command(kCli + " check " + out, &code);
+    CHECK(code == 0);
+    CHECK_THAT(log, Catch::Contains("0 violations"));
+    // The same input, the same bytes.
+    const std::string again = test::temp_path(std::string("fleet-again-") + name);
+    test::run_command(kCli + " plan " + scenario + " -o " + again, &code);
+    CHECK(test::read_text(again) == test::read_text(out));
+  }
 }

@@ -189,7 +189,7 @@ TEST_CASE("the mission planner never returns a leg over the range", "[mission][p
       config.max_leg_m = range;
       config.leg_iterations = 20000;
       MissionPlanner planner(graph, {{30, &space}}, [&](const LayerSpace& s) { return make_planner(*parse_planner(name), s, {}); }, config);
-      const MissionOutcome o = planner.plan({"m", 0, static_cast<int>(hangars.size()) - 1, 30});
+      const MissionOutcome o = planner.plan({"m", 0, static_cast<int>(hangars.size()) - 1, 30, {}});
       if (!o.plan) {
         CHECK_THAT(o.failure, Catch::Contains("mission m"));
         continue;
@@ -212,7 +212,7 @@ TEST_CASE("a leg over the range makes the mission planner take another chain", "
   MissionPlannerConfig config;
   config.max_leg_m = 8300.0;
   MissionPlanner planner(graph, {{30, &space}}, [](const LayerSpace& s) { return make_planner(PlannerKind::optimal, s, {}); }, config);
-  const MissionOutcome o = planner.plan({"m", 0, 1, 30});
+  const MissionOutcome o = planner.plan({"m", 0, 1, 30, {}});
   REQUIRE(o.plan);
   CHECK(o.plan->hangar_sequence == std::vector<int>{0, 2, 1});
   CHECK(o.plan->replans == 1);
@@ -220,7 +220,7 @@ TEST_CASE("a leg over the range makes the mission planner take another chain", "
   // With nothing in between, the failure names the mission, the leg and why.
   const HangarGraph two({hangars[0], hangars[1]}, 8500.0);
   MissionPlanner alone(two, {{30, &space}}, [](const LayerSpace& s) { return make_planner(PlannerKind::optimal, s, {}); }, config);
-  const MissionOutcome f = alone.plan({"m", 0, 1, 30});
+  const MissionOutcome f = alone.plan({"m", 0, 1, 30, {}});
   REQUIRE_FALSE(f.plan);
   CHECK_THAT(f.failure, Catch::Contains("mission m") && Catch::Contains("A->B") && Catch::Contains("> range 8300 m"));
 }
@@ -233,7 +233,7 @@ TEST_CASE("legs whose climbs alone exceed the range are dropped before fine plan
   MissionPlannerConfig config;
   config.max_leg_m = 8100.0;  // 8 km + 240 m of climbs does not fit; 4.1 km + 240 m does
   MissionPlanner planner(graph, {{120, &space}}, [](const LayerSpace& s) { return make_planner(PlannerKind::optimal, s, {}); }, config);
-  const MissionOutcome o = planner.plan({"m", 0, 1, 120});
+  const MissionOutcome o = planner.plan({"m", 0, 1, 120, {}});
   REQUIRE(o.plan);
   CHECK(o.plan->hangar_sequence == std::vector<int>{0, 2, 1});
   CHECK(o.plan->replans == 0);

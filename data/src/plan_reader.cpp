@@ -106,6 +106,7 @@ PlanScheduleDoc read_schedule(const JsonView& s, std::size_t legs) {
   PlanScheduleDoc d;
   d.strategy = s.at("strategy").string();
   d.release_s = s.at("release_s").number();
+  d.start_wait_s = s.at("start_wait_s").non_negative();
   const JsonView stops = s.at("stops");
   if (stops.size() + 1 != legs && legs != 0) stops.fail("expected one stop between consecutive legs");
   for (std::size_t i = 0; i < stops.size(); ++i) {
@@ -136,6 +137,7 @@ PlanMissionDoc read_mission(const JsonView& m, const PlanDoc& p) {
   d.coarse_length_m = m.at("coarse_length_m").non_negative();
   d.length_m = m.at("length_m").non_negative();
   d.replans = small_int(m.at("replans"));
+  d.delay_s = m.at("delay_s").number();
   const JsonView legs = m.at("legs");
   for (std::size_t l = 0; l < legs.size(); ++l) d.legs.push_back(read_leg(legs[l], p));
   if (auto s = m.find("schedule")) d.schedule = read_schedule(*s, d.legs.size());
@@ -177,7 +179,8 @@ PlanDoc parse_plan(const std::string& text, const std::string& file) {
   const JsonView f = top.at("fleet");
   p.fleet = {f.at("separation_m").non_negative(), f.at("vertical_separation_m").non_negative(), small_int(f.at("pads")),
              f.at("pad_turnaround_s").non_negative(), optional_time(f.at("goal_dwell_s")), f.at("planner").string(),
-             count(f.at("violations"))};
+             count(f.at("violations")), f.at("total_delay_s").number()};
+  if (p.fleet.planner != "fleet" && p.fleet.planner != "isolated") f.at("planner").fail("expected \"fleet\" or \"isolated\"");
   const JsonView hangars = top.at("hangars");
   for (std::size_t k = 0; k < hangars.size(); ++k) {
     const JsonView h = hangars[k];
@@ -188,6 +191,8 @@ PlanDoc parse_plan(const std::string& text, const std::string& file) {
   p.charging = {c.at("preset").string(), c.at("strategy").string(), c.at("t_1c_s").positive(), c.at("reserve_soc").non_negative()};
   const JsonView missions = top.at("missions");
   for (std::size_t k = 0; k < missions.size(); ++k) p.missions.push_back(read_mission(missions[k], p));
+  const JsonView unplanned = top.at("unplanned");
+  for (std::size_t k = 0; k < unplanned.size(); ++k) p.unplanned.push_back({unplanned[k].at("id").string(), unplanned[k].at("reason").string()});
   const JsonView bookings = top.at("pad_bookings");
   for (std::size_t k = 0; k < bookings.size(); ++k) {
     const JsonView b = bookings[k];

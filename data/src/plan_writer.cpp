@@ -33,9 +33,9 @@ PlanLegDoc leg_document(const PlannedLeg& leg, const std::vector<Hangar>& hangar
           leg.check.collision_free, leg.within_range, leg.check.checker, leg.check.min_clearance_m, leg.waypoints_m, std::move(times_s)};
 }
 
-PlanScheduleDoc schedule_document(const Schedule& s, const MissionPlan& m, const std::vector<Hangar>& hangars,
+PlanScheduleDoc schedule_document(const Schedule& s, const MissionPlan& m, const std::vector<Hangar>& hangars, double start_wait_s,
                                   const std::vector<double>& wait_s) {
-  PlanScheduleDoc d{s.strategy, s.release_s, {}, s.flight_s, s.charge_s, s.total_s, s.arrive_goal_s, s.soc_at_goal};
+  PlanScheduleDoc d{s.strategy, s.release_s, start_wait_s, {}, s.flight_s, s.charge_s, s.total_s, s.arrive_goal_s, s.soc_at_goal};
   for (std::size_t k = 0; k < s.stops.size(); ++k) {
     const ScheduleStop& stop = s.stops[k];
     d.stops.push_back({hangars[m.hangar_sequence[stop.hangar_index]].id, stop.arrive_s, stop.soc_arrive, stop.soc_target, stop.charge_s,
@@ -97,8 +97,9 @@ Json schedule_json(const PlanScheduleDoc& s) {
   for (const PlanStopDoc& stop : s.stops)
     stops.push_back({{"hangar", stop.hangar}, {"arrive_s", stop.arrive_s}, {"soc_arrive", stop.soc_arrive}, {"soc_target", stop.soc_target},
                      {"charge_s", stop.charge_s}, {"wait_s", stop.wait_s}, {"depart_s", stop.depart_s}});
-  return {{"strategy", s.strategy}, {"release_s", s.release_s}, {"stops", stops},           {"flight_s", s.flight_s},
-          {"charge_s", s.charge_s}, {"total_s", s.total_s},     {"arrive_s", s.arrive_s}, {"soc_at_goal", s.soc_at_goal}};
+  return {{"strategy", s.strategy}, {"release_s", s.release_s}, {"start_wait_s", s.start_wait_s}, {"stops", stops},
+          {"flight_s", s.flight_s}, {"charge_s", s.charge_s},   {"total_s", s.total_s},           {"arrive_s", s.arrive_s},
+          {"soc_at_goal", s.soc_at_goal}};
 }
 
 Json mission_json(const PlanMissionDoc& m) {
@@ -116,6 +117,7 @@ Json mission_json(const PlanMissionDoc& m) {
               {"coarse_length_m", m.coarse_length_m},
               {"length_m", m.length_m},
               {"replans", m.replans},
+              {"delay_s", m.delay_s},
               {"legs", legs}};
   if (m.schedule) out["schedule"] = schedule_json(*m.schedule);
   return out;
@@ -127,7 +129,7 @@ PlanDoc plan_document(const Scenario& s, const ScenarioPlan& result) {
   const World& world = result.world();
   const MissionsPlan& plan = result.plan;
   const auto& hangars = world.hangars();
-  const FleetTimeline timeline = isolated_timeline(s, world, plan);
+  const FleetTimeline& timeline = result.timeline;
   PlanDoc doc;
   doc.seed = s.seed;
   doc.epoch_utc = s.epoch_utc;
@@ -136,12 +138,15 @@ PlanDoc plan_document(const Scenario& s, const ScenarioPlan& result) {
   doc.layers_m = s.layers_m;
   doc.drone = {s.drone.speed_mps, s.drone.endurance_s, s.drone.range_m(), s.drone.charge_range_m(), s.drone.radius_m, s.drone.safety_margin_m};
   doc.fleet = {s.fleet.separation_m, s.fleet.vertical_separation_m, s.hangars.pads, s.fleet.pad_turnaround_s, s.fleet.goal_dwell_s,
-               "isolated", 0};
+               result.mode == FleetMode::fleet ? "fleet" : "isolated", 0, 0.0};
   for (const Hangar& h : hangars) doc.hangars.push_back({h.id, h.position_m, h.pads});
   doc.charging = {charging_preset_name(s.charging.preset), plan.strategy.name, plan.strategy.profile.t_1c_s(), plan.energy.reserve_soc};
   for (std::size_t k = 0; k < plan.missions.size(); ++k) {
     const MissionResult& r = plan.missions[k];
-    if (!r.outcome.plan) continue;
+    if (!r.outcome.plan) {
+      doc.unplanned.push_back({s.missions[k].id, r.outcome.failure});
+      continue;
+    }
     const MissionPlan& m = *r.outcome.plan;
     const TimedMission& timed = *timeline.missions[k];
     PlanMissionDoc md;
@@ -159,7 +164,9 @@ PlanDoc plan_document(const Scenario& s, const ScenarioPlan& result) {
       md.length_m += m.legs[leg].length_m;
     }
     md.replans = m.replans;
-    md.schedule = schedule_document(*r.schedule, m, hangars, timed.wait_s);
+    md.delay_s = result.delay_s[k];
+    doc.fleet.total_delay_s += md.delay_s;
+    md.schedule = schedule_document(*r.schedule, m, hangars, timed.start_wait_s, timed.wait_s);
     doc.missions.push_back(std::move(md));
   }
   doc.pad_bookings = timeline.bookings;
@@ -180,7 +187,7 @@ std::string plan_json(const PlanDoc& plan) {
   const PlanFleetDoc& f = plan.fleet;
   out["fleet"] = {{"separation_m", f.separation_m}, {"vertical_separation_m", f.vertical_separation_m}, {"pads", f.pads},
                   {"pad_turnaround_s", f.pad_turnaround_s}, {"goal_dwell_s", optional_number(f.goal_dwell_s)}, {"planner", f.planner},
-                  {"violations", f.violations}};
+                  {"violations", f.violations}, {"total_delay_s", f.total_delay_s}};
   Json hangars = Json::array();
   for (const PlanHangarDoc& h : plan.hangars)
     hangars.push_back({{"id", h.id}, {"x_m", h.position_m.x}, {"y_m", h.position_m.y}, {"z_m", h.position_m.z}, {"pads", h.pads}});
@@ -190,6 +197,9 @@ std::string plan_json(const PlanDoc& plan) {
   Json missions = Json::array();
   for (const PlanMissionDoc& m : plan.missions) missions.push_back(mission_json(m));
   out["missions"] = missions;
+  Json unplanned = Json::array();
+  for (const PlanUnplannedDoc& u : plan.unplanned) unplanned.push_back({{"id", u.id}, {"reason", u.reason}});
+  out["unplanned"] = unplanned;
   Json bookings = Json::array();
   for (const PadBooking& b : plan.pad_bookings)
     bookings.push_back({{"hangar", b.hangar}, {"pad", b.pad}, {"mission", b.mission}, {"from_s", b.from_s}, {"to_s", optional_number(b.to_s)}});

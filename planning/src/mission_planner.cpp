@@ -1,5 +1,6 @@
 #include "hangarplan/planning/mission_planner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -70,6 +71,9 @@ MissionOutcome MissionPlanner::plan(const MissionRequest& request) {
     return outcome;
   }
   HangarGraph graph = graph_;  // this mission's measured costs stay its own
+  for (int a = 0; a < graph.size(); ++a)
+    for (const HangarGraph::Edge& e : graph.edges(a))
+      if (e.to != request.goal && std::find(request.avoid.begin(), request.avoid.end(), e.to) != request.avoid.end()) graph.remove_edge(a, e.to);
   // Every leg climbs from its pad to the layer and descends onto the next: that vertical part is known
   // before any fine planning, so it goes into the edge costs (still a lower bound of the leg), and an
   // edge that cannot be flown even straight is dropped at once.

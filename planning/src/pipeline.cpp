@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "hangarplan/planning/fleet_planner.h"
+#include "hangarplan/planning/fleet_timeline.h"
 #include "hangarplan/planning/grid_plan_world.h"
 #include "hangarplan/planning/leg_path.h"
 #include "hangarplan/planning/mesh_plan_world.h"
@@ -44,48 +46,90 @@ BuiltWorld build_world(const Scenario& s, const WorldBuildOptions& options, Diag
   return {std::move(world), std::move(ends)};
 }
 
-ScenarioPlan plan_scenario(const Scenario& s, const WorldBuildOptions& options, Diagnostics& diagnostics) {
+ScenarioPlan plan_scenario(const Scenario& s, const WorldBuildOptions& options, Diagnostics& diagnostics, FleetMode mode) {
   BuiltWorld built = build_world(s, options, diagnostics);
-  MissionsPlan plan = plan_missions(s, *built.world, built.mission_ends);
-  return {std::move(built), std::move(plan)};
+  if (mode == FleetMode::isolated) {
+    MissionsPlan plan = plan_missions(s, *built.world, built.mission_ends);
+    FleetTimeline timeline = isolated_timeline(s, *built.world, plan);
+    return {std::move(built), std::move(plan), mode, std::move(timeline), std::vector<double>(s.missions.size(), 0.0)};
+  }
+  FleetPlan fleet = plan_fleet(s, *built.world, built.mission_ends);
+  return {std::move(built), std::move(fleet.plan), mode, std::move(fleet.timeline), std::move(fleet.delay_s)};
 }
 
-MissionsPlan plan_missions(const Scenario& scenario, const World& w, const std::vector<MissionEnds>& ends) {
-  MissionsPlan result{{}, make_strategy(scenario.charging.strategy, scenario.charging.preset, scenario.charging.dynamic),
-                      {scenario.drone.range_m(), scenario.drone.speed_mps, scenario.charging.reserve_soc, 1.0}};
-  const HangarGraph graph(w.hangars(), scenario.drone.charge_range_m());
-  const PlannerParams params = scenario.planner.params;
-  const PlannerKind kind = scenario.planner.kind;
+MissionPlannerConfig mission_planner_config(const Scenario& scenario, const World& w, double max_leg_m) {
   MissionPlannerConfig config;
-  config.max_leg_m = result.energy.max_leg_m();
+  config.max_leg_m = max_leg_m;
   config.leg_iterations = scenario.planner.leg_iterations;
   config.leg_time_s = scenario.planner.leg_time_s;
   config.max_replans = scenario.planner.max_replans;
   config.seed = scenario.seed;
   config.check_leg = [&w](const std::vector<Vec3>& waypoints) { return w.check_leg(waypoints); };
-  MissionPlanner planner(graph, w.layers(), [params, kind](const LayerSpace& s) { return make_planner(kind, s, params); }, config);
+  return config;
+}
+
+ScenarioPlanner::ScenarioPlanner(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends)
+    : scenario_(scenario),
+      world_(world),
+      ends_(ends),
+      strategy_(make_strategy(scenario.charging.strategy, scenario.charging.preset, scenario.charging.dynamic)),
+      energy_{scenario.drone.range_m(), scenario.drone.speed_mps, scenario.charging.reserve_soc, 1.0},
+      graph_(world.hangars(), scenario.drone.charge_range_m()),
+      planner_(graph_, world.layers(),
+               [params = scenario.planner.params, kind = scenario.planner.kind](const LayerSpace& s) { return make_planner(kind, s, params); },
+               mission_planner_config(scenario, world, energy_.max_leg_m())) {}
+
+MissionResult ScenarioPlanner::route(std::size_t k, int layer_m, const std::vector<int>& avoid) {
+  const MissionSpec& m = scenario_.missions[k];
+  MissionResult r;
+  r.layer_pinned = m.layer_m.has_value();
+  r.outcome = planner_.plan({m.id, ends_[k].start, ends_[k].goal, layer_m, avoid});
+  if (!r.outcome.plan) return r;
+  // Every leg re-checked: collision-free by the world's own check, and within range.
+  for (PlannedLeg& leg : r.outcome.plan->legs) {
+    leg.within_range = polyline_length(leg.waypoints_m) <= energy_.max_leg_m();
+    if (!leg.check.collision_free || !leg.within_range) {
+      r.outcome.failure = "mission " + m.id + ": internal error, a planned leg fails its re-check";
+      r.outcome.plan.reset();
+      return r;
+    }
+  }
+  Schedule schedule = schedule_mission(leg_lengths_m(*r.outcome.plan), m.release_s, energy_, strategy_);
+  if (!schedule.feasible()) {
+    r.outcome.failure = "mission " + m.id + ": " + schedule.failure;
+    r.outcome.plan.reset();
+    return r;
+  }
+  r.schedule = std::move(schedule);
+  return r;
+}
+
+MissionsPlan ScenarioPlanner::plan_isolated() {
+  const Scenario& scenario = scenario_;
+  const World& w = world_;
+  MissionsPlan result{{}, strategy_, energy_};
 
   // Coarse plans and their priorities.
   const std::size_t n = scenario.missions.size();
   result.missions.resize(n);
   std::vector<PathFeatures> features;
   std::vector<std::size_t> ranked;  // missions with a coarse plan
+  std::vector<std::optional<std::vector<int>>> coarse(n);
   for (std::size_t k = 0; k < n; ++k) {
-    MissionResult& r = result.missions[k];
-    r.layer_pinned = scenario.missions[k].layer_m.has_value();
-    r.coarse_sequence = planner.coarse_sequence(ends[k].start, ends[k].goal);
-    if (!r.coarse_sequence) continue;
+    coarse[k] = planner_.coarse_sequence(ends_[k].start, ends_[k].goal);
+    if (!coarse[k]) continue;
     std::vector<Vec2> polyline;
-    for (int h : *r.coarse_sequence) polyline.push_back(w.hangars()[h].xy());
+    for (int h : *coarse[k]) polyline.push_back(w.hangars()[h].xy());
     features.push_back(path_features(polyline, w.footprint()));
     ranked.push_back(k);
   }
   const std::vector<Priority> priorities = mission_priorities(features, scenario.priority);
   std::vector<Priority> free_priorities;
   std::vector<std::size_t> free_missions;
+  std::vector<std::optional<Priority>> priority_of(n);
   for (std::size_t i = 0; i < ranked.size(); ++i) {
-    result.missions[ranked[i]].priority = priorities[i];
-    if (!result.missions[ranked[i]].layer_pinned) {
+    priority_of[ranked[i]] = priorities[i];
+    if (!scenario.missions[ranked[i]].layer_m) {
       free_priorities.push_back(priorities[i]);
       free_missions.push_back(ranked[i]);
     }
@@ -98,28 +142,16 @@ MissionsPlan plan_missions(const Scenario& scenario, const World& w, const std::
 
   // Fine plans (each leg checked by the world as it is planned), range re-check, schedules.
   for (std::size_t k = 0; k < n; ++k) {
-    const MissionSpec& m = scenario.missions[k];
-    MissionResult& r = result.missions[k];
-    r.outcome = planner.plan({m.id, ends[k].start, ends[k].goal, layer_of[k]});
-    if (!r.outcome.plan) continue;
-    for (PlannedLeg& leg : r.outcome.plan->legs) {
-      leg.within_range = polyline_length(leg.waypoints_m) <= config.max_leg_m;
-      if (!leg.check.collision_free || !leg.within_range) {
-        r.outcome.failure = "mission " + m.id + ": internal error, a planned leg fails its re-check";
-        r.outcome.plan.reset();
-        break;
-      }
-    }
-    if (!r.outcome.plan) continue;
-    Schedule schedule = schedule_mission(leg_lengths_m(*r.outcome.plan), m.release_s, result.energy, result.strategy);
-    if (!schedule.feasible()) {
-      r.outcome.failure = "mission " + m.id + ": " + schedule.failure;
-      r.outcome.plan.reset();
-      continue;
-    }
-    r.schedule = std::move(schedule);
+    result.missions[k] = route(k, layer_of[k]);
+    result.missions[k].coarse_sequence = coarse[k];
+    result.missions[k].priority = priority_of[k];
+    result.missions[k].assigned_layer_m = layer_of[k];
   }
   return result;
+}
+
+MissionsPlan plan_missions(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends) {
+  return ScenarioPlanner(scenario, world, ends).plan_isolated();
 }
 
 }  // namespace hp

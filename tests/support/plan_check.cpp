@@ -71,7 +71,8 @@ std::vector<std::string> check_grid_plan(const nlohmann::json& plan) {
     const auto& schedule = m.at("schedule");
     const auto& stops = schedule.at("stops");
     if (stops.size() + 2 != seq.size()) problems.push_back("mission " + id + ": wrong number of stops");
-    double t = schedule.at("release_s"), soc = 1.0;
+    // Take-off after the release and any wait on the start pad.
+    double t = schedule.at("release_s").get<double>() + schedule.at("start_wait_s").get<double>(), soc = 1.0;
     for (std::size_t k = 0; k < legs.size(); ++k) {
       if (k > 0) {
         const auto& stop = stops.at(k - 1);
@@ -80,6 +81,9 @@ std::vector<std::string> check_grid_plan(const nlohmann::json& plan) {
         if (std::fabs(stop.at("soc_arrive").get<double>() - soc) > 1e-9) problems.push_back("mission " + id + ": arrival SOC");
         soc = stop.at("soc_target");
         t = stop.at("depart_s");
+        if (std::fabs(stop.at("arrive_s").get<double>() + stop.at("charge_s").get<double>() + stop.at("wait_s").get<double>() - t) > 1e-6)
+          problems.push_back("mission " + id + ": a stop's departure is not its arrival, charge and wait");
+        if (stop.at("wait_s").get<double>() < 0.0) problems.push_back("mission " + id + ": a negative wait");
       }
       if (soc < 0.0 || soc > 1.0) problems.push_back("mission " + id + ": SOC out of [0, 1]");
       const double d = legs[k].at("length_m");

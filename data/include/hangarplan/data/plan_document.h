@@ -51,8 +51,14 @@ struct PlanFleetDoc {
   int pads = 1;  // of generated hangars (each hangar says its own)
   double pad_turnaround_s = 60.0;
   std::optional<double> goal_dwell_s;  // none: a drone holds its goal's pad to the end
-  std::string planner = "isolated";    // how the missions were planned: each as if alone
+  std::string planner = "fleet";       // how the missions were planned: "fleet", or "isolated" (each as if alone)
   std::size_t violations = 0;          // what hangarplan check finds in this plan
+  double total_delay_s = 0.0;          // of the planned missions, against each planned alone
+};
+
+struct PlanUnplannedDoc {
+  std::string id;
+  std::string reason;
 };
 
 struct PlanChargingDoc {
@@ -81,6 +87,7 @@ struct PlanStopDoc {
 struct PlanScheduleDoc {
   std::string strategy;
   double release_s = 0;
+  double start_wait_s = 0;  // on the start pad after the release, before take-off
   std::vector<PlanStopDoc> stops;
   double flight_s = 0, charge_s = 0, total_s = 0, arrive_s = 0, soc_at_goal = 0;
 };
@@ -94,6 +101,7 @@ struct PlanMissionDoc {
   std::vector<std::string> hangar_sequence;
   double coarse_length_m = 0.0, length_m = 0.0;
   int replans = 0;
+  double delay_s = 0.0;  // arrival at the goal against the mission planned alone
   std::vector<PlanLegDoc> legs;
   std::optional<PlanScheduleDoc> schedule;
 };
@@ -110,6 +118,7 @@ struct PlanDoc {
   std::vector<PlanHangarDoc> hangars;
   PlanChargingDoc charging;
   std::vector<PlanMissionDoc> missions;
+  std::vector<PlanUnplannedDoc> unplanned;
   std::vector<PadBooking> pad_bookings;
 
   const GridWorldDoc* grid() const { return std::get_if<GridWorldDoc>(&world); }

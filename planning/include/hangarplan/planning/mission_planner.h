@@ -24,6 +24,7 @@ struct MissionRequest {
   int start = 0;  // hangar index
   int goal = 0;
   int layer_m = 30;
+  std::vector<int> avoid;  // hangars that may not be stops (the fleet planner's: no pad free there)
 };
 
 // The world's own verdict on a flown leg (grid: the exact cell rule; mesh: FCL and the triangles).

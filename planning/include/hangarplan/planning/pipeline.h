@@ -14,6 +14,7 @@
 #include "hangarplan/geometry/diagnostics.h"
 #include "hangarplan/planning/altitude_assignment.h"
 #include "hangarplan/planning/mission_planner.h"
+#include "hangarplan/planning/plan_in_time.h"
 #include "hangarplan/planning/scenario.h"
 #include "hangarplan/planning/world.h"
 
@@ -37,6 +38,7 @@ struct MissionResult {
   std::optional<std::vector<int>> coarse_sequence;  // A* on straight-line costs
   std::optional<Priority> priority;                 // for missions with a coarse sequence
   bool layer_pinned = false;
+  int assigned_layer_m = 0;                         // the layer the priority (or the scenario) gave it
   MissionOutcome outcome;                           // the fine plan, or why there is none
   std::optional<Schedule> schedule;
 };
@@ -48,18 +50,48 @@ struct MissionsPlan {
   bool all_planned() const;
 };
 
-// Plans the scenario's missions in `world` with its drone, charging, planner and priority settings
-// (scenario.world is not read: any World will do).
+// The missions of a scenario in a world, with its drone, charging, planner and priority settings
+// (scenario.world is not read: any World will do). Legs are planned once per (layer, from, to) and
+// kept, so routes at other layers (the fleet planner's) cost only their new legs.
+class ScenarioPlanner {
+ public:
+  ScenarioPlanner(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends);
+  ScenarioPlanner(const ScenarioPlanner&) = delete;
+  ScenarioPlanner& operator=(const ScenarioPlanner&) = delete;
+
+  // Every mission as if it were alone: coarse A*, priorities, layers, fine routes, schedules.
+  MissionsPlan plan_isolated();
+  // Mission k at a given layer, not stopping at the hangars in avoid: its route, every leg
+  // re-checked, and its schedule (or why not).
+  MissionResult route(std::size_t k, int layer_m, const std::vector<int>& avoid = {});
+
+ private:
+  const Scenario& scenario_;
+  const World& world_;
+  const std::vector<MissionEnds>& ends_;
+  ChargingStrategy strategy_;
+  EnergyModel energy_;
+  HangarGraph graph_;
+  MissionPlanner planner_;
+};
+
 MissionsPlan plan_missions(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends);
 
-// A scenario's world and its plan.
+// How the missions share the world: each as if alone (the paper's tables), or as a fleet.
+enum class FleetMode { fleet, isolated };
+
+// A scenario's world and its plan in space and time.
 struct ScenarioPlan {
   BuiltWorld built;
   MissionsPlan plan;
+  FleetMode mode = FleetMode::fleet;
+  FleetTimeline timeline;
+  std::vector<double> delay_s;  // per mission: arrival at the goal against the mission planned alone
   const World& world() const { return *built.world; }
 };
 
-ScenarioPlan plan_scenario(const Scenario& scenario, const WorldBuildOptions& options, Diagnostics& diagnostics);
+ScenarioPlan plan_scenario(const Scenario& scenario, const WorldBuildOptions& options, Diagnostics& diagnostics,
+                           FleetMode mode = FleetMode::fleet);
 
 // The leg lengths of a plan, in order.
 std::vector<double> leg_lengths_m(const MissionPlan& plan);

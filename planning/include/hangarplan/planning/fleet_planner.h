@@ -1,0 +1,33 @@
+#pragma once
+// The fleet planner: prioritized planning in space and time (as in the multi-agent path-finding
+// literature: reservation tables). Missions in the paper's priority order (P descending, ties by
+// release time, then id) reserve pads and flights; each later mission is fitted around what is
+// reserved: it waits on the pad before a take-off (a wait does not charge further: the drone waits
+// at its target SOC); a stop whose pads keep it out (held to the end, or not free within the delay)
+// is dropped from its hangar graph and the sequence planned again (A* over the hangars still usable);
+// if it cannot be fitted at its layer within max_delay_s, it tries the other layers (nearest first);
+// a mission that fits nowhere is left unplanned with the reason. No waiting in the air. The result
+// passes check_fleet by construction.
+
+#include <string>
+#include <vector>
+
+#include "hangarplan/planning/fleet_timeline.h"
+#include "hangarplan/planning/pipeline.h"
+
+namespace hp {
+
+struct FleetPlanOptions {
+  double max_delay_s = 8.0 * 3600.0;   // the longest wait a mission may collect over its take-offs
+  std::size_t max_avoided_stops = 8;  // stops a mission re-routes around (full pads) before it tries another layer
+};
+
+struct FleetPlan {
+  MissionsPlan plan;        // routes and schedules, the waits in the schedules' times
+  FleetTimeline timeline;   // waypoint times, waits, pad bookings
+  std::vector<double> delay_s;  // per mission: arrival at the goal against the mission planned alone (0 if unplanned)
+};
+
+FleetPlan plan_fleet(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends, const FleetPlanOptions& options = {});
+
+}  // namespace hp

@@ -1,0 +1,282 @@
+#include "hangarplan/planning/fleet_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+
+namespace hp {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string minutes(double s) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f min", s / 60.0);
+  return b;
+}
+
+// What the missions planned so far hold: flight segments and, per hangar and pad, the times it is
+// held ([from, to + turnaround), to = infinity for a drone parked at its goal), with whose drone.
+// Every mission's start pad is held from its release before any mission is fitted (a drone stands
+// there), so that no mission plans a stop onto a pad another drone starts from.
+class Reservations {
+ public:
+  Reservations(const std::vector<Hangar>& hangars, const FleetRules& rules) : rules_(rules) {
+    for (const Hangar& h : hangars) pads_[h.id].resize(static_cast<std::size_t>(std::max(1, h.pads)));
+  }
+
+  // A pad of the hangar free over the stay, or when the earliest one frees up (infinity: never).
+  struct PadAnswer {
+    std::optional<int> pad;
+    double free_from_s = kInf;
+  };
+  // owner: the mission asking, whose own holds do not count.
+  PadAnswer find_pad(const std::string& hangar, double from_s, std::optional<double> to_s, std::size_t owner) const {
+    const double end = to_s ? *to_s + rules_.pad_turnaround_s : kInf;
+    PadAnswer a;
+    const auto& pads = pads_.at(hangar);
+    for (std::size_t p = 0; p < pads.size(); ++p) {
+      double blocked_until = -kInf;
+      for (const Hold& h : pads[p])
+        if (h.owner != owner && h.from_s < end && from_s < h.until_s) blocked_until = std::max(blocked_until, h.until_s);
+      if (blocked_until == -kInf) return {static_cast<int>(p), from_s};
+      a.free_from_s = std::min(a.free_from_s, blocked_until);
+    }
+    return a;
+  }
+
+  // The first reserved flight segment the motion conflicts with, and when that conflict ends.
+  std::optional<Encounter> flight_conflict(const SegmentMotion& m) const {
+    for (const SegmentMotion& r : segments_)
+      if (r.t0 <= m.t1 && m.t0 <= r.t1)
+        if (auto e = segment_conflict(m, r, rules_)) return e;
+    return std::nullopt;
+  }
+
+  void hold(const std::string& hangar, int pad, double from_s, std::optional<double> to_s, std::size_t owner) {
+    pads_.at(hangar)[static_cast<std::size_t>(pad)].push_back({from_s, to_s ? *to_s + rules_.pad_turnaround_s : kInf, owner});
+  }
+  // Drops every hold of the owner's (its start pad held in advance, before its real holds go in).
+  void release(std::size_t owner) {
+    for (auto& [hangar, pads] : pads_)
+      for (auto& holds : pads) holds.erase(std::remove_if(holds.begin(), holds.end(), [&](const Hold& h) { return h.owner == owner; }), holds.end());
+  }
+  void fly(const SegmentMotion& m) { segments_.push_back(m); }
+
+ private:
+  struct Hold {
+    double from_s, until_s;
+    std::size_t owner;
+  };
+  FleetRules rules_;
+  std::map<std::string, std::vector<std::vector<Hold>>> pads_;
+  std::vector<SegmentMotion> segments_;
+};
+
+struct Stay {
+  std::string hangar;
+  double from_s = 0.0;
+  std::optional<double> to_s;
+};
+
+// One route in time for given waits before each take-off.
+struct Timing {
+  std::vector<std::vector<double>> leg_times_s;
+  std::vector<Stay> stays;  // the start, each stop, the goal
+};
+
+Timing time_route(const MissionPlan& m, const Schedule& s, const std::vector<double>& waits, const std::vector<Hangar>& hangars,
+                  double speed_mps, const std::optional<double>& goal_dwell_s) {
+  Timing t;
+  double depart = s.release_s + waits[0];
+  t.stays.push_back({hangars[m.hangar_sequence.front()].id, s.release_s, depart});
+  for (std::size_t leg = 0; leg < m.legs.size(); ++leg) {
+    t.leg_times_s.push_back(waypoint_times_s(m.legs[leg].waypoints_m, depart, speed_mps));
+    const double arrive = t.leg_times_s.back().back();
+    if (leg + 1 < m.legs.size()) {
+      depart = arrive + s.stops[leg].charge_s + waits[leg + 1];
+      t.stays.push_back({hangars[m.hangar_sequence[leg + 1]].id, arrive, depart});
+    } else {
+      t.stays.push_back({hangars[m.hangar_sequence.back()].id, arrive, goal_dwell_s ? std::optional<double>(arrive + *goal_dwell_s) : std::nullopt});
+    }
+  }
+  return t;
+}
+
+struct Fit {
+  std::vector<double> waits;
+  Timing timing;
+  std::vector<int> pads;  // per stay
+  std::string failure;
+  std::optional<int> blocked_stop;  // the hangar (index) of a stop whose pads kept it out, if that was why
+  bool ok() const { return failure.empty(); }
+};
+
+// The smallest waits (greedy, earliest conflict first) that fit the route around the reservations.
+Fit fit_route(std::size_t owner, const MissionPlan& m, const Schedule& s, const Reservations& reserved, const std::vector<Hangar>& hangars,
+              const Scenario& scenario, double max_delay_s) {
+  Fit fit;
+  fit.waits.assign(m.legs.size(), 0.0);
+  std::optional<int> stop_waited;  // the stop whose pads the last wait was for
+  for (int round = 0; round < 100000; ++round) {
+    fit.timing = time_route(m, s, fit.waits, hangars, scenario.drone.speed_mps, scenario.fleet.goal_dwell_s);
+    fit.pads.clear();
+    std::optional<std::size_t> late_leg;  // the take-off to delay, and by how much
+    double delay = 0.0;
+    std::string why;
+    for (std::size_t k = 0; k < fit.timing.stays.size() && !late_leg; ++k) {
+      const Stay& stay = fit.timing.stays[k];
+      const auto answer = reserved.find_pad(stay.hangar, stay.from_s, stay.to_s, owner);
+      if (!answer.pad) {
+        if (k == 0) {
+          fit.failure = "every pad of its start hangar " + stay.hangar + " is held at its release (" + minutes(stay.from_s) + ")";
+          return fit;
+        }
+        const bool stop = k < m.legs.size();
+        if (answer.free_from_s == kInf) {
+          fit.failure = "every pad of " + stay.hangar + " is held to the end by drones parked there";
+          if (stop) fit.blocked_stop = m.hangar_sequence[k];
+          return fit;
+        }
+        if (stop) stop_waited = m.hangar_sequence[k];
+        // Land later: delay the take-off before it until a pad is free at the landing.
+        late_leg = k - 1;
+        delay = std::max(1.0, answer.free_from_s - stay.from_s);
+        why = "no free pad at " + stay.hangar;
+        break;
+      }
+      fit.pads.push_back(*answer.pad);
+      if (k >= m.legs.size()) break;
+      const auto& times = fit.timing.leg_times_s[k];
+      const auto& w = m.legs[k].waypoints_m;
+      for (std::size_t i = 0; i + 1 < w.size(); ++i)
+        if (const auto e = reserved.flight_conflict({w[i], w[i + 1], times[i], times[i + 1]})) {
+          late_leg = k;
+          delay = std::max(1.0, e->to_s - e->from_s);
+          why = "leg " + hangars[m.legs[k].from].id + "->" + hangars[m.legs[k].to].id + " meets a reserved flight";
+          break;
+        }
+    }
+    if (!late_leg) return fit;
+    fit.waits[*late_leg] += delay;
+    if (std::accumulate(fit.waits.begin(), fit.waits.end(), 0.0) > max_delay_s) {
+      fit.failure = why + " within a delay of " + minutes(max_delay_s);
+      fit.blocked_stop = why.rfind("no free pad", 0) == 0 ? stop_waited : std::nullopt;
+      return fit;
+    }
+  }
+  fit.failure = "no fit after 100000 tries";
+  return fit;
+}
+
+// The layers a mission tries: its own first, then the others, nearest first (lower on a tie); a
+// pinned layer only.
+std::vector<int> layers_to_try(const Scenario& s, const MissionResult& r) {
+  if (r.layer_pinned) return {r.assigned_layer_m};
+  std::vector<int> layers = s.layers_m;
+  std::stable_sort(layers.begin(), layers.end(), [&](int a, int b) {
+    return std::abs(a - r.assigned_layer_m) < std::abs(b - r.assigned_layer_m);
+  });
+  return layers;
+}
+
+}  // namespace
+
+FleetPlan plan_fleet(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends, const FleetPlanOptions& options) {
+  ScenarioPlanner planner(scenario, world, ends);
+  const MissionsPlan isolated = planner.plan_isolated();
+  const std::vector<Hangar>& hangars = world.hangars();
+  const std::size_t n = scenario.missions.size();
+  FleetPlan out{isolated, {std::vector<std::optional<TimedMission>>(n), {}}, std::vector<double>(n, 0.0)};
+  Reservations reserved(hangars, {scenario.fleet.separation_m, scenario.fleet.vertical_separation_m, scenario.fleet.pad_turnaround_s});
+
+  // The paper's priority order: P descending, ties by release, then id.
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  auto p_of = [&](std::size_t k) { return isolated.missions[k].priority ? isolated.missions[k].priority->P : -1.0; };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const auto& ma = scenario.missions[a];
+    const auto& mb = scenario.missions[b];
+    if (p_of(a) != p_of(b)) return p_of(a) > p_of(b);
+    if (ma.release_s != mb.release_s) return ma.release_s < mb.release_s;
+    return ma.id < mb.id;
+  });
+
+  // Every start pad held from the release, in priority order.
+  for (std::size_t k : order) {
+    if (!isolated.missions[k].coarse_sequence) continue;
+    const std::string& start = hangars[ends[k].start].id;
+    const double release = scenario.missions[k].release_s;
+    if (const auto answer = reserved.find_pad(start, release, release, k); answer.pad) reserved.hold(start, *answer.pad, release, release, k);
+  }
+
+  for (std::size_t k : order) {
+    const MissionResult& alone = isolated.missions[k];
+    MissionResult& result = out.plan.missions[k];
+    if (!alone.coarse_sequence) continue;  // unreachable: its failure stands
+    std::vector<std::string> tried;
+    bool placed = false;
+    for (int layer : layers_to_try(scenario, alone)) {
+      // At each layer: the route, and while a stop's pads keep it out, another hangar sequence without it.
+      std::vector<int> avoid;
+      MissionResult candidate;
+      Fit fit;
+      for (;;) {
+        candidate = layer == alone.assigned_layer_m && avoid.empty() ? alone : planner.route(k, layer, avoid);
+        if (!candidate.outcome.plan) break;
+        fit = fit_route(k, *candidate.outcome.plan, *candidate.schedule, reserved, hangars, scenario, options.max_delay_s);
+        if (fit.ok() || !fit.blocked_stop || avoid.size() >= options.max_avoided_stops) break;
+        avoid.push_back(*fit.blocked_stop);
+      }
+      if (!candidate.outcome.plan) {
+        tried.push_back(std::to_string(layer) + " m: " + candidate.outcome.failure);
+        continue;
+      }
+      if (!fit.ok()) {
+        tried.push_back(std::to_string(layer) + " m: " + fit.failure);
+        continue;
+      }
+      // Reserve it, and put the waits into its schedule.
+      const MissionPlan& m = *candidate.outcome.plan;
+      reserved.release(k);
+      for (std::size_t s = 0; s < fit.timing.stays.size(); ++s) {
+        const Stay& stay = fit.timing.stays[s];
+        reserved.hold(stay.hangar, fit.pads[s], stay.from_s, stay.to_s, k);
+        out.timeline.bookings.push_back({stay.hangar, fit.pads[s], m.id, stay.from_s, stay.to_s});
+      }
+      for (std::size_t leg = 0; leg < m.legs.size(); ++leg)
+        for (std::size_t i = 0; i + 1 < m.legs[leg].waypoints_m.size(); ++i)
+          reserved.fly({m.legs[leg].waypoints_m[i], m.legs[leg].waypoints_m[i + 1], fit.timing.leg_times_s[leg][i],
+                        fit.timing.leg_times_s[leg][i + 1]});
+      Schedule& schedule = *candidate.schedule;
+      for (std::size_t s = 0; s < schedule.stops.size(); ++s) {
+        schedule.stops[s].arrive_s = fit.timing.stays[s + 1].from_s;
+        schedule.stops[s].depart_s = *fit.timing.stays[s + 1].to_s;
+      }
+      schedule.arrive_goal_s = fit.timing.stays.back().from_s;
+      schedule.total_s = schedule.arrive_goal_s - schedule.release_s;
+      out.delay_s[k] = alone.schedule ? schedule.arrive_goal_s - alone.schedule->arrive_goal_s : 0.0;
+      out.timeline.missions[k] =
+          TimedMission{fit.timing.leg_times_s, fit.waits.front(), std::vector<double>(fit.waits.begin() + 1, fit.waits.end())};
+      candidate.coarse_sequence = alone.coarse_sequence;
+      candidate.priority = alone.priority;
+      candidate.assigned_layer_m = alone.assigned_layer_m;
+      result = std::move(candidate);
+      placed = true;
+      break;
+    }
+    if (placed) continue;
+    result.outcome.plan.reset();
+    result.schedule.reset();
+    result.outcome.failure = "mission " + scenario.missions[k].id + " fits at no layer:";
+    for (const std::string& t : tried) result.outcome.failure += " " + t + ";";
+    result.outcome.failure.pop_back();
+  }
+  std::stable_sort(out.timeline.bookings.begin(), out.timeline.bookings.end(),
+                   [](const PadBooking& a, const PadBooking& b) { return a.from_s < b.from_s; });
+  return out;
+}
+
+}  // namespace hp
