@@ -247,3 +247,35 @@ TEST_CASE("the fleet planner plans the paper scenario and 40 missions on its map
     CHECK(test::read_text(again) == test::read_text(out));
   }
 }
+
+TEST_CASE("a mission that cannot be planned is listed under unplanned while the others are written; --strict writes nothing", "[cli][fleet]") {
+  // Two missions take off from A at once, and A has one pad.
+  const nlohmann::json scenario = {
+      {"format", "hangarplan.scenario/1"},
+      {"world", {{"kind", "grid"}, {"rows", 1}, {"cols", 3}, {"cell_m", 1000.0}, {"heights_m", {{0, 0, 0}}}}},
+      {"drone", {{"speed_mps", 10.0}, {"endurance_s", 300.0}}},
+      {"hangars", {{{"id", "A"}, {"cell", {1, 1}}}, {{"id", "B"}, {"cell", {1, 2}}}, {{"id", "C"}, {"cell", {1, 3}}}}},
+      {"missions", {{{"id", "east"}, {"start", {{"hangar", "A"}}}, {"goal", {{"hangar", "C"}}}},
+                    {{"id", "near"}, {"start", {{"hangar", "A"}}}, {"goal", {{"hangar", "B"}}}}}}};
+  const std::string path = test::temp_path("one-pad.json");
+  std::ofstream(path) << scenario.dump();
+  const std::string out = test::temp_path("one-pad-plan.json");
+  std::filesystem::remove(out);
+  int code = -1;
+  std::string log = test::run_command(kCli + " plan " + path + " -o " + out, &code);
+  INFO(log);
+  CHECK(code == 1);
+  CHECK_THAT(log, Catch::Contains("1 of 2 missions not planned") && Catch::Contains("under \"unplanned\""));
+  REQUIRE(std::filesystem::exists(out));
+  const auto plan = nlohmann::json::parse(test::read_text(out));
+  REQUIRE(plan.at("missions").size() == 1);
+  REQUIRE(plan.at("unplanned").size() == 1);
+  CHECK(plan.at("unplanned")[0].at("id") != plan.at("missions")[0].at("id"));
+  CHECK_THAT(plan.at("unplanned")[0].at("reason").get<std::string>(), Catch::Contains("start hangar A"));
+  log = test::run_command(kCli + " check " + out, &code);
+  CHECK(code == 0);
+  std::filesystem::remove(out);
+  test::run_command(kCli + " plan " + path + " --strict -o " + out, &code);
+  CHECK(code == 1);
+  CHECK_FALSE(std::filesystem::exists(out));
+}

@@ -11,13 +11,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string minutes(double s) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.1f min", s / 60.0);
-  return b;
-}
-
-std::string until(const std::optional<double>& to_s) { return to_s ? minutes(*to_s) : "the end"; }
+std::string until(const std::optional<double>& to_s) { return to_s ? minutes_text(*to_s) : "the end"; }
 
 Vec3 position_at(const SegmentMotion& m, double t) {
   if (!(m.t1 > m.t0)) return m.a;
@@ -43,6 +37,12 @@ std::optional<std::pair<double, double>> below_zero(double A, double B, double C
 }
 
 }  // namespace
+
+std::string minutes_text(double seconds) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f min", seconds / 60.0);
+  return b;
+}
 
 std::optional<Encounter> segment_conflict(const SegmentMotion& p, const SegmentMotion& q, const FleetRules& rules) {
   const double lo = std::max(p.t0, q.t0), hi = std::min(p.t1, q.t1);
@@ -90,7 +90,7 @@ std::vector<FleetViolation> check_fleet(const FleetInput& in) {
                      "mission " + b.mission + " books pad " + std::to_string(b.pad) + " of " + b.hangar + ", which " +
                          (f == pads.end() ? std::string("is no hangar of the plan")
                                           : "has " + std::to_string(f->second) + " pad(s), numbered from 0") +
-                         " (" + minutes(b.from_s) + " to " + until(b.to_s) + ")"});
+                         " (" + minutes_text(b.from_s) + " to " + until(b.to_s) + ")"});
       continue;
     }
     by_pad[{b.hangar, b.pad}].push_back(&b);
@@ -103,8 +103,8 @@ std::vector<FleetViolation> check_fleet(const FleetInput& in) {
       if (holder && b->from_s < held_until)
         out.push_back({FleetViolation::Kind::pad_double_booked, {holder->mission, b->mission}, b->from_s, 0, 0,
                        "pad " + std::to_string(key.second) + " of " + key.first + " is held by missions " + holder->mission + " (" +
-                           minutes(holder->from_s) + " to " + until(holder->to_s) + ", free " + std::to_string(static_cast<int>(turnaround)) +
-                           " s later) and " + b->mission + " (" + minutes(b->from_s) + " to " + until(b->to_s) + ") at once"});
+                           minutes_text(holder->from_s) + " to " + until(holder->to_s) + ", free " + std::to_string(static_cast<int>(turnaround)) +
+                           " s later) and " + b->mission + " (" + minutes_text(b->from_s) + " to " + until(b->to_s) + ") at once"});
       const double end = b->to_s ? *b->to_s + turnaround : kInf;
       if (end > held_until) {
         held_until = end;
@@ -121,7 +121,7 @@ std::vector<FleetViolation> check_fleet(const FleetInput& in) {
     });
     if (!covered)
       out.push_back({FleetViolation::Kind::stay_outside_booking, {s.mission}, s.from_s, 0, 0,
-                     "mission " + s.mission + " stands on " + s.hangar + " from " + minutes(s.from_s) + " to " + until(s.to_s) +
+                     "mission " + s.mission + " stands on " + s.hangar + " from " + minutes_text(s.from_s) + " to " + until(s.to_s) +
                          " without a booking of its own there"});
   }
 
@@ -154,11 +154,11 @@ std::vector<FleetViolation> check_fleet(const FleetInput& in) {
     const FleetFlight& b = in.flights[key.second];
     char d[160];
     std::snprintf(d, sizeof d, ": %.1f m apart horizontally and %.1f m vertically (closer than %.0f m and %.0f m from %s to %s)",
-                  e.horizontal_m, e.vertical_m, in.rules.separation_m, in.rules.vertical_separation_m, minutes(e.from_s).c_str(),
-                  minutes(e.to_s).c_str());
+                  e.horizontal_m, e.vertical_m, in.rules.separation_m, in.rules.vertical_separation_m, minutes_text(e.from_s).c_str(),
+                  minutes_text(e.to_s).c_str());
     out.push_back({FleetViolation::Kind::separation, {a.mission, b.mission}, e.closest_s, e.horizontal_m, e.vertical_m,
                    "missions " + a.mission + " (" + a.from + "->" + a.to + ") and " + b.mission + " (" + b.from + "->" + b.to + ") at " +
-                       minutes(e.closest_s) + d});
+                       minutes_text(e.closest_s) + d});
   }
   std::stable_sort(out.begin(), out.end(), [](const FleetViolation& x, const FleetViolation& y) { return x.time_s < y.time_s; });
   return out;

@@ -11,12 +11,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string minutes(double s) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.1f min", s / 60.0);
-  return b;
-}
-
 // What the missions planned so far hold: flight segments and, per hangar and pad, the times it is
 // held ([from, to + turnaround), to = infinity for a drone parked at its goal), with whose drone.
 // Every mission's start pad is held from its release before any mission is fitted (a drone stands
@@ -131,7 +125,7 @@ Fit fit_route(std::size_t owner, const MissionPlan& m, const Schedule& s, const 
       const auto answer = reserved.find_pad(stay.hangar, stay.from_s, stay.to_s, owner);
       if (!answer.pad) {
         if (k == 0) {
-          fit.failure = "every pad of its start hangar " + stay.hangar + " is held at its release (" + minutes(stay.from_s) + ")";
+          fit.failure = "every pad of its start hangar " + stay.hangar + " is held at its release (" + minutes_text(stay.from_s) + ")";
           return fit;
         }
         const bool stop = k < m.legs.size();
@@ -162,7 +156,7 @@ Fit fit_route(std::size_t owner, const MissionPlan& m, const Schedule& s, const 
     if (!late_leg) return fit;
     fit.waits[*late_leg] += delay;
     if (std::accumulate(fit.waits.begin(), fit.waits.end(), 0.0) > max_delay_s) {
-      fit.failure = why + " within a delay of " + minutes(max_delay_s);
+      fit.failure = why + " within a delay of " + minutes_text(max_delay_s);
       fit.blocked_stop = why.rfind("no free pad", 0) == 0 ? stop_waited : std::nullopt;
       return fit;
     }

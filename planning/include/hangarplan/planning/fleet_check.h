@@ -68,6 +68,9 @@ struct FleetViolation {
 
 std::vector<FleetViolation> check_fleet(const FleetInput& input);
 
+// "12.3 min": how the fleet's messages give times.
+std::string minutes_text(double seconds);
+
 // The part of [t0, t1] (if any) in which two drones on straight constant-speed segments are closer
 // than the rules allow, and the closest horizontal approach within it; exact.
 struct SegmentMotion {

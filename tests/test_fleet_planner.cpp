@@ -1,0 +1,184 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+
+#include "hangarplan/planning/fleet_planner.h"
+#include "hangarplan/planning/fleet_timeline.h"
+#include "hangarplan/planning/grid_plan_world.h"
+
+// The fleet planner on hand-made grids where the answer is known: a pad shared in turn, a stop that
+// is full and a hangar round it, a layer that cannot be flown and one that can; every result clean
+// under check_fleet.
+
+using namespace hp;
+
+namespace {
+
+// An empty 3 x 3 grid of 1 km cells; drones with a 1500 m range (hops up to 1275 m).
+Scenario small_fleet() {
+  Scenario s;
+  s.file = "fleet.json";
+  GridSpec g;
+  g.rows = 3;
+  g.cols = 3;
+  g.cell_m = 1000.0;
+  g.heights_m.assign(9, 0);
+  s.world = g;
+  s.drone.speed_mps = 10.0;
+  s.drone.endurance_s = 150.0;
+  s.planner.kind = PlannerKind::optimal;
+  s.fleet.goal_dwell_s = 0.0;
+  return s;
+}
+
+Endpoint at_hangar(const std::string& id, const std::string& path) {
+  Endpoint e;
+  e.hangar = id;
+  e.path = path;
+  return e;
+}
+
+void add_hangar(Scenario& s, const std::string& id, double x, double y) {
+  HangarEntry h;
+  h.id = id;
+  h.where.xy_m = Vec2{x, y};
+  h.where.path = "hangars[" + std::to_string(s.hangars.list.size()) + "]";
+  s.hangars.list.push_back(h);
+}
+
+void add_mission(Scenario& s, const std::string& id, const std::string& from, const std::string& to, double release_s,
+                 std::optional<int> layer_m) {
+  const std::string path = "missions[" + std::to_string(s.missions.size()) + "]";
+  s.missions.push_back({id, at_hangar(from, path + ".start"), at_hangar(to, path + ".goal"), release_s, layer_m, path});
+}
+
+// A west of S, C south and D north of it, all 1 km from S, and one more hangar east of S at x.
+Scenario crossroads(const std::string& east, double east_x) {
+  Scenario s = small_fleet();
+  add_hangar(s, "A", 500, 1500);
+  add_hangar(s, "S", 1500, 1500);
+  add_hangar(s, east, east_x, 1500);
+  add_hangar(s, "C", 1500, 500);
+  add_hangar(s, "D", 1500, 2500);
+  return s;
+}
+
+struct Run {
+  Run(const Scenario& s, const FleetPlanOptions& options = {})
+      : built(build_grid_world(s, *s.grid())), plan(plan_fleet(s, *built.world, built.mission_ends, options)) {}
+  GridBuild built;
+  FleetPlan plan;
+};
+
+Run run(const Scenario& s, const FleetPlanOptions& options = {}) { return Run(s, options); }
+
+// A plan as check_fleet sees it, straight from the planner's results.
+std::vector<FleetViolation> violations(const Scenario& s, const std::vector<Hangar>& hangars, const MissionsPlan& plan,
+                                       const FleetTimeline& timeline) {
+  FleetInput in;
+  in.rules = {s.fleet.separation_m, s.fleet.vertical_separation_m, s.fleet.pad_turnaround_s};
+  for (const Hangar& h : hangars) in.hangar_pads.push_back({h.id, h.pads});
+  in.bookings = timeline.bookings;
+  for (std::size_t k = 0; k < s.missions.size(); ++k) {
+    const auto& m = plan.missions[k].outcome.plan;
+    if (!m) continue;
+    const TimedMission& t = *timeline.missions[k];
+    for (std::size_t leg = 0; leg < m->legs.size(); ++leg) {
+      FleetFlight f{m->id, hangars[m->legs[leg].from].id, hangars[m->legs[leg].to].id, {}};
+      for (std::size_t i = 0; i < m->legs[leg].waypoints_m.size(); ++i) f.waypoints.push_back({m->legs[leg].waypoints_m[i], t.leg_times_s[leg][i]});
+      in.flights.push_back(f);
+    }
+  }
+  return check_fleet(in);
+}
+
+std::vector<FleetViolation> violations(const Scenario& s, const Run& r) {
+  return violations(s, r.built.world->hangars(), r.plan.plan, r.plan.timeline);
+}
+
+std::vector<std::string> sequence(const Run& r, std::size_t k) {
+  std::vector<std::string> ids;
+  for (int h : r.plan.plan.missions[k].outcome.plan->hangar_sequence) ids.push_back(r.built.world->hangars()[h].id);
+  return ids;
+}
+
+}  // namespace
+
+TEST_CASE("two missions share one pad in turn: the second waits on its start pad for the first to leave", "[fleet][planner]") {
+  Scenario s = crossroads("B", 2500);
+  add_mission(s, "m1", "A", "B", 0.0, 30);  // through S, east
+  add_mission(s, "m2", "C", "D", 0.0, 60);  // through S, north
+  const Run r = run(s);
+  REQUIRE(r.plan.plan.all_planned());
+  CHECK(sequence(r, 0) == std::vector<std::string>{"A", "S", "B"});
+  CHECK(sequence(r, 1) == std::vector<std::string>{"C", "S", "D"});
+  const Schedule& first = *r.plan.plan.missions[0].schedule;
+  const Schedule& second = *r.plan.plan.missions[1].schedule;
+  // m1 (first by priority: a tie, then by id) flies as if alone; m2 lands on S one turnaround after m1 left.
+  CHECK(r.plan.timeline.missions[0]->start_wait_s == 0.0);
+  CHECK(r.plan.delay_s[0] == 0.0);
+  CHECK(second.stops[0].arrive_s == Approx(first.stops[0].depart_s + s.fleet.pad_turnaround_s));
+  const double alone_arrival = 1120.0 / 10.0;  // 1000 m at 60 m, climb and descent
+  CHECK(r.plan.timeline.missions[1]->start_wait_s == Approx(second.stops[0].arrive_s - alone_arrival));
+  CHECK(r.plan.delay_s[1] == Approx(r.plan.timeline.missions[1]->start_wait_s));
+  CHECK(violations(s, r).empty());
+  // Planned alone, the two hold S's pad at once.
+  const MissionsPlan alone = plan_missions(s, *r.built.world, r.built.mission_ends);
+  const auto found = violations(s, r.built.world->hangars(), alone, isolated_timeline(s, *r.built.world, alone));
+  REQUIRE(found.size() == 1);
+  CHECK(found[0].kind == FleetViolation::Kind::pad_double_booked);
+  CHECK_THAT(found[0].description, Catch::Contains("pad 0 of S"));
+}
+
+TEST_CASE("a stop that stays full sends the mission round it through another hangar", "[fleet][planner]") {
+  Scenario s = crossroads("S2", 2200);
+  add_mission(s, "m0", "S", "A", 100.0, 30);  // its drone stands on S from 100 s
+  add_mission(s, "m3", "C", "D", 0.0, 60);    // would land on S at 112 s
+  FleetPlanOptions options;
+  options.max_delay_s = 30.0;  // too short to wait for S
+  const Run r = run(s, options);
+  REQUIRE(r.plan.plan.all_planned());
+  CHECK(sequence(r, 1) == std::vector<std::string>{"C", "S2", "D"});
+  CHECK(violations(s, r).empty());
+  // With time to wait, it keeps the shorter way through S and waits instead.
+  const Run patient = run(s);
+  CHECK(sequence(patient, 1) == std::vector<std::string>{"C", "S", "D"});
+  CHECK(patient.plan.timeline.missions[1]->start_wait_s > 30.0);
+  CHECK(violations(s, patient).empty());
+}
+
+TEST_CASE("a mission that cannot be flown at its assigned layer is planned at another", "[fleet][planner]") {
+  // 1300 m between the hangars: with the climb and descent, 1540 m at 120 m (over the 1500 m range),
+  // 1480 m at 90 m.
+  Scenario s = small_fleet();
+  s.drone.charge_range_factor = 0.9;
+  add_hangar(s, "A", 200, 1500);
+  add_hangar(s, "B", 1500, 1500);
+  add_mission(s, "m", "A", "B", 0.0, std::nullopt);
+  const Run r = run(s);
+  const auto built = build_grid_world(s, *s.grid());
+  const MissionsPlan alone = plan_missions(s, *built.world, built.mission_ends);
+  REQUIRE(alone.missions[0].assigned_layer_m == 120);
+  CHECK_FALSE(alone.missions[0].outcome.plan);
+  REQUIRE(r.plan.plan.all_planned());
+  CHECK(r.plan.plan.missions[0].outcome.plan->layer_m == 90);
+  CHECK(r.plan.plan.missions[0].outcome.plan->legs[0].length_m == Approx(1480.0));
+}
+
+TEST_CASE("a mission that fits nowhere is left unplanned with its reason, the others are planned", "[fleet][planner]") {
+  Scenario s = small_fleet();
+  add_hangar(s, "A", 500, 1500);
+  add_hangar(s, "B", 1500, 1500);
+  add_hangar(s, "C", 2500, 1500);
+  add_mission(s, "first", "A", "B", 0.0, 30);
+  add_mission(s, "second", "A", "C", 0.0, 60);  // the same start, at the same time, and A has one pad
+  const Run r = run(s);
+  const auto& missions = r.plan.plan.missions;
+  CHECK(missions[0].outcome.plan.has_value() != missions[1].outcome.plan.has_value());
+  const MissionResult& left = missions[0].outcome.plan ? missions[1] : missions[0];
+  CHECK_THAT(left.outcome.failure, Catch::Contains("start hangar A") && Catch::Contains("held at its release"));
+  CHECK(violations(s, r).empty());
+  // Two pads at A: both fly.
+  for (HangarEntry& h : s.hangars.list) h.pads = 2;
+  CHECK(run(s).plan.plan.all_planned());
+}
