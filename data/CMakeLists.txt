@@ -18,6 +18,7 @@ add_library(hp_data
   src/plan_reader.cpp
   src/plan_writer.cpp
   src/scenario_reader.cpp
+  src/utc_time.cpp
   src/validation_report.cpp
 )
 target_include_directories(hp_data PUBLIC include)

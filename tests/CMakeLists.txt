@@ -52,6 +52,7 @@ hangarplan_tests(planning_tests LIBS hp_planning SOURCES
 hangarplan_tests(data_tests LIBS hp_data SOURCES
   test_plan_document.cpp
   test_scenario.cpp
+  test_utc_time.cpp
 )
 hangarplan_tests(cli_tests LIBS hp_data SOURCES
   test_bad_inputs.cpp

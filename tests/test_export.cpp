@@ -17,6 +17,15 @@ using namespace hp;
 namespace {
 
 const std::string kCli = HANGARPLAN_CLI;
+
+// "-at-20260101THHMMSSZ" for a take-off t seconds after the default epoch (2026-01-01T00:00:00Z), within its first day.
+std::string takeoff_suffix(double t) {
+  const long long s = std::llround(t * 1000.0) / 1000;
+  REQUIRE(s < 86400);
+  char b[40];
+  std::snprintf(b, sizeof b, "-at-20260101T%02lld%02lld%02lldZ", s / 3600, s / 60 % 60, s % 60);
+  return b;
+}
 const std::string kPaper = std::string(HANGARPLAN_SOURCE_DIR) + "/data/scenarios/paper.json";
 
 std::size_t occurrences(const std::string& text, const std::string& part) {
@@ -170,10 +179,13 @@ TEST_CASE("QGC plans: one per flight, every required key, TAKEOFF, WAYPOINT..., 
   for (const auto& m : f.plan.at("missions"))
     for (std::size_t k = 0; k < m.at("legs").size(); ++k) {
       const auto& leg = m.at("legs")[k];
+      const double takeoff = leg.at("times_s")[0];
       const std::string name = "mission-" + m.at("id").get<std::string>() + "-leg-" + std::to_string(k + 1) + "-" +
-                               leg.at("from").get<std::string>() + "-" + leg.at("to").get<std::string>() + ".plan";
+                               leg.at("from").get<std::string>() + "-" + leg.at("to").get<std::string>() + takeoff_suffix(takeoff) + ".plan";
       const auto doc = nlohmann::json::parse(test::read_text(out + "/" + name));
       ++flights;
+      CHECK(doc.at("hangarplan").at("takeoff_s") == takeoff);
+      CHECK(doc.at("hangarplan").at("takeoff_utc").get<std::string>().rfind("2026-01-01T", 0) == 0);
       CHECK(doc.at("fileType") == "Plan");
       CHECK(doc.at("version") == 1);
       CHECK(doc.contains("groundStation"));
@@ -213,7 +225,7 @@ TEST_CASE("MAVLink WPL: tab-separated, lat in P5 and lon in P6, home first", "[e
   const auto& m = f.plan.at("missions")[0];
   const auto& leg = m.at("legs")[0];
   const std::string name = "mission-" + m.at("id").get<std::string>() + "-leg-1-" + leg.at("from").get<std::string>() + "-" +
-                           leg.at("to").get<std::string>() + ".waypoints";
+                           leg.at("to").get<std::string>() + takeoff_suffix(leg.at("times_s")[0]) + ".waypoints";
   const auto lines = split(test::read_text(out + "/" + name), '\n');
   REQUIRE(lines.size() == leg.at("waypoints_m").size() + 1);
   CHECK(lines[0] == "QGC WPL 110");
@@ -324,4 +336,20 @@ TEST_CASE("a grid scenario's origin reaches the exports; CSV quotes ids with com
   test::run_command(kCli + " export " + dir + "/plan.json --format csv -o " + dir + "/plan.csv", &code);
   CHECK(code == 0);
   CHECK_THAT(test::read_text(dir + "/plan.csv"), Catch::Contains("\n\"north, then \"\"west\"\"\",1,0,"));
+}
+
+TEST_CASE("KML plays the fleet in time: each route has its time span, each drone a track with a time per waypoint", "[export][fleet]") {
+  Fixture f;
+  const std::string kml = f.exported_xml("kml", f.dir + "/timed.kml");
+  std::size_t whens = 0, coords = 0, spans = 0;
+  for (std::size_t at = kml.find("<when>"); at != std::string::npos; at = kml.find("<when>", at + 1)) ++whens;
+  for (std::size_t at = kml.find("<gx:coord>"); at != std::string::npos; at = kml.find("<gx:coord>", at + 1)) ++coords;
+  for (std::size_t at = kml.find("<TimeSpan>"); at != std::string::npos; at = kml.find("<TimeSpan>", at + 1)) ++spans;
+  std::size_t waypoints = 0;
+  for (const auto& m : f.plan.at("missions"))
+    for (const auto& leg : m.at("legs")) waypoints += leg.at("waypoints_m").size();
+  CHECK(whens == waypoints);
+  CHECK(coords == waypoints);
+  CHECK(spans == f.plan.at("missions").size());
+  CHECK_THAT(kml, Catch::Contains("xmlns:gx=\"http://www.google.com/kml/ext/2.2\"") && Catch::Contains("<when>2026-01-01T00:00:00.000Z</when>"));
 }

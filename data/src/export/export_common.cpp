@@ -2,6 +2,7 @@
 #include <cctype>
 
 #include "hangarplan/data/exporters.h"
+#include "hangarplan/data/utc_time.h"
 
 namespace hp {
 
@@ -12,8 +13,9 @@ std::string layer_colour(const PlanDoc& plan, int layer_m) {
   return palette[k % 6];
 }
 
-std::string flight_name(const PlanMissionDoc& m, std::size_t leg) {
-  std::string name = "mission-" + m.id + "-leg-" + std::to_string(leg + 1) + "-" + m.legs[leg].from + "-" + m.legs[leg].to;
+std::string flight_name(const PlanDoc& plan, const PlanMissionDoc& m, std::size_t leg) {
+  std::string name = "mission-" + m.id + "-leg-" + std::to_string(leg + 1) + "-" + m.legs[leg].from + "-" + m.legs[leg].to + "-at-" +
+                     utc_compact_after(plan.epoch_utc, m.legs[leg].times_s.front());
   for (char& c : name)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
   return name;

@@ -2,6 +2,7 @@
 #include <sstream>
 
 #include "hangarplan/data/exporters.h"
+#include "hangarplan/data/utc_time.h"
 
 namespace hp {
 namespace {
@@ -32,7 +33,7 @@ std::string coordinate(const Georef& geo, Vec3 p) {
 
 std::string export_kml(const PlanDoc& plan, const Georef& geo) {
   std::ostringstream out;
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n"
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\" xmlns:gx=\"http://www.google.com/kml/ext/2.2\">\n<Document>\n"
       << "<name>hangarplan</name>\n<description>" << escape(kAmslNote) << "</description>\n";
   for (int layer : plan.layers_m)
     out << "<Style id=\"layer-" << layer << "\"><LineStyle><color>" << kml_colour(layer_colour(plan, layer))
@@ -43,14 +44,33 @@ std::string export_kml(const PlanDoc& plan, const Georef& geo) {
         << coordinate(geo, h.position_m) << "</coordinates></Point></Placemark>\n";
   out << "</Folder>\n";
   for (const PlanMissionDoc& m : plan.missions) {
-    out << "<Placemark><name>Mission " << escape(m.id) << " (" << m.layer_m << " m)</name><styleUrl>#layer-" << m.layer_m
-        << "</styleUrl>\n<LineString><altitudeMode>absolute</altitudeMode><coordinates>\n";
+    // The route is shown while the mission flies (Google Earth's time slider), from the first take-off to the landing at the goal.
+    out << "<Placemark><name>Mission " << escape(m.id) << " (" << m.layer_m << " m)</name><TimeSpan><begin>"
+        << utc_after(plan.epoch_utc, m.legs.front().times_s.front()) << "</begin><end>" << utc_after(plan.epoch_utc, m.legs.back().times_s.back())
+        << "</end></TimeSpan><styleUrl>#layer-" << m.layer_m << "</styleUrl>\n<LineString><altitudeMode>absolute</altitudeMode><coordinates>\n";
     for (std::size_t k = 0; k < m.legs.size(); ++k)
       for (std::size_t i = (k == 0 ? 0 : 1); i < m.legs[k].waypoints_m.size(); ++i)
         out << coordinate(geo, m.legs[k].waypoints_m[i]) << "\n";  // consecutive legs share their hangar's pad
     out << "</coordinates></LineString></Placemark>\n";
   }
-  out << "</Document>\n</kml>\n";
+  // The drones themselves: a time-stamped track per mission, every waypoint at its time (standing on
+  // each stop's pad from landing to take-off), which the time slider plays.
+  out << "<Folder><name>Drones in time</name>\n";
+  for (const PlanMissionDoc& m : plan.missions) {
+    out << "<Placemark><name>Drone of mission " << escape(m.id) << "</name><styleUrl>#layer-" << m.layer_m
+        << "</styleUrl>\n<gx:Track><altitudeMode>absolute</altitudeMode>\n";
+    for (const PlanLegDoc& leg : m.legs)
+      for (double t : leg.times_s) out << "<when>" << utc_after(plan.epoch_utc, t) << "</when>\n";
+    for (const PlanLegDoc& leg : m.legs)
+      for (const Vec3& p : leg.waypoints_m) {
+        std::string c = coordinate(geo, p);
+        for (char& ch : c)
+          if (ch == ',') ch = ' ';
+        out << "<gx:coord>" << c << "</gx:coord>\n";
+      }
+    out << "</gx:Track></Placemark>\n";
+  }
+  out << "</Folder>\n</Document>\n</kml>\n";
   return out.str();
 }
 

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hangarplan/data/exporters.h"
+#include "hangarplan/data/utc_time.h"
 
 namespace hp {
 namespace {
@@ -62,8 +63,11 @@ std::vector<ExportFile> export_qgc(const PlanDoc& plan, const Georef& geo) {
                           {"vehicleType", 2},
                           {"version", 2}}},
                         {"rallyPoints", {{"points", json::array()}, {"version", 2}}},
-                        {"version", 1}};
-      files.push_back({flight_name(m, k) + ".plan", doc.dump(1) + "\n"});
+                        {"version", 1},
+                        // Ours, beside QGroundControl's keys (it reads only its own): when this flight takes off.
+                        {"hangarplan", {{"mission", m.id}, {"leg", k + 1}, {"takeoff_utc", utc_after(plan.epoch_utc, m.legs[k].times_s.front())},
+                                        {"takeoff_s", m.legs[k].times_s.front()}, {"landing_utc", utc_after(plan.epoch_utc, m.legs[k].times_s.back())}}}};
+      files.push_back({flight_name(plan, m, k) + ".plan", doc.dump(1) + "\n"});
     }
   return files;
 }
@@ -84,7 +88,7 @@ std::vector<ExportFile> export_wpl(const PlanDoc& plan, const Georef& geo) {
                       item.at.lon, item.relative_alt_m);
         text += line;
       }
-      files.push_back({flight_name(m, k) + ".waypoints", text});
+      files.push_back({flight_name(plan, m, k) + ".waypoints", text});
     }
   return files;
 }

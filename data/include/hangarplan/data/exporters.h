@@ -41,7 +41,7 @@ inline constexpr const char* kRelativeNote = "altitudes relative to the flight's
 
 // The colour of a layer (#rrggbb), from the lowest to the highest.
 std::string layer_colour(const PlanDoc& plan, int layer_m);
-// "mission-<id>-leg-<k>-<from>-<to>" with unsafe characters replaced.
-std::string flight_name(const PlanMissionDoc& m, std::size_t leg);
+// "mission-<id>-leg-<k>-<from>-<to>-at-<take-off, UTC, 20260101T002730Z>" with unsafe characters replaced.
+std::string flight_name(const PlanDoc& plan, const PlanMissionDoc& m, std::size_t leg);
 
 }  // namespace hp
