@@ -10,7 +10,7 @@
 // The plans of the committed scenarios and the demo, byte for byte against tests/expected/, which
 // were written before the library moved under the CLI: a change that alters a plan must say so by
 // updating them (HANGARPLAN_UPDATE_EXPECTED=1 rewrites them). Folders that differ between machines
-// (the city data, the demo's folder) are replaced by a placeholder first.
+// (the city data, the demo's folder) are written as fixed names (CITY_DATA, DEMO_DIR) first.
 
 using namespace hp;
 
@@ -25,9 +25,9 @@ std::string replace_all(std::string text, const std::string& from, const std::st
 }
 
 void check_against_expected(const std::string& plan_file, const std::string& expected_name,
-                            const std::vector<std::pair<std::string, std::string>>& placeholders) {
+                            const std::vector<std::pair<std::string, std::string>>& machine_folders) {
   std::string actual = test::read_text(plan_file);
-  for (const auto& [from, to] : placeholders) actual = replace_all(actual, from, to);
+  for (const auto& [folder, name] : machine_folders) actual = replace_all(actual, folder, name);
   const std::string expected_file = kSource + "/tests/expected/" + expected_name;
   if (std::getenv("HANGARPLAN_UPDATE_EXPECTED")) std::ofstream(expected_file, std::ios::binary) << actual;
   const std::string expected = test::read_text(expected_file);

@@ -69,39 +69,9 @@ class Reservations {
   std::vector<SegmentMotion> segments_;
 };
 
-struct Stay {
-  std::string hangar;
-  double from_s = 0.0;
-  std::optional<double> to_s;
-};
-
-// One route in time for given waits before each take-off.
-struct Timing {
-  std::vector<std::vector<double>> leg_times_s;
-  std::vector<Stay> stays;  // the start, each stop, the goal
-};
-
-Timing time_route(const MissionPlan& m, const Schedule& s, const std::vector<double>& waits, const std::vector<Hangar>& hangars,
-                  double speed_mps, const std::optional<double>& goal_dwell_s) {
-  Timing t;
-  double depart = s.release_s + waits[0];
-  t.stays.push_back({hangars[m.hangar_sequence.front()].id, s.release_s, depart});
-  for (std::size_t leg = 0; leg < m.legs.size(); ++leg) {
-    t.leg_times_s.push_back(waypoint_times_s(m.legs[leg].waypoints_m, depart, speed_mps));
-    const double arrive = t.leg_times_s.back().back();
-    if (leg + 1 < m.legs.size()) {
-      depart = arrive + s.stops[leg].charge_s + waits[leg + 1];
-      t.stays.push_back({hangars[m.hangar_sequence[leg + 1]].id, arrive, depart});
-    } else {
-      t.stays.push_back({hangars[m.hangar_sequence.back()].id, arrive, goal_dwell_s ? std::optional<double>(arrive + *goal_dwell_s) : std::nullopt});
-    }
-  }
-  return t;
-}
-
 struct Fit {
   std::vector<double> waits;
-  Timing timing;
+  RouteTiming timing;
   std::vector<int> pads;  // per stay
   std::string failure;
   std::optional<int> blocked_stop;  // the hangar (index) of a stop whose pads kept it out, if that was why
@@ -121,7 +91,7 @@ Fit fit_route(std::size_t owner, const MissionPlan& m, const Schedule& s, const 
     double delay = 0.0;
     std::string why;
     for (std::size_t k = 0; k < fit.timing.stays.size() && !late_leg; ++k) {
-      const Stay& stay = fit.timing.stays[k];
+      const PadStay& stay = fit.timing.stays[k];
       const auto answer = reserved.find_pad(stay.hangar, stay.from_s, stay.to_s, owner);
       if (!answer.pad) {
         if (k == 0) {
@@ -236,7 +206,7 @@ FleetPlan plan_fleet(const Scenario& scenario, const World& world, const std::ve
       const MissionPlan& m = *candidate.outcome.plan;
       reserved.release(k);
       for (std::size_t s = 0; s < fit.timing.stays.size(); ++s) {
-        const Stay& stay = fit.timing.stays[s];
+        const PadStay& stay = fit.timing.stays[s];
         reserved.hold(stay.hangar, fit.pads[s], stay.from_s, stay.to_s, k);
         out.timeline.bookings.push_back({stay.hangar, fit.pads[s], m.id, stay.from_s, stay.to_s});
       }

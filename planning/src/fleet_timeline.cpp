@@ -12,6 +12,25 @@ std::vector<double> waypoint_times_s(const std::vector<Vec3>& w, double depart_s
   return t;
 }
 
+RouteTiming time_route(const MissionPlan& m, const Schedule& s, const std::vector<double>& waits, const std::vector<Hangar>& hangars,
+                       double speed_mps, const std::optional<double>& goal_dwell_s) {
+  RouteTiming t;
+  double depart = s.release_s + waits[0];
+  t.stays.push_back({m.id, hangars[m.hangar_sequence.front()].id, s.release_s, depart});
+  for (std::size_t leg = 0; leg < m.legs.size(); ++leg) {
+    t.leg_times_s.push_back(waypoint_times_s(m.legs[leg].waypoints_m, depart, speed_mps));
+    const double arrive = t.leg_times_s.back().back();
+    if (leg + 1 < m.legs.size()) {
+      depart = arrive + s.stops[leg].charge_s + waits[leg + 1];
+      t.stays.push_back({m.id, hangars[m.hangar_sequence[leg + 1]].id, arrive, depart});
+    } else {
+      t.stays.push_back({m.id, hangars[m.hangar_sequence.back()].id, arrive,
+                         goal_dwell_s ? std::optional<double>(arrive + *goal_dwell_s) : std::nullopt});
+    }
+  }
+  return t;
+}
+
 FleetTimeline isolated_timeline(const Scenario& s, const World& world, const MissionsPlan& plan) {
   const auto& hangars = world.hangars();
   FleetTimeline out;
@@ -23,22 +42,9 @@ FleetTimeline isolated_timeline(const Scenario& s, const World& world, const Mis
       continue;
     }
     const MissionPlan& m = *r.outcome.plan;
-    const Schedule& sc = *r.schedule;
-    TimedMission tm;
-    for (std::size_t leg = 0; leg < m.legs.size(); ++leg) {
-      const double depart = leg == 0 ? sc.release_s : sc.stops[leg - 1].depart_s;
-      tm.leg_times_s.push_back(waypoint_times_s(m.legs[leg].waypoints_m, depart, s.drone.speed_mps));
-    }
-    tm.wait_s.assign(sc.stops.size(), 0.0);
-    // The stays as the flights' own times give them (landing: a leg's last time; take-off: the next's first).
-    const std::string& id = m.id;
-    const auto& t = tm.leg_times_s;
-    stays.push_back({id, hangars[m.hangar_sequence.front()].id, sc.release_s, t.front().front()});
-    for (std::size_t leg = 0; leg + 1 < t.size(); ++leg) stays.push_back({id, hangars[m.hangar_sequence[leg + 1]].id, t[leg].back(), t[leg + 1].front()});
-    const double landed = t.back().back();
-    const std::optional<double> dwell_end = s.fleet.goal_dwell_s ? std::optional<double>(landed + *s.fleet.goal_dwell_s) : std::nullopt;
-    stays.push_back({id, hangars[m.hangar_sequence.back()].id, landed, dwell_end});
-    out.missions.push_back(std::move(tm));
+    RouteTiming timing = time_route(m, *r.schedule, std::vector<double>(m.legs.size(), 0.0), hangars, s.drone.speed_mps, s.fleet.goal_dwell_s);
+    stays.insert(stays.end(), timing.stays.begin(), timing.stays.end());
+    out.missions.push_back(TimedMission{std::move(timing.leg_times_s), 0.0, std::vector<double>(r.schedule->stops.size(), 0.0)});
   }
 
   // Pads in order of arrival (ties: mission order), each stay on its hangar's pad that is free first.

@@ -11,6 +11,16 @@ namespace hp {
 
 FleetTimeline isolated_timeline(const Scenario& scenario, const World& world, const MissionsPlan& plan);
 
+// One route in time for given waits before each take-off (waits[0] at the start, waits[k] at stop
+// k): the times along every leg, and the stays on the pads (the start from the release, each stop
+// from landing to take-off, the goal from landing for goal_dwell_s or to the end).
+struct RouteTiming {
+  std::vector<std::vector<double>> leg_times_s;
+  std::vector<PadStay> stays;
+};
+RouteTiming time_route(const MissionPlan& route, const Schedule& schedule, const std::vector<double>& waits,
+                       const std::vector<Hangar>& hangars, double speed_mps, const std::optional<double>& goal_dwell_s);
+
 // Times along a polyline flown at constant speed from depart_s.
 std::vector<double> waypoint_times_s(const std::vector<Vec3>& waypoints_m, double depart_s, double speed_mps);
 
