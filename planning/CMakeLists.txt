@@ -12,6 +12,7 @@ add_library(hp_planning
   src/fleet_check.cpp
   src/fleet_planner.cpp
   src/fleet_timeline.cpp
+  src/flight_index.cpp
   src/hangar_placement.cpp
   src/irrt.cpp
   src/leg_path.cpp
@@ -22,6 +23,7 @@ add_library(hp_planning
   src/path_shortcut.cpp
   src/pipeline.cpp
   src/planner_registry.cpp
+  src/random_missions.cpp
   src/rrt.cpp
   src/search_tree.cpp
   src/termination.cpp

@@ -40,6 +40,7 @@ hangarplan_tests(planning_tests LIBS hp_planning SOURCES
   test_fake_world.cpp
   test_fleet_check.cpp
   test_fleet_planner.cpp
+  test_flight_index.cpp
   test_hangar_graph.cpp
   test_hangar_layout.cpp
   test_hangar_placement.cpp

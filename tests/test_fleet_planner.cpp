@@ -182,3 +182,28 @@ TEST_CASE("a mission that fits nowhere is left unplanned with its reason, the ot
   for (HangarEntry& h : s.hangars.list) h.pads = 2;
   CHECK(run(s).plan.plan.all_planned());
 }
+
+TEST_CASE("a mission whose start pad is taken while it waits gets its pad to itself in a second pass", "[fleet][planner]") {
+  // One pad each. m1 flies A -> S -> B at 30 m and lands on S at 106 s; x starts on S at 0 for C, pinned
+  // to 30 m, and with 800 m of separation it must wait on S until m1 has passed, past m1's landing.
+  // In the first pass x loses S to m1; in the second S is x's until x is fitted, and m1 goes round
+  // by S2.
+  Scenario s = small_fleet();
+  s.fleet.separation_m = 800.0;
+  add_hangar(s, "A", 500, 1500);
+  add_hangar(s, "S", 1500, 1500);
+  add_hangar(s, "B", 2500, 1500);
+  add_hangar(s, "C", 1500, 500);
+  add_hangar(s, "S2", 1500, 2200);
+  add_mission(s, "m1", "A", "B", 0.0, 30);
+  add_mission(s, "x", "S", "C", 0.0, 30);
+  const Run r = run(s);
+  REQUIRE(r.plan.plan.all_planned());
+  REQUIRE(r.plan.plan.missions[0].priority->P > r.plan.plan.missions[1].priority->P);  // m1 is fitted first
+  // Alone, m1 goes through S; in the fleet it leaves S to x, which then need not wait at all.
+  const MissionsPlan alone = plan_missions(s, *r.built.world, r.built.mission_ends);
+  CHECK(alone.missions[0].outcome.plan->hangar_sequence == std::vector<int>{0, 1, 2});
+  CHECK(sequence(r, 0) == std::vector<std::string>{"A", "S2", "B"});
+  CHECK(r.plan.timeline.missions[1]->start_wait_s == 0.0);
+  CHECK(violations(s, r).empty());
+}

@@ -169,3 +169,40 @@ TEST_CASE("the fleet's keys: epoch, separation, pads, each checked under its key
   bad["fleet"]["pad_turnaround_s"] = -1.0;
   CHECK_THAT(error_of(bad), Catch::Contains("fleet.pad_turnaround_s"));
 }
+
+TEST_CASE("random missions: drawn from the seed over the grid, at least min_distance_m apart, errors at their key", "[scenario][fleet]") {
+  nlohmann::json doc = paper();
+  doc["missions"] = {{"random", {{"count", 200}, {"release_window_s", 3600}, {"min_distance_m", 40000}}}};
+  const std::string path = write_scenario("random.json", doc);
+  const Scenario s = load_scenario(path);
+  REQUIRE(s.missions.size() == 200);
+  CHECK(s.missions.front().id == "r0");
+  CHECK(s.missions.back().id == "r199");
+  double latest = 0.0;
+  for (const MissionSpec& m : s.missions) {
+    const Cell a = *m.start.cell, b = *m.goal.cell;
+    CHECK(std::hypot(a.row - b.row, a.col - b.col) * 2000.0 >= 40000.0);
+    CHECK((a.row >= 0 && a.row < 50 && b.col >= 0 && b.col < 50));
+    CHECK(m.release_s >= 0.0);
+    CHECK(m.release_s <= 3600.0);
+    latest = std::max(latest, m.release_s);
+  }
+  CHECK(latest > 3000.0);  // spread over the window, not bunched at its start
+  // The same file, the same missions; another seed, others.
+  const Scenario again = load_scenario(path);
+  CHECK(again.missions[17].start.cell->row == s.missions[17].start.cell->row);
+  CHECK(again.missions[17].release_s == s.missions[17].release_s);
+  doc["seed"] = 8;
+  const Scenario other = load_scenario(write_scenario("random8.json", doc));
+  CHECK(std::any_of(other.missions.begin(), other.missions.end(), [&, k = 0](const MissionSpec& m) mutable {
+    return m.start.cell->row != s.missions[k++].start.cell->row;
+  }));
+
+  doc["missions"]["random"]["min_distance_m"] = 200000;  // more than the 139 km diagonal
+  CHECK_THAT(error_of(doc), Catch::Contains("missions.random") && Catch::Contains("diagonal"));
+  doc["missions"]["random"]["min_distance_m"] = 1000;
+  doc["missions"]["random"]["count"] = 0;
+  CHECK_THAT(error_of(doc), Catch::Contains("missions.random.count"));
+  doc["missions"] = {{"randm", {{"count", 3}}}};
+  CHECK_THAT(error_of(doc), Catch::Contains("randm"));
+}

@@ -7,6 +7,7 @@
 
 #include "hangarplan/charging/strategy.h"
 #include "hangarplan/data/json_view.h"
+#include "hangarplan/planning/random_missions.h"
 
 namespace hp {
 namespace {
@@ -301,6 +302,52 @@ PlannerSpec read_planner(const JsonView& v) {
   return p;
 }
 
+std::vector<MissionSpec> read_missions(const JsonView& missions, const Scenario& s) {
+  if (missions.size() == 0) missions.fail("expected at least one mission");
+  std::vector<MissionSpec> out;
+  std::set<std::string> ids;
+  for (std::size_t k = 0; k < missions.size(); ++k) {
+    const JsonView m = missions[k];
+    m.only_keys({"id", "start", "goal", "release_s", "layer_m"});
+    MissionSpec spec;
+    spec.path = m.path();
+    spec.id = m.at("id").string();
+    if (spec.id.empty()) m.at("id").fail("expected a non-empty id");
+    if (!ids.insert(spec.id).second) m.at("id").fail("duplicate mission id \"" + spec.id + "\"");
+    spec.start = read_endpoint(m.at("start"), s.grid());
+    spec.goal = read_endpoint(m.at("goal"), s.grid());
+    if (auto r = m.find("release_s")) spec.release_s = r->non_negative();
+    if (auto l = m.find("layer_m")) {
+      const int layer = static_cast<int>(l->integer());
+      if (std::find(s.layers_m.begin(), s.layers_m.end(), layer) == s.layers_m.end())
+        l->fail("expected one of the scenario's layers_m, got " + l->raw().dump());
+      spec.layer_m = layer;
+    }
+    out.push_back(std::move(spec));
+  }
+  return out;
+}
+
+// {"random": {...}}: drawn over the grid's cells from the scenario's seed (planning/random_missions.h).
+std::vector<MissionSpec> read_random_missions(const JsonView& missions, const Scenario& s) {
+  missions.only_keys({"random"});
+  const JsonView r = missions.at("random");
+  r.only_keys({"count", "release_window_s", "min_distance_m", "id_prefix"});
+  if (!s.grid()) r.fail("random missions are drawn over grid cells; list the missions of a mesh world");
+  RandomMissionsSpec spec;
+  spec.count = int_in(r.at("count"), 1, 1000000, "a mission count");
+  if (auto x = r.find("release_window_s")) spec.release_window_s = x->non_negative();
+  if (auto x = r.find("min_distance_m")) spec.min_distance_m = x->non_negative();
+  if (auto x = r.find("id_prefix")) spec.id_prefix = x->string();
+  try {
+    std::vector<MissionSpec> out = random_missions(*s.grid(), spec, s.seed);
+    for (MissionSpec& m : out) m.path = m.start.path = m.goal.path = r.path();
+    return out;
+  } catch (const std::invalid_argument& e) {
+    r.fail(e.what());
+  }
+}
+
 }  // namespace
 
 Scenario load_scenario(const std::string& file) { return parse_scenario(read_json_text(file), file); }
@@ -346,27 +393,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   if (auto x = top.find("planner")) s.planner = read_planner(*x);
 
   const JsonView missions = top.at("missions");
-  if (missions.size() == 0) missions.fail("expected at least one mission");
-  std::set<std::string> ids;
-  for (std::size_t k = 0; k < missions.size(); ++k) {
-    const JsonView m = missions[k];
-    m.only_keys({"id", "start", "goal", "release_s", "layer_m"});
-    MissionSpec spec;
-    spec.path = m.path();
-    spec.id = m.at("id").string();
-    if (spec.id.empty()) m.at("id").fail("expected a non-empty id");
-    if (!ids.insert(spec.id).second) m.at("id").fail("duplicate mission id \"" + spec.id + "\"");
-    spec.start = read_endpoint(m.at("start"), s.grid());
-    spec.goal = read_endpoint(m.at("goal"), s.grid());
-    if (auto r = m.find("release_s")) spec.release_s = r->non_negative();
-    if (auto l = m.find("layer_m")) {
-      const int layer = static_cast<int>(l->integer());
-      if (std::find(s.layers_m.begin(), s.layers_m.end(), layer) == s.layers_m.end())
-        l->fail("expected one of the scenario's layers_m, got " + l->raw().dump());
-      spec.layer_m = layer;
-    }
-    s.missions.push_back(std::move(spec));
-  }
+  s.missions = missions.is_object() ? read_random_missions(missions, s) : read_missions(missions, s);
   return s;
 }
 

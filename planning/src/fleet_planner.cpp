@@ -6,6 +6,8 @@
 #include <map>
 #include <numeric>
 
+#include "hangarplan/planning/flight_index.h"
+
 namespace hp {
 namespace {
 
@@ -13,11 +15,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // What the missions planned so far hold: flight segments and, per hangar and pad, the times it is
 // held ([from, to + turnaround), to = infinity for a drone parked at its goal), with whose drone.
-// Every mission's start pad is held from its release before any mission is fitted (a drone stands
+// Every mission's start pad is held at its release before any mission is fitted (a drone stands
 // there), so that no mission plans a stop onto a pad another drone starts from.
 class Reservations {
  public:
-  Reservations(const std::vector<Hangar>& hangars, const FleetRules& rules) : rules_(rules) {
+  Reservations(const std::vector<Hangar>& hangars, const FleetRules& rules) : rules_(rules), flights_(rules) {
     for (const Hangar& h : hangars) pads_[h.id].resize(static_cast<std::size_t>(std::max(1, h.pads)));
   }
 
@@ -42,12 +44,7 @@ class Reservations {
   }
 
   // The first reserved flight segment the motion conflicts with, and when that conflict ends.
-  std::optional<Encounter> flight_conflict(const SegmentMotion& m) const {
-    for (const SegmentMotion& r : segments_)
-      if (r.t0 <= m.t1 && m.t0 <= r.t1)
-        if (auto e = segment_conflict(m, r, rules_)) return e;
-    return std::nullopt;
-  }
+  std::optional<Encounter> flight_conflict(const SegmentMotion& m) const { return flights_.first_conflict(m); }
 
   void hold(const std::string& hangar, int pad, double from_s, std::optional<double> to_s, std::size_t owner) {
     pads_.at(hangar)[static_cast<std::size_t>(pad)].push_back({from_s, to_s ? *to_s + rules_.pad_turnaround_s : kInf, owner});
@@ -57,7 +54,7 @@ class Reservations {
     for (auto& [hangar, pads] : pads_)
       for (auto& holds : pads) holds.erase(std::remove_if(holds.begin(), holds.end(), [&](const Hold& h) { return h.owner == owner; }), holds.end());
   }
-  void fly(const SegmentMotion& m) { segments_.push_back(m); }
+  void fly(const SegmentMotion& m) { flights_.add(m); }
 
  private:
   struct Hold {
@@ -66,7 +63,7 @@ class Reservations {
   };
   FleetRules rules_;
   std::map<std::string, std::vector<std::vector<Hold>>> pads_;
-  std::vector<SegmentMotion> segments_;
+  FlightIndex flights_;
 };
 
 struct Fit {
@@ -75,12 +72,14 @@ struct Fit {
   std::vector<int> pads;  // per stay
   std::string failure;
   std::optional<int> blocked_stop;  // the hangar (index) of a stop whose pads kept it out, if that was why
+  bool start_pad_ran_out = false;   // a pad of the start hangar was free at the release, but not to the take-off
   bool ok() const { return failure.empty(); }
 };
 
-// The smallest waits (greedy, earliest conflict first) that fit the route around the reservations.
+// The smallest waits (greedy, earliest conflict first) that fit the route around the reservations:
+// each conflict delays the take-off before it, or with start_only the first take-off (the whole route).
 Fit fit_route(std::size_t owner, const MissionPlan& m, const Schedule& s, const Reservations& reserved, const std::vector<Hangar>& hangars,
-              const Scenario& scenario, double max_delay_s) {
+              const Scenario& scenario, double max_delay_s, bool start_only) {
   Fit fit;
   fit.waits.assign(m.legs.size(), 0.0);
   std::optional<int> stop_waited;  // the stop whose pads the last wait was for
@@ -95,7 +94,11 @@ Fit fit_route(std::size_t owner, const MissionPlan& m, const Schedule& s, const 
       const auto answer = reserved.find_pad(stay.hangar, stay.from_s, stay.to_s, owner);
       if (!answer.pad) {
         if (k == 0) {
-          fit.failure = "every pad of its start hangar " + stay.hangar + " is held at its release (" + minutes_text(stay.from_s) + ")";
+          fit.start_pad_ran_out = reserved.find_pad(stay.hangar, stay.from_s, stay.from_s, owner).pad.has_value();
+          fit.failure = fit.start_pad_ran_out
+                            ? "no pad of its start hangar " + stay.hangar + " stays free from its release (" + minutes_text(stay.from_s) +
+                                  ") to its take-off (" + minutes_text(*stay.to_s) + ")"
+                            : "every pad of its start hangar " + stay.hangar + " is held at its release (" + minutes_text(stay.from_s) + ")";
           return fit;
         }
         const bool stop = k < m.legs.size();
@@ -124,7 +127,7 @@ Fit fit_route(std::size_t owner, const MissionPlan& m, const Schedule& s, const 
         }
     }
     if (!late_leg) return fit;
-    fit.waits[*late_leg] += delay;
+    fit.waits[start_only ? 0 : *late_leg] += delay;
     if (std::accumulate(fit.waits.begin(), fit.waits.end(), 0.0) > max_delay_s) {
       fit.failure = why + " within a delay of " + minutes_text(max_delay_s);
       fit.blocked_stop = why.rfind("no free pad", 0) == 0 ? stop_waited : std::nullopt;
@@ -136,9 +139,9 @@ Fit fit_route(std::size_t owner, const MissionPlan& m, const Schedule& s, const 
 }
 
 // The layers a mission tries: its own first, then the others, nearest first (lower on a tie); a
-// pinned layer only.
-std::vector<int> layers_to_try(const Scenario& s, const MissionResult& r) {
-  if (r.layer_pinned) return {r.assigned_layer_m};
+// pinned layer, or in the ground-delay baseline, its own only.
+std::vector<int> layers_to_try(const Scenario& s, const MissionResult& r, bool ground_delay) {
+  if (r.layer_pinned || ground_delay) return {r.assigned_layer_m};
   std::vector<int> layers = s.layers_m;
   std::stable_sort(layers.begin(), layers.end(), [&](int a, int b) {
     return std::abs(a - r.assigned_layer_m) < std::abs(b - r.assigned_layer_m);
@@ -146,43 +149,38 @@ std::vector<int> layers_to_try(const Scenario& s, const MissionResult& r) {
   return layers;
 }
 
-}  // namespace
-
-FleetPlan plan_fleet(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends, const FleetPlanOptions& options) {
-  ScenarioPlanner planner(scenario, world, ends);
-  const MissionsPlan isolated = planner.plan_isolated();
-  const std::vector<Hangar>& hangars = world.hangars();
+// One pass of prioritized planning over the isolated plan. held_to_end: missions whose start pad is
+// held for them from the release until they are fitted (they ran out of start pad in a pass before).
+// short_start: set for the missions that fit nowhere because their start pad could not be held from
+// release to take-off.
+FleetPlan fleet_pass(const Scenario& scenario, const std::vector<Hangar>& hangars, const std::vector<MissionEnds>& ends,
+                     ScenarioPlanner& planner, const MissionsPlan& isolated, const std::vector<std::size_t>& order,
+                     const std::vector<bool>& held_to_end, std::vector<bool>& short_start, const FleetPlanOptions& options) {
   const std::size_t n = scenario.missions.size();
   FleetPlan out{isolated, {std::vector<std::optional<TimedMission>>(n), {}}, std::vector<double>(n, 0.0)};
   Reservations reserved(hangars, {scenario.fleet.separation_m, scenario.fleet.vertical_separation_m, scenario.fleet.pad_turnaround_s});
 
-  // The paper's priority order: P descending, ties by release, then id.
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  auto p_of = [&](std::size_t k) { return isolated.missions[k].priority ? isolated.missions[k].priority->P : -1.0; };
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    const auto& ma = scenario.missions[a];
-    const auto& mb = scenario.missions[b];
-    if (p_of(a) != p_of(b)) return p_of(a) > p_of(b);
-    if (ma.release_s != mb.release_s) return ma.release_s < mb.release_s;
-    return ma.id < mb.id;
-  });
-
-  // Every start pad held from the release, in priority order.
+  // Every start pad held at the release (for held_to_end: from the release on, or at the release if
+  // no pad is free that long), in priority order.
   for (std::size_t k : order) {
     if (!isolated.missions[k].coarse_sequence) continue;
     const std::string& start = hangars[ends[k].start].id;
     const double release = scenario.missions[k].release_s;
-    if (const auto answer = reserved.find_pad(start, release, release, k); answer.pad) reserved.hold(start, *answer.pad, release, release, k);
+    const std::optional<double> hold_to = held_to_end[k] ? std::nullopt : std::optional<double>(release);
+    for (const std::optional<double> until : {hold_to, std::optional<double>(release)})
+      if (const auto answer = reserved.find_pad(start, release, until, k); answer.pad) {
+        reserved.hold(start, *answer.pad, release, until, k);
+        break;
+      }
   }
-
   for (std::size_t k : order) {
     const MissionResult& alone = isolated.missions[k];
     MissionResult& result = out.plan.missions[k];
     if (!alone.coarse_sequence) continue;  // unreachable: its failure stands
     std::vector<std::string> tried;
     bool placed = false;
-    for (int layer : layers_to_try(scenario, alone)) {
+    bool start_ran_out = false;
+    for (int layer : layers_to_try(scenario, alone, options.ground_delay)) {
       // At each layer: the route, and while a stop's pads keep it out, another hangar sequence without it.
       std::vector<int> avoid;
       MissionResult candidate;
@@ -190,8 +188,8 @@ FleetPlan plan_fleet(const Scenario& scenario, const World& world, const std::ve
       for (;;) {
         candidate = layer == alone.assigned_layer_m && avoid.empty() ? alone : planner.route(k, layer, avoid);
         if (!candidate.outcome.plan) break;
-        fit = fit_route(k, *candidate.outcome.plan, *candidate.schedule, reserved, hangars, scenario, options.max_delay_s);
-        if (fit.ok() || !fit.blocked_stop || avoid.size() >= options.max_avoided_stops) break;
+        fit = fit_route(k, *candidate.outcome.plan, *candidate.schedule, reserved, hangars, scenario, options.max_delay_s, options.ground_delay);
+        if (fit.ok() || !fit.blocked_stop || options.ground_delay || avoid.size() >= options.max_avoided_stops) break;
         avoid.push_back(*fit.blocked_stop);
       }
       if (!candidate.outcome.plan) {
@@ -199,6 +197,7 @@ FleetPlan plan_fleet(const Scenario& scenario, const World& world, const std::ve
         continue;
       }
       if (!fit.ok()) {
+        start_ran_out = start_ran_out || fit.start_pad_ran_out;
         tried.push_back(std::to_string(layer) + " m: " + fit.failure);
         continue;
       }
@@ -232,6 +231,7 @@ FleetPlan plan_fleet(const Scenario& scenario, const World& world, const std::ve
       break;
     }
     if (placed) continue;
+    short_start[k] = start_ran_out;
     result.outcome.plan.reset();
     result.schedule.reset();
     result.outcome.failure = "mission " + scenario.missions[k].id + " fits at no layer:";
@@ -241,6 +241,47 @@ FleetPlan plan_fleet(const Scenario& scenario, const World& world, const std::ve
   std::stable_sort(out.timeline.bookings.begin(), out.timeline.bookings.end(),
                    [](const PadBooking& a, const PadBooking& b) { return a.from_s < b.from_s; });
   return out;
+}
+
+}  // namespace
+
+FleetPlan plan_fleet(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends, const FleetPlanOptions& options) {
+  ScenarioPlanner planner(scenario, world, ends);
+  const MissionsPlan isolated = planner.plan_isolated();
+  const std::size_t n = scenario.missions.size();
+
+  // The paper's priority order: P descending, ties by release, then id.
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  auto p_of = [&](std::size_t k) { return isolated.missions[k].priority ? isolated.missions[k].priority->P : -1.0; };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const auto& ma = scenario.missions[a];
+    const auto& mb = scenario.missions[b];
+    if (p_of(a) != p_of(b)) return p_of(a) > p_of(b);
+    if (ma.release_s != mb.release_s) return ma.release_s < mb.release_s;
+    return ma.id < mb.id;
+  });
+
+  // A mission whose start pad ran out before its take-off gets its start pad to itself in another
+  // pass (the missions before it plan around it), until no new such mission turns up; the pass that
+  // plans the most missions is kept (the first of those).
+  std::vector<bool> held_to_end(n, false);
+  std::optional<FleetPlan> best;
+  std::size_t best_planned = 0;
+  for (;;) {
+    std::vector<bool> short_start(n, false);
+    FleetPlan plan = fleet_pass(scenario, world.hangars(), ends, planner, isolated, order, held_to_end, short_start, options);
+    const auto planned = static_cast<std::size_t>(std::count_if(plan.plan.missions.begin(), plan.plan.missions.end(),
+                                                                [](const MissionResult& m) { return m.outcome.plan.has_value(); }));
+    if (!best || planned > best_planned) {
+      best = std::move(plan);
+      best_planned = planned;
+    }
+    bool again = false;
+    for (std::size_t k = 0; k < n; ++k)
+      if (short_start[k] && !held_to_end[k]) again = held_to_end[k] = true;
+    if (!again) return std::move(*best);
+  }
 }
 
 }  // namespace hp

@@ -20,6 +20,10 @@ namespace hp {
 struct FleetPlanOptions {
   double max_delay_s = 8.0 * 3600.0;   // the longest wait a mission may collect over its take-offs
   std::size_t max_avoided_stops = 8;  // stops a mission re-routes around (full pads) before it tries another layer
+  // The first-come-first-served ground-delay baseline (hangarbench --fleet): each mission, in the
+  // same order, keeps its isolated route and layer and waits at its start until the whole route is
+  // free; no waits at stops, no other hangars, no other layer.
+  bool ground_delay = false;
 };
 
 struct FleetPlan {
