@@ -58,3 +58,32 @@ TEST_CASE("hangarbench counts a leg longer than the range as a failed leg", "[be
     for (const auto& run : planner.at("runs")) CHECK(run.at("solved") == false);
   }
 }
+
+TEST_CASE("hangarbench --fleet: isolated plans conflict, the baseline and the fleet planner do not, and the fleet waits less",
+          "[bench][cli][fleet]") {
+  const std::string json = hp::test::temp_path("fleet-bench.json");
+  int code = -1;
+  const std::string log =
+      hp::test::run_command(kBench + " --fleet " + kSource + "/data/scenarios/paper_fleet40.json --runs 2 --json " + json, &code);
+  INFO(log);
+  REQUIRE(code == 0);
+  CHECK(log.find("| ground-delay |") != std::string::npos);
+  const auto doc = nlohmann::json::parse(hp::test::read_text(json));
+  CHECK(doc.at("experiment").at("missions") == 40);
+  const auto& methods = doc.at("methods");
+  REQUIRE(methods.size() == 3);
+  const auto& isolated = methods[0];
+  const auto& baseline = methods[1];
+  const auto& fleet = methods[2];
+  CHECK(isolated.at("method") == "isolated");
+  CHECK(isolated.at("pad_conflicts").get<int>() + isolated.at("separation_conflicts").get<int>() > 0);
+  CHECK(isolated.at("total_delay_s") == 0.0);
+  for (const auto& m : {baseline, fleet}) {
+    CHECK(m.at("missions_planned") == 40);
+    CHECK(m.at("pad_conflicts") == 0);
+    CHECK(m.at("separation_conflicts") == 0);
+    CHECK(m.at("planning_times_s").size() == 2);
+  }
+  CHECK(fleet.at("total_delay_s").get<double>() < baseline.at("total_delay_s").get<double>());
+  CHECK(fleet.at("max_delay_s").get<double>() <= baseline.at("max_delay_s").get<double>());
+}

@@ -145,6 +145,37 @@ TEST_CASE("a plan over NYC Midtown East clears the real triangles on every leg",
   CHECK(bends);
 }
 
+TEST_CASE("ten drones over NYC Midtown East: all planned as a fleet, check clean, every leg clear of the triangles",
+          "[cli][e2e][mesh][city][fleet]") {
+  const auto folder = test::city_or_skip("nyc_midtown_east");
+  if (!folder) return;
+  const std::string data = *folder;
+  const std::string path = test::nyc_midtown_east_scenario(data, "nyc_midtown_east_fleet.json");
+  const std::string out = test::temp_path("nyc-fleet-plan.json");
+  int code = -1;
+  std::string log = test::run_command(kCli + " plan " + path + " -o " + out + " --cache-dir " + test::temp_path("nyc-cache"), &code);
+  INFO(log);
+  REQUIRE(code == 0);
+  const auto plan = nlohmann::json::parse(test::read_text(out));
+  CHECK(plan.at("missions").size() == 10);
+  CHECK(plan.at("unplanned").empty());
+  CHECK(plan.at("fleet").at("violations") == 0);
+  std::vector<test::Tri> triangles;
+  for (const char* f : {"/surroundings.stl", "/citicorp_tower.stl", "/citicorp_stilts.stl"}) {
+    const auto part = test::read_binary_stl(data + f);
+    triangles.insert(triangles.end(), part.begin(), part.end());
+  }
+  recheck_mesh_plan(plan, triangles);
+  log = test::run_command(kCli + " check " + out, &code);
+  CHECK(code == 0);
+  CHECK_THAT(log, Catch::Contains("0 violations"));
+  // Planned each alone, the same missions conflict.
+  const std::string isolated = test::temp_path("nyc-fleet-isolated.json");
+  test::run_command(kCli + " plan " + path + " --isolated -o " + isolated + " --cache-dir " + test::temp_path("nyc-cache"), &code);
+  REQUIRE(code == 0);
+  CHECK(nlohmann::json::parse(test::read_text(isolated)).at("fleet").at("violations").get<int>() > 0);
+}
+
 TEST_CASE("validate reports the grid abstraction against the real city", "[cli][e2e][mesh][validate]") {
   const std::string dir = test::temp_path("validate-demo");
   int code = -1;

@@ -115,3 +115,19 @@ TEST_CASE("pads: a double booking, a booking of a pad that does not exist, a sta
   in.stays.pop_back();
   CHECK(check_fleet(in).empty());
 }
+
+TEST_CASE("the delay that clears a crossing is the end of the interval of conflicting delays", "[fleet][check]") {
+  // p east along y = 0, q north along x = 500, both at 10 m/s, meeting at (500, 0) at 50 s. Flown d
+  // later, p is 10 d behind: closest 50 d^2 m^2 at 5 d m; under 30 m while d < sqrt(18) s.
+  const FleetRules rules;
+  const SegmentMotion p{{0, 0, 60}, {1000, 0, 60}, 0, 100};
+  const SegmentMotion q{{500, -500, 60}, {500, 500, 60}, 0, 100};
+  const double d = delay_past(p, q, rules);
+  CHECK(d == Approx(std::sqrt(18.0)).margin(0.003));
+  CHECK(d >= std::sqrt(18.0));
+  CHECK_FALSE(segment_conflict({p.a, p.b, p.t0 + d, p.t1 + d}, q, rules));
+  CHECK(segment_conflict({p.a, p.b, p.t0 + 4.24, p.t1 + 4.24}, q, rules));
+  // Already clear: no delay; on another layer, too.
+  CHECK(delay_past({p.a, p.b, 10, 110}, q, rules) == 0.0);
+  CHECK(delay_past({{0, 0, 90}, {1000, 0, 90}, 0, 100}, q, rules) == 0.0);
+}

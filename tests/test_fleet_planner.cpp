@@ -72,24 +72,9 @@ struct Run {
 
 Run run(const Scenario& s, const FleetPlanOptions& options = {}) { return Run(s, options); }
 
-// A plan as check_fleet sees it, straight from the planner's results.
 std::vector<FleetViolation> violations(const Scenario& s, const std::vector<Hangar>& hangars, const MissionsPlan& plan,
                                        const FleetTimeline& timeline) {
-  FleetInput in;
-  in.rules = {s.fleet.separation_m, s.fleet.vertical_separation_m, s.fleet.pad_turnaround_s};
-  for (const Hangar& h : hangars) in.hangar_pads.push_back({h.id, h.pads});
-  in.bookings = timeline.bookings;
-  for (std::size_t k = 0; k < s.missions.size(); ++k) {
-    const auto& m = plan.missions[k].outcome.plan;
-    if (!m) continue;
-    const TimedMission& t = *timeline.missions[k];
-    for (std::size_t leg = 0; leg < m->legs.size(); ++leg) {
-      FleetFlight f{m->id, hangars[m->legs[leg].from].id, hangars[m->legs[leg].to].id, {}};
-      for (std::size_t i = 0; i < m->legs[leg].waypoints_m.size(); ++i) f.waypoints.push_back({m->legs[leg].waypoints_m[i], t.leg_times_s[leg][i]});
-      in.flights.push_back(f);
-    }
-  }
-  return check_fleet(in);
+  return check_fleet(fleet_input(s, hangars, plan, timeline));
 }
 
 std::vector<FleetViolation> violations(const Scenario& s, const Run& r) {

@@ -48,9 +48,9 @@ TEST_CASE("the flight index finds the same first conflict as a scan of every res
       REQUIRE(found.has_value() == expected.has_value());
       if (!expected) continue;
       ++conflicts;
-      CHECK(found->from_s == expected->from_s);
-      CHECK(found->to_s == expected->to_s);
-      CHECK(found->horizontal_m == expected->horizontal_m);
+      CHECK(found->encounter.from_s == expected->from_s);
+      CHECK(found->encounter.to_s == expected->to_s);
+      CHECK(found->encounter.horizontal_m == expected->horizontal_m);
     }
     CHECK(conflicts > 30);  // the traffic is dense enough to test something
   }

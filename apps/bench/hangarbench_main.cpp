@@ -1,6 +1,7 @@
 // hangarbench: the paper's Table 5 for any scenario and mission: every leg of the mission's hangar
 // sequence planned N times per planner, against the exact optimum. Prints a Markdown table, writes
-// JSON with OMPL benchmark-log field names ("time", "solution length", "solved").
+// JSON with OMPL benchmark-log field names ("time", "solution length", "solved"). --mesh-timings and
+// --fleet are the mesh pipeline's and the fleet planner's benchmarks.
 
 #include <iostream>
 #include <map>
@@ -19,6 +20,7 @@
 #include "hangarplan/planning/optimal_planner.h"
 #include "hangarplan/planning/pipeline.h"
 #include "hangarplan/planning/planner_registry.h"
+#include "fleet_benchmark.h"
 #include "huge_page_heap.h"
 #include "mesh_benchmark.h"
 #include "ompl_planner.h"
@@ -41,6 +43,7 @@ struct Options {
   double ompl_time_s = 0.0;  // 0: IRRT's median time per leg
   std::size_t iterations = 200000;
   bool mesh_timings = false;
+  std::string fleet;  // a scenario: the fleet comparison
 };
 
 nlohmann::ordered_json summary_json(const PlannerSummary& s) {
@@ -176,6 +179,9 @@ int main(int argc, char** argv) {
   app.add_option("--ompl-time-s", o.ompl_time_s, "OMPL time budget per leg (default: IRRT's median per leg)");
   app.add_option("--iterations", o.iterations, "iteration budget per leg of our planners")->capture_default_str();
   app.add_flag("--mesh-timings", o.mesh_timings, "time the mesh pipeline on --scenario (a mesh scenario) and print JSON");
+  app.add_option("--fleet", o.fleet,
+                 "SCENARIO: its missions planned alone, with the ground-delay baseline and as a fleet, side by side (--runs, at most 5, "
+                 "repeats; --json writes the figures)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -183,6 +189,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (o.mesh_timings) return run_mesh_benchmark(o.scenario, std::min(o.runs, 5), std::cout);
+    if (!o.fleet.empty()) return run_fleet_benchmark(o.fleet, std::min(o.runs, 5), o.json, std::cout);
     return run(o);
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

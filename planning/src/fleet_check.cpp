@@ -76,6 +76,17 @@ std::optional<Encounter> segment_conflict(const SegmentMotion& p, const SegmentM
   return Encounter{lo + from, lo + to, lo + tau, std::hypot(r.x, r.y), std::fabs(r.z)};
 }
 
+double delay_past(const SegmentMotion& p, const SegmentMotion& q, const FleetRules& rules) {
+  auto conflicts_after = [&](double d) { return segment_conflict({p.a, p.b, p.t0 + d, p.t1 + d}, q, rules).has_value(); };
+  if (!conflicts_after(0.0)) return 0.0;
+  double lo = 0.0, hi = std::max(0.0, q.t1 - p.t0) + 1e-3;  // past q's end: no overlap in time
+  while (hi - lo > 1e-3) {
+    const double mid = 0.5 * (lo + hi);
+    (conflicts_after(mid) ? lo : hi) = mid;
+  }
+  return hi + 1e-3;
+}
+
 std::vector<FleetViolation> check_fleet(const FleetInput& in) {
   std::vector<FleetViolation> out;
   const double turnaround = in.rules.pad_turnaround_s;

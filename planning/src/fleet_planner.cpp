@@ -44,7 +44,7 @@ class Reservations {
   }
 
   // The first reserved flight segment the motion conflicts with, and when that conflict ends.
-  std::optional<Encounter> flight_conflict(const SegmentMotion& m) const { return flights_.first_conflict(m); }
+  std::optional<FlightIndex::Conflict> flight_conflict(const SegmentMotion& m) const { return flights_.first_conflict(m); }
 
   void hold(const std::string& hangar, int pad, double from_s, std::optional<double> to_s, std::size_t owner) {
     pads_.at(hangar)[static_cast<std::size_t>(pad)].push_back({from_s, to_s ? *to_s + rules_.pad_turnaround_s : kInf, owner});
@@ -73,7 +73,9 @@ struct Fit {
   std::string failure;
   std::optional<int> blocked_stop;  // the hangar (index) of a stop whose pads kept it out, if that was why
   bool start_pad_ran_out = false;   // a pad of the start hangar was free at the release, but not to the take-off
+  std::optional<int> waited_stop;   // the hangar (index) of the first stop it waited for a pad at
   bool ok() const { return failure.empty(); }
+  double arrival_s() const { return timing.stays.back().from_s; }
 };
 
 // The smallest waits (greedy, earliest conflict first) that fit the route around the reservations:
@@ -82,14 +84,18 @@ Fit fit_route(std::size_t owner, const MissionPlan& m, const Schedule& s, const 
               const Scenario& scenario, double max_delay_s, bool start_only) {
   Fit fit;
   fit.waits.assign(m.legs.size(), 0.0);
+  const FleetRules scenario_rules{scenario.fleet.separation_m, scenario.fleet.vertical_separation_m, scenario.fleet.pad_turnaround_s};
   std::optional<int> stop_waited;  // the stop whose pads the last wait was for
+  // A later take-off leaves the legs before it and the stays before its own as they were (and clean):
+  // each round checks from the take-off delayed last.
+  std::size_t resume = 0;
   for (int round = 0; round < 100000; ++round) {
     fit.timing = time_route(m, s, fit.waits, hangars, scenario.drone.speed_mps, scenario.fleet.goal_dwell_s);
-    fit.pads.clear();
+    fit.pads.resize(resume);
     std::optional<std::size_t> late_leg;  // the take-off to delay, and by how much
     double delay = 0.0;
     std::string why;
-    for (std::size_t k = 0; k < fit.timing.stays.size() && !late_leg; ++k) {
+    for (std::size_t k = resume; k < fit.timing.stays.size() && !late_leg; ++k) {
       const PadStay& stay = fit.timing.stays[k];
       const auto answer = reserved.find_pad(stay.hangar, stay.from_s, stay.to_s, owner);
       if (!answer.pad) {
@@ -107,7 +113,10 @@ Fit fit_route(std::size_t owner, const MissionPlan& m, const Schedule& s, const 
           if (stop) fit.blocked_stop = m.hangar_sequence[k];
           return fit;
         }
-        if (stop) stop_waited = m.hangar_sequence[k];
+        if (stop) {
+          stop_waited = m.hangar_sequence[k];
+          if (!fit.waited_stop) fit.waited_stop = stop_waited;
+        }
         // Land later: delay the take-off before it until a pad is free at the landing.
         late_leg = k - 1;
         delay = std::max(1.0, answer.free_from_s - stay.from_s);
@@ -119,15 +128,16 @@ Fit fit_route(std::size_t owner, const MissionPlan& m, const Schedule& s, const 
       const auto& times = fit.timing.leg_times_s[k];
       const auto& w = m.legs[k].waypoints_m;
       for (std::size_t i = 0; i + 1 < w.size(); ++i)
-        if (const auto e = reserved.flight_conflict({w[i], w[i + 1], times[i], times[i + 1]})) {
+        if (const auto c = reserved.flight_conflict({w[i], w[i + 1], times[i], times[i + 1]})) {
           late_leg = k;
-          delay = std::max(1.0, e->to_s - e->from_s);
+          delay = delay_past({w[i], w[i + 1], times[i], times[i + 1]}, c->reserved, scenario_rules);
           why = "leg " + hangars[m.legs[k].from].id + "->" + hangars[m.legs[k].to].id + " meets a reserved flight";
           break;
         }
     }
     if (!late_leg) return fit;
-    fit.waits[start_only ? 0 : *late_leg] += delay;
+    resume = start_only ? 0 : *late_leg;
+    fit.waits[resume] += delay;
     if (std::accumulate(fit.waits.begin(), fit.waits.end(), 0.0) > max_delay_s) {
       fit.failure = why + " within a delay of " + minutes_text(max_delay_s);
       fit.blocked_stop = why.rfind("no free pad", 0) == 0 ? stop_waited : std::nullopt;
@@ -181,16 +191,41 @@ FleetPlan fleet_pass(const Scenario& scenario, const std::vector<Hangar>& hangar
     bool placed = false;
     bool start_ran_out = false;
     for (int layer : layers_to_try(scenario, alone, options.ground_delay)) {
-      // At each layer: the route, and while a stop's pads keep it out, another hangar sequence without it.
+      // At each layer: the route, and while a stop's pads keep it out, another hangar sequence without
+      // it; each route fitted with waits before any take-off and with a wait at the start only; the
+      // earliest arrival of those kept. A fit that waited for a stop's pad is also tried once round it.
       std::vector<int> avoid;
       MissionResult candidate;
-      Fit fit;
+      Fit fit;  // the fit with waits before any take-off (the ground-delay baseline: at the start only)
+      std::optional<std::pair<MissionResult, Fit>> best;
+      bool detoured = false;
+      auto keep_if_earlier = [&](const Fit& f) {
+        if (f.ok() && (!best || f.arrival_s() < best->second.arrival_s())) best = {candidate, f};
+      };
       for (;;) {
         candidate = layer == alone.assigned_layer_m && avoid.empty() ? alone : planner.route(k, layer, avoid);
         if (!candidate.outcome.plan) break;
         fit = fit_route(k, *candidate.outcome.plan, *candidate.schedule, reserved, hangars, scenario, options.max_delay_s, options.ground_delay);
-        if (fit.ok() || !fit.blocked_stop || options.ground_delay || avoid.size() >= options.max_avoided_stops) break;
-        avoid.push_back(*fit.blocked_stop);
+        keep_if_earlier(fit);
+        if (options.ground_delay) break;
+        // Waiting at the start only differs where the fit waited at a stop (or found no fit).
+        if (!fit.ok() || std::any_of(fit.waits.begin() + 1, fit.waits.end(), [](double w) { return w > 0.0; }))
+          keep_if_earlier(fit_route(k, *candidate.outcome.plan, *candidate.schedule, reserved, hangars, scenario, options.max_delay_s, true));
+        if (avoid.size() >= options.max_avoided_stops) break;
+        // A fit that failed goes round the stop that kept it out, or else the first it waited for.
+        const std::optional<int> culprit = fit.blocked_stop ? fit.blocked_stop : fit.waited_stop;
+        if (!fit.ok() && culprit && std::find(avoid.begin(), avoid.end(), *culprit) == avoid.end()) {
+          avoid.push_back(*culprit);
+        } else if (fit.ok() && fit.waited_stop && !detoured) {
+          avoid.push_back(*fit.waited_stop);
+          detoured = true;
+        } else {
+          break;
+        }
+      }
+      if (best) {
+        candidate = std::move(best->first);
+        fit = std::move(best->second);
       }
       if (!candidate.outcome.plan) {
         tried.push_back(std::to_string(layer) + " m: " + candidate.outcome.failure);
@@ -220,7 +255,8 @@ FleetPlan fleet_pass(const Scenario& scenario, const std::vector<Hangar>& hangar
       }
       schedule.arrive_goal_s = fit.timing.stays.back().from_s;
       schedule.total_s = schedule.arrive_goal_s - schedule.release_s;
-      out.delay_s[k] = alone.schedule ? schedule.arrive_goal_s - alone.schedule->arrive_goal_s : 0.0;
+      const double delay = alone.schedule ? schedule.arrive_goal_s - alone.schedule->arrive_goal_s : 0.0;
+      out.delay_s[k] = std::fabs(delay) < 1e-6 ? 0.0 : delay;  // the same arrival summed in another order
       out.timeline.missions[k] =
           TimedMission{fit.timing.leg_times_s, fit.waits.front(), std::vector<double>(fit.waits.begin() + 1, fit.waits.end())};
       candidate.coarse_sequence = alone.coarse_sequence;

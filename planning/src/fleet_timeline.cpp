@@ -31,6 +31,31 @@ RouteTiming time_route(const MissionPlan& m, const Schedule& s, const std::vecto
   return t;
 }
 
+FleetInput fleet_input(const Scenario& s, const std::vector<Hangar>& hangars, const MissionsPlan& plan, const FleetTimeline& timeline) {
+  FleetInput in;
+  in.rules = {s.fleet.separation_m, s.fleet.vertical_separation_m, s.fleet.pad_turnaround_s};
+  for (const Hangar& h : hangars) in.hangar_pads.push_back({h.id, std::max(1, h.pads)});
+  in.bookings = timeline.bookings;
+  for (std::size_t k = 0; k < plan.missions.size(); ++k) {
+    const MissionResult& r = plan.missions[k];
+    if (!r.outcome.plan || !timeline.missions[k]) continue;
+    const MissionPlan& m = *r.outcome.plan;
+    const TimedMission& t = *timeline.missions[k];
+    for (std::size_t leg = 0; leg < m.legs.size(); ++leg) {
+      FleetFlight f{m.id, hangars[m.legs[leg].from].id, hangars[m.legs[leg].to].id, {}};
+      for (std::size_t i = 0; i < m.legs[leg].waypoints_m.size(); ++i) f.waypoints.push_back({m.legs[leg].waypoints_m[i], t.leg_times_s[leg][i]});
+      in.flights.push_back(std::move(f));
+    }
+    in.stays.push_back({m.id, hangars[m.hangar_sequence.front()].id, s.missions[k].release_s, t.leg_times_s.front().front()});
+    for (std::size_t leg = 0; leg + 1 < m.legs.size(); ++leg)
+      in.stays.push_back({m.id, hangars[m.hangar_sequence[leg + 1]].id, t.leg_times_s[leg].back(), t.leg_times_s[leg + 1].front()});
+    const double landed = t.leg_times_s.back().back();
+    in.stays.push_back({m.id, hangars[m.hangar_sequence.back()].id, landed,
+                        s.fleet.goal_dwell_s ? std::optional<double>(landed + *s.fleet.goal_dwell_s) : std::nullopt});
+  }
+  return in;
+}
+
 FleetTimeline isolated_timeline(const Scenario& s, const World& world, const MissionsPlan& plan) {
   const auto& hangars = world.hangars();
   FleetTimeline out;

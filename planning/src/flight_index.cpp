@@ -51,13 +51,13 @@ void FlightIndex::add(const SegmentMotion& m) {
   });
 }
 
-std::optional<Encounter> FlightIndex::first_conflict(const SegmentMotion& m) const {
+std::optional<FlightIndex::Conflict> FlightIndex::first_conflict(const SegmentMotion& m) const {
   if (++query_ == 0) {  // the stamps wrapped: forget them
     std::fill(seen_.begin(), seen_.end(), 0);
     query_ = 1;
   }
   std::optional<std::uint32_t> best;
-  std::optional<Encounter> found;
+  std::optional<Conflict> found;
   for_each_key(m, 0.0, [&](std::uint64_t key) {
     const auto b = buckets_.find(key);
     if (b == buckets_.end()) return;
@@ -68,7 +68,7 @@ std::optional<Encounter> FlightIndex::first_conflict(const SegmentMotion& m) con
       if (r.t0 <= m.t1 && m.t0 <= r.t1)
         if (auto e = segment_conflict(m, r, rules_)) {
           best = id;
-          found = e;
+          found = Conflict{r, *e};
         }
     }
   });

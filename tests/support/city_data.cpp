@@ -24,10 +24,10 @@ std::optional<std::string> city_or_skip(const std::string& city) {
   return std::nullopt;
 }
 
-std::string nyc_midtown_east_scenario(const std::string& folder) {
-  auto scenario = nlohmann::json::parse(read_text(std::string(HANGARPLAN_SOURCE_DIR) + "/data/scenarios/nyc_midtown_east.json"));
+std::string nyc_midtown_east_scenario(const std::string& folder, const std::string& name) {
+  auto scenario = nlohmann::json::parse(read_text(std::string(HANGARPLAN_SOURCE_DIR) + "/data/scenarios/" + name));
   scenario["world"]["sources"] = {folder + "/surroundings.stl", folder + "/citicorp_tower.stl", folder + "/citicorp_stilts.stl"};
-  const std::string path = temp_path("nyc_midtown_east.json");
+  const std::string path = temp_path(name);
   std::ofstream(path) << scenario.dump();
   return path;
 }

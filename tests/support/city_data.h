@@ -13,8 +13,8 @@ std::string city_data_root();
 // The folder of one city (e.g. "nyc_midtown_east") if it is there; otherwise prints the skip line
 // and returns nothing, and the test returns at once.
 std::optional<std::string> city_or_skip(const std::string& city);
-// data/scenarios/nyc_midtown_east.json with its sources in `folder` (wherever the data is), written
-// to a temporary file; returns its path.
-std::string nyc_midtown_east_scenario(const std::string& folder);
+// data/scenarios/<name> (a scenario over the NYC Midtown East tile) with its sources in `folder`
+// (wherever the data is), written to a temporary file; returns its path.
+std::string nyc_midtown_east_scenario(const std::string& folder, const std::string& name = "nyc_midtown_east.json");
 
 }  // namespace hp::test

@@ -84,4 +84,9 @@ struct Encounter {
 };
 std::optional<Encounter> segment_conflict(const SegmentMotion& p, const SegmentMotion& q, const FleetRules& rules);
 
+// The least delay (to a millisecond, upwards) after which p, flown that much later, no longer
+// conflicts with q. The delays at which the two conflict form an interval (the conflict set is
+// convex in time and delay), so bisection finds its end.
+double delay_past(const SegmentMotion& p, const SegmentMotion& q, const FleetRules& rules);
+
 }  // namespace hp

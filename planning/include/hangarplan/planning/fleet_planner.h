@@ -3,11 +3,13 @@
 // literature: reservation tables). Missions in the paper's priority order (P descending, ties by
 // release time, then id) reserve pads and flights; each later mission is fitted around what is
 // reserved: it waits on the pad before a take-off (a wait does not charge further: the drone waits
-// at its target SOC); a stop whose pads keep it out (held to the end, or not free within the delay)
-// is dropped from its hangar graph and the sequence planned again (A* over the hangars still usable);
-// if it cannot be fitted at its layer within max_delay_s, it tries the other layers (nearest first);
-// a mission that fits nowhere is left unplanned with the reason. No waiting in the air. The result
-// passes check_fleet by construction.
+// at its target SOC), or waits at its start for the whole route, or, where it waited for a stop's
+// pad, goes round that stop (the earliest arrival of these is kept); a stop whose pads keep it out
+// (held to the end, or not free within max_delay_s) is dropped from its hangar graph and the sequence
+// planned again (A* over the hangars still usable); if it cannot be fitted at its layer, it tries
+// the other layers (nearest first); a mission that fits nowhere is left unplanned with the reason.
+// A mission whose start pad was taken while it waited gets the pad to itself in another pass. No
+// waiting in the air. The result passes check_fleet by construction.
 
 #include <string>
 #include <vector>

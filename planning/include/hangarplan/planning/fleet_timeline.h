@@ -21,6 +21,10 @@ struct RouteTiming {
 RouteTiming time_route(const MissionPlan& route, const Schedule& schedule, const std::vector<double>& waits,
                        const std::vector<Hangar>& hangars, double speed_mps, const std::optional<double>& goal_dwell_s);
 
+// A plan in time as check_fleet takes it, straight from the planner's results (hangarplan check
+// builds the same from plan.json alone: data/plan_document.h's fleet_input).
+FleetInput fleet_input(const Scenario& scenario, const std::vector<Hangar>& hangars, const MissionsPlan& plan, const FleetTimeline& timeline);
+
 // Times along a polyline flown at constant speed from depart_s.
 std::vector<double> waypoint_times_s(const std::vector<Vec3>& waypoints_m, double depart_s, double speed_mps);
 

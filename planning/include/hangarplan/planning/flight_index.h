@@ -22,7 +22,11 @@ class FlightIndex {
 
   void add(const SegmentMotion& m);
   // The first reserved segment (in the order added) the motion conflicts with, and the conflict.
-  std::optional<Encounter> first_conflict(const SegmentMotion& m) const;
+  struct Conflict {
+    SegmentMotion reserved;
+    Encounter encounter;
+  };
+  std::optional<Conflict> first_conflict(const SegmentMotion& m) const;
   std::size_t size() const { return segments_.size(); }
 
  private:

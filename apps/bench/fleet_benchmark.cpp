@@ -1,0 +1,147 @@
+#include "fleet_benchmark.h"
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+
+#include <nlohmann/json.hpp>
+
+#include "hangarplan/data/scenario_reader.h"
+#include "hangarplan/geometry/atomic_file.h"
+#include "hangarplan/geometry/voxel_cache.h"
+#include "hangarplan/planning/fleet_planner.h"
+#include "hangarplan/planning/fleet_timeline.h"
+#include "planner_benchmark.h"
+#include "table.h"
+
+namespace hp {
+namespace {
+
+double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+struct Outcome {
+  MissionsPlan plan;
+  FleetTimeline timeline;
+  std::vector<double> delay_s;
+};
+
+struct MethodFigures {
+  std::string method;
+  std::size_t planned = 0;
+  std::size_t pad_conflicts = 0, separation_conflicts = 0;
+  double total_delay_s = 0.0, mean_delay_s = 0.0, max_delay_s = 0.0;
+  double makespan_s = 0.0;  // first release to last landing at a goal
+  double common_delay_s = 0.0;  // total delay of the missions every method planned
+  std::vector<double> times_s;
+};
+
+MethodFigures figures(const std::string& method, const Scenario& s, const World& world, const Outcome& o, std::vector<double> times_s) {
+  MethodFigures f{method};
+  f.times_s = std::move(times_s);
+  for (const FleetViolation& v : check_fleet(fleet_input(s, world.hangars(), o.plan, o.timeline)))
+    (v.kind == FleetViolation::Kind::separation ? f.separation_conflicts : f.pad_conflicts)++;
+  double first_release = 0.0, last_landing = 0.0;
+  bool any = false;
+  for (std::size_t k = 0; k < o.plan.missions.size(); ++k) {
+    if (!o.plan.missions[k].outcome.plan) continue;
+    ++f.planned;
+    f.total_delay_s += o.delay_s[k];
+    f.max_delay_s = std::max(f.max_delay_s, o.delay_s[k]);
+    const double landed = o.timeline.missions[k]->leg_times_s.back().back();
+    first_release = any ? std::min(first_release, s.missions[k].release_s) : s.missions[k].release_s;
+    last_landing = any ? std::max(last_landing, landed) : landed;
+    any = true;
+  }
+  f.mean_delay_s = f.planned ? f.total_delay_s / static_cast<double>(f.planned) : 0.0;
+  f.makespan_s = last_landing - first_release;
+  return f;
+}
+
+}  // namespace
+
+int run_fleet_benchmark(const std::string& file, int repeats, const std::string& json_file, std::ostream& out) {
+  const Scenario scenario = load_scenario(file);
+  WorldBuildOptions build;
+  build.cache_dir = default_voxel_cache_dir();
+  const double t0 = now_s();
+  const BuiltWorld built = build_world(scenario, build, silent_diagnostics());
+  const double world_s = now_s() - t0;
+  const World& world = *built.world;
+
+  const std::vector<std::pair<std::string, std::function<Outcome()>>> methods{
+      {"isolated",
+       [&] {
+         MissionsPlan plan = plan_missions(scenario, world, built.mission_ends);
+         FleetTimeline timeline = isolated_timeline(scenario, world, plan);
+         return Outcome{std::move(plan), std::move(timeline), std::vector<double>(scenario.missions.size(), 0.0)};
+       }},
+      {"ground-delay",
+       [&] {
+         FleetPlanOptions options;
+         options.ground_delay = true;
+         FleetPlan p = plan_fleet(scenario, world, built.mission_ends, options);
+         return Outcome{std::move(p.plan), std::move(p.timeline), std::move(p.delay_s)};
+       }},
+      {"fleet", [&] {
+         FleetPlan p = plan_fleet(scenario, world, built.mission_ends);
+         return Outcome{std::move(p.plan), std::move(p.timeline), std::move(p.delay_s)};
+       }}};
+
+  std::vector<MethodFigures> results;
+  std::vector<Outcome> outcomes;
+  for (const auto& [name, plan] : methods) {
+    std::vector<double> times;
+    std::optional<Outcome> last;
+    for (int r = 0; r < repeats; ++r) {
+      const double start = now_s();
+      last = plan();
+      times.push_back(now_s() - start);
+    }
+    results.push_back(figures(name, scenario, world, *last, std::move(times)));
+    outcomes.push_back(std::move(*last));
+  }
+
+  // Totals compare fairly only over the same missions: those every method planned.
+  for (std::size_t k = 0; k < scenario.missions.size(); ++k)
+    if (std::all_of(outcomes.begin(), outcomes.end(), [&](const Outcome& o) { return o.plan.missions[k].outcome.plan.has_value(); }))
+      for (std::size_t m = 0; m < results.size(); ++m) results[m].common_delay_s += outcomes[m].delay_s[k];
+
+  const double isolated_s = median(results[0].times_s);
+  Table table({"method", "planned", "pad conflicts", "separation conflicts", "mean delay min", "max delay min", "total delay min",
+               "total delay min, missions all planned",
+               "makespan h", "planning s (median)", "time / isolated"});
+  nlohmann::ordered_json methods_json = nlohmann::ordered_json::array();
+  for (const MethodFigures& f : results) {
+    const double t = median(f.times_s);
+    table.add_row({f.method, std::to_string(f.planned) + "/" + std::to_string(scenario.missions.size()), std::to_string(f.pad_conflicts),
+                   std::to_string(f.separation_conflicts), fixed(f.mean_delay_s / 60.0, 1), fixed(f.max_delay_s / 60.0, 1),
+                   fixed(f.total_delay_s / 60.0, 1), fixed(f.common_delay_s / 60.0, 1), fixed(f.makespan_s / 3600.0, 2), fixed(t, 3), fixed(t / isolated_s, 2)});
+    methods_json.push_back({{"method", f.method},
+                            {"missions_planned", f.planned},
+                            {"pad_conflicts", f.pad_conflicts},
+                            {"separation_conflicts", f.separation_conflicts},
+                            {"mean_delay_s", f.mean_delay_s},
+                            {"max_delay_s", f.max_delay_s},
+                            {"total_delay_s", f.total_delay_s},
+                            {"total_delay_s_of_missions_all_planned", f.common_delay_s},
+                            {"makespan_s", f.makespan_s},
+                            {"planning_time_median_s", t},
+                            {"planning_times_s", f.times_s},
+                            {"time_over_isolated", t / isolated_s}});
+  }
+  out << "Fleet of " << scenario.missions.size() << " missions in " << file << " (" << world.hangars().size() << " hangars, world built in "
+      << fixed(world_s, 2) << " s), " << repeats << " run(s) each; delays against each mission planned alone\n\n"
+      << table.markdown();
+  if (!json_file.empty()) {
+    nlohmann::ordered_json doc;
+    doc["experiment"] = {{"scenario", file},           {"missions", scenario.missions.size()}, {"hangars", world.hangars().size()},
+                         {"runs", repeats},            {"world_build_s", world_s},
+                         {"separation_m", scenario.fleet.separation_m}, {"vertical_separation_m", scenario.fleet.vertical_separation_m}};
+    doc["methods"] = methods_json;
+    write_file_atomically(json_file, doc.dump(1) + "\n");
+    out << "wrote " << json_file << "\n";
+  }
+  return 0;
+}
+
+}  // namespace hp
