@@ -9,10 +9,10 @@ namespace hp {
 
 int run_export_command(const ExportOptions& o, std::ostream& out) {
   const auto format = parse_export_format(o.format);
-  if (!format) throw InputError("--format", o.format, "expected geojson, kml, qgc, wpl, csv, svg, gltf or glb");
+  if (!format) throw InputError("--format", o.format, "expected geojson, kml, qgc, wpl, csv, svg, gltf, glb or f3548");
   if (o.output.empty()) throw InputError("-o", "", "an output path is needed");
   const PlanDoc plan = read_plan(o.plan);
-  if (!plan.origin) {
+  if (!plan.origin && *format != ExportFormat::f3548) {  // (f3548 refuses such a plan)
     const GeoOrigin d = default_geo_origin();
     out << "note: the plan has no WGS84 origin; using the default " << d.lat << ", " << d.lon << "\n";
   }

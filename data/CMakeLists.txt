@@ -3,15 +3,18 @@
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 find_package(assimp 5.2 REQUIRED)
+find_package(PROJ REQUIRED CONFIG)
 
 add_library(hp_data
   src/export/export.cpp
   src/export/export_common.cpp
+  src/export/export_f3548.cpp
   src/export/export_geojson.cpp
   src/export/export_gltf.cpp
   src/export/export_kml.cpp
   src/export/export_mavlink.cpp
   src/export/export_svg.cpp
+  src/export/geoid.cpp
   src/export/georef.cpp
   src/fleet_input.cpp
   src/json_view.cpp
@@ -23,4 +26,4 @@ add_library(hp_data
 )
 target_include_directories(hp_data PUBLIC include)
 target_include_directories(hp_data PRIVATE ${GeographicLib_INCLUDE_DIRS})
-target_link_libraries(hp_data PUBLIC hp_planning nlohmann_json::nlohmann_json PRIVATE ${GeographicLib_LIBRARIES} assimp::assimp)
+target_link_libraries(hp_data PUBLIC hp_planning nlohmann_json::nlohmann_json PRIVATE ${GeographicLib_LIBRARIES} assimp::assimp PROJ::proj)

@@ -51,6 +51,7 @@ hangarplan_tests(planning_tests LIBS hp_planning SOURCES
   test_search_tree.cpp
 )
 hangarplan_tests(data_tests LIBS hp_data SOURCES
+  test_geoid.cpp
   test_plan_document.cpp
   test_scenario.cpp
   test_utc_time.cpp

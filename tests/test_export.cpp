@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "hangarplan/data/utc_time.h"
 #include "support/plan_check.h"
 
 using namespace hp;
@@ -352,4 +353,94 @@ TEST_CASE("KML plays the fleet in time: each route has its time span, each drone
   CHECK(coords == waypoints);
   CHECK(spans == f.plan.at("missions").size());
   CHECK_THAT(kml, Catch::Contains("xmlns:gx=\"http://www.google.com/kml/ext/2.2\"") && Catch::Contains("<when>2026-01-01T00:00:00.000Z</when>"));
+}
+
+TEST_CASE("F3548 volumes: a Volume4D per piece of flight, the buffers of the plan's separation, heights above the ellipsoid",
+          "[export][fleet][f3548]") {
+  // Without an origin there is no place to file the volumes: refused, nothing written.
+  Fixture f;
+  int code = -1;
+  std::string log = test::run_command(kCli + " export " + f.plan_file + " --format f3548 -o " + f.dir + "/none.json", &code);
+  CHECK(code == 2);
+  CHECK_THAT(log, Catch::Contains("world.origin"));
+  CHECK_FALSE(std::filesystem::exists(f.dir + "/none.json"));
+
+  // The paper's map placed at Midtown Manhattan, its z = 0 at 10 m above mean sea level.
+  auto scenario = nlohmann::json::parse(test::read_text(kPaper));
+  const double lat0 = 40.7579, lon0 = -73.9690, alt0 = 10.0;
+  scenario["world"]["origin"] = {{"lat", lat0}, {"lon", lon0}, {"alt_m", alt0}};
+  const std::string dir = test::temp_path("f3548");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/scenario.json") << scenario.dump();
+  test::run_command(kCli + " plan " + dir + "/scenario.json -o " + dir + "/plan.json", &code);
+  REQUIRE(code == 0);
+  log = test::run_command(kCli + " export " + dir + "/plan.json --format f3548 -o " + dir + "/volumes.json", &code);
+  INFO(log);
+  REQUIRE(code == 0);
+  const auto plan = nlohmann::json::parse(test::read_text(dir + "/plan.json"));
+  const auto doc = nlohmann::json::parse(test::read_text(dir + "/volumes.json"));
+  const double b = doc.at("buffers").at("horizontal_m"), vb = doc.at("buffers").at("vertical_m"), tb = doc.at("buffers").at("time_s");
+  CHECK(b == 15.0);
+  CHECK(vb == 7.5);
+  const auto& intents = doc.at("operational_intents");
+  REQUIRE(intents.size() == plan.at("missions").size());
+  GeographicLib::LocalCartesian frame(lat0, lon0, 0.0);
+  std::size_t circles = 0, polygons = 0;
+  for (std::size_t m = 0; m < intents.size(); ++m) {
+    const auto& mission = plan.at("missions")[m];
+    CHECK(intents[m].at("mission") == mission.at("id"));
+    std::size_t e = 0;
+    const auto& extents = intents[m].at("extents");
+    for (const auto& leg : mission.at("legs"))
+      for (std::size_t i = 0; i + 1 < leg.at("waypoints_m").size(); ++i) {
+        const auto& wa = leg.at("waypoints_m")[i];
+        const auto& wb = leg.at("waypoints_m")[i + 1];
+        const double t0 = leg.at("times_s")[i], t1 = leg.at("times_s")[i + 1];
+        const int pieces = std::max(1, static_cast<int>(std::ceil((t1 - t0) / 60.0)));
+        for (int p = 0; p < pieces; ++p, ++e) {
+          REQUIRE(e < extents.size());
+          const auto& x = extents[e];
+          const auto& v = x.at("volume");
+          const double f0 = double(p) / pieces, f1 = double(p + 1) / pieces;
+          CHECK(x.at("time_start").at("value") == utc_after(plan.at("epoch_utc").get<std::string>(), t0 + f0 * (t1 - t0) - tb));
+          CHECK(x.at("time_end").at("format") == "RFC3339");
+          const double z0 = wa[2].get<double>() + f0 * (wb[2].get<double>() - wa[2].get<double>());
+          const double z1 = wa[2].get<double>() + f1 * (wb[2].get<double>() - wa[2].get<double>());
+          const double lower = v.at("altitude_lower").at("value"), upper = v.at("altitude_upper").at("value");
+          CHECK(v.at("altitude_lower").at("reference") == "W84");
+          CHECK(upper - lower == Approx(std::fabs(z1 - z0) + 2 * vb).margin(0.02));
+          // The ellipsoid lies 28-37 m above mean sea level everywhere within 150 km of Midtown (EGM96).
+          const double n = lower - (alt0 + std::min(z0, z1) - vb);
+          CHECK(n < -28.0);
+          CHECK(n > -37.0);
+          const double ax = wa[0].get<double>() + f0 * (wb[0].get<double>() - wa[0].get<double>());
+          const double ay = wa[1].get<double>() + f0 * (wb[1].get<double>() - wa[1].get<double>());
+          const double bx = wa[0].get<double>() + f1 * (wb[0].get<double>() - wa[0].get<double>());
+          const double by = wa[1].get<double>() + f1 * (wb[1].get<double>() - wa[1].get<double>());
+          const double run = std::hypot(bx - ax, by - ay);
+          if (run < 1e-6) {
+            ++circles;
+            CHECK(v.at("outline_circle").at("radius").at("value") == b);
+            continue;
+          }
+          ++polygons;
+          const double ux = (bx - ax) / run, uy = (by - ay) / run;
+          const double corners[4][2] = {{ax - b * ux + b * uy, ay - b * uy - b * ux},
+                                        {bx + b * ux + b * uy, by + b * uy - b * ux},
+                                        {bx + b * ux - b * uy, by + b * uy + b * ux},
+                                        {ax - b * ux - b * uy, ay - b * uy + b * ux}};
+          const auto& vertices = v.at("outline_polygon").at("vertices");
+          REQUIRE(vertices.size() == 4);
+          for (int c = 0; c < 4; ++c) {
+            double lat, lon, h;
+            frame.Reverse(corners[c][0], corners[c][1], 0.0, lat, lon, h);
+            CHECK(vertices[c].at("lat").get<double>() == Approx(lat).margin(1e-7));
+            CHECK(vertices[c].at("lng").get<double>() == Approx(lon).margin(1e-7));
+          }
+        }
+      }
+    CHECK(e == extents.size());
+  }
+  CHECK(circles > 0);  // the climbs and descents at the hangars
+  CHECK(polygons > 0);
 }

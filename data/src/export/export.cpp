@@ -18,6 +18,7 @@ std::optional<ExportFormat> parse_export_format(const std::string& f) {
   if (f == "svg") return ExportFormat::svg;
   if (f == "gltf") return ExportFormat::gltf;
   if (f == "glb") return ExportFormat::glb;
+  if (f == "f3548") return ExportFormat::f3548;
   return std::nullopt;
 }
 
@@ -49,6 +50,10 @@ void write_folder_atomically(const std::string& folder, const std::vector<Export
 }
 
 ExportResult write_export(const PlanDoc& plan, ExportFormat f, const std::string& output) {
+  if (f == ExportFormat::f3548 && !plan.origin)
+    throw InputError(plan.file, "world.origin",
+                     "the plan has no origin, and F3548 volumes at the default origin would be filed somewhere else: give the "
+                     "scenario's world an origin (lat, lon, alt_m) and plan again");
   ExportResult result;
   result.default_origin = !plan.origin;
   const Georef geo(plan.origin.value_or(default_geo_origin()));
@@ -76,6 +81,7 @@ ExportResult write_export(const PlanDoc& plan, ExportFormat f, const std::string
     }
     case ExportFormat::gltf:
     case ExportFormat::glb: export_gltf(plan, output, f == ExportFormat::glb); break;
+    case ExportFormat::f3548: write_file_atomically(output, export_f3548(plan, geo, Egm96Geoid())); break;
   }
   result.paths.insert(result.paths.begin(), output);
   return result;

@@ -11,9 +11,9 @@
 
 namespace hp {
 
-enum class ExportFormat { geojson, kml, qgc, wpl, csv, svg, gltf, glb };
+enum class ExportFormat { geojson, kml, qgc, wpl, csv, svg, gltf, glb, f3548 };
 
-// geojson, kml, qgc, wpl, csv, svg, gltf, glb.
+// geojson, kml, qgc, wpl, csv, svg, gltf, glb, f3548.
 std::optional<ExportFormat> parse_export_format(const std::string& name);
 
 // What one export wrote.
@@ -23,7 +23,9 @@ struct ExportResult {
   bool default_origin = false;     // the plan has no origin: default_geo_origin() was used
 };
 
-// output: a file, or a folder for qgc and wpl. Throws OutputError when it cannot be written.
+// output: a file, or a folder for qgc and wpl. Throws OutputError when it cannot be written, and
+// InputError for f3548 of a plan without an origin (volumes filed at the default origin would be
+// somewhere else).
 ExportResult write_export(const PlanDoc& plan, ExportFormat format, const std::string& output);
 
 // A folder of files, replaced as a whole: written beside it, then swapped in.

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "hangarplan/data/geoid.h"
 #include "hangarplan/data/georef.h"
 #include "hangarplan/data/plan_document.h"
 
@@ -22,6 +23,19 @@ std::string export_kml(const PlanDoc& plan, const Georef& geo);
 std::vector<ExportFile> export_qgc(const PlanDoc& plan, const Georef& geo);
 // MAVLink plain-text missions (QGC WPL 110), one per flight.
 std::vector<ExportFile> export_wpl(const PlanDoc& plan, const Georef& geo);
+// ASTM F3548-21 operational intents, one per mission, as JSON: a Volume4D per flight segment (cut into
+// pieces of at most max_piece_s), its outline the segment's rectangle grown by horizontal_m on every
+// side (a circle of that radius round a climb or descent), its altitude band the segment's heights
+// +- vertical_m above the WGS 84 ellipsoid (the geoid height added to the plan's AMSL heights), its
+// time the piece's +- time_s, in UTC from the plan's epoch.
+struct F3548Buffers {
+  double horizontal_m;  // half the plan's separation_m: volumes of drones that keep it do not touch
+  double vertical_m;    // half the plan's vertical_separation_m
+  double time_s;        // before and after each piece
+  double max_piece_s;
+};
+F3548Buffers f3548_buffers(const PlanDoc& plan);
+std::string export_f3548(const PlanDoc& plan, const Georef& geo, const Egm96Geoid& geoid);
 // One row per waypoint: mission, leg, index, x, y, z, lat, lon, alt, time.
 std::string export_csv(const PlanDoc& plan, const Georef& geo);
 // A top view (buildings, hangars, routes by layer, legend, scale bar, north arrow) and, when the plan
