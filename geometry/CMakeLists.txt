@@ -2,10 +2,13 @@ find_package(assimp 5.2 REQUIRED)
 find_package(octomap REQUIRED)
 find_package(fcl REQUIRED)
 find_package(CGAL REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
 
 add_library(hp_geometry
   src/atomic_file.cpp
   src/cell_mask.cpp
+  src/cityjson.cpp
   src/diagnostics.cpp
   src/grid_abstraction.cpp
   src/city_generator.cpp
@@ -19,12 +22,13 @@ add_library(hp_geometry
   src/voxel_cache.cpp
   src/voxel_columns.cpp
   src/voxelizer.cpp
+  src/zip_archive.cpp
 )
 target_include_directories(hp_geometry PUBLIC include)
 target_include_directories(hp_geometry PUBLIC ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(hp_geometry PUBLIC ${OCTOMAP_LIBRARIES} PRIVATE assimp::assimp fcl)
+target_link_libraries(hp_geometry PUBLIC ${OCTOMAP_LIBRARIES} hp_exact PRIVATE assimp::assimp fcl nlohmann_json::nlohmann_json PkgConfig::MINIZIP)
 
 # CGAL in a target of its own: it costs ~30 s per file to compile and adds -frounding-math.
-add_library(hp_exact exact/mesh_distance.cpp)
+add_library(hp_exact exact/mesh_distance.cpp exact/polygon_triangulation.cpp)
 target_include_directories(hp_exact PUBLIC include)
 target_link_libraries(hp_exact PRIVATE CGAL::CGAL)

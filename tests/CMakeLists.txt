@@ -28,6 +28,7 @@ endfunction()
 
 hangarplan_tests(geometry_tests LIBS hp_geometry hp_exact SOURCES
   test_cell_mask.cpp
+  test_cityjson.cpp
   test_grid_generator.cpp
   test_mesh_import.cpp
   test_voxels.cpp

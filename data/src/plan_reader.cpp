@@ -53,6 +53,7 @@ MeshWorldDoc read_mesh(const JsonView& world) {
   if (up != "z" && up != "y") world.at("up").fail("expected \"z\" or \"y\"");
   m.source.up = up == "y" ? UpAxis::y : UpAxis::z;
   m.source.offset_m = point3(world.at("offset_m"));
+  if (auto lod = world.find("lod")) m.source.lod = lod->string();
   m.resolution_m = world.at("resolution_m").positive();
   m.lattice_m = world.at("lattice_m").positive();
   const std::string fill = world.at("fill").string();

@@ -70,6 +70,7 @@ Json world_json(const PlanDoc& plan) {
          {"lattice_m", m->lattice_m},
          {"fill", m->fill_interior ? "solid" : "surface"},
          {"clearance_m", m->clearance_m}};
+  if (m && m->source.lod) w["lod"] = *m->source.lod;
   if (plan.origin) w["origin"] = {{"lat", plan.origin->lat}, {"lon", plan.origin->lon}, {"alt_m", plan.origin->alt_m}};
   if (m) {
     w["bounds_m"] = {point(m->bounds_m.min), point(m->bounds_m.max)};

@@ -136,7 +136,7 @@ GeoOrigin read_origin(const JsonView& o) {
 }
 
 MeshSpec read_mesh(const JsonView& v) {
-  v.only_keys({"kind", "sources", "scale", "up", "offset_m", "resolution_m", "lattice_m", "fill", "origin"});
+  v.only_keys({"kind", "sources", "scale", "up", "offset_m", "lod", "resolution_m", "lattice_m", "fill", "origin"});
   MeshSpec m;
   const std::filesystem::path folder = std::filesystem::absolute(v.file()).parent_path();
   const JsonView sources = v.at("sources");
@@ -154,6 +154,12 @@ MeshSpec read_mesh(const JsonView& v) {
   if (auto x = v.find("offset_m")) {
     if (x->size() != 3) x->fail("expected [x, y, z] in metres");
     m.source.offset_m = {(*x)[0].number(), (*x)[1].number(), (*x)[2].number()};
+  }
+  if (auto x = v.find("lod")) {
+    if (x->is_string()) m.source.lod = x->string();
+    else m.source.lod = x->raw().dump();  // 2, as CityJSON 1.0 wrote it
+    if (m.source.lod->empty() || m.source.lod->find_first_not_of("0123456789.") != std::string::npos)
+      x->fail("expected a level of detail such as \"2.2\" or \"1\"");
   }
   if (auto x = v.find("resolution_m")) m.resolution_m = x->positive();
   if (auto x = v.find("lattice_m")) m.lattice_m = x->positive();

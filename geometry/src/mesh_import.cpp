@@ -19,6 +19,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "hangarplan/geometry/cityjson.h"
+#include "hangarplan/geometry/zip_archive.h"
+
 namespace hp {
 namespace {
 
@@ -255,6 +258,32 @@ std::pair<TriangleMesh, ImportedFile> import_file_isolated(const std::string& pa
   return {std::move(mesh), file};
 }
 
+// CityJSON by our own reader, in this process (it is ours, fuzzed in memory, and does not crash).
+std::pair<TriangleMesh, ImportedFile> import_cityjson(const std::string& path, const MeshImportConfig& config) {
+  std::string text;
+  if (lower_extension(path) == ".zip") {
+    text = read_single_zip_entry(path);
+  } else {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    text = buffer.str();
+  }
+  CityJsonOptions options;
+  options.lod = config.lod;
+  CityJsonModel model = read_cityjson(text, path, options);
+  ImportedFile file;
+  file.path = path;
+  file.meshes = model.objects;
+  file.triangles = model.mesh.triangles.size();
+  file.dropped_degenerate = model.degenerate_polygons;
+  for (Vec3& v : model.mesh.vertices) {
+    const Vec3 up = to_z_up(v, config.up);
+    v = {up.x * config.scale - config.offset_m.x, up.y * config.scale - config.offset_m.y, up.z * config.scale - config.offset_m.z};
+  }
+  return {std::move(model.mesh), file};
+}
+
 }  // namespace
 
 Vec3 to_z_up(Vec3 v, UpAxis up) { return up == UpAxis::y ? Vec3{v.x, -v.z, v.y} : v; }
@@ -266,7 +295,9 @@ ImportedMesh import_meshes(const MeshImportConfig& config) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) throw MeshImportError(path, "no such file");
     if (std::filesystem::file_size(path, ec) == 0) throw MeshImportError(path, "the file is empty");
-    auto [mesh, file] = config.isolate ? import_file_isolated(path, config) : import_file(path, config);
+    auto [mesh, file] = is_cityjson_name(path) ? import_cityjson(path, config)
+                        : config.isolate        ? import_file_isolated(path, config)
+                                                : import_file(path, config);
     if (file.triangles == 0)
       throw MeshImportError(path, "no triangles (after dropping " + std::to_string(file.dropped_degenerate + file.dropped_non_triangle) +
                                       " degenerate or non-triangle faces)");

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 
@@ -36,6 +37,7 @@ std::string voxel_cache_key(const MeshImportConfig& m, double resolution_m, bool
   char params[256];
   std::snprintf(params, sizeof params, "%.17g|%s|%.17g|%.17g|%.17g|%.17g|%d", m.scale, m.up == UpAxis::y ? "y" : "z", m.offset_m.x,
                 m.offset_m.y, m.offset_m.z, resolution_m, fill_interior ? 1 : 0);
+  if (m.lod) std::snprintf(params + std::strlen(params), sizeof params - std::strlen(params), "|lod %s", m.lod->substr(0, 16).c_str());
   h = hash_name(params, h);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));

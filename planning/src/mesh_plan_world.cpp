@@ -25,9 +25,13 @@ Rect padded_xy(const Box3& b, double pad, double step) {
           {std::ceil((b.max.x + pad) / step) * step, std::ceil((b.max.y + pad) / step) * step}};
 }
 
-MeshImportConfig import_config(const MeshSource& s) { return {s.files, s.scale, s.up, s.offset_m}; }
-
 }  // namespace
+
+MeshImportConfig mesh_import_config(const MeshSource& s) {
+  MeshImportConfig c{s.files, s.scale, s.up, s.offset_m};
+  c.lod = s.lod;
+  return c;
+}
 
 MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& place, Diagnostics& diagnostics) : config_(config) {
   const MeshSpec& m = config_.mesh;
@@ -35,12 +39,12 @@ MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& 
 
   // Stage 1: import (or the triangles kept in the cache).
   auto t0 = std::chrono::steady_clock::now();
-  const VoxelCache cache(config_.cache_dir, config_.cache_dir.empty() ? "" : voxel_cache_key(import_config(m.source), r, m.fill_interior));
+  const VoxelCache cache(config_.cache_dir, config_.cache_dir.empty() ? "" : voxel_cache_key(mesh_import_config(m.source), r, m.fill_interior));
   if (auto cached = cache.load_mesh()) {
     imported_ = std::move(*cached);
   } else {
     try {
-      imported_ = import_meshes(import_config(m.source));
+      imported_ = import_meshes(mesh_import_config(m.source));
     } catch (const MeshImportError& e) {
       throw InputError(config_.file, "world.sources", e.what());
     }

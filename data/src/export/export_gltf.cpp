@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "hangarplan/data/exporters.h"
+#include "hangarplan/planning/mesh_plan_world.h"
 #include "hangarplan/geometry/city_generator.h"
 #include "hangarplan/geometry/mesh_import.h"
 #include "hangarplan/geometry/errors.h"
@@ -83,7 +84,7 @@ void export_gltf(const PlanDoc& plan, const std::string& path, bool binary) {
     extent = std::max(g->rows, g->cols) * g->cell_m;
   } else {
     const MeshSource& m = plan.mesh()->source;
-    world = import_meshes({m.files, m.scale, m.up, m.offset_m}).mesh;
+    world = import_meshes(mesh_import_config(m)).mesh;
     const Box3 b = world.bounds();
     extent = std::max(b.max.x - b.min.x, b.max.y - b.min.y);
   }

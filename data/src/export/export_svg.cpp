@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "hangarplan/data/exporters.h"
+#include "hangarplan/planning/mesh_plan_world.h"
 #include "hangarplan/geometry/mesh_import.h"
 
 namespace hp {
@@ -50,7 +51,7 @@ SvgPictures export_svg(const PlanDoc& plan) {
     extent.add({g->cols * g->cell_m, g->rows * g->cell_m, 0});
   } else {
     const MeshSource& m = plan.mesh()->source;
-    mesh = import_meshes({m.files, m.scale, m.up, m.offset_m}).mesh;
+    mesh = import_meshes(mesh_import_config(m)).mesh;
     extent = mesh.bounds();
   }
   for (const auto& h : plan.hangars) extent.add(h.position_m);

@@ -1,5 +1,6 @@
 #pragma once
-// Mesh import (assimp): several files into one triangle soup in the planning frame. A source vertex v
+// Mesh import: several files into one triangle soup in the planning frame; CityJSON (.json, .jsonl,
+// also zipped) by our own reader (cityjson.h), every other format by assimp. A source vertex v
 // lands at to_z_up(v) * scale - offset_m, computed in double precision. OBJ text is recentred before
 // assimp parses it (assimp stores float32, which at 447 000 m keeps only 3 cm), so OBJ coordinates
 // keep their full precision; binary formats (STL, glTF) are float32 in the file already.
@@ -21,6 +22,7 @@ struct MeshImportConfig {
   double scale = 1.0;  // source units to metres
   UpAxis up = UpAxis::z;
   Vec3 offset_m;       // subtracted after scaling: defines the planning frame
+  std::optional<std::string> lod;  // CityJSON: the level of detail (cityjson.h); none: each object's highest
   bool isolate = true;     // read each file in a child process (assimp can crash or hang on bad files)
   double timeout_s = 120.0;  // per file, when isolated
 };

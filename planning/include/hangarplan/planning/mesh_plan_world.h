@@ -47,6 +47,9 @@ struct MeshWorldStats {
 // Given where pads can stand, the hangars (the pipeline passes place_hangars over the scenario).
 using HangarPlacer = std::function<std::vector<Hangar>(const PadSites&)>;
 
+// The import settings of a scenario's mesh source.
+MeshImportConfig mesh_import_config(const MeshSource& source);
+
 class MeshPlanWorld final : public World, private PadSites {
  public:
   // Throws InputError (file, key path) on bad meshes, hangars or endpoints.

@@ -44,6 +44,7 @@ struct MeshSource {
   double scale = 1.0;
   UpAxis up = UpAxis::z;
   Vec3 offset_m;
+  std::optional<std::string> lod;  // CityJSON: the level of detail to take; none: each object's highest
 };
 
 // A real city's geometry (mesh mode).
