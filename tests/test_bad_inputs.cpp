@@ -140,7 +140,18 @@ TEST_CASE("bad inputs: exit code, where in the message, and no output left", "[e
          return with_mesh("truncated", write("truncated.stl", full.substr(0, 84 + 50 * 3 + 17)), [](json&) {});
        }, 2, {"truncated.stl"}},
       {"NaN vertices only", [] { return with_mesh("nan", write("nan.obj", "v nan 0 0\nv 1 nan 0\nv 0 1 nan\nf 1 2 3\n"), [](json&) {}); }, 2, {"nan.obj", "no triangles"}},
-      {"huge vertices", [] { return with_mesh("huge", write("huge.obj", "v 0 0 0\nv 1e9 0 0\nv 0 1e9 50\nf 1 2 3\n"), [](json&) {}); }, 2, {"memory limit"}},
+      {"huge vertices", [] { return with_mesh("huge", write("huge.obj", "v 0 0 0\nv 1e9 0 0\nv 0 1e9 50\nf 1 2 3\n"), [](json&) {}); }, 2, {"world.scale", "wider than 100 km"}},
+      {"millimetres read as metres", [] { return with_mesh("mm", box_stl(), [](json& d) { d["world"]["scale"] = 20000.0; }); }, 2, {"world.scale", "wider than 100 km", "0.001 for millimetres"}},
+      {"a scene smaller than a house", [] { return with_mesh("tiny", box_stl(), [](json& d) { d["world"]["scale"] = 0.001; }); }, 2, {"world.scale", "smaller than a house"}},
+      {"level of detail not a number", [] { return with_mesh("lod", box_stl(), [](json& d) { d["world"]["lod"] = "high"; }); }, 2, {"world.lod", "level of detail"}},
+      {"CityJSON index out of range", [] {
+         return with_mesh("cjindex", write("bad.city.json", "{\"type\":\"CityJSON\",\"version\":\"2.0\",\"CityObjects\":{\"b\":{\"type\":\"Building\",\"geometry\":"
+                                                          "[{\"type\":\"MultiSurface\",\"lod\":\"1\",\"boundaries\":[[[0,1,7]]]}]}},\"vertices\":[[0,0,0],[50,0,0],[0,50,20]]}"),
+                          [](json&) {});
+       }, 2, {"bad.city.json", "CityObjects.b.geometry[0].boundaries[0][0][2]", "below 3"}},
+      {"CityJSON too old", [] {
+         return with_mesh("cjold", write("old.city.json", "{\"type\":\"CityJSON\",\"version\":\"0.6\",\"CityObjects\":{},\"vertices\":[]}"), [](json&) {});
+       }, 2, {"old.city.json", "0.8 to 2.0"}},
       {"zero clearance", [] { return with_mesh("clearance", box_stl(), [](json& d) { d["drone"]["radius_m"] = 0; d["drone"]["safety_margin_m"] = 0; }); }, 2, {"drone", "capsule"}},
       {"cell in a mesh world", [] { return with_mesh("meshcell", box_stl(), [](json& d) { d["missions"][0]["goal"] = {{"cell", {1, 1}}}; }); }, 2, {"missions[0].goal.cell", "grid worlds"}},
       {"hangar inside a building", [] { return with_mesh("meshinside", box_stl(), [](json& d) { d["hangars"][0]["x_m"] = 0.0; d["hangars"][0]["z_m"] = 5.0; }); }, 2, {"hangars[0]", "no free climb"}},

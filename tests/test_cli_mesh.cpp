@@ -237,3 +237,21 @@ TEST_CASE("listed mesh hangars stand on the roof or the ground under them", "[me
   std::ofstream(path) << doc.dump();
   CHECK_THROWS_WITH(load_scenario(path), Catch::Contains("hangars[1].cell") && Catch::Contains("grid worlds"));
 }
+
+TEST_CASE("a city lying on its side gets a warning that names world.up", "[cli][mesh][errors]") {
+  // A street of towers as a Y-up file would put it when read as Z-up: 300 m tall, 40 m deep.
+  TriangleMesh side;
+  for (int k = 0; k < 5; ++k) add_box(side, {60.0 * k, 0.0}, {20.0, 20.0}, 0.0, 0.0, 300.0 - 40.0 * k);
+  const std::string stl = test::temp_path("side.stl");
+  REQUIRE(write_binary_stl(side, stl));
+  const nlohmann::json scenario = {{"format", "hangarplan.scenario/1"},
+                                   {"world", {{"kind", "mesh"}, {"sources", {stl}}, {"resolution_m", 2.0}, {"lattice_m", 10.0}}},
+                                   {"drone", {{"preset", "city-tile"}, {"radius_m", 0.5}}},
+                                   {"hangars", {{"spacing_m", 100.0}}},
+                                   {"missions", {{{"id", "m"}, {"start", {{"xy_m", {-60.0, -60.0}}}}, {"goal", {{"xy_m", {300.0, 60.0}}}}}}}};
+  const std::string path = test::temp_path("side.json");
+  std::ofstream(path) << scenario.dump();
+  int code = -1;
+  const std::string log = test::run_command(kCli + " plan " + path + " --cache-dir " + test::temp_path("side-cache"), &code);
+  CHECK_THAT(log, Catch::Contains("warning") && Catch::Contains("check world.up") && Catch::Contains("300 m"));
+}

@@ -4,12 +4,14 @@
 #include <assimp/Importer.hpp>
 #include <assimp/scene.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 
+#include "hangarplan/data/geoid.h"
 #include "hangarplan/data/utc_time.h"
 #include "support/plan_check.h"
 
@@ -75,6 +77,7 @@ struct Fixture {
   nlohmann::json plan;
   double lat0 = 31.2304, lon0 = 121.4737, alt0 = 0.0;  // the documented default origin
   GeographicLib::LocalCartesian frame{lat0, lon0, 0.0};
+  Egm96Geoid geoid;
 
   Fixture() {
     std::filesystem::create_directories(dir);
@@ -96,13 +99,15 @@ struct Fixture {
     check_well_formed(text, out);
     return text;
   }
-  // The expected WGS84 position of a plan point, computed here with GeographicLib directly.
-  void expect(const nlohmann::json& p, double lon, double lat, double alt) {
+  // The expected WGS84 position of a plan point, computed here with GeographicLib directly; alt is
+  // AMSL, or with ellipsoidal, above the ellipsoid.
+  void expect(const nlohmann::json& p, double lon, double lat, double alt, bool ellipsoidal = false) {
     double elat, elon, h;
     frame.Reverse(p[0].get<double>(), p[1].get<double>(), 0.0, elat, elon, h);
     CHECK(lat == Approx(elat).margin(1e-7));
     CHECK(lon == Approx(elon).margin(1e-7));
-    CHECK(alt == Approx(alt0 + p[2].get<double>()).margin(0.01));
+    const double n = ellipsoidal ? geoid.geoid_height_m(elat, elon) : 0.0;
+    CHECK(alt == Approx(alt0 + p[2].get<double>() + n).margin(0.01));
     // And back to the local frame.
     double x, y, z, hh = h;
     frame.Forward(lat, lon, hh, x, y, z);
@@ -121,7 +126,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
 
 }  // namespace
 
-TEST_CASE("GeoJSON round trip: every waypoint within 1e-7 degrees and 0.01 m", "[export]") {
+TEST_CASE("GeoJSON round trip: every waypoint within 1e-7 degrees and 0.01 m, heights above the ellipsoid", "[export]") {
   Fixture f;
   f.run("geojson", f.dir + "/plan.geojson");
   const auto doc = nlohmann::json::parse(test::read_text(f.dir + "/plan.geojson"));
@@ -138,7 +143,7 @@ TEST_CASE("GeoJSON round trip: every waypoint within 1e-7 degrees and 0.01 m", "
     const auto& waypoints = mission.at("legs")[props.at("leg").get<int>() - 1].at("waypoints_m");
     const auto& coordinates = feature.at("geometry").at("coordinates");
     REQUIRE(coordinates.size() == waypoints.size());
-    for (std::size_t k = 0; k < waypoints.size(); ++k) f.expect(waypoints[k], coordinates[k][0], coordinates[k][1], coordinates[k][2]);
+    for (std::size_t k = 0; k < waypoints.size(); ++k) f.expect(waypoints[k], coordinates[k][0], coordinates[k][1], coordinates[k][2], true);
     CHECK(props.at("layer_m") == mission.at("layer_m"));
     ++legs;
   }
@@ -238,6 +243,7 @@ TEST_CASE("MAVLink WPL: tab-separated, lat in P5 and lon in P6, home first", "[e
     const double home_z = leg.at("waypoints_m")[0][2];
     const double alt = std::stod(v[10]) + (i == 1 ? 0.0 : home_z);
     f.expect(w, std::stod(v[9]), std::stod(v[8]), alt);
+    CHECK(std::isnan(std::stod(v[7])));  // yaw: keep the heading, as the .plan's null
   }
   CHECK(split(lines[2], '\t')[3] == "22");
   CHECK(split(lines.back(), '\t')[3] == "21");
@@ -333,7 +339,8 @@ TEST_CASE("a grid scenario's origin reaches the exports; CSV quotes ids with com
   const auto& first = plan.at("hangars")[0];
   frame.Reverse(first.at("x_m").get<double>(), first.at("y_m").get<double>(), 0.0, lat, lon, h);
   CHECK(hangar.at("geometry").at("coordinates")[1].get<double>() == Approx(lat).margin(1e-7));
-  CHECK(hangar.at("geometry").at("coordinates")[2].get<double>() == Approx(2.5 + first.at("z_m").get<double>()).margin(0.01));
+  // Den Haag: the ellipsoid is 43.5 m below mean sea level there (EGM96), so heights are 43.5 m more.
+  CHECK(hangar.at("geometry").at("coordinates")[2].get<double>() == Approx(2.5 + first.at("z_m").get<double>() + 43.5).margin(0.15));
   test::run_command(kCli + " export " + dir + "/plan.json --format csv -o " + dir + "/plan.csv", &code);
   CHECK(code == 0);
   CHECK_THAT(test::read_text(dir + "/plan.csv"), Catch::Contains("\n\"north, then \"\"west\"\"\",1,0,"));

@@ -25,6 +25,24 @@ Rect padded_xy(const Box3& b, double pad, double step) {
           {std::ceil((b.max.x + pad) / step) * step, std::ceil((b.max.y + pad) / step) * step}};
 }
 
+// A scene smaller than a house or wider than a region is a unit mistake (an error); one taller than
+// its narrower side is wide is probably lying on its side (a warning: a lone tower is such a scene).
+void check_scene_size(const Box3& b, const MeshSource& source, const std::string& file, Diagnostics& diagnostics) {
+  const double dx = b.max.x - b.min.x, dy = b.max.y - b.min.y, tall = b.max.z - b.min.z;
+  char size[160];
+  std::snprintf(size, sizeof size, "%.4g m x %.4g m x %.4g m", dx, dy, tall);
+  char scale[32];
+  std::snprintf(scale, sizeof scale, "%g", source.scale);
+  const std::string units = " (0.001 for millimetres, 0.3048 for feet, 1 for metres)";
+  if (std::max({dx, dy, tall}) < 10.0)
+    throw InputError(file, "world.scale", std::string("with scale ") + scale + " the scene is " + size + ", smaller than a house: check world.scale" + units);
+  if (std::max(dx, dy) > 100000.0)
+    throw InputError(file, "world.scale", std::string("with scale ") + scale + " the scene is " + size + ", wider than 100 km: check world.scale" + units);
+  if (tall > 50.0 && tall > 1.5 * std::min(dx, dy))
+    diagnostics.warning(file + ": world.up: the scene is " + size + " (x, y, z), taller than its narrower side is wide; if its buildings lie on their side, check world.up (\"" +
+                        (source.up == UpAxis::z ? "z" : "y") + "\" now; city models in STL, OBJ and CityJSON are usually Z-up, glTF Y-up)");
+}
+
 }  // namespace
 
 MeshImportConfig mesh_import_config(const MeshSource& s) {
@@ -57,6 +75,7 @@ MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& 
   }
   diagnostics.timing("import", seconds_since(t0));
   const Box3 bounds = imported_.report.bounds;
+  check_scene_size(bounds, m.source, config_.file, diagnostics);
   // The octree works in a frame centred on the scene (OctoMap covers +-32768 voxels around its origin).
   tree_offset_ = {std::round(0.5 * (bounds.min.x + bounds.max.x) / r) * r, std::round(0.5 * (bounds.min.y + bounds.max.y) / r) * r, 0.0};
 

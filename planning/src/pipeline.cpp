@@ -26,6 +26,9 @@ BuiltWorld build_world(const Scenario& s, const WorldBuildOptions& options, Diag
     GridBuild g = build_grid_world(s, *grid);
     return {std::move(g.world), std::move(g.mission_ends)};
   }
+  if (!s.origin)
+    diagnostics.warning(s.file + ": world.origin: a mesh world without an origin (lat, lon, alt_m of the frame's 0, 0, 0) is nowhere "
+                        "on Earth: exports will put its routes at the default origin in Shanghai, and f3548 refuses it");
   MeshWorldConfig config;
   config.file = s.file;
   config.mesh = *s.mesh();

@@ -58,7 +58,7 @@ ExportResult write_export(const PlanDoc& plan, ExportFormat f, const std::string
   result.default_origin = !plan.origin;
   const Georef geo(plan.origin.value_or(default_geo_origin()));
   switch (f) {
-    case ExportFormat::geojson: write_file_atomically(output, export_geojson(plan, geo)); break;
+    case ExportFormat::geojson: write_file_atomically(output, export_geojson(plan, geo, Egm96Geoid())); break;
     case ExportFormat::kml: write_file_atomically(output, export_kml(plan, geo)); break;
     case ExportFormat::csv: write_file_atomically(output, export_csv(plan, geo)); break;
     case ExportFormat::qgc:

@@ -1,20 +1,23 @@
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "hangarplan/data/exporters.h"
 
 namespace hp {
 
-std::string export_geojson(const PlanDoc& plan, const Georef& geo) {
+std::string export_geojson(const PlanDoc& plan, const Georef& geo, const Egm96Geoid& geoid) {
   using json = nlohmann::ordered_json;
+  // RFC 7946: the third coordinate is the height above the WGS 84 ellipsoid.
   auto position = [&](Vec3 p) {
     const LatLonAlt g = geo.to_wgs84(p);
-    return json::array({g.lon, g.lat, g.alt_m});
+    return json::array({g.lon, g.lat, std::round(geoid.ellipsoid_height_m(g.lat, g.lon, g.alt_m) * 1000.0) / 1000.0});
   };
   json features = json::array();
   for (const PlanHangarDoc& h : plan.hangars)
     features.push_back({{"type", "Feature"},
                         {"geometry", {{"type", "Point"}, {"coordinates", position(h.position_m)}}},
-                        {"properties", {{"kind", "hangar"}, {"id", h.id}, {"z_m", h.position_m.z}, {"altitude", kAmslNote}}}});
+                        {"properties", {{"kind", "hangar"}, {"id", h.id}, {"z_m", h.position_m.z}, {"altitude", kEllipsoidNote}}}});
   for (const PlanMissionDoc& m : plan.missions)
     for (std::size_t k = 0; k < m.legs.size(); ++k) {
       const PlanLegDoc& leg = m.legs[k];
@@ -26,7 +29,7 @@ std::string export_geojson(const PlanDoc& plan, const Georef& geo) {
                           {"properties",
                            {{"kind", "leg"}, {"mission", m.id}, {"leg", k + 1}, {"from", leg.from}, {"to", leg.to},
                             {"layer_m", m.layer_m}, {"length_m", leg.length_m}, {"depart_s", times.front()},
-                            {"arrive_s", times.back()}, {"stroke", layer_colour(plan, m.layer_m)}, {"altitude", kAmslNote}}}});
+                            {"arrive_s", times.back()}, {"stroke", layer_colour(plan, m.layer_m)}, {"altitude", kEllipsoidNote}}}});
     }
   const json doc = {{"type", "FeatureCollection"}, {"features", features}};
   return doc.dump(1) + "\n";

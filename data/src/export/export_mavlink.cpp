@@ -77,14 +77,15 @@ std::vector<ExportFile> export_wpl(const PlanDoc& plan, const Georef& geo) {
   char line[320];
   for (const PlanMissionDoc& m : plan.missions)
     for (std::size_t k = 0; k < m.legs.size(); ++k) {
-      // Line 0 is home (absolute, AMSL); the items follow, relative to home.
+      // Line 0 is home (absolute, AMSL); the items follow, relative to home. Param 4 (yaw) is NaN, as the
+      // .plan's null: the vehicle keeps its heading (0 would turn it north at every item).
       const LatLonAlt home = geo.to_wgs84(m.legs[k].waypoints_m.front());
       std::string text = "QGC WPL 110\n";
-      std::snprintf(line, sizeof line, "0\t1\t%d\t%d\t0\t0\t0\t0\t%.10f\t%.10f\t%.3f\t1\n", kFrameGlobal, kWaypoint, home.lat, home.lon, home.alt_m);
+      std::snprintf(line, sizeof line, "0\t1\t%d\t%d\t0\t0\t0\tnan\t%.10f\t%.10f\t%.3f\t1\n", kFrameGlobal, kWaypoint, home.lat, home.lon, home.alt_m);
       text += line;
       int index = 1;
       for (const FlightItem& item : flight_items(m.legs[k], geo)) {
-        std::snprintf(line, sizeof line, "%d\t0\t%d\t%d\t0\t0\t0\t0\t%.10f\t%.10f\t%.3f\t1\n", index++, kFrameRelative, item.command, item.at.lat,
+        std::snprintf(line, sizeof line, "%d\t0\t%d\t%d\t0\t0\t0\tnan\t%.10f\t%.10f\t%.3f\t1\n", index++, kFrameRelative, item.command, item.at.lat,
                       item.at.lon, item.relative_alt_m);
         text += line;
       }

@@ -15,8 +15,8 @@ struct ExportFile {
   std::string content;
 };
 
-// RFC 7946 GeoJSON: [lon, lat, alt AMSL]; a LineString per leg, a Point per hangar.
-std::string export_geojson(const PlanDoc& plan, const Georef& geo);
+// RFC 7946 GeoJSON: [lon, lat, height above the WGS 84 ellipsoid]; a LineString per leg, a Point per hangar.
+std::string export_geojson(const PlanDoc& plan, const Georef& geo, const Egm96Geoid& geoid);
 // KML: a Placemark per mission (absolute altitudes), one style per layer, hangars as placemarks.
 std::string export_kml(const PlanDoc& plan, const Georef& geo);
 // QGroundControl .plan files, one per flight (hangar to hangar), altitudes relative to the start pad.
@@ -51,6 +51,7 @@ void export_gltf(const PlanDoc& plan, const std::string& path, bool binary);
 
 // Altitude references, stated in every format.
 inline constexpr const char* kAmslNote = "altitudes AMSL: origin alt_m + z of the planning frame";
+inline constexpr const char* kEllipsoidNote = "heights above the WGS 84 ellipsoid: origin alt_m + z (AMSL) + the EGM96 geoid height";
 inline constexpr const char* kRelativeNote = "altitudes relative to the flight's start pad (home)";
 
 // The colour of a layer (#rrggbb), from the lowest to the highest.
