@@ -1,7 +1,7 @@
 #include "export_command.h"
 
 #include "hangarplan/data/export.h"
-#include "hangarplan/data/georef.h"
+#include "hangarplan/geometry/georef.h"
 #include "hangarplan/data/plan_reader.h"
 #include "hangarplan/geometry/errors.h"
 

@@ -15,7 +15,6 @@ add_library(hp_data
   src/export/export_mavlink.cpp
   src/export/export_svg.cpp
   src/export/geoid.cpp
-  src/export/georef.cpp
   src/fleet_input.cpp
   src/json_view.cpp
   src/plan_reader.cpp

@@ -3,6 +3,9 @@ find_package(octomap REQUIRED)
 find_package(fcl REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(PkgConfig REQUIRED)
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
+find_package(PROJ REQUIRED CONFIG)
 pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
 
 add_library(hp_geometry
@@ -10,12 +13,14 @@ add_library(hp_geometry
   src/cell_mask.cpp
   src/cityjson.cpp
   src/diagnostics.cpp
+  src/georef.cpp
   src/grid_abstraction.cpp
   src/city_generator.cpp
   src/grid_world.cpp
   src/grid_generator.cpp
   src/grid_route_check.cpp
   src/layer_raster.cpp
+  src/map_projection.cpp
   src/mesh_import.cpp
   src/octree_collision.cpp
   src/triangle_mesh.cpp
@@ -26,7 +31,8 @@ add_library(hp_geometry
 )
 target_include_directories(hp_geometry PUBLIC include)
 target_include_directories(hp_geometry PUBLIC ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(hp_geometry PUBLIC ${OCTOMAP_LIBRARIES} hp_exact PRIVATE assimp::assimp fcl nlohmann_json::nlohmann_json PkgConfig::MINIZIP)
+target_link_libraries(hp_geometry PUBLIC ${OCTOMAP_LIBRARIES} hp_exact PRIVATE assimp::assimp fcl nlohmann_json::nlohmann_json PkgConfig::MINIZIP ${GeographicLib_LIBRARIES} PROJ::proj)
+target_include_directories(hp_geometry PRIVATE ${GeographicLib_INCLUDE_DIRS})
 
 # CGAL in a target of its own: it costs ~30 s per file to compile and adds -frounding-math.
 add_library(hp_exact exact/mesh_distance.cpp exact/polygon_triangulation.cpp)

@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ccache pkg-config
   libeigen3-dev liboctomap-dev libfcl-dev libcgal-dev libassimp-dev
   catch2 nlohmann-json3-dev libcli11-dev libompl-dev libboost-filesystem-dev
-  libgeographiclib-dev libproj-dev proj-data
+  libgeographiclib-dev libproj-dev proj-data proj-bin libminizip-dev
 )
 
 if [ "${1:-}" = "--dev" ]; then

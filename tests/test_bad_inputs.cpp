@@ -149,6 +149,9 @@ TEST_CASE("bad inputs: exit code, where in the message, and no output left", "[e
                                                           "[{\"type\":\"MultiSurface\",\"lod\":\"1\",\"boundaries\":[[[0,1,7]]]}]}},\"vertices\":[[0,0,0],[50,0,0],[0,50,20]]}"),
                           [](json&) {});
        }, 2, {"bad.city.json", "CityObjects.b.geometry[0].boundaries[0][0][2]", "below 3"}},
+      {"unknown CRS", [] { return with_mesh("crs", box_stl(), [](json& d) { d["world"]["crs"] = "EPSG:999999"; }); }, 2, {"world.crs", "EPSG:999999"}},
+      {"CRS with an offset", [] { return with_mesh("crsoffset", box_stl(), [](json& d) { d["world"]["crs"] = "EPSG:7415"; d["world"]["offset_m"] = {1, 2, 0}; }); }, 2, {"world.offset_m", "remove offset_m"}},
+      {"geographic CRS for a mesh", [] { return with_mesh("crs4326", box_stl(), [](json& d) { d["world"]["crs"] = "EPSG:4326"; }); }, 2, {"world.crs", "geographic"}},
       {"CityJSON too old", [] {
          return with_mesh("cjold", write("old.city.json", "{\"type\":\"CityJSON\",\"version\":\"0.6\",\"CityObjects\":{},\"vertices\":[]}"), [](json&) {});
        }, 2, {"old.city.json", "0.8 to 2.0"}},

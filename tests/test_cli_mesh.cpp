@@ -255,3 +255,109 @@ TEST_CASE("a city lying on its side gets a warning that names world.up", "[cli][
   const std::string log = test::run_command(kCli + " plan " + path + " --cache-dir " + test::temp_path("side-cache"), &code);
   CHECK_THAT(log, Catch::Contains("warning") && Catch::Contains("check world.up") && Catch::Contains("300 m"));
 }
+
+namespace {
+
+// PROJ's own command line tool: (lat, lon) of a point in a CRS.
+std::pair<double, double> cs2cs_lat_lon(const std::string& crs, double x, double y) {
+  int code = -1;
+  char command[256];
+  std::snprintf(command, sizeof command, "echo '%.4f %.4f 0' | cs2cs -f %%.10f %s EPSG:4326", x, y, crs.c_str());
+  const std::string out = test::run_command(command, &code);
+  REQUIRE(code == 0);
+  std::istringstream in(out);
+  double lat = 0.0, lon = 0.0;
+  in >> lat >> lon;
+  return {lat, lon};
+}
+
+// The distance from a local point to the nearest vertex of the mesh.
+double nearest_vertex_m(const TriangleMesh& mesh, Vec3 p) {
+  double best = 1e300;
+  for (const Vec3& v : mesh.vertices) best = std::min(best, distance(v, p));
+  return best;
+}
+
+Vec3 local_of(const GeoOrigin& origin, double lat, double lon, double alt_m) {
+  return Georef(origin).to_local({lat, lon, alt_m});
+}
+
+}  // namespace
+
+TEST_CASE("a CityJSON model in RD New + NAP lands where PROJ's cs2cs puts its vertices", "[cli][mesh][crs]") {
+  // A 12 m x 8 m block, 20 m tall, at the Delft centre, its vertices in EPSG:7415 through a transform.
+  const nlohmann::json model = {
+      {"type", "CityJSON"}, {"version", "2.0"},
+      {"transform", {{"scale", {0.001, 0.001, 0.001}}, {"translate", {84880.0, 447590.0, 0.0}}}},
+      {"metadata", {{"referenceSystem", "https://www.opengis.net/def/crs/EPSG/0/7415"}}},
+      {"CityObjects", {{"b", {{"type", "Building"},
+                              {"geometry", {{{"type", "Solid"}, {"lod", "1"},
+                                             {"boundaries", nlohmann::json::parse("[[[[0,3,2,1]],[[4,5,6,7]],[[0,1,5,4]],[[1,2,6,5]],[[2,3,7,6]],[[3,0,4,7]]]]")}}}}}}}},
+      {"vertices", {{0, 0, 0}, {12000, 0, 0}, {12000, 8000, 0}, {0, 8000, 0}, {0, 0, 20000}, {12000, 0, 20000}, {12000, 8000, 20000}, {0, 8000, 20000}}}};
+  const std::string file = test::temp_path("block.city.json");
+  std::ofstream(file) << model.dump();
+  MeshImportConfig config;
+  config.sources = {file};
+  const ImportedMesh m = import_meshes(config);  // the CRS as the file declares it
+  CHECK(m.report.crs == "EPSG:7415");
+  REQUIRE(m.report.origin);
+  for (const auto& [dx, dy] : {std::pair{0.0, 0.0}, {12.0, 0.0}, {12.0, 8.0}, {0.0, 8.0}}) {
+    const auto [lat, lon] = cs2cs_lat_lon("EPSG:7415", 84880.0 + dx, 447590.0 + dy);
+    CHECK(nearest_vertex_m(m.mesh, local_of(*m.report.origin, lat, lon, 20.0)) < 0.01);
+  }
+  // The same block given with an origin of the scenario's and the CRS named there.
+  config.crs = "EPSG:7415";
+  config.origin = GeoOrigin{52.0, 4.36, 0.0};
+  const ImportedMesh given = import_meshes(config);
+  const auto [lat, lon] = cs2cs_lat_lon("EPSG:7415", 84880.0, 447590.0);
+  CHECK(nearest_vertex_m(given.mesh, local_of(*config.origin, lat, lon, 0.0)) < 0.01);
+  // A CRS PROJ does not know is named.
+  config.crs = "EPSG:999999";
+  CHECK_THROWS_WITH(import_meshes(config), Catch::Contains("world.crs") && Catch::Contains("EPSG:999999"));
+}
+
+TEST_CASE("Delft's CityJSON plans in its own CRS; its vertices land within 2 m of where cs2cs puts them", "[cli][mesh][crs][city]") {
+  const auto delft = test::city_or_skip("delft");
+  if (!delft) return;
+  const nlohmann::json scenario = {{"format", "hangarplan.scenario/1"},
+                                   {"world", {{"kind", "mesh"}, {"sources", {*delft + "/delft.city.json"}}, {"crs", "EPSG:7415"}, {"resolution_m", 1.0}, {"lattice_m", 5.0}}},
+                                   {"drone", {{"preset", "city-tile"}, {"radius_m", 0.5}, {"safety_margin_m", 1.0}}},
+                                   {"hangars", {{"spacing_m", 150.0}}},
+                                   {"missions", {{{"id", "a"}, {"start", {{"xy_m", {-200.0, -100.0}}}}, {"goal", {{"xy_m", {200.0, 100.0}}}}}}}};
+  const std::string path = test::temp_path("delft.json");
+  std::ofstream(path) << scenario.dump();
+  const std::string out = test::temp_path("delft-plan.json");
+  int code = -1;
+  const std::string log = test::run_command(kCli + " plan " + path + " -o " + out + " --cache-dir " + test::temp_path("delft-cache"), &code);
+  INFO(log);
+  REQUIRE(code == 0);
+  CHECK(log.find("world.origin") == std::string::npos);  // placed by its CRS: no warning about a missing origin
+  const auto plan = nlohmann::json::parse(test::read_text(out));
+  CHECK(plan.at("world").at("crs") == "EPSG:7415");
+  const GeoOrigin origin{plan.at("world").at("origin").at("lat"), plan.at("world").at("origin").at("lon"), plan.at("world").at("origin").at("alt_m")};
+  CHECK(origin.lat == Approx(52.0122).margin(0.001));  // PROVENANCE: the area's centre, 52.0122 N, 4.3658 E
+  CHECK(origin.lon == Approx(4.3658).margin(0.001));
+  // Some vertices of the file, through its transform, against cs2cs.
+  const auto doc = nlohmann::json::parse(test::read_text(*delft + "/delft.city.json"));
+  const auto& t = doc.at("transform");
+  MeshImportConfig config;
+  config.sources = {*delft + "/delft.city.json"};
+  config.crs = "EPSG:7415";
+  config.origin = origin;
+  const ImportedMesh m = import_meshes(config);
+  for (std::size_t k : {std::size_t{0}, std::size_t{5000}, std::size_t{18000}}) {
+    const auto& v = doc.at("vertices")[k];
+    double p[3];
+    for (int i = 0; i < 3; ++i) p[i] = v[i].get<double>() * t.at("scale")[i].get<double>() + t.at("translate")[i].get<double>();
+    const auto [lat, lon] = cs2cs_lat_lon("EPSG:7415", p[0], p[1]);
+    CHECK(nearest_vertex_m(m.mesh, local_of(origin, lat, lon, p[2])) < 2.0);
+  }
+  recheck_mesh_plan(plan, [&] {
+    std::vector<test::Tri> tris;
+    for (std::size_t k = 0; k < m.mesh.triangles.size(); ++k) {
+      const auto tri = m.mesh.triangle(k);
+      tris.push_back({tri[0], tri[1], tri[2]});
+    }
+    return tris;
+  }());
+}

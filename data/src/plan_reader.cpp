@@ -54,6 +54,7 @@ MeshWorldDoc read_mesh(const JsonView& world) {
   m.source.up = up == "y" ? UpAxis::y : UpAxis::z;
   m.source.offset_m = point3(world.at("offset_m"));
   if (auto lod = world.find("lod")) m.source.lod = lod->string();
+  if (auto crs = world.find("crs")) m.source.crs = crs->string();
   m.resolution_m = world.at("resolution_m").positive();
   m.lattice_m = world.at("lattice_m").positive();
   const std::string fill = world.at("fill").string();

@@ -22,7 +22,9 @@ std::variant<GridWorldDoc, MeshWorldDoc> world_document(const World& world) {
   if (const auto* m = dynamic_cast<const MeshPlanWorld*>(&world)) {
     const MeshSpec& spec = m->config().mesh;
     const ImportReport& report = m->imported().report;
-    return MeshWorldDoc{spec.source, spec.resolution_m, spec.lattice_m, spec.fill_interior, m->clearance_m(), report.bounds,
+    MeshSource source = spec.source;
+    if (!report.crs.empty()) source.crs = report.crs;  // the one it was placed by, given or declared
+    return MeshWorldDoc{source, spec.resolution_m, spec.lattice_m, spec.fill_interior, m->clearance_m(), report.bounds,
                         report.triangles, report.files};
   }
   throw std::logic_error("plan.json describes grid and mesh worlds only");
@@ -71,6 +73,7 @@ Json world_json(const PlanDoc& plan) {
          {"fill", m->fill_interior ? "solid" : "surface"},
          {"clearance_m", m->clearance_m}};
   if (m && m->source.lod) w["lod"] = *m->source.lod;
+  if (m && m->source.crs) w["crs"] = *m->source.crs;
   if (plan.origin) w["origin"] = {{"lat", plan.origin->lat}, {"lon", plan.origin->lon}, {"alt_m", plan.origin->alt_m}};
   if (m) {
     w["bounds_m"] = {point(m->bounds_m.min), point(m->bounds_m.max)};
@@ -136,6 +139,7 @@ PlanDoc plan_document(const Scenario& s, const ScenarioPlan& result) {
   doc.epoch_utc = s.epoch_utc;
   doc.world = world_document(world);
   doc.origin = s.origin;
+  if (const auto* m = dynamic_cast<const MeshPlanWorld*>(&world); m && m->imported().report.origin) doc.origin = m->imported().report.origin;
   doc.layers_m = s.layers_m;
   doc.drone = {s.drone.speed_mps, s.drone.endurance_s, s.drone.range_m(), s.drone.charge_range_m(), s.drone.radius_m, s.drone.safety_margin_m};
   doc.fleet = {s.fleet.separation_m, s.fleet.vertical_separation_m, s.hangars.pads, s.fleet.pad_turnaround_s, s.fleet.goal_dwell_s,

@@ -7,6 +7,7 @@
 
 #include "hangarplan/charging/strategy.h"
 #include "hangarplan/data/json_view.h"
+#include "hangarplan/geometry/map_projection.h"
 #include "hangarplan/planning/random_missions.h"
 
 namespace hp {
@@ -136,7 +137,7 @@ GeoOrigin read_origin(const JsonView& o) {
 }
 
 MeshSpec read_mesh(const JsonView& v) {
-  v.only_keys({"kind", "sources", "scale", "up", "offset_m", "lod", "resolution_m", "lattice_m", "fill", "origin"});
+  v.only_keys({"kind", "sources", "scale", "up", "offset_m", "lod", "crs", "resolution_m", "lattice_m", "fill", "origin"});
   MeshSpec m;
   const std::filesystem::path folder = std::filesystem::absolute(v.file()).parent_path();
   const JsonView sources = v.at("sources");
@@ -154,6 +155,18 @@ MeshSpec read_mesh(const JsonView& v) {
   if (auto x = v.find("offset_m")) {
     if (x->size() != 3) x->fail("expected [x, y, z] in metres");
     m.source.offset_m = {(*x)[0].number(), (*x)[1].number(), (*x)[2].number()};
+  }
+  if (auto x = v.find("crs")) {
+    try {
+      const MapProjection projection(x->string());
+    } catch (const std::invalid_argument& e) {
+      x->fail(e.what());
+    }
+    m.source.crs = normalized_crs(x->string());
+    // The CRS gives the units and the place: a scale or an offset beside it is a mistake.
+    if (auto s = v.find("scale"); s && s->number() != 1.0) s->fail("with world.crs the units come from the CRS: remove scale");
+    if (auto o = v.find("offset_m")) o->fail("with world.crs the planning frame is placed at world.origin (or the middle of the model): remove offset_m");
+    if (m.source.up == UpAxis::y) v.at("up").fail("a model in a map projection is Z-up: remove up");
   }
   if (auto x = v.find("lod")) {
     if (x->is_string()) m.source.lod = x->string();

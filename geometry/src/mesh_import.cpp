@@ -20,6 +20,7 @@
 #include <sstream>
 
 #include "hangarplan/geometry/cityjson.h"
+#include "hangarplan/geometry/map_projection.h"
 #include "hangarplan/geometry/zip_archive.h"
 
 namespace hp {
@@ -258,17 +259,18 @@ std::pair<TriangleMesh, ImportedFile> import_file_isolated(const std::string& pa
   return {std::move(mesh), file};
 }
 
+// A CityJSON file's text, from inside its .zip if it is zipped.
+std::string cityjson_text(const std::string& path) {
+  if (lower_extension(path) == ".zip") return read_single_zip_entry(path);
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
 // CityJSON by our own reader, in this process (it is ours, fuzzed in memory, and does not crash).
 std::pair<TriangleMesh, ImportedFile> import_cityjson(const std::string& path, const MeshImportConfig& config) {
-  std::string text;
-  if (lower_extension(path) == ".zip") {
-    text = read_single_zip_entry(path);
-  } else {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    text = buffer.str();
-  }
+  const std::string text = cityjson_text(path);
   CityJsonOptions options;
   options.lod = config.lod;
   CityJsonModel model = read_cityjson(text, path, options);
@@ -285,6 +287,16 @@ std::pair<TriangleMesh, ImportedFile> import_cityjson(const std::string& path, c
 }
 
 }  // namespace
+
+std::optional<std::string> declared_crs(const std::vector<std::string>& sources) {
+  for (const std::string& path : sources) {
+    std::error_code ec;
+    if (!is_cityjson_name(path) || !std::filesystem::is_regular_file(path, ec)) continue;
+    const std::string crs = cityjson_reference_system(cityjson_text(path));
+    if (!crs.empty()) return crs;
+  }
+  return std::nullopt;
+}
 
 Vec3 to_z_up(Vec3 v, UpAxis up) { return up == UpAxis::y ? Vec3{v.x, -v.z, v.y} : v; }
 
@@ -307,12 +319,33 @@ ImportedMesh import_meshes(const MeshImportConfig& config) {
     result.report.dropped_non_triangle += file.dropped_non_triangle;
     result.report.files.push_back(file);
   }
+  // A model in a map projection goes into the local frame at its origin.
+  std::optional<std::string> crs = config.crs;
+  if (!crs && config.scale == 1.0 && config.up == UpAxis::z && config.offset_m == Vec3{}) crs = declared_crs(config.sources);
+  if (crs) {
+    try {
+      const MapProjection projection(*crs);
+      const GeoOrigin origin = config.origin ? *config.origin : centre_origin(result.mesh, projection);
+      to_planning_frame(result.mesh, projection, origin);
+      result.report.crs = normalized_crs(*crs);
+      result.report.origin = origin;
+    } catch (const std::invalid_argument& e) {
+      throw MeshImportError(config.sources.front(), std::string("world.crs: ") + e.what());
+    }
+  }
   result.report.bounds = result.mesh.bounds();
   return result;
 }
 
 std::string serialize(const ImportedMesh& m) {
-  std::string out = "hangarplan-mesh/2";
+  std::string out = "hangarplan-mesh/3";
+  put(out, std::uint64_t{m.report.crs.size()});
+  out += m.report.crs;
+  const GeoOrigin o = m.report.origin.value_or(GeoOrigin{});
+  put(out, std::uint8_t{m.report.origin.has_value()});
+  put(out, o.lat);
+  put(out, o.lon);
+  put(out, o.alt_m);
   put(out, std::uint64_t{m.report.files.size()});
   for (const ImportedFile& f : m.report.files) {
     put(out, std::uint64_t{f.path.size()});
@@ -324,12 +357,20 @@ std::string serialize(const ImportedMesh& m) {
 }
 
 std::optional<ImportedMesh> deserialize(const std::string& bytes) {
-  const std::string magic = "hangarplan-mesh/2";
+  const std::string magic = "hangarplan-mesh/3";
   if (bytes.compare(0, magic.size(), magic) != 0) return std::nullopt;
   std::size_t at = magic.size();
+  ImportedMesh m;
+  std::uint64_t crs_length = 0;
+  if (!get(bytes, at, crs_length) || crs_length > 4096 || at + crs_length > bytes.size()) return std::nullopt;
+  m.report.crs = bytes.substr(at, crs_length);
+  at += crs_length;
+  std::uint8_t has_origin = 0;
+  GeoOrigin o;
+  if (!get(bytes, at, has_origin) || !get(bytes, at, o.lat) || !get(bytes, at, o.lon) || !get(bytes, at, o.alt_m)) return std::nullopt;
+  if (has_origin) m.report.origin = o;
   std::uint64_t files = 0;
   if (!get(bytes, at, files) || files > 100000) return std::nullopt;
-  ImportedMesh m;
   constexpr std::size_t kEmptyRecord = 1 + 7 * sizeof(std::uint64_t);  // encode() of a file's counts
   for (std::uint64_t k = 0; k < files; ++k) {
     std::uint64_t length = 0;

@@ -34,10 +34,14 @@ std::string voxel_cache_key(const MeshImportConfig& m, double resolution_m, bool
     read_file(path, bytes);
     h = hash_name(bytes, hash_name(std::to_string(bytes.size()), h));
   }
-  char params[256];
+  char params[512];
   std::snprintf(params, sizeof params, "%.17g|%s|%.17g|%.17g|%.17g|%.17g|%d", m.scale, m.up == UpAxis::y ? "y" : "z", m.offset_m.x,
                 m.offset_m.y, m.offset_m.z, resolution_m, fill_interior ? 1 : 0);
   if (m.lod) std::snprintf(params + std::strlen(params), sizeof params - std::strlen(params), "|lod %s", m.lod->substr(0, 16).c_str());
+  if (m.crs) std::snprintf(params + std::strlen(params), sizeof params - std::strlen(params), "|crs %s", m.crs->substr(0, 64).c_str());
+  if (m.origin)
+    std::snprintf(params + std::strlen(params), sizeof params - std::strlen(params), "|origin %.12g %.12g %.6g", m.origin->lat, m.origin->lon,
+                  m.origin->alt_m);
   h = hash_name(params, h);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));

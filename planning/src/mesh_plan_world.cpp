@@ -45,9 +45,11 @@ void check_scene_size(const Box3& b, const MeshSource& source, const std::string
 
 }  // namespace
 
-MeshImportConfig mesh_import_config(const MeshSource& s) {
+MeshImportConfig mesh_import_config(const MeshSource& s, const std::optional<GeoOrigin>& origin) {
   MeshImportConfig c{s.files, s.scale, s.up, s.offset_m};
   c.lod = s.lod;
+  c.crs = s.crs;
+  c.origin = origin;
   return c;
 }
 
@@ -57,12 +59,12 @@ MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& 
 
   // Stage 1: import (or the triangles kept in the cache).
   auto t0 = std::chrono::steady_clock::now();
-  const VoxelCache cache(config_.cache_dir, config_.cache_dir.empty() ? "" : voxel_cache_key(mesh_import_config(m.source), r, m.fill_interior));
+  const VoxelCache cache(config_.cache_dir, config_.cache_dir.empty() ? "" : voxel_cache_key(mesh_import_config(m.source, config_.origin), r, m.fill_interior));
   if (auto cached = cache.load_mesh()) {
     imported_ = std::move(*cached);
   } else {
     try {
-      imported_ = import_meshes(mesh_import_config(m.source));
+      imported_ = import_meshes(mesh_import_config(m.source, config_.origin));
     } catch (const MeshImportError& e) {
       throw InputError(config_.file, "world.sources", e.what());
     }

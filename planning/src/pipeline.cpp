@@ -26,9 +26,6 @@ BuiltWorld build_world(const Scenario& s, const WorldBuildOptions& options, Diag
     GridBuild g = build_grid_world(s, *grid);
     return {std::move(g.world), std::move(g.mission_ends)};
   }
-  if (!s.origin)
-    diagnostics.warning(s.file + ": world.origin: a mesh world without an origin (lat, lon, alt_m of the frame's 0, 0, 0) is nowhere "
-                        "on Earth: exports will put its routes at the default origin in Shanghai, and f3548 refuses it");
   MeshWorldConfig config;
   config.file = s.file;
   config.mesh = *s.mesh();
@@ -36,6 +33,7 @@ BuiltWorld build_world(const Scenario& s, const WorldBuildOptions& options, Diag
   config.clearance_m = s.drone.clearance_m();
   config.hangar_spacing_m = s.hangars.spacing_m;
   config.cache_dir = options.cache_dir;
+  config.origin = s.origin;
   config.max_memory_bytes = options.max_memory_bytes;
   std::vector<MissionEnds> ends;
   auto world = std::make_unique<MeshPlanWorld>(
@@ -46,6 +44,10 @@ BuiltWorld build_world(const Scenario& s, const WorldBuildOptions& options, Diag
         return std::move(placement.hangars);
       },
       diagnostics);
+  if (!s.origin && !world->imported().report.origin)
+    diagnostics.warning(s.file + ": world.origin: a mesh world without an origin (lat, lon, alt_m of the frame's 0, 0, 0) or a CRS "
+                        "(world.crs, or one its CityJSON declares) is nowhere on Earth: exports will put its routes at the default "
+                        "origin in Shanghai, and f3548 refuses it");
   return {std::move(world), std::move(ends)};
 }
 

@@ -51,7 +51,7 @@ SvgPictures export_svg(const PlanDoc& plan) {
     extent.add({g->cols * g->cell_m, g->rows * g->cell_m, 0});
   } else {
     const MeshSource& m = plan.mesh()->source;
-    mesh = import_meshes(mesh_import_config(m)).mesh;
+    mesh = import_meshes(mesh_import_config(m, plan.origin)).mesh;
     extent = mesh.bounds();
   }
   for (const auto& h : plan.hangars) extent.add(h.position_m);

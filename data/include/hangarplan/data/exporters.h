@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "hangarplan/data/geoid.h"
-#include "hangarplan/data/georef.h"
+#include "hangarplan/geometry/georef.h"
 #include "hangarplan/data/plan_document.h"
 
 namespace hp {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hangarplan/geometry/errors.h"
+#include "hangarplan/geometry/georef.h"
 #include "hangarplan/geometry/triangle_mesh.h"
 
 namespace hp {
@@ -23,6 +24,10 @@ struct MeshImportConfig {
   UpAxis up = UpAxis::z;
   Vec3 offset_m;       // subtracted after scaling: defines the planning frame
   std::optional<std::string> lod;  // CityJSON: the level of detail (cityjson.h); none: each object's highest
+  // The map projection the sources are in (map_projection.h); none: the one a CityJSON source
+  // declares, when scale is 1, up z and offset_m zero; else the coordinates are taken as they are.
+  std::optional<std::string> crs;
+  std::optional<GeoOrigin> origin;  // of the planning frame, with a CRS; none: the middle of the model
   bool isolate = true;     // read each file in a child process (assimp can crash or hang on bad files)
   double timeout_s = 120.0;  // per file, when isolated
 };
@@ -38,6 +43,8 @@ struct ImportedFile {
 
 struct ImportReport {
   std::vector<ImportedFile> files;
+  std::string crs;                  // the map projection the model was placed by ("" if none)
+  std::optional<GeoOrigin> origin;  // with a CRS: the planning frame's origin
   Box3 bounds;
   std::size_t triangles = 0;
   std::size_t dropped_degenerate = 0;
@@ -52,6 +59,9 @@ struct ImportedMesh {
 // Throws MeshImportError naming the file on a missing, unreadable or empty file, or a format that
 // assimp cannot read.
 ImportedMesh import_meshes(const MeshImportConfig& config);
+
+// The CRS the sources declare (CityJSON's metadata.referenceSystem, the first that gives one), if any.
+std::optional<std::string> declared_crs(const std::vector<std::string>& sources);
 
 // A compact binary form of an imported mesh and its report (the voxel cache keeps one beside the
 // octree, so that a cached scene is not parsed again); deserialize returns nothing if it is damaged.

@@ -34,6 +34,7 @@ struct MeshWorldConfig {
   double hangar_spacing_m = 12000.0;  // a generated layout's spacing: its candidate sites are a sixth of it apart
   std::string cache_dir;            // empty: no voxel cache
   std::uint64_t max_memory_bytes = std::uint64_t{8} << 30;  // the voxelizer's limit (--max-memory)
+  std::optional<GeoOrigin> origin;  // world.origin; with a CRS and none, the middle of the model
 };
 
 // What was built, for the terminal and the benchmark (the times of the stages go to Diagnostics).
@@ -47,8 +48,9 @@ struct MeshWorldStats {
 // Given where pads can stand, the hangars (the pipeline passes place_hangars over the scenario).
 using HangarPlacer = std::function<std::vector<Hangar>(const PadSites&)>;
 
-// The import settings of a scenario's mesh source.
-MeshImportConfig mesh_import_config(const MeshSource& source);
+// The import settings of a scenario's mesh source; origin: the planning frame's, if the scenario (or
+// the plan) gives one.
+MeshImportConfig mesh_import_config(const MeshSource& source, const std::optional<GeoOrigin>& origin);
 
 class MeshPlanWorld final : public World, private PadSites {
  public:

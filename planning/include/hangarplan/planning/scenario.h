@@ -13,6 +13,7 @@
 #include "hangarplan/charging/soc_policy.h"
 #include "hangarplan/charging/strategy.h"
 #include "hangarplan/geometry/cell_mask.h"
+#include "hangarplan/geometry/georef.h"
 #include "hangarplan/geometry/mesh_import.h"
 #include "hangarplan/geometry/vec.h"
 #include "hangarplan/planning/altitude_assignment.h"
@@ -45,6 +46,7 @@ struct MeshSource {
   UpAxis up = UpAxis::z;
   Vec3 offset_m;
   std::optional<std::string> lod;  // CityJSON: the level of detail to take; none: each object's highest
+  std::optional<std::string> crs;  // the map projection of the sources (world.crs); none: what they declare
 };
 
 // A real city's geometry (mesh mode).
@@ -58,11 +60,6 @@ struct MeshSpec {
 using WorldSpec = std::variant<GridSpec, MeshSpec>;
 
 // WGS84 position of the planning frame's (0, 0, 0): world.origin, grid or mesh.
-struct GeoOrigin {
-  double lat = 0.0;
-  double lon = 0.0;
-  double alt_m = 0.0;  // height of the frame's z = 0 above mean sea level
-};
 
 struct DroneSpec {
   double speed_mps = 10.0;

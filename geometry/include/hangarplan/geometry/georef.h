@@ -6,9 +6,16 @@
 
 #include <memory>
 
-#include "hangarplan/data/plan_document.h"
+#include "hangarplan/geometry/vec.h"
 
 namespace hp {
+
+// Where the planning frame is on Earth: its (0, 0, 0) at lat, lon, and alt_m above mean sea level.
+struct GeoOrigin {
+  double lat = 0.0;
+  double lon = 0.0;
+  double alt_m = 0.0;  // height of the frame's z = 0 above mean sea level
+};
 
 struct LatLonAlt {
   double lat = 0.0;

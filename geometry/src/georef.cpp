@@ -1,4 +1,4 @@
-#include "hangarplan/data/georef.h"
+#include "hangarplan/geometry/georef.h"
 
 #include <GeographicLib/LocalCartesian.hpp>
 
