@@ -32,6 +32,11 @@ std::string box_stl() {
   const std::string path = test::temp_path("bad-box.stl");
   TriangleMesh m;
   add_box(m, {0, 0}, {10, 10}, 0.0, 0.0, 40.0);
+  // The ground the hangars stand on, so that the model covers them.
+  const auto base = static_cast<std::uint32_t>(m.vertices.size());
+  for (const Vec3 v : {Vec3{-100, -100, 0}, Vec3{100, -100, 0}, Vec3{100, 100, 0}, Vec3{-100, 100, 0}}) m.vertices.push_back(v);
+  m.triangles.push_back({base, base + 1, base + 2});
+  m.triangles.push_back({base, base + 2, base + 3});
   write_binary_stl(m, path);
   return path;
 }
@@ -149,6 +154,10 @@ TEST_CASE("bad inputs: exit code, where in the message, and no output left", "[e
                                                           "[{\"type\":\"MultiSurface\",\"lod\":\"1\",\"boundaries\":[[[0,1,7]]]}]}},\"vertices\":[[0,0,0],[50,0,0],[0,50,20]]}"),
                           [](json&) {});
        }, 2, {"bad.city.json", "CityObjects.b.geometry[0].boundaries[0][0][2]", "below 3"}},
+      {"mesh endpoint off the model", [] { return with_mesh("offmodel", box_stl(), [](json& d) { d["missions"][0]["goal"] = {{"xy_m", {5000.0, 0.0}}}; }); }, 2, {"missions[0].goal.xy_m", "outside the map", "the model covers"}},
+      {"listed hangar off the model", [] { return with_mesh("hangaroff", box_stl(), [](json& d) { d["hangars"][1]["x_m"] = -900.0; }); }, 2, {"hangars[1]", "outside the map"}},
+      {"WGS 84 point without an origin", [] { return with_mesh("lonlat", box_stl(), [](json& d) { d["missions"][0]["goal"] = {{"lonlat", {4.36, 52.01}}}; }); }, 2, {"missions[0].goal.lonlat", "world.origin"}},
+      {"latitude first", [] { return with_mesh("latlon", box_stl(), [](json& d) { d["missions"][0]["goal"] = {{"lonlat", {52.01, 94.36}}}; }); }, 2, {"missions[0].goal.lonlat[1]", "[lon, lat]"}},
       {"unknown CRS", [] { return with_mesh("crs", box_stl(), [](json& d) { d["world"]["crs"] = "EPSG:999999"; }); }, 2, {"world.crs", "EPSG:999999"}},
       {"CRS with an offset", [] { return with_mesh("crsoffset", box_stl(), [](json& d) { d["world"]["crs"] = "EPSG:7415"; d["world"]["offset_m"] = {1, 2, 0}; }); }, 2, {"world.offset_m", "remove offset_m"}},
       {"geographic CRS for a mesh", [] { return with_mesh("crs4326", box_stl(), [](json& d) { d["world"]["crs"] = "EPSG:4326"; }); }, 2, {"world.crs", "geographic"}},

@@ -361,3 +361,39 @@ TEST_CASE("Delft's CityJSON plans in its own CRS; its vertices land within 2 m o
     return tris;
   }());
 }
+
+TEST_CASE("the committed Delft scenario: CityJSON in its CRS, missions in WGS 84, all planned and clear of the triangles",
+          "[cli][mesh][crs][city]") {
+  const auto delft = test::city_or_skip("delft");
+  if (!delft) return;
+  auto scenario = nlohmann::json::parse(test::read_text(std::string(HANGARPLAN_SOURCE_DIR) + "/data/scenarios/delft_cityjson.json"));
+  scenario["world"]["sources"] = {*delft + "/delft.city.json"};
+  const std::string path = test::temp_path("delft_cityjson.json");
+  std::ofstream(path) << scenario.dump();
+  const std::string out = test::temp_path("delft-cityjson-plan.json");
+  int code = -1;
+  const std::string log = test::run_command(kCli + " plan " + path + " -o " + out + " --cache-dir " + test::temp_path("delft-cache"), &code);
+  INFO(log);
+  REQUIRE(code == 0);
+  const auto plan = nlohmann::json::parse(test::read_text(out));
+  CHECK(plan.at("unplanned").empty());
+  CHECK(plan.at("fleet").at("violations") == 0);
+  const GeoOrigin origin{plan.at("world").at("origin").at("lat"), plan.at("world").at("origin").at("lon"), 0.0};
+  // Each mission starts on a hangar within a metre of where its [lon, lat] is (or on the hangar that was already there).
+  std::map<std::string, nlohmann::json> hangars;
+  for (const auto& h : plan.at("hangars")) hangars[h.at("id")] = h;
+  for (std::size_t k = 0; k < plan.at("missions").size(); ++k) {
+    const auto& given = scenario.at("missions")[k].at("start").at("lonlat");
+    const Vec3 expected = Georef(origin).to_local({given[1].get<double>(), given[0].get<double>(), 0.0});
+    const auto& h = hangars.at(plan.at("missions")[k].at("start"));
+    CHECK(std::hypot(h.at("x_m").get<double>() - expected.x, h.at("y_m").get<double>() - expected.y) < 1.0);
+  }
+  MeshImportConfig config;
+  config.sources = {*delft + "/delft.city.json"};
+  config.crs = "EPSG:7415";
+  config.origin = GeoOrigin{plan.at("world").at("origin").at("lat"), plan.at("world").at("origin").at("lon"), plan.at("world").at("origin").at("alt_m")};
+  const ImportedMesh m = import_meshes(config);
+  std::vector<test::Tri> tris;
+  for (std::size_t k = 0; k < m.mesh.triangles.size(); ++k) tris.push_back(m.mesh.triangle(k));
+  recheck_mesh_plan(plan, tris);
+}

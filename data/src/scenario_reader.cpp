@@ -49,14 +49,24 @@ Vec2 read_xy(const JsonView& v) {
   return {v[0].number(), v[1].number()};
 }
 
+// [lon, lat] in WGS 84 degrees.
+Vec2 read_lonlat(const JsonView& v) {
+  if (v.size() != 2) v.fail("expected [longitude, latitude] in degrees (WGS 84)");
+  const double lon = v[0].number(), lat = v[1].number();
+  if (lon < -180.0 || lon > 180.0) v[0].fail("expected a longitude in [-180, 180]");
+  if (lat < -90.0 || lat > 90.0) v[1].fail("expected a latitude in [-90, 90] (the order is [lon, lat], as in GeoJSON)");
+  return {lon, lat};
+}
+
 Endpoint read_endpoint(const JsonView& v, const GridSpec* grid) {
-  v.only_keys({"cell", "xy_m", "hangar"});
+  v.only_keys({"cell", "xy_m", "lonlat", "hangar"});
   Endpoint e;
   e.path = v.path();
-  const int given = v.has("cell") + v.has("xy_m") + v.has("hangar");
-  if (given != 1) v.fail("expected exactly one of \"cell\", \"xy_m\", \"hangar\"");
+  const int given = v.has("cell") + v.has("xy_m") + v.has("lonlat") + v.has("hangar");
+  if (given != 1) v.fail("expected exactly one of \"cell\", \"xy_m\", \"lonlat\", \"hangar\"");
   if (auto c = v.find("cell")) e.cell = read_cell(*c, grid);
   if (auto p = v.find("xy_m")) e.xy_m = read_xy(*p);
+  if (auto p = v.find("lonlat")) e.lonlat = read_lonlat(*p);
   if (auto h = v.find("hangar")) e.hangar = h->string();
   return e;
 }
@@ -220,14 +230,16 @@ HangarSpec read_hangars(const JsonView& v, const GridSpec* grid) {
   std::set<std::string> ids;
   for (std::size_t k = 0; k < v.size(); ++k) {
     const JsonView e = v[k];
-    e.only_keys({"id", "cell", "x_m", "y_m", "z_m", "pads"});
+    e.only_keys({"id", "cell", "x_m", "y_m", "lonlat", "z_m", "pads"});
     HangarEntry entry;
     entry.id = e.at("id").string();
     if (entry.id.empty()) e.at("id").fail("expected a non-empty id");
     if (!ids.insert(entry.id).second) e.at("id").fail("duplicate hangar id \"" + entry.id + "\"");
     entry.where.path = e.path();
-    if (e.has("cell") == (e.has("x_m") || e.has("y_m"))) e.fail("expected either \"cell\" or \"x_m\" and \"y_m\"");
+    if (e.has("cell") + (e.has("x_m") || e.has("y_m")) + e.has("lonlat") != 1)
+      e.fail("expected one of \"cell\", \"x_m\" and \"y_m\", or \"lonlat\"");
     if (auto c = e.find("cell")) entry.where.cell = read_cell(*c, grid);
+    else if (auto l = e.find("lonlat")) entry.where.lonlat = read_lonlat(*l);
     else entry.where.xy_m = Vec2{e.at("x_m").number(), e.at("y_m").number()};
     if (auto z = e.find("z_m")) entry.z_m = z->number();
     if (auto p = e.find("pads")) entry.pads = int_in(*p, 1, 1000, "a number of pads");

@@ -14,9 +14,11 @@ std::string cell_name(Cell c) { return "(" + std::to_string(c.row + 1) + ", " + 
 // cell is free until the buildings are placed around the hangars.
 class GridPadSites final : public PadSites {
  public:
-  explicit GridPadSites(const GridSpec& g)
+  GridPadSites(const GridSpec& g, const std::optional<GeoOrigin>& origin)
       : shape_(g.rows, g.cols, g.cell_m,
-               g.heights_m.empty() ? std::vector<int>(static_cast<std::size_t>(g.rows) * g.cols, 0) : g.heights_m) {}
+               g.heights_m.empty() ? std::vector<int>(static_cast<std::size_t>(g.rows) * g.cols, 0) : g.heights_m),
+        origin_(origin) {}
+  std::optional<GeoOrigin> geo_origin() const override { return origin_; }
 
   std::vector<Vec2> candidates() const override {
     std::vector<Vec2> out;
@@ -45,12 +47,13 @@ class GridPadSites final : public PadSites {
 
  private:
   GridWorld shape_;  // the map with its listed buildings, or with none yet
+  std::optional<GeoOrigin> origin_;
 };
 
 }  // namespace
 
 GridBuild build_grid_world(const Scenario& s, const GridSpec& spec) {
-  const GridPadSites sites(spec);
+  const GridPadSites sites(spec, s.origin);
   HangarPlacement placement = place_hangars(sites, s);
   std::vector<int> heights = spec.heights_m;
   if (heights.empty()) {

@@ -16,7 +16,15 @@ class Placer {
 
   [[noreturn]] void fail(const std::string& where, const std::string& what) const { throw InputError(s_.file, where, what); }
 
-  Vec2 site(const Endpoint& e, const std::string& where) const {
+  Vec2 site(const Endpoint& given, const std::string& where) const {
+    Endpoint e = given;
+    if (e.lonlat) {
+      const auto origin = sites_.geo_origin();
+      if (!origin) fail(e.path + ".lonlat", "a point in WGS 84 needs to know where the map is: give world.origin, or world.crs for a mesh");
+      const Vec3 local = Georef(*origin).to_local({e.lonlat->y, e.lonlat->x, origin->alt_m});
+      e.xy_m = Vec2{local.x, local.y};
+      e.lonlat.reset();
+    }
     const auto xy = sites_.site_of(e);
     if (!xy) fail(where, "point outside the map " + sites_.extent());
     return *xy;
@@ -80,7 +88,7 @@ HangarPlacement place_hangars(const PadSites& sites, const Scenario& s) {
       p.xy = placer.out().hangars[*p.hangar].xy();
       return p;
     }
-    p.xy = placer.site(e, e.path + (e.cell ? ".cell" : ".xy_m"));
+    p.xy = placer.site(e, e.path + (e.cell ? ".cell" : e.lonlat ? ".lonlat" : ".xy_m"));
     p.hangar = placer.hangar_at(p.xy);
     if (!p.hangar)
       if (const std::string why = sites.unusable(sites.pad_at(p.xy, std::nullopt)); !why.empty()) placer.fail(e.path, why);

@@ -45,6 +45,24 @@ void check_scene_size(const Box3& b, const MeshSource& source, const std::string
 
 }  // namespace
 
+// A point more than 50 m (or two lattice steps) off the model's footprint is off the map: nothing is
+// known there. (Closer, it may be a street corner of a model without terrain.)
+std::optional<Vec2> MeshPlanWorld::site_of(const Endpoint& where) const {
+  const Box3& b = imported_.report.bounds;
+  const double pad = std::max(50.0, 2.0 * config_.mesh.lattice_m);
+  const Vec2 p = *where.xy_m;
+  if (p.x < b.min.x - pad || p.x > b.max.x + pad || p.y < b.min.y - pad || p.y > b.max.y + pad) return std::nullopt;
+  return p;
+}
+
+std::string MeshPlanWorld::extent() const {
+  const Box3& b = imported_.report.bounds;
+  char text[160];
+  std::snprintf(text, sizeof text, "(the model covers x [%.1f, %.1f] m, y [%.1f, %.1f] m of the planning frame)", b.min.x, b.max.x, b.min.y,
+                b.max.y);
+  return text;
+}
+
 MeshImportConfig mesh_import_config(const MeshSource& s, const std::optional<GeoOrigin>& origin) {
   MeshImportConfig c{s.files, s.scale, s.up, s.offset_m};
   c.lod = s.lod;

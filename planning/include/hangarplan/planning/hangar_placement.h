@@ -29,6 +29,8 @@ class PadSites {
   virtual Vec3 pad_at(Vec2 xy, std::optional<double> z_m) const = 0;
   // Why no hangar can stand on this pad, or empty if one can.
   virtual std::string unusable(const Vec3& pad) const = 0;
+  // Where the map is on Earth (for points given in WGS 84), if the world knows.
+  virtual std::optional<GeoOrigin> geo_origin() const { return std::nullopt; }
 };
 
 struct HangarPlacement {

@@ -83,8 +83,9 @@ class MeshPlanWorld final : public World, private PadSites {
  private:
   // PadSites: free ground and flat low roofs with a free climb.
   std::vector<Vec2> candidates() const override;
-  std::optional<Vec2> site_of(const Endpoint& where) const override { return where.xy_m; }
-  std::string extent() const override { return ""; }
+  std::optional<Vec2> site_of(const Endpoint& where) const override;
+  std::string extent() const override;
+  std::optional<GeoOrigin> geo_origin() const override { return imported_.report.origin ? imported_.report.origin : config_.origin; }
   Vec3 pad_at(Vec2 xy, std::optional<double> z_m) const override { return {xy.x, xy.y, z_m.value_or(pad_height(xy))}; }
   std::string unusable(const Vec3& pad) const override;
 

@@ -25,6 +25,7 @@ namespace hp {
 struct Endpoint {
   std::optional<Cell> cell;  // 0-based here; the file says 1-based [row, col]
   std::optional<Vec2> xy_m;
+  std::optional<Vec2> lonlat;  // WGS 84 degrees (x longitude, y latitude): the world's origin or CRS places it
   std::optional<std::string> hangar;
   std::string path;          // key path, for error messages
 };
@@ -81,7 +82,7 @@ struct ChargingSpec {
 
 struct HangarEntry {
   std::string id;
-  Endpoint where;               // cell or xy_m
+  Endpoint where;               // cell, xy_m or lonlat
   std::optional<double> z_m;    // pad height; mesh mode without it: the top surface there (roof or ground)
   int pads = 1;
 };
