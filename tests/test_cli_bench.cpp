@@ -87,3 +87,16 @@ TEST_CASE("hangarbench --fleet: isolated plans conflict, the baseline and the fl
   CHECK(fleet.at("total_delay_s").get<double>() < baseline.at("total_delay_s").get<double>());
   CHECK(fleet.at("max_delay_s").get<double>() <= baseline.at("max_delay_s").get<double>());
 }
+
+TEST_CASE("hangarbench --cityjson times the import of a file and of a tiled copy of it", "[bench][cli][cityjson]") {
+  int code = -1;
+  const std::string log = hp::test::run_command(
+      kBench + " --cityjson " + kSource + "/tests/fuzz/corpus/cityjson/box.city.json --tiles 9 --runs 2", &code);
+  INFO(log);
+  REQUIRE(code == 0);
+  const auto doc = nlohmann::json::parse(log);
+  CHECK(doc.at("as_it_is").at("triangles") == 14);
+  CHECK(doc.at("tiled").at("triangles") == 9 * 14);
+  CHECK(doc.at("tiled").at("import_s").size() == 2);
+  CHECK(doc.at("tiled").at("file_mb").get<double>() > doc.at("as_it_is").at("file_mb").get<double>());
+}

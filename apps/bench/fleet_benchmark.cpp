@@ -11,13 +11,12 @@
 #include "hangarplan/geometry/voxel_cache.h"
 #include "hangarplan/planning/fleet_planner.h"
 #include "hangarplan/planning/fleet_timeline.h"
+#include "bench_support.h"
 #include "planner_benchmark.h"
 #include "table.h"
 
 namespace hp {
 namespace {
-
-double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 struct Outcome {
   MissionsPlan plan;

@@ -1,7 +1,7 @@
 // hangarbench: the paper's Table 5 for any scenario and mission: every leg of the mission's hangar
 // sequence planned N times per planner, against the exact optimum. Prints a Markdown table, writes
-// JSON with OMPL benchmark-log field names ("time", "solution length", "solved"). --mesh-timings and
-// --fleet are the mesh pipeline's and the fleet planner's benchmarks.
+// JSON with OMPL benchmark-log field names ("time", "solution length", "solved"). --mesh-timings,
+// --fleet and --cityjson are the mesh pipeline's, the fleet planner's and the CityJSON import's.
 
 #include <iostream>
 #include <map>
@@ -20,6 +20,7 @@
 #include "hangarplan/planning/optimal_planner.h"
 #include "hangarplan/planning/pipeline.h"
 #include "hangarplan/planning/planner_registry.h"
+#include "cityjson_benchmark.h"
 #include "fleet_benchmark.h"
 #include "huge_page_heap.h"
 #include "mesh_benchmark.h"
@@ -44,6 +45,8 @@ struct Options {
   std::size_t iterations = 200000;
   bool mesh_timings = false;
   std::string fleet;  // a scenario: the fleet comparison
+  std::string cityjson;  // a CityJSON file: the import's timings
+  int tiles = 1;
 };
 
 nlohmann::ordered_json summary_json(const PlannerSummary& s) {
@@ -182,6 +185,8 @@ int main(int argc, char** argv) {
   app.add_option("--fleet", o.fleet,
                  "SCENARIO: its missions planned alone, with the ground-delay baseline and as a fleet, side by side (--runs, at most 5, "
                  "repeats; --json writes the figures)");
+  app.add_option("--cityjson", o.cityjson, "FILE: time the CityJSON import of it (and of a copy tiled --tiles times) and print JSON");
+  app.add_option("--tiles", o.tiles, "with --cityjson: copies side by side in the tiled file")->check(CLI::Range(1, 10000));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -189,6 +194,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (o.mesh_timings) return run_mesh_benchmark(o.scenario, std::min(o.runs, 5), std::cout);
+    if (!o.cityjson.empty()) return run_cityjson_benchmark(o.cityjson, o.tiles, std::min(o.runs, 5), std::cout);
     if (!o.fleet.empty()) return run_fleet_benchmark(o.fleet, std::min(o.runs, 5), o.json, std::cout);
     return run(o);
   } catch (const InputError& e) {

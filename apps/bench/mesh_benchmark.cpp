@@ -12,18 +12,11 @@
 #include "hangarplan/geometry/rng.h"
 #include "hangarplan/planning/mesh_plan_world.h"
 #include "hangarplan/planning/pipeline.h"
+#include "bench_support.h"
 #include "planner_benchmark.h"
 
 namespace hp {
 namespace {
-
-double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
-double peak_rss_mb() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024.0;
-}
 
 // The stages' times of one world build: up to the octree (import, then voxelizing or the cache load).
 class StageTimes final : public Diagnostics {
