@@ -316,53 +316,7 @@ TEST_CASE("a CityJSON model in RD New + NAP lands where PROJ's cs2cs puts its ve
   CHECK_THROWS_WITH(import_meshes(config), Catch::Contains("world.crs") && Catch::Contains("EPSG:999999"));
 }
 
-TEST_CASE("Delft's CityJSON plans in its own CRS; its vertices land within 2 m of where cs2cs puts them", "[cli][mesh][crs][city]") {
-  const auto delft = test::city_or_skip("delft");
-  if (!delft) return;
-  const nlohmann::json scenario = {{"format", "hangarplan.scenario/1"},
-                                   {"world", {{"kind", "mesh"}, {"sources", {*delft + "/delft.city.json"}}, {"crs", "EPSG:7415"}, {"resolution_m", 1.0}, {"lattice_m", 5.0}}},
-                                   {"drone", {{"preset", "city-tile"}, {"radius_m", 0.5}, {"safety_margin_m", 1.0}}},
-                                   {"hangars", {{"spacing_m", 150.0}}},
-                                   {"missions", {{{"id", "a"}, {"start", {{"xy_m", {-200.0, -100.0}}}}, {"goal", {{"xy_m", {200.0, 100.0}}}}}}}};
-  const std::string path = test::temp_path("delft.json");
-  std::ofstream(path) << scenario.dump();
-  const std::string out = test::temp_path("delft-plan.json");
-  int code = -1;
-  const std::string log = test::run_command(kCli + " plan " + path + " -o " + out + " --cache-dir " + test::temp_path("delft-cache"), &code);
-  INFO(log);
-  REQUIRE(code == 0);
-  CHECK(log.find("world.origin") == std::string::npos);  // placed by its CRS: no warning about a missing origin
-  const auto plan = nlohmann::json::parse(test::read_text(out));
-  CHECK(plan.at("world").at("crs") == "EPSG:7415");
-  const GeoOrigin origin{plan.at("world").at("origin").at("lat"), plan.at("world").at("origin").at("lon"), plan.at("world").at("origin").at("alt_m")};
-  CHECK(origin.lat == Approx(52.0122).margin(0.001));  // PROVENANCE: the area's centre, 52.0122 N, 4.3658 E
-  CHECK(origin.lon == Approx(4.3658).margin(0.001));
-  // Some vertices of the file, through its transform, against cs2cs.
-  const auto doc = nlohmann::json::parse(test::read_text(*delft + "/delft.city.json"));
-  const auto& t = doc.at("transform");
-  MeshImportConfig config;
-  config.sources = {*delft + "/delft.city.json"};
-  config.crs = "EPSG:7415";
-  config.origin = origin;
-  const ImportedMesh m = import_meshes(config);
-  for (std::size_t k : {std::size_t{0}, std::size_t{5000}, std::size_t{18000}}) {
-    const auto& v = doc.at("vertices")[k];
-    double p[3];
-    for (int i = 0; i < 3; ++i) p[i] = v[i].get<double>() * t.at("scale")[i].get<double>() + t.at("translate")[i].get<double>();
-    const auto [lat, lon] = cs2cs_lat_lon("EPSG:7415", p[0], p[1]);
-    CHECK(nearest_vertex_m(m.mesh, local_of(origin, lat, lon, p[2])) < 2.0);
-  }
-  recheck_mesh_plan(plan, [&] {
-    std::vector<test::Tri> tris;
-    for (std::size_t k = 0; k < m.mesh.triangles.size(); ++k) {
-      const auto tri = m.mesh.triangle(k);
-      tris.push_back({tri[0], tri[1], tri[2]});
-    }
-    return tris;
-  }());
-}
-
-TEST_CASE("the committed Delft scenario: CityJSON in its CRS, missions in WGS 84, all planned and clear of the triangles",
+TEST_CASE("the committed Delft scenario: CityJSON in its CRS, vertices where cs2cs puts them, missions in WGS 84, all planned",
           "[cli][mesh][crs][city]") {
   const auto delft = test::city_or_skip("delft");
   if (!delft) return;
@@ -375,11 +329,16 @@ TEST_CASE("the committed Delft scenario: CityJSON in its CRS, missions in WGS 84
   const std::string log = test::run_command(kCli + " plan " + path + " -o " + out + " --cache-dir " + test::temp_path("delft-cache"), &code);
   INFO(log);
   REQUIRE(code == 0);
+  CHECK(log.find("world.origin") == std::string::npos);  // placed by its CRS: no warning about a missing origin
   const auto plan = nlohmann::json::parse(test::read_text(out));
   CHECK(plan.at("unplanned").empty());
   CHECK(plan.at("fleet").at("violations") == 0);
-  const GeoOrigin origin{plan.at("world").at("origin").at("lat"), plan.at("world").at("origin").at("lon"), 0.0};
-  // Each mission starts on a hangar within a metre of where its [lon, lat] is (or on the hangar that was already there).
+  CHECK(plan.at("world").at("crs") == "EPSG:7415");
+  const auto& o = plan.at("world").at("origin");
+  const GeoOrigin origin{o.at("lat"), o.at("lon"), o.at("alt_m")};
+  CHECK(origin.lat == Approx(52.0122).margin(0.001));  // PROVENANCE: the area's centre, 52.0122 N, 4.3658 E
+  CHECK(origin.lon == Approx(4.3658).margin(0.001));
+  // Each mission starts on a hangar within a metre of where its [lon, lat] is.
   std::map<std::string, nlohmann::json> hangars;
   for (const auto& h : plan.at("hangars")) hangars[h.at("id")] = h;
   for (std::size_t k = 0; k < plan.at("missions").size(); ++k) {
@@ -388,11 +347,21 @@ TEST_CASE("the committed Delft scenario: CityJSON in its CRS, missions in WGS 84
     const auto& h = hangars.at(plan.at("missions")[k].at("start"));
     CHECK(std::hypot(h.at("x_m").get<double>() - expected.x, h.at("y_m").get<double>() - expected.y) < 1.0);
   }
+  // The model in the plan's frame: some vertices of the file, through its transform, against cs2cs.
   MeshImportConfig config;
   config.sources = {*delft + "/delft.city.json"};
   config.crs = "EPSG:7415";
-  config.origin = GeoOrigin{plan.at("world").at("origin").at("lat"), plan.at("world").at("origin").at("lon"), plan.at("world").at("origin").at("alt_m")};
+  config.origin = origin;
   const ImportedMesh m = import_meshes(config);
+  const auto doc = nlohmann::json::parse(test::read_text(*delft + "/delft.city.json"));
+  const auto& t = doc.at("transform");
+  for (std::size_t k : {std::size_t{0}, std::size_t{5000}, std::size_t{18000}}) {
+    const auto& v = doc.at("vertices")[k];
+    double p[3];
+    for (int i = 0; i < 3; ++i) p[i] = v[i].get<double>() * t.at("scale")[i].get<double>() + t.at("translate")[i].get<double>();
+    const auto [lat, lon] = cs2cs_lat_lon("EPSG:7415", p[0], p[1]);
+    CHECK(nearest_vertex_m(m.mesh, local_of(origin, lat, lon, p[2])) < 2.0);
+  }
   std::vector<test::Tri> tris;
   for (std::size_t k = 0; k < m.mesh.triangles.size(); ++k) tris.push_back(m.mesh.triangle(k));
   recheck_mesh_plan(plan, tris);
