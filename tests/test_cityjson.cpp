@@ -189,3 +189,21 @@ TEST_CASE("the CityJSON files of the real cities: Delft (2.0), Den Haag (2.0, zi
   config.sources = {*rotterdam + "/3-20-DELFSHAVEN.v0.8.city.json"};
   CHECK(import_meshes(config).report.triangles > 37000);
 }
+
+TEST_CASE("a large CityJSON file reports its progress as its objects are read", "[cityjson]") {
+  json objects = json::object();
+  json vertices = json::array();
+  for (int k = 0; k < 10000; ++k) {
+    objects["o" + std::to_string(k)] = {{"type", "Building"},
+                                         {"geometry", {{{"type", "MultiSurface"}, {"lod", "1"}, {"boundaries", {{{3 * k, 3 * k + 1, 3 * k + 2}}}}}}}};
+    for (const auto& v : {json{k, 0, 0}, json{k + 1, 0, 0}, json{k, 1, 1}}) vertices.push_back(v);
+  }
+  std::vector<double> seen;
+  CityJsonOptions options;
+  options.progress = [&](double f) { seen.push_back(f); };
+  const CityJsonModel m = read_cityjson(city(objects, vertices).dump(), "many.city.json", options);
+  CHECK(m.mesh.triangles.size() == 10000);
+  REQUIRE(seen.size() == 2);  // every 4096 objects
+  CHECK(seen[0] < seen[1]);
+  CHECK(seen[1] <= 1.0);
+}

@@ -90,7 +90,10 @@ class Reader {
 
   void objects(const json& city_objects, const std::vector<Vec3>& verts) {
     if (!city_objects.is_object()) fail("CityObjects", "expected an object of city objects");
+    const std::size_t total = city_objects.size();
+    std::size_t done = 0;
     for (const auto& [id, object] : city_objects.items()) {
+      if (options_.progress && ++done % 4096 == 0) options_.progress(static_cast<double>(done) / static_cast<double>(total));
       const std::string path = "CityObjects." + id;
       const json& type = member(object, "type", path);
       if (!type.is_string()) fail(path + ".type", "expected a string");

@@ -269,10 +269,12 @@ std::string cityjson_text(const std::string& path) {
 }
 
 // CityJSON by our own reader, in this process (it is ours, fuzzed in memory, and does not crash).
-std::pair<TriangleMesh, ImportedFile> import_cityjson(const std::string& path, const MeshImportConfig& config) {
+std::pair<TriangleMesh, ImportedFile> import_cityjson(const std::string& path, const MeshImportConfig& config, Diagnostics& diagnostics) {
   const std::string text = cityjson_text(path);
   CityJsonOptions options;
   options.lod = config.lod;
+  const std::string stage = "reading " + std::filesystem::path(path).filename().string();
+  options.progress = [&](double fraction) { diagnostics.progress(stage, fraction); };
   CityJsonModel model = read_cityjson(text, path, options);
   ImportedFile file;
   file.path = path;
@@ -300,14 +302,14 @@ std::optional<std::string> declared_crs(const std::vector<std::string>& sources)
 
 Vec3 to_z_up(Vec3 v, UpAxis up) { return up == UpAxis::y ? Vec3{v.x, -v.z, v.y} : v; }
 
-ImportedMesh import_meshes(const MeshImportConfig& config) {
+ImportedMesh import_meshes(const MeshImportConfig& config, Diagnostics& diagnostics) {
   ImportedMesh result;
   if (config.sources.empty()) throw MeshImportError("(no file)", "no mesh sources given");
   for (const std::string& path : config.sources) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) throw MeshImportError(path, "no such file");
     if (std::filesystem::file_size(path, ec) == 0) throw MeshImportError(path, "the file is empty");
-    auto [mesh, file] = is_cityjson_name(path) ? import_cityjson(path, config)
+    auto [mesh, file] = is_cityjson_name(path) ? import_cityjson(path, config, diagnostics)
                         : config.isolate        ? import_file_isolated(path, config)
                                                 : import_file(path, config);
     if (file.triangles == 0)

@@ -82,7 +82,7 @@ MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& 
     imported_ = std::move(*cached);
   } else {
     try {
-      imported_ = import_meshes(mesh_import_config(m.source, config_.origin));
+      imported_ = import_meshes(mesh_import_config(m.source, config_.origin), diagnostics);
     } catch (const MeshImportError& e) {
       throw InputError(config_.file, "world.sources", e.what());
     }

@@ -7,6 +7,7 @@
 // ("Building/RoofSurface", "TINRelief"). Points and lines carry no surface and are skipped.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +20,8 @@ struct CityJsonOptions {
   // The level of detail to take ("2.2", "1"): per object, the highest it has that is not above this
   // one, else its lowest. None: the highest of each object.
   std::optional<std::string> lod;
+  // Called as the city objects are read, with the share done (a large file takes seconds).
+  std::function<void(double fraction)> progress;
 };
 
 struct CityJsonModel {

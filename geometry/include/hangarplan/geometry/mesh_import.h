@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "hangarplan/geometry/diagnostics.h"
 #include "hangarplan/geometry/errors.h"
 #include "hangarplan/geometry/georef.h"
 #include "hangarplan/geometry/triangle_mesh.h"
@@ -58,7 +59,8 @@ struct ImportedMesh {
 
 // Throws MeshImportError naming the file on a missing, unreadable or empty file, or a format that
 // assimp cannot read.
-ImportedMesh import_meshes(const MeshImportConfig& config);
+// Progress (of the CityJSON reader, per file) goes to diagnostics.
+ImportedMesh import_meshes(const MeshImportConfig& config, Diagnostics& diagnostics = silent_diagnostics());
 
 // The CRS the sources declare (CityJSON's metadata.referenceSystem, the first that gives one), if any.
 std::optional<std::string> declared_crs(const std::vector<std::string>& sources);
