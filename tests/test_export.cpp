@@ -261,11 +261,22 @@ TEST_CASE("CSV, SVG and glTF: one row per waypoint, one route element per missio
 
   const std::string svg = f.exported_xml("svg", f.dir + "/plan.svg");
   CHECK(occurrences(svg, "class=\"route\"") == f.plan.at("missions").size());
-  for (const char* part : {"id=\"legend\"", "id=\"scale-bar\"", "id=\"north-arrow\"", "id=\"buildings\"", "id=\"hangars\""})
+  for (const char* part : {"id=\"legend\"", "id=\"scale-bar\"", "id=\"north-arrow\"", "id=\"buildings\"", "id=\"hangars\"", "id=\"height-legend\"",
+                           "120 m and more"})
     CHECK(svg.find(part) != std::string::npos);
+  // Mission labels as the missions are named.
+  for (const auto& m : f.plan.at("missions")) CHECK(svg.find(">" + m.at("id").get<std::string>() + "</text>") != std::string::npos);
   const std::string soc = test::read_text(f.dir + "/plan-soc.svg");
   check_well_formed(soc, "plan-soc.svg");
   CHECK(occurrences(soc, "class=\"soc\"") == f.plan.at("missions").size());
+  // Time ticks (the paper's missions take about 5 h: a tick an hour), and the legend inside the picture.
+  CHECK(occurrences(soc, "class=\"tick\"") >= 5);
+  const double width = std::stod(soc.substr(soc.find("width=\"") + 7));
+  for (std::size_t at = soc.find(">mission "); at != std::string::npos; at = soc.find(">mission ", at + 1)) {
+    const std::size_t x = soc.rfind("x=\"", at);
+    const std::size_t end = soc.find('<', at);
+    CHECK(std::stod(soc.substr(x + 3)) + 6.5 * static_cast<double>(end - at) <= width);
+  }
 
   for (const std::string format : {"glb", "gltf"}) {
     const std::string path = f.dir + "/plan." + format;
@@ -309,6 +320,18 @@ TEST_CASE("a mesh plan exports its city as the picture and the scene", "[export]
   CHECK(code == 0);
   const std::string svg = test::read_text(dir + "/city.svg");
   CHECK(svg.find("<polygon") != std::string::npos);  // roofs
+  // Painted lowest first: the greys get darker (or stay) along the file.
+  int last = 256, polygons = 0;
+  bool ordered = true;
+  for (std::size_t at = svg.find("<polygon"); at != std::string::npos; at = svg.find("<polygon", at + 1)) {
+    const std::size_t fill = svg.find("fill=\"#", at);
+    const int level = std::stoi(svg.substr(fill + 7, 2), nullptr, 16);
+    ordered = ordered && level <= last;
+    last = level;
+    ++polygons;
+  }
+  CHECK(polygons > 100);
+  CHECK(ordered);
   test::run_command(kCli + " export " + dir + "/plan.json --format glb -o " + dir + "/city.glb", &code);
   CHECK(code == 0);
   Assimp::Importer importer;

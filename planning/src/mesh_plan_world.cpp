@@ -182,8 +182,12 @@ std::vector<Vec2> MeshPlanWorld::candidates() const {
 
 std::string MeshPlanWorld::unusable(const Vec3& pad) const {
   if (climb_free(pad)) return "";
-  return "no free climb from a pad at (" + std::to_string(pad.x) + ", " + std::to_string(pad.y) + ", " + std::to_string(pad.z) +
-         ") to the top layer with " + std::to_string(config_.clearance_m) + " m clearance";
+  char text[240];
+  std::snprintf(text, sizeof text,
+                "no free climb from a pad at (%.1f, %.1f, %.1f) to the top layer: something is within the drone's %.1f m clearance of the "
+                "climb (a wall or an overhang near the point? move it a few metres into the open)",
+                pad.x, pad.y, pad.z, config_.clearance_m);
+  return text;
 }
 
 std::vector<Vec3> MeshPlanWorld::checked_path(const std::vector<Vec3>& w) const {

@@ -77,11 +77,17 @@ SvgPictures export_svg(const PlanDoc& plan) {
             << num(0.9 * g->cell_m * s) << "\" height=\"" << num(0.9 * g->cell_m * s) << "\" fill=\"" << grey(h, top) << "\"/>\n";
       }
   } else {
+    // Lowest first, so that a roof is painted over what stands under it (stilts under a tower).
+    std::vector<std::pair<double, std::size_t>> order;
     for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
       const auto [a, b, c] = mesh.triangle(k);
       const double nz = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
       if (std::fabs(nz) < 1e-9) continue;  // walls
-      const double z = std::max({a.z, b.z, c.z});
+      order.push_back({std::max({a.z, b.z, c.z}), k});
+    }
+    std::stable_sort(order.begin(), order.end(), [](const auto& p, const auto& q) { return p.first < q.first; });
+    for (const auto& [z, k] : order) {
+      const auto [a, b, c] = mesh.triangle(k);
       svg << "<polygon points=\"" << num(X(a.x)) << "," << num(Y(a.y)) << " " << num(X(b.x)) << "," << num(Y(b.y)) << " " << num(X(c.x)) << ","
           << num(Y(c.y)) << "\" fill=\"" << grey(z, top) << "\"/>\n";
     }
@@ -102,7 +108,7 @@ SvgPictures export_svg(const PlanDoc& plan) {
   for (const PlanMissionDoc& m : plan.missions)
     if (!m.legs.empty()) {
       const Vec3 p = m.legs.front().waypoints_m.front();
-      svg << "<text x=\"" << num(X(p.x) - 12) << "\" y=\"" << num(Y(p.y) + 16) << "\" fill=\"" << layer_colour(plan, m.layer_m) << "\">M"
+      svg << "<text x=\"" << num(X(p.x) - 12) << "\" y=\"" << num(Y(p.y) + 16) << "\" fill=\"" << layer_colour(plan, m.layer_m) << "\">"
           << escape(m.id) << "</text>\n";
     }
   // Legend, scale bar, north arrow.
@@ -114,6 +120,15 @@ SvgPictures export_svg(const PlanDoc& plan) {
         << layer_colour(plan, plan.layers_m[k]) << "\" stroke-width=\"3\"/><text x=\"" << num(lx + 30) << "\" y=\"" << num(y + 4) << "\">"
         << plan.layers_m[k] << " m</text>\n";
   }
+  // The greys of height, as the buildings are painted.
+  const double hy = margin + 18 + 16 * plan.layers_m.size() + 70;
+  svg << "<g id=\"height-legend\"><text x=\"" << num(lx) << "\" y=\"" << num(hy) << "\" font-weight=\"bold\">Heights</text>\n";
+  for (int k = 0; k <= 4; ++k) {
+    const double h = top * k / 4.0, y = hy + 8 + 16 * k;
+    svg << "<rect x=\"" << num(lx) << "\" y=\"" << num(y) << "\" width=\"24\" height=\"12\" fill=\"" << grey(h, top) << "\" stroke=\"#999999\"/><text x=\""
+        << num(lx + 30) << "\" y=\"" << num(y + 10) << "\">" << static_cast<int>(std::lround(h)) << (k == 4 ? " m and more" : " m") << "</text>\n";
+  }
+  svg << "</g>\n";
   const double bar = scale_bar_m(width);
   const double by = height * s + margin + 18;
   svg << "<line id=\"scale-bar\" x1=\"" << num(margin) << "\" y1=\"" << num(by) << "\" x2=\"" << num(margin + bar * s) << "\" y2=\"" << num(by)
@@ -134,8 +149,13 @@ SvgPictures export_svg(const PlanDoc& plan) {
       t_max = std::max(t_max, m.schedule->release_s + m.schedule->total_s);
     }
   if (!any) return out;
-  const double W = 900, H = 360, L = 60, B = 40;
-  auto tx = [&](double t) { return L + t / t_max * (W - L - 150); };
+  // The legend right of the plot, as wide as its longest line.
+  std::size_t longest = 0, rows = 0;
+  for (const PlanMissionDoc& m : plan.missions)
+    if (m.schedule) longest = std::max(longest, m.id.size() + m.schedule->strategy.size() + 20), ++rows;
+  const double plot_w = 760, L = 60, B = 40, W = L + plot_w + 20 + 6.5 * static_cast<double>(longest);
+  const double H = std::max(360.0, 40.0 + 16.0 * static_cast<double>(rows));
+  auto tx = [&](double t) { return L + t / t_max * plot_w; };
   auto sy = [&](double soc) { return H - B - soc * (H - B - 20); };
   std::ostringstream soc;
   soc << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
@@ -144,7 +164,17 @@ SvgPictures export_svg(const PlanDoc& plan) {
       << "<line x1=\"" << L << "\" y1=\"" << sy(0) << "\" x2=\"" << L << "\" y2=\"" << sy(1) << "\" stroke=\"#000000\"/>\n";
   for (double v : {0.0, 0.25, 0.5, 0.75, 1.0})
     soc << "<text x=\"" << L - 35 << "\" y=\"" << num(sy(v) + 4) << "\">" << static_cast<int>(v * 100) << " %</text>\n";
-  soc << "<text x=\"" << num(tx(t_max) - 60) << "\" y=\"" << num(sy(0) + 28) << "\">time (min), max " << num(t_max / 60) << "</text>\n";
+  // Time ticks every 1, 2, 5, 10, 15, 30, 60 or 120 min: at most ten.
+  double step_min = 120;
+  for (double s : {1.0, 2.0, 5.0, 10.0, 15.0, 30.0, 60.0, 120.0})
+    if (t_max / 60.0 / s <= 10.0) {
+      step_min = s;
+      break;
+    }
+  for (double t = 0; t <= t_max / 60.0 + 1e-9; t += step_min)
+    soc << "<line class=\"tick\" x1=\"" << num(tx(60 * t)) << "\" y1=\"" << num(sy(0)) << "\" x2=\"" << num(tx(60 * t)) << "\" y2=\"" << num(sy(0) + 4)
+        << "\" stroke=\"#000000\"/><text x=\"" << num(tx(60 * t) - 8) << "\" y=\"" << num(sy(0) + 16) << "\">" << static_cast<int>(t) << "</text>\n";
+  soc << "<text x=\"" << num(L + plot_w / 2 - 30) << "\" y=\"" << num(sy(0) + 32) << "\">time (min)</text>\n";
   int row = 0;
   for (const PlanMissionDoc& m : plan.missions) {
     if (!m.schedule) continue;
@@ -156,7 +186,7 @@ SvgPictures export_svg(const PlanDoc& plan) {
     soc << num(tx(m.schedule->release_s + m.schedule->total_s)) << "," << num(sy(m.schedule->soc_at_goal)) << "\"/>\n";
     for (const PlanStopDoc& stop : m.schedule->stops)
       soc << "<circle class=\"charge\" cx=\"" << num(tx(stop.arrive_s)) << "\" cy=\"" << num(sy(stop.soc_arrive)) << "\" r=\"3\" fill=\"" << colour << "\"/>\n";
-    soc << "<text x=\"" << num(W - 140) << "\" y=\"" << 30 + 16 * row++ << "\" fill=\"" << colour << "\">mission " << escape(m.id) << " ("
+    soc << "<text x=\"" << num(L + plot_w + 20) << "\" y=\"" << 30 + 16 * row++ << "\" fill=\"" << colour << "\">mission " << escape(m.id) << " ("
         << m.layer_m << " m, " << escape(m.schedule->strategy) << ")</text>\n";
   }
   soc << "</svg>\n";
