@@ -288,7 +288,33 @@ TEST_CASE("CSV, SVG and glTF: one row per waypoint, one route element per missio
     for (unsigned k = 0; k < scene->mNumMeshes; ++k) names.insert(scene->mMeshes[k]->mName.C_Str());
     CHECK(names.count("world") == 1);
     for (const auto& m : f.plan.at("missions")) CHECK(names.count("route-" + m.at("id").get<std::string>()) == 1);
+    // A tube (12 triangles) per distinct segment: the descent onto a stop and the climb out of it once.
+    for (unsigned k = 0; k < scene->mNumMeshes; ++k) {
+      const std::string name = scene->mMeshes[k]->mName.C_Str();
+      if (name.rfind("route-", 0) != 0) continue;
+      const auto& mission = *std::find_if(f.plan.at("missions").begin(), f.plan.at("missions").end(),
+                                          [&](const nlohmann::json& m) { return "route-" + m.at("id").get<std::string>() == name; });
+      std::set<std::pair<std::string, std::string>> segments;
+      for (const auto& leg : mission.at("legs"))
+        for (std::size_t i = 1; i < leg.at("waypoints_m").size(); ++i)
+          segments.insert(std::minmax(leg.at("waypoints_m")[i - 1].dump(), leg.at("waypoints_m")[i].dump()));
+      CHECK(scene->mMeshes[k]->mNumFaces == 12 * segments.size());
+    }
   }
+  // The .gltf (its .bin beside it): double-sided materials, no extension declared that nothing uses,
+  // route tubes wide enough to see, with what they stand for in their extras.
+  const auto gltf = nlohmann::json::parse(test::read_text(f.dir + "/plan.gltf"));
+  CHECK(std::filesystem::exists(f.dir + "/plan.bin"));
+  CHECK_FALSE(gltf.contains("extensionsUsed"));
+  for (const auto& m : gltf.at("materials")) CHECK(m.at("doubleSided") == true);
+  int routes = 0;
+  for (const auto& n : gltf.at("nodes"))
+    if (n.at("name").get<std::string>().rfind("route-", 0) == 0) {
+      ++routes;
+      CHECK(n.at("extras").at("tube_width_m").get<double>() >= 0.002 * 100000.0);  // 0.2 % of the paper's 100 km map
+      CHECK(n.at("extras").contains("drone_radius_m"));
+    }
+  CHECK(routes == static_cast<int>(f.plan.at("missions").size()));
 }
 
 TEST_CASE("export refuses a plan with an unverified leg and writes nothing", "[export][errors]") {

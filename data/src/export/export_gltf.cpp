@@ -2,17 +2,22 @@
 #include <assimp/material.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include "hangarplan/data/exporters.h"
 #include "hangarplan/planning/mesh_plan_world.h"
 #include "hangarplan/geometry/city_generator.h"
 #include "hangarplan/geometry/mesh_import.h"
+#include "hangarplan/geometry/atomic_file.h"
 #include "hangarplan/geometry/errors.h"
 
 namespace hp {
@@ -70,6 +75,65 @@ void add_tube(TriangleMesh& mesh, Vec3 a, Vec3 b, double w) {
   for (const auto& f : faces) mesh.triangles.push_back({base + f[0], base + f[1], base + f[2]});
 }
 
+// What assimp's glTF 2 writer leaves to us: open city meshes are double-sided (their roofs have no
+// back), the extensions it declares whether used or not are dropped unless something uses them, and
+// each route node says in its extras what its tube stands for.
+void finish_gltf_json(nlohmann::json& doc, double drone_radius_m, double tube_width_m) {
+  for (auto& m : doc["materials"]) m["doubleSided"] = true;
+  const std::string text = doc.dump();
+  if (doc.contains("extensionsUsed")) {
+    nlohmann::json used = nlohmann::json::array();
+    for (const auto& e : doc["extensionsUsed"]) {
+      // Declared in extensionsUsed itself once; used if it also stands as a key somewhere else.
+      const std::string key = "\"" + e.get<std::string>() + "\":";
+      if (text.find(key) != std::string::npos) used.push_back(e);
+    }
+    if (used.empty()) doc.erase("extensionsUsed");
+    else doc["extensionsUsed"] = used;
+  }
+  for (auto& n : doc["nodes"])
+    if (n.contains("name") && n["name"].get<std::string>().rfind("route-", 0) == 0)
+      n["extras"] = {{"drone_radius_m", drone_radius_m}, {"tube_width_m", tube_width_m}, {"note", "tubes are drawn wider than the drone to be seen"}};
+}
+
+std::uint32_t read_u32(const std::string& s, std::size_t at) {
+  std::uint32_t v = 0;
+  std::memcpy(&v, s.data() + at, 4);
+  return v;
+}
+
+void append_u32(std::string& s, std::uint32_t v) { s.append(reinterpret_cast<const char*>(&v), 4); }
+
+// A .glb is a header, a JSON chunk and a binary chunk: the JSON chunk rewritten, the rest kept.
+void finish_glb(const std::string& path, double drone_radius_m, double tube_width_m) {
+  std::string bytes;
+  if (!read_file(path, bytes) || bytes.size() < 20 || read_u32(bytes, 0) != 0x46546C67u) throw OutputError(path, "assimp wrote no GLB");
+  const std::uint32_t json_length = read_u32(bytes, 12);
+  if (read_u32(bytes, 16) != 0x4E4F534Au || 20 + json_length > bytes.size()) throw OutputError(path, "assimp's GLB has no JSON chunk first");
+  nlohmann::json doc = nlohmann::json::parse(bytes.substr(20, json_length));
+  finish_gltf_json(doc, drone_radius_m, tube_width_m);
+  std::string json = doc.dump();
+  while (json.size() % 4 != 0) json += ' ';
+  const std::string rest = bytes.substr(20 + json_length);
+  std::string out;
+  append_u32(out, 0x46546C67u);
+  append_u32(out, 2);
+  append_u32(out, static_cast<std::uint32_t>(12 + 8 + json.size() + rest.size()));
+  append_u32(out, static_cast<std::uint32_t>(json.size()));
+  append_u32(out, 0x4E4F534Au);
+  out += json;
+  out += rest;
+  write_file_atomically(path, out);
+}
+
+void finish_gltf(const std::string& path, double drone_radius_m, double tube_width_m) {
+  std::string text;
+  if (!read_file(path, text)) throw OutputError(path, "assimp wrote no glTF");
+  nlohmann::json doc = nlohmann::json::parse(text);
+  finish_gltf_json(doc, drone_radius_m, tube_width_m);
+  write_file_atomically(path, doc.dump(1) + "\n");
+}
+
 }  // namespace
 
 void export_gltf(const PlanDoc& plan, const std::string& path, bool binary) {
@@ -88,7 +152,9 @@ void export_gltf(const PlanDoc& plan, const std::string& path, bool binary) {
     const Box3 b = world.bounds();
     extent = std::max(b.max.x - b.min.x, b.max.y - b.min.y);
   }
-  const double tube = std::max(1.0, extent / 800.0);
+  // Tubes as wide as the drone, or 0.2 % of the scene if that is wider: a 1 m drone is a hairline in a city.
+  const double radius = plan.drone.radius_m;
+  const double tube = std::max({2.0 * radius, 0.002 * extent, 0.5});
 
   aiScene scene;
   const unsigned n_layers = static_cast<unsigned>(plan.layers_m.size());
@@ -104,8 +170,17 @@ void export_gltf(const PlanDoc& plan, const std::string& path, bool binary) {
   if (!world.triangles.empty()) meshes.push_back(to_ai_mesh(world, "world", 0));
   for (const PlanMissionDoc& m : plan.missions) {
     TriangleMesh route;
+    // A descent onto a stop and the climb out of it are one segment twice: drawn once (no flicker).
+    std::vector<std::pair<Vec3, Vec3>> drawn;
     for (const PlanLegDoc& leg : m.legs)
-      for (std::size_t k = 1; k < leg.waypoints_m.size(); ++k) add_tube(route, leg.waypoints_m[k - 1], leg.waypoints_m[k], tube);
+      for (std::size_t k = 1; k < leg.waypoints_m.size(); ++k) {
+        const Vec3 a = leg.waypoints_m[k - 1], b = leg.waypoints_m[k];
+        if (std::find_if(drawn.begin(), drawn.end(), [&](const auto& s) { return (s.first == a && s.second == b) || (s.first == b && s.second == a); }) !=
+            drawn.end())
+          continue;
+        drawn.push_back({a, b});
+        add_tube(route, a, b, tube);
+      }
     unsigned layer = 0;
     for (unsigned k = 0; k < n_layers; ++k)
       if (plan.layers_m[k] == m.layer_m) layer = k;
@@ -140,6 +215,8 @@ void export_gltf(const PlanDoc& plan, const std::string& path, bool binary) {
     std::filesystem::rename(entry.path(), target.parent_path() / entry.path().filename(), ec);
   std::filesystem::remove_all(folder);
   if (ec) throw InputError(path, "", "cannot write: " + ec.message());
+  if (binary) finish_glb(path, radius, tube);
+  else finish_gltf(path, radius, tube);
 }
 
 }  // namespace hp
