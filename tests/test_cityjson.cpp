@@ -155,6 +155,11 @@ TEST_CASE("CityJSON errors name the key path and what was expected", "[cityjson]
   CHECK_THAT(error_of(city(objects, cube_vertices(1.0), "0.6").dump()), Catch::Contains("version") && Catch::Contains("0.8 to 2.0"));
   CHECK_THAT(error_of("{\"type\": \"FeatureCollection\"}"), Catch::Contains("not a CityJSON file"));
   CHECK_THAT(error_of("{\"type\": \"CityJSON\", "), Catch::Contains("not valid JSON"));
+  CHECK_THAT(error_of("{\"type\": \"CityJSON\", \"version\": \"2.0\", \"vertices\": [[1e999, 0, 0]]}"), Catch::Contains("not valid JSON"));  // found by the fuzzer
+  bad = city(objects, cube_vertices(1.0));
+  bad["transform"] = {{"scale", {1e300, 1, 1}}, {"translate", {0, 0, 0}}};
+  bad["vertices"][1] = {1e300, 0, 0};
+  CHECK_THAT(error_of(bad.dump()), Catch::Contains("vertices[1]") && Catch::Contains("transform"));
   json no_template = city({{"t", {{"type", "SolitaryVegetationObject"},
                                   {"geometry", {{{"type", "GeometryInstance"}, {"template", 0}, {"boundaries", {0}},
                                                  {"transformationMatrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}}}}}}},

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -83,7 +84,10 @@ class Reader {
     out.reserve(list.size());
     for (std::size_t k = 0; k < list.size(); ++k) {
       const auto p = triple(list[k], path + "[" + std::to_string(k) + "]");
-      out.push_back({p[0] * scale_[0] + translate_[0], p[1] * scale_[1] + translate_[1], p[2] * scale_[2] + translate_[2]});
+      const Vec3 v{p[0] * scale_[0] + translate_[0], p[1] * scale_[1] + translate_[1], p[2] * scale_[2] + translate_[2]};
+      if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z) || std::fabs(v.x) > 1e12 || std::fabs(v.y) > 1e12 || std::fabs(v.z) > 1e12)
+        fail(path + "[" + std::to_string(k) + "]", "a vertex beyond 1e12 (after the transform): check the file's transform");
+      out.push_back(v);
     }
     return out;
   }
@@ -167,7 +171,10 @@ class Reader {
       std::vector<Vec3> placed;
       for (const Vec3& v : template_vertices_) {
         auto row = [&](int r) { return m[4 * r].get<double>() * v.x + m[4 * r + 1].get<double>() * v.y + m[4 * r + 2].get<double>() * v.z + m[4 * r + 3].get<double>(); };
-        placed.push_back({origin.x + row(0), origin.y + row(1), origin.z + row(2)});
+        const Vec3 q{origin.x + row(0), origin.y + row(1), origin.z + row(2)};
+        if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z) || std::fabs(q.x) > 1e12 || std::fabs(q.y) > 1e12 || std::fabs(q.z) > 1e12)
+          fail(path + ".transformationMatrix", "places a template vertex beyond 1e12");
+        placed.push_back(q);
       }
       const json& tt = member(t, "type", path + " (its template)");
       if (!tt.is_string() || surface_depth(tt.get<std::string>()) == 0) fail(path, "its template is not a surface geometry");
@@ -263,7 +270,7 @@ class Reader {
 json parse(const std::string& text, const std::string& file, const std::string& where) {
   try {
     return json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // a syntax error, or a number out of range (1e999)
     throw MeshImportError(file, (where.empty() ? "" : where + ": ") + "not valid JSON (" + e.what() + ")");
   }
 }
