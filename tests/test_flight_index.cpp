@@ -31,7 +31,7 @@ std::optional<Encounter> scan(const std::vector<SegmentMotion>& all, const Segme
 
 TEST_CASE("the flight index finds the same first conflict as a scan of every reserved segment", "[fleet][index]") {
   const FleetRules rules{100.0, 15.0, 60.0};
-  for (const auto [bin_s, cell_m] : {std::pair{60.0, 1000.0}, std::pair{7.0, 90.0}, std::pair{1000.0, 50000.0}}) {
+  for (const auto& [bin_s, cell_m] : {std::pair{60.0, 1000.0}, std::pair{7.0, 90.0}, std::pair{1000.0, 50000.0}}) {
     Rng rng(42);
     FlightIndex index(rules, bin_s, cell_m);
     std::vector<SegmentMotion> all;

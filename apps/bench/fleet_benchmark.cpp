@@ -35,7 +35,8 @@ struct MethodFigures {
 };
 
 MethodFigures figures(const std::string& method, const Scenario& s, const World& world, const Outcome& o, std::vector<double> times_s) {
-  MethodFigures f{method};
+  MethodFigures f;
+  f.method = method;
   f.times_s = std::move(times_s);
   for (const FleetViolation& v : check_fleet(fleet_input(s, world.hangars(), o.plan, o.timeline)))
     (v.kind == FleetViolation::Kind::separation ? f.separation_conflicts : f.pad_conflicts)++;

@@ -277,20 +277,6 @@ json parse(const std::string& text, const std::string& file, const std::string& 
 
 }  // namespace
 
-std::string cityjson_reference_system(const std::string& text) {
-  // The key's first occurrence as a key; its value is a plain string (no escapes in CRS names).
-  static const std::string key = "\"referenceSystem\"";
-  for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + 1)) {
-    std::size_t p = text.find_first_not_of(" \t\r\n", at + key.size());
-    if (p == std::string::npos || text[p] != ':') continue;
-    p = text.find_first_not_of(" \t\r\n", p + 1);
-    if (p == std::string::npos || text[p] != '"') continue;
-    const std::size_t end = text.find('"', p + 1);
-    if (end != std::string::npos && end - p < 300) return text.substr(p + 1, end - p - 1);
-  }
-  return "";
-}
-
 bool is_cityjson_name(const std::string& path) {
   std::string p = path;
   std::transform(p.begin(), p.end(), p.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });

@@ -269,13 +269,16 @@ std::string cityjson_text(const std::string& path) {
 }
 
 // CityJSON by our own reader, in this process (it is ours, fuzzed in memory, and does not crash).
-std::pair<TriangleMesh, ImportedFile> import_cityjson(const std::string& path, const MeshImportConfig& config, Diagnostics& diagnostics) {
+// declared: the CRS the file names in metadata.referenceSystem ("" if none).
+std::pair<TriangleMesh, ImportedFile> import_cityjson(const std::string& path, const MeshImportConfig& config, Diagnostics& diagnostics,
+                                                      std::string& declared) {
   const std::string text = cityjson_text(path);
   CityJsonOptions options;
   options.lod = config.lod;
   const std::string stage = "reading " + std::filesystem::path(path).filename().string();
   options.progress = [&](double fraction) { diagnostics.progress(stage, fraction); };
   CityJsonModel model = read_cityjson(text, path, options);
+  declared = model.reference_system;
   ImportedFile file;
   file.path = path;
   file.meshes = model.objects;
@@ -290,28 +293,21 @@ std::pair<TriangleMesh, ImportedFile> import_cityjson(const std::string& path, c
 
 }  // namespace
 
-std::optional<std::string> declared_crs(const std::vector<std::string>& sources) {
-  for (const std::string& path : sources) {
-    std::error_code ec;
-    if (!is_cityjson_name(path) || !std::filesystem::is_regular_file(path, ec)) continue;
-    const std::string crs = cityjson_reference_system(cityjson_text(path));
-    if (!crs.empty()) return crs;
-  }
-  return std::nullopt;
-}
-
 Vec3 to_z_up(Vec3 v, UpAxis up) { return up == UpAxis::y ? Vec3{v.x, -v.z, v.y} : v; }
 
 ImportedMesh import_meshes(const MeshImportConfig& config, Diagnostics& diagnostics) {
   ImportedMesh result;
+  std::optional<std::string> declared;  // the first CRS a CityJSON source names
   if (config.sources.empty()) throw MeshImportError("(no file)", "no mesh sources given");
   for (const std::string& path : config.sources) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) throw MeshImportError(path, "no such file");
     if (std::filesystem::file_size(path, ec) == 0) throw MeshImportError(path, "the file is empty");
-    auto [mesh, file] = is_cityjson_name(path) ? import_cityjson(path, config, diagnostics)
+    std::string names_crs;
+    auto [mesh, file] = is_cityjson_name(path) ? import_cityjson(path, config, diagnostics, names_crs)
                         : config.isolate        ? import_file_isolated(path, config)
                                                 : import_file(path, config);
+    if (!declared && !names_crs.empty()) declared = names_crs;
     if (file.triangles == 0)
       throw MeshImportError(path, "no triangles (after dropping " + std::to_string(file.dropped_degenerate + file.dropped_non_triangle) +
                                       " degenerate or non-triangle faces)");
@@ -323,7 +319,7 @@ ImportedMesh import_meshes(const MeshImportConfig& config, Diagnostics& diagnost
   }
   // A model in a map projection goes into the local frame at its origin.
   std::optional<std::string> crs = config.crs;
-  if (!crs && config.scale == 1.0 && config.up == UpAxis::z && config.offset_m == Vec3{}) crs = declared_crs(config.sources);
+  if (!crs && config.scale == 1.0 && config.up == UpAxis::z && config.offset_m == Vec3{}) crs = declared;
   if (crs) {
     try {
       const MapProjection projection(*crs);

@@ -40,9 +40,6 @@ struct CityJsonModel {
 // CityJSONSeq) of anything it cannot read.
 CityJsonModel read_cityjson(const std::string& text, const std::string& file, const CityJsonOptions& options = {});
 
-// metadata.referenceSystem of a CityJSON text without reading the rest ("" if it declares none).
-std::string cityjson_reference_system(const std::string& text);
-
 // Whether a file name is CityJSON by its name: .json, .city.json, .jsonl, .city.jsonl (also inside a .zip).
 bool is_cityjson_name(const std::string& path);
 

@@ -24,11 +24,11 @@ struct MeshImportConfig {
   double scale = 1.0;  // source units to metres
   UpAxis up = UpAxis::z;
   Vec3 offset_m;       // subtracted after scaling: defines the planning frame
-  std::optional<std::string> lod;  // CityJSON: the level of detail (cityjson.h); none: each object's highest
+  std::optional<std::string> lod{};  // CityJSON: the level of detail (cityjson.h); none: each object's highest
   // The map projection the sources are in (map_projection.h); none: the one a CityJSON source
   // declares, when scale is 1, up z and offset_m zero; else the coordinates are taken as they are.
-  std::optional<std::string> crs;
-  std::optional<GeoOrigin> origin;  // of the planning frame, with a CRS; none: the middle of the model
+  std::optional<std::string> crs{};
+  std::optional<GeoOrigin> origin{};  // of the planning frame, with a CRS; none: the middle of the model
   bool isolate = true;     // read each file in a child process (assimp can crash or hang on bad files)
   double timeout_s = 120.0;  // per file, when isolated
 };
@@ -61,9 +61,6 @@ struct ImportedMesh {
 // assimp cannot read.
 // Progress (of the CityJSON reader, per file) goes to diagnostics.
 ImportedMesh import_meshes(const MeshImportConfig& config, Diagnostics& diagnostics = silent_diagnostics());
-
-// The CRS the sources declare (CityJSON's metadata.referenceSystem, the first that gives one), if any.
-std::optional<std::string> declared_crs(const std::vector<std::string>& sources);
 
 // A compact binary form of an imported mesh and its report (the voxel cache keeps one beside the
 // octree, so that a cached scene is not parsed again); deserialize returns nothing if it is damaged.
