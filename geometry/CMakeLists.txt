@@ -25,6 +25,8 @@ add_library(hp_geometry
   src/map_projection.cpp
   src/mesh_import.cpp
   src/octree_collision.cpp
+  src/scene_tiles.cpp
+  src/tile_grid.cpp
   src/triangle_mesh.cpp
   src/voxel_cache.cpp
   src/voxel_columns.cpp

@@ -96,7 +96,7 @@ TEST_CASE("hangarplan demo plans the generated city, and every leg clears the tr
   CHECK(test::read_text(dir + "/small.json") == test::read_text(dir + "/again.json"));
 }
 
-TEST_CASE("the voxel cache reloads the same octree", "[mesh][cache]") {
+TEST_CASE("the voxel cache reloads the same octree of every tile", "[mesh][cache]") {
   const std::string dir = test::temp_path("cache-demo");
   int code = -1;
   test::run_command(kCli + " demo --dir " + dir + " --cache-dir " + test::temp_path("unused-cache"), &code);
@@ -108,14 +108,24 @@ TEST_CASE("the voxel cache reloads the same octree", "[mesh][cache]") {
   const auto loaded = mesh_world(s, cache);
   CHECK_FALSE(built->stats().from_cache);
   CHECK(loaded->stats().from_cache);
-  std::ostringstream a, b;
-  built->octree().writeBinaryConst(a);
-  loaded->octree().writeBinaryConst(b);
-  CHECK(a.str() == b.str());
-  // The entry is an OctoMap .bt file that OctoMap's own reader takes.
+  auto trees = [](const MeshPlanWorld& world) {
+    std::vector<std::string> out;
+    world.tiles().for_each_octree([&](const octomap::OcTree& tree, Vec3) {
+      std::ostringstream bytes;
+      tree.writeBinaryConst(bytes);
+      out.push_back(bytes.str());
+    });
+    return out;
+  };
+  CHECK(built->stats().tiles > 1);
+  CHECK(trees(*built) == trees(*loaded));
+  // Each entry is an OctoMap .bt file that OctoMap's own reader takes.
+  const TileId first = built->tiles().tiles().front();
   octomap::OcTree reread(0.1);
-  CHECK(reread.readBinary(built->stats().cache_file));
-  CHECK(reread.size() == built->octree().size());
+  CHECK(reread.readBinary(built->tiles().tile_file(first)));
+  std::size_t nodes = 0;
+  built->tiles().for_each_octree([&](const octomap::OcTree& tree, Vec3) { nodes = nodes ? nodes : tree.size(); });
+  CHECK(reread.size() == nodes);
   // A different resolution is a different cache entry.
   Scenario coarse = s;
   std::get<MeshSpec>(coarse.world).resolution_m = 2.0;

@@ -62,8 +62,8 @@ int run_mesh_benchmark(const std::string& file, int repeats, std::ostream& out) 
     // and by FCL alone.
     if (r == 0) {
       const Rect area = cached->layers().begin()->second->bounds();
-      const OctreeCollision& collision = cached->collision();
-      for (auto [way, hits_fn] : {std::pair{"index+fcl", &OctreeCollision::capsule_hits}, std::pair{"fcl", &OctreeCollision::fcl_capsule_hits}})
+      const SceneTiles& collision = cached->tiles();
+      for (auto [way, hits_fn] : {std::pair{"index+fcl", &SceneTiles::capsule_hits}, std::pair{"fcl", &SceneTiles::fcl_capsule_hits}})
         for (double length : {5.0, 50.0}) {
           Rng rng(1);
           std::size_t n = 0, hits = 0;

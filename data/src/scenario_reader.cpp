@@ -153,7 +153,7 @@ GeoOrigin read_origin(const JsonView& o) {
 
 MeshSpec read_mesh(const JsonView& v) {
   v.only_keys({"kind", "sources", "scale", "up", "offset_m", "lod", "crs", "resolution_m", "lattice_m", "fill", "origin", "obstacles", "ground",
-               "layers_reference", "ground_step_m"});
+               "layers_reference", "ground_step_m", "tile_m"});
   MeshSpec m;
   const std::filesystem::path folder = std::filesystem::absolute(v.file()).parent_path();
   const JsonView sources = v.at("sources");
@@ -204,6 +204,12 @@ MeshSpec read_mesh(const JsonView& v) {
   if (auto x = v.find("ground_step_m")) {
     m.ground_step_m = x->positive();
     if (m.ground_step_m < m.resolution_m) x->fail("the flight surface's grid must not be finer than the voxels (world.resolution_m)");
+  }
+  if (auto x = v.find("tile_m")) {
+    m.tile_m = x->positive();
+    const double voxels = m.tile_m / m.resolution_m;
+    if (voxels < 16.0 || voxels > 30000.0 || std::fabs(voxels - std::round(voxels)) > 1e-9 * voxels)
+      x->fail("a tile must be a whole number of voxels a side, 16 to 30000 of world.resolution_m (512 m at 1 m is the default)");
   }
   return m;
 }

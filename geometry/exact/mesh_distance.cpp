@@ -38,9 +38,22 @@ double squared_distance(const Segment& s, const Triangle& t) {
 struct MeshDistance::Impl {
   std::vector<Triangle> triangles;
   Tree tree;
+  std::optional<std::pair<double, double>> ray_z;
 };
 
-MeshDistance::MeshDistance(const TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
+std::pair<double, double> MeshDistance::vertical_extent(const TriangleMesh& mesh) {
+  double lo = 1e300, hi = -1e300;
+  for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
+    const auto [a, b, c] = mesh.triangle(k);
+    if (Triangle(point(a), point(b), point(c)).is_degenerate()) continue;
+    lo = std::min({lo, a.z, b.z, c.z});
+    hi = std::max({hi, a.z, b.z, c.z});
+  }
+  return {lo, hi};
+}
+
+MeshDistance::MeshDistance(const TriangleMesh& mesh, std::optional<std::pair<double, double>> ray_z) : impl_(std::make_unique<Impl>()) {
+  impl_->ray_z = ray_z;
   impl_->triangles.reserve(mesh.triangles.size());
   for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
     const auto [a, b, c] = mesh.triangle(k);
@@ -70,7 +83,8 @@ std::optional<double> MeshDistance::top_at(double x, double y) const {
   if (impl_->triangles.empty()) return std::nullopt;
   // A ray straight down from above the whole scene: the first hit is the top surface.
   const CGAL::Bbox_3 b = impl_->tree.bbox();
-  const Ray down(Point(x, y, b.zmax() + 1.0), Point(x, y, b.zmin() - 1.0));
+  const auto [z_lo, z_hi] = impl_->ray_z.value_or(std::pair<double, double>{b.zmin(), b.zmax()});
+  const Ray down(Point(x, y, z_hi + 1.0), Point(x, y, z_lo - 1.0));
   std::vector<Tree::Intersection_and_primitive_id<Ray>::Type> hits;
   impl_->tree.all_intersections(down, std::back_inserter(hits));
   std::optional<double> top;

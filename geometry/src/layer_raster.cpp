@@ -10,11 +10,20 @@ GridPoint LayerRaster::to_units(Vec2 p) const {
   return {std::llround((p.x - origin.x) * scale), std::llround((p.y - origin.y) * scale)};
 }
 
-namespace {
+LayerRaster empty_layer_raster(const Rect& bounds, double cell_m) {
+  LayerRaster r;
+  r.origin = bounds.min;
+  r.cell_m = cell_m;
+  const int cols = std::max(1, static_cast<int>(std::ceil(bounds.width() / cell_m)));
+  const int rows = std::max(1, static_cast<int>(std::ceil(bounds.height() / cell_m)));
+  r.occupied = CellMask(rows, cols);
+  return r;
+}
 
 // Grows the occupied cells by a square of grow_cells: a segment outside the grown cells' open
 // interiors keeps more than clearance_m from every occupied cell.
-LayerRaster grow(LayerRaster& r, int rows, int cols, double clearance_m) {
+void grow_layer_raster(LayerRaster& r, double clearance_m) {
+  const int rows = r.occupied.rows(), cols = r.occupied.cols();
   r.grow_cells = static_cast<int>(std::floor(clearance_m / r.cell_m)) + 1;
   r.grown = CellMask(rows, cols);
   const int g = r.grow_cells;
@@ -36,24 +45,11 @@ LayerRaster grow(LayerRaster& r, int rows, int cols, double clearance_m) {
       if (target >= 0 && row - last <= 2 * g) r.grown.set_blocked({target, col}, true);
     }
   }
-  return std::move(r);
 }
 
-}  // namespace
-
-LayerRaster rasterize_layer(const VoxelColumns& voxels, Vec3 offset, const Rect& bounds, double cell_m, double z_lo, double z_hi,
-                            double clearance_m) {
-  return rasterize_layer(voxels, offset, bounds, cell_m, [&](const Rect&) { return std::pair<double, double>{z_lo, z_hi}; }, clearance_m);
-}
-
-LayerRaster rasterize_layer(const VoxelColumns& voxels, Vec3 offset, const Rect& bounds, double cell_m, const ColumnBand& band,
-                            double clearance_m) {
-  LayerRaster r;
-  r.origin = bounds.min;
-  r.cell_m = cell_m;
-  const int cols = std::max(1, static_cast<int>(std::ceil(bounds.width() / cell_m)));
-  const int rows = std::max(1, static_cast<int>(std::ceil(bounds.height() / cell_m)));
-  r.occupied = CellMask(rows, cols);
+void mark_layer_raster(LayerRaster& r, const VoxelColumns& voxels, Vec3 offset, const ColumnBand& band, double clearance_m) {
+  const int rows = r.occupied.rows(), cols = r.occupied.cols();
+  const double cell_m = r.cell_m;
   auto tree_band = [&](Vec2 lo, Vec2 hi) {
     const Rect grown{{lo.x + offset.x - clearance_m, lo.y + offset.y - clearance_m}, {hi.x + offset.x + clearance_m, hi.y + offset.y + clearance_m}};
     const auto [z_lo, z_hi] = band(grown);
@@ -68,7 +64,19 @@ LayerRaster rasterize_layer(const VoxelColumns& voxels, Vec3 offset, const Rect&
     for (int row = r0; row <= r1; ++row)
       for (int col = c0; col <= c1; ++col) r.occupied.set_blocked({row, col}, true);
   });
-  return grow(r, rows, cols, clearance_m);
+}
+
+LayerRaster rasterize_layer(const VoxelColumns& voxels, Vec3 offset, const Rect& bounds, double cell_m, double z_lo, double z_hi,
+                            double clearance_m) {
+  return rasterize_layer(voxels, offset, bounds, cell_m, [&](const Rect&) { return std::pair<double, double>{z_lo, z_hi}; }, clearance_m);
+}
+
+LayerRaster rasterize_layer(const VoxelColumns& voxels, Vec3 offset, const Rect& bounds, double cell_m, const ColumnBand& band,
+                            double clearance_m) {
+  LayerRaster r = empty_layer_raster(bounds, cell_m);
+  mark_layer_raster(r, voxels, offset, band, clearance_m);
+  grow_layer_raster(r, clearance_m);
+  return r;
 }
 
 }  // namespace hp

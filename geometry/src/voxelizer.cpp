@@ -69,12 +69,30 @@ bool VoxelGrid::occupied(int i, int j, int k) const {
   return false;
 }
 
+VoxelWindow scene_window(const Box3& b, double r) {
+  VoxelWindow w;
+  w.i0 = static_cast<long long>(std::floor(b.min.x / r));
+  w.j0 = static_cast<long long>(std::floor(b.min.y / r));
+  w.k0 = static_cast<long long>(std::floor(b.min.z / r));
+  w.nx = static_cast<int>(static_cast<long long>(std::floor(b.max.x / r)) - w.i0 + 1);
+  w.ny = static_cast<int>(static_cast<long long>(std::floor(b.max.y / r)) - w.j0 + 1);
+  w.nz = static_cast<int>(static_cast<long long>(std::floor(b.max.z / r)) - w.k0 + 1);
+  w.ground_z_m = b.min.z;
+  return w;
+}
+
 VoxelGrid voxelize(const TriangleMesh& mesh, const VoxelizeConfig& config, Diagnostics& diagnostics) {
   const double r = config.resolution_m;
   if (!(r > 0.0) || !std::isfinite(r)) throw std::invalid_argument("the voxel resolution must be positive");
   const Box3 bounds = mesh.bounds();
   if (bounds.empty()) throw std::invalid_argument("the mesh has no triangles");
-  const std::uint64_t cells = estimate_voxel_grid(bounds, r);
+  return voxelize(mesh, scene_window(bounds, r), config, diagnostics);
+}
+
+VoxelGrid voxelize(const TriangleMesh& mesh, const VoxelWindow& window, const VoxelizeConfig& config, Diagnostics& diagnostics) {
+  const double r = config.resolution_m;
+  if (!(r > 0.0) || !std::isfinite(r)) throw std::invalid_argument("the voxel resolution must be positive");
+  const std::uint64_t cells = static_cast<std::uint64_t>(window.nx) * window.ny * window.nz;
   const double bytes = kBytesPerGridCell * static_cast<double>(cells);
   if (bytes > static_cast<double>(config.max_memory_bytes)) {
     char message[256];
@@ -87,14 +105,17 @@ VoxelGrid voxelize(const TriangleMesh& mesh, const VoxelizeConfig& config, Diagn
 
   VoxelGrid grid;
   grid.resolution_m = r;
-  grid.origin = {std::floor(bounds.min.x / r) * r, std::floor(bounds.min.y / r) * r, std::floor(bounds.min.z / r) * r};
-  grid.nx = static_cast<int>(std::floor((bounds.max.x - grid.origin.x) / r)) + 1;
-  grid.ny = static_cast<int>(std::floor((bounds.max.y - grid.origin.y) / r)) + 1;
-  grid.nz = static_cast<int>(std::floor((bounds.max.z - grid.origin.z) / r)) + 1;
+  grid.origin = {static_cast<double>(window.i0) * r, static_cast<double>(window.j0) * r, static_cast<double>(window.k0) * r};
+  grid.nx = window.nx;
+  grid.ny = window.ny;
+  grid.nz = window.nz;
   const std::size_t column_count = static_cast<std::size_t>(grid.nx) * grid.ny;
   std::vector<std::vector<int>> surface(column_count);
   std::vector<std::vector<double>> crossings(column_count);
-  auto index = [&](double v, double o, int n) { return std::clamp(static_cast<int>(std::floor((v - o) / r)), 0, n - 1); };
+  // Global voxel indices: voxel g spans [g, g + 1) resolutions, its centre (g + 0.5) resolutions.
+  auto first = [&](double v) { return static_cast<long long>(std::floor(v / r)); };
+  auto centre = [&](long long g) { return (static_cast<double>(g) + 0.5) * r; };
+  const long long i_end = window.i0 + window.nx, j_end = window.j0 + window.ny, k_end = window.k0 + window.nz;
   const Vec3 half{0.5 * r, 0.5 * r, 0.5 * r};
 
   const std::size_t total = mesh.triangles.size();
@@ -105,31 +126,31 @@ VoxelGrid voxelize(const TriangleMesh& mesh, const VoxelizeConfig& config, Diagn
     tb.add(a);
     tb.add(b);
     tb.add(c);
-    const int i0 = index(tb.min.x, grid.origin.x, grid.nx), i1 = index(tb.max.x, grid.origin.x, grid.nx);
-    const int j0 = index(tb.min.y, grid.origin.y, grid.ny), j1 = index(tb.max.y, grid.origin.y, grid.ny);
-    const int k0 = index(tb.min.z, grid.origin.z, grid.nz), k1 = index(tb.max.z, grid.origin.z, grid.nz);
+    const long long i0 = first(tb.min.x), i1 = first(tb.max.x), j0 = first(tb.min.y), j1 = first(tb.max.y);
+    const long long k0 = first(tb.min.z), k1 = first(tb.max.z);
     // A triangle exactly on a voxel boundary touches the voxels on both sides (closed boxes).
-    const int i_lo = std::max(0, i0 - 1), j_lo = std::max(0, j0 - 1), k_lo = std::max(0, k0 - 1);
-    for (int j = j_lo; j <= j1; ++j)
-      for (int i = i_lo; i <= i1; ++i) {
-        auto& column = surface[static_cast<std::size_t>(j) * grid.nx + i];
-        for (int k = k_lo; k <= k1; ++k) {
-          const Vec3 centre{grid.origin.x + (i + 0.5) * r, grid.origin.y + (j + 0.5) * r, grid.origin.z + (k + 0.5) * r};
-          if (triangle_box_overlap(centre, half, a, b, c)) column.push_back(k);
-        }
+    const long long i_lo = std::max(window.i0, i0 - 1), i_hi = std::min(i_end - 1, i1);
+    const long long j_lo = std::max(window.j0, j0 - 1), j_hi = std::min(j_end - 1, j1);
+    const long long k_lo = std::max(window.k0, k0 - 1), k_hi = std::min(k_end - 1, k1);
+    for (long long j = j_lo; j <= j_hi; ++j)
+      for (long long i = i_lo; i <= i_hi; ++i) {
+        auto& column = surface[static_cast<std::size_t>(j - window.j0) * grid.nx + static_cast<std::size_t>(i - window.i0)];
+        for (long long k = k_lo; k <= k_hi; ++k)
+          if (triangle_box_overlap({centre(i), centre(j), centre(k)}, half, a, b, c)) column.push_back(static_cast<int>(k - window.k0));
       }
     if (!config.fill_interior) continue;
     // The vertical rays through this triangle's xy footprint (walls project to nothing and are skipped).
     const double area2 = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
     if (std::fabs(area2) < 1e-12) continue;
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) {
-        const double px = grid.origin.x + (i + 0.5 + kJitterX) * r, py = grid.origin.y + (j + 0.5 + kJitterY) * r;
+    for (long long j = std::max(window.j0, j0); j <= std::min(j_end - 1, j1); ++j)
+      for (long long i = std::max(window.i0, i0); i <= std::min(i_end - 1, i1); ++i) {
+        const double px = centre(i) + kJitterX * r, py = centre(j) + kJitterY * r;
         const double w0 = ((b.x - px) * (c.y - py) - (b.y - py) * (c.x - px)) / area2;
         const double w1 = ((c.x - px) * (a.y - py) - (c.y - py) * (a.x - px)) / area2;
         const double w2 = 1.0 - w0 - w1;
         if (w0 < 0.0 || w1 < 0.0 || w2 < 0.0) continue;
-        crossings[static_cast<std::size_t>(j) * grid.nx + i].push_back(w0 * a.z + w1 * b.z + w2 * c.z);
+        crossings[static_cast<std::size_t>(j - window.j0) * grid.nx + static_cast<std::size_t>(i - window.i0)].push_back(w0 * a.z + w1 * b.z +
+                                                                                                                     w2 * c.z);
       }
   }
 
@@ -140,10 +161,10 @@ VoxelGrid voxelize(const TriangleMesh& mesh, const VoxelizeConfig& config, Diagn
     auto& z = crossings[col];
     if (!z.empty()) {
       std::sort(z.begin(), z.end());
-      if (z.size() % 2 == 1) z.insert(z.begin(), bounds.min.z);  // open mesh: solid down to the ground
+      if (z.size() % 2 == 1) z.insert(z.begin(), window.ground_z_m);  // open mesh: solid down to the ground
       for (std::size_t m = 0; m + 1 < z.size(); m += 2) {
-        const int lo = static_cast<int>(std::ceil((z[m] - grid.origin.z) / r - 0.5));
-        const int hi = static_cast<int>(std::floor((z[m + 1] - grid.origin.z) / r - 0.5));
+        const int lo = static_cast<int>(std::ceil(z[m] / r - 0.5) - window.k0);
+        const int hi = static_cast<int>(std::floor(z[m + 1] / r - 0.5) - window.k0);
         for (int k = std::max(lo, 0); k <= std::min(hi, grid.nz - 1); ++k) ks.push_back(k);
       }
       std::vector<double>().swap(z);

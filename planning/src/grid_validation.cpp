@@ -39,7 +39,7 @@ GridValidation validate_grid_abstraction(const Scenario& scenario, const MeshPla
   for (const Hangar& h : mesh.hangars()) config.hangars_xy.push_back(h.xy());
   config.ground_m = [&](Vec2 p) { return mesh.ground().height_at(p); };
   config.layer_height_m = [&](int h, Vec2 p) { return mesh.layer_height(h, p); };
-  GridValidation v{rasterize_to_grid(mesh.octree(), mesh.tree_offset(), config), cell_m, mesh.clearance_m(), {}, {}, 0, 0, 0, 1e9};
+  GridValidation v{rasterize_to_grid(mesh.tiles(), config), cell_m, mesh.clearance_m(), {}, {}, 0, 0, 0, 1e9};
   for (int h : scenario.layers_m) v.layers.push_back(agreement_at(v.grid, h));
 
   // Plan in the grid world (hangars at the same places, in the grid's frame), check in the real one.

@@ -5,12 +5,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include <octomap/OcTree.h>
-
 #include "hangarplan/geometry/errors.h"
 #include "hangarplan/geometry/layer_raster.h"
 #include "hangarplan/geometry/voxel_cache.h"
-#include "hangarplan/geometry/voxelizer.h"
 
 namespace hp {
 namespace {
@@ -108,8 +105,9 @@ MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& 
 
   // Stage 1: import (or the triangles kept in the cache).
   auto t0 = std::chrono::steady_clock::now();
-  const VoxelCache cache(config_.cache_dir,
-                         config_.cache_dir.empty() ? "" : voxel_cache_key(mesh_import_config(m.source, config_.origin), m.classes, r, m.fill_interior));
+  const std::string key =
+      config_.cache_dir.empty() ? "" : voxel_cache_key(mesh_import_config(m.source, config_.origin), m.classes, r, m.fill_interior);
+  const VoxelCache cache(config_.cache_dir, key);
   if (auto cached = cache.load_mesh()) {
     imported_ = std::move(*cached);
   } else {
@@ -130,66 +128,68 @@ MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& 
   check_scene_size(bounds, m.source, config_.file, diagnostics);
   selected_ = select_classes(imported_.mesh, m.classes);
   report_selection(selected_, imported_.mesh, config_.file, diagnostics);
-  // The octree works in a frame centred on the scene (OctoMap covers +-32768 voxels around its origin).
-  tree_offset_ = {std::round(0.5 * (bounds.min.x + bounds.max.x) / r) * r, std::round(0.5 * (bounds.min.y + bounds.max.y) / r) * r, 0.0};
 
-  // Stage 2: voxelize (or load the octree from the cache).
-  t0 = std::chrono::steady_clock::now();
-  tree_ = cache.load_octree(r);
-  stats_.from_cache = tree_ != nullptr;
-  if (!tree_) {
-    TriangleMesh local = selected_.solid;
-    for (Vec3& v : local.vertices) v = {v.x - tree_offset_.x, v.y - tree_offset_.y, v.z - tree_offset_.z};
-    VoxelizeConfig voxels;
-    voxels.resolution_m = r;
-    voxels.fill_interior = m.fill_interior;
-    voxels.max_memory_bytes = config_.max_memory_bytes;
-    try {
-      const VoxelGrid grid = voxelize(local, voxels, diagnostics);
-      tree_ = build_octree(grid, diagnostics);
-      stats_.occupied_voxels = grid.occupied();
-    } catch (const std::invalid_argument& e) {
-      throw InputError(config_.file, "world.resolution_m", e.what());
-    }
-    if (cache.enabled()) {
-      // The tree as the cache holds it, so that a plan does not depend on whether it came from there.
-      tree_->toMaxLikelihood();
-      tree_->prune();
-      cache.store_octree(*tree_, diagnostics);
-    }
-  }
-  diagnostics.timing(stats_.from_cache ? "voxel cache load" : "voxelize", seconds_since(t0));
-  stats_.cache_file = cache.octree_file();
-  stats_.octree_nodes = tree_->size();
-
-  // Stage 3: the voxel index, the layer rasters, the triangles' distance tree.
-  t0 = std::chrono::steady_clock::now();
+  // Stage 2: the ground, then the voxels tile by tile (built, or loaded from the cache), each tile
+  // marked into the layer rasters as it comes.
   const double clearance = config_.clearance_m;
-  collision_ = std::make_unique<OctreeCollision>(tree_, tree_offset_);
-  distance_ = std::make_unique<MeshDistance>(selected_.solid);
   const Rect area = padded_xy(bounds, std::max(2.0 * m.lattice_m, 2.0 * clearance + r), m.lattice_m);
-  const auto t_ground = std::chrono::steady_clock::now();
+  t0 = std::chrono::steady_clock::now();
   ground_ = build_ground_model(selected_.solid, selected_.ground_class, selected_.water_class, area, r);
-  diagnostics.timing("ground", seconds_since(t_ground));
+  diagnostics.timing("ground", seconds_since(t0));
   if (m.layers_reference == LayersReference::datum) check_datum_ceiling(ground_, config_.layers_m, config_.file, diagnostics);
+  std::vector<ColumnBand> bands;
+  std::vector<std::shared_ptr<const FlightSurface>> surfaces;
   for (int h : config_.layers_m) {
     if (m.layers_reference == LayersReference::datum) {
-      spaces_.push_back(std::make_unique<MeshLayerSpace>(
-          rasterize_layer(collision_->voxels(), tree_offset_, area, r, h - clearance, h + clearance, clearance), h, m.lattice_m));
+      surfaces.push_back(nullptr);
+      bands.push_back([h, clearance](const Rect&) { return std::pair<double, double>{h - clearance, h + clearance}; });
       continue;
     }
     auto surface = std::make_shared<const FlightSurface>(ground_, m.ground_step_m, h, kCeilingM);
-    const ColumnBand band = [&](const Rect& near) {
+    surfaces.push_back(surface);
+    bands.push_back([surface, clearance](const Rect& near) {
       const auto [lo, hi] = surface->range(near);
       return std::pair<double, double>{lo - clearance, hi + clearance};
-    };
-    spaces_.push_back(std::make_unique<MeshLayerSpace>(rasterize_layer(collision_->voxels(), tree_offset_, area, r, band, clearance), h,
-                                                       m.lattice_m, surface));
+    });
   }
   // For the priority's building share: footprints of anything over 2 m above the ground.
-  const ColumnBand above_ground = [&](const Rect& near) { return std::pair<double, double>{ground_.range(near).first + 2.0, 1e6}; };
-  footprint_ = std::make_unique<MeshLayerSpace>(rasterize_layer(collision_->voxels(), tree_offset_, area, r, above_ground, clearance), 0.0,
-                                                m.lattice_m);
+  bands.push_back([this](const Rect& near) { return std::pair<double, double>{ground_.range(near).first + 2.0, 1e6}; });
+  std::vector<LayerRaster> rasters(bands.size(), empty_layer_raster(area, r));
+
+  t0 = std::chrono::steady_clock::now();
+  SceneTilesConfig tiles;
+  tiles.tile_m = m.tile_m > 0.0 ? m.tile_m : kDefaultTileVoxels * r;
+  tiles.resolution_m = r;
+  tiles.fill_interior = m.fill_interior;
+  tiles.cache_dir = config_.cache_dir;
+  tiles.cache_key = key;
+  tiles.max_resident_bytes = config_.max_memory_bytes;
+  tiles.workers = config_.workers;
+  try {
+    tiles_ = std::make_unique<SceneTiles>(selected_.solid, tiles);
+    tiles_->prepare(
+        [&](TileId, const VoxelColumns& voxels, Vec3 offset) {
+          for (std::size_t k = 0; k < bands.size(); ++k) mark_layer_raster(rasters[k], voxels, offset, bands[k], clearance);
+        },
+        diagnostics);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(config_.file, m.tile_m > 0.0 ? "world.tile_m" : "world.resolution_m", e.what());
+  }
+  const SceneTilesStats& built = tiles_->stats();
+  stats_.from_cache = built.built == 0;
+  stats_.tiles = built.tiles;
+  stats_.octree_nodes = built.octree_nodes;
+  stats_.cache_dir = config_.cache_dir;
+  diagnostics.timing(stats_.from_cache ? "voxel cache load" : "voxelize", seconds_since(t0));
+
+  // Stage 3: the layer spaces.
+  t0 = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < config_.layers_m.size(); ++k) {
+    grow_layer_raster(rasters[k], clearance);
+    spaces_.push_back(std::make_unique<MeshLayerSpace>(std::move(rasters[k]), config_.layers_m[k], m.lattice_m, surfaces[k]));
+  }
+  grow_layer_raster(rasters.back(), clearance);
+  footprint_ = std::make_unique<MeshLayerSpace>(std::move(rasters.back()), 0.0, m.lattice_m);
   diagnostics.timing("layers", seconds_since(t0));
 
   // Stage 4: the hangars.
@@ -204,7 +204,7 @@ std::map<int, const LayerSpace*> MeshPlanWorld::layers() const {
   return out;
 }
 
-double MeshPlanWorld::pad_height(Vec2 xy) const { return distance_->top_at(xy.x, xy.y).value_or(ground_.height_at(xy)); }
+double MeshPlanWorld::pad_height(Vec2 xy) const { return tiles_->top_at(xy).value_or(ground_.height_at(xy)); }
 
 double MeshPlanWorld::layer_height(int h, Vec2 xy) const {
   for (const auto& sp : spaces_)
@@ -223,7 +223,7 @@ double MeshPlanWorld::pad_lift_m() const { return config_.clearance_m + 2.0 * co
 
 bool MeshPlanWorld::climb_free(Vec3 pad) const {
   const double start = pad.z + pad_lift_m();
-  return !collision_->capsule_hits({pad.x, pad.y, start}, {pad.x, pad.y, spaces_.back()->height_at({pad.x, pad.y})}, config_.clearance_m);
+  return !tiles_->capsule_hits({pad.x, pad.y, start}, {pad.x, pad.y, spaces_.back()->height_at({pad.x, pad.y})}, config_.clearance_m);
 }
 
 std::vector<Vec2> MeshPlanWorld::candidates() const {
@@ -302,15 +302,15 @@ LegCheck MeshPlanWorld::check_leg(const std::vector<Vec3>& waypoints_m) const {
   const double clearance_m = config_.clearance_m;
   double clearance = 1e9;
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-    if (collision_->fcl_capsule_hits(path[k], path[k + 1], clearance_m)) {  // FCL alone: the authority, independent of the index
+    if (tiles_->fcl_capsule_hits(path[k], path[k + 1], clearance_m)) {  // FCL alone: the authority, independent of the index
       char buffer[200];
       std::snprintf(buffer, sizeof buffer, "segment %zu from (%.1f, %.1f, %.1f) to (%.1f, %.1f, %.1f) touches the octree", k, path[k].x,
                     path[k].y, path[k].z, path[k + 1].x, path[k + 1].y, path[k + 1].z);
       check.problem = buffer;
-      check.min_clearance_m = distance_->segment_distance(path[k], path[k + 1], 100.0);
+      check.min_clearance_m = tiles_->segment_distance(path[k], path[k + 1], 100.0);
       return check;
     }
-    clearance = std::min(clearance, distance_->segment_distance(path[k], path[k + 1], 100.0));
+    clearance = std::min(clearance, tiles_->segment_distance(path[k], path[k + 1], 100.0));
   }
   check.min_clearance_m = clearance;
   check.collision_free = clearance >= clearance_m;

@@ -35,6 +35,7 @@ BuiltWorld build_world(const Scenario& s, const WorldBuildOptions& options, Diag
   config.cache_dir = options.cache_dir;
   config.origin = s.origin;
   config.max_memory_bytes = options.max_memory_bytes;
+  config.workers = options.workers;
   std::vector<MissionEnds> ends;
   auto world = std::make_unique<MeshPlanWorld>(
       config,

@@ -14,11 +14,9 @@
 #include "hangarplan/geometry/grid_world.h"
 #include "hangarplan/geometry/vec.h"
 
-namespace octomap {
-class OcTree;
-}
-
 namespace hp {
+
+class SceneTiles;
 
 struct GridAbstraction {
   Vec2 origin;  // planning frame of the grid's south-west corner
@@ -40,7 +38,7 @@ struct GridAbstractionConfig {
   double building_min_m = 2.0;
 };
 
-// tree_offset: where the octree's origin lies in the planning frame.
-GridAbstraction rasterize_to_grid(const octomap::OcTree& tree, Vec3 tree_offset, const GridAbstractionConfig& config);
+// From the octree leaves of every tile.
+GridAbstraction rasterize_to_grid(const SceneTiles& tiles, const GridAbstractionConfig& config);
 
 }  // namespace hp

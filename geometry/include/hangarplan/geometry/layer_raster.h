@@ -23,13 +23,20 @@ struct LayerRaster {
   GridPoint to_units(Vec2 p) const;
 };
 
-// bounds: the planning-frame rectangle to cover; the voxels' (the octree's) frame is the planning
-// frame minus tree_offset_m. grow_cells = floor(clearance_m / cell) + 1.
+// A raster is built in three steps, so that the voxels can come tile by tile: an empty raster over
+// bounds (the planning-frame rectangle to cover), the occupied cells marked from each set of voxels
+// (whose frame, the octree's, is the planning frame minus tree_offset_m), then grown by
+// grow_cells = floor(clearance_m / cell) + 1. rasterize_layer does all three for one set.
+using ColumnBand = std::function<std::pair<double, double>(const Rect&)>;
+LayerRaster empty_layer_raster(const Rect& bounds, double cell_m);
+// Marks the cells that a column holding an occupied voxel within its band meets; band(r) gives z_lo,
+// z_hi (planning frame) for a column whose footprint, grown by the clearance, is r.
+void mark_layer_raster(LayerRaster& raster, const VoxelColumns& voxels, Vec3 tree_offset_m, const ColumnBand& band, double clearance_m);
+void grow_layer_raster(LayerRaster& raster, double clearance_m);
+
 LayerRaster rasterize_layer(const VoxelColumns& voxels, Vec3 tree_offset_m, const Rect& bounds, double cell_m, double z_lo,
                             double z_hi, double clearance_m);
-// The same with a height band per column: band(r) gives z_lo, z_hi (planning frame) for a column
-// whose footprint, grown by the clearance, is r.
-using ColumnBand = std::function<std::pair<double, double>(const Rect&)>;
+// The same with a height band per column.
 LayerRaster rasterize_layer(const VoxelColumns& voxels, Vec3 tree_offset_m, const Rect& bounds, double cell_m, const ColumnBand& band,
                             double clearance_m);
 

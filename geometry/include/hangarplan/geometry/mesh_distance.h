@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <optional>
+#include <utility>
 
 #include "hangarplan/geometry/triangle_mesh.h"
 
@@ -12,10 +13,15 @@ namespace hp {
 
 class MeshDistance {
  public:
-  explicit MeshDistance(const TriangleMesh& mesh);
+  // ray_z: the heights top_at's vertical ray runs between (none: over the mesh's own triangles). A
+  // part of a scene asked with the scene's extent answers to the bit as the whole scene would.
+  explicit MeshDistance(const TriangleMesh& mesh, std::optional<std::pair<double, double>> ray_z = std::nullopt);
   ~MeshDistance();
   MeshDistance(const MeshDistance&) = delete;
   MeshDistance& operator=(const MeshDistance&) = delete;
+
+  // The lowest and highest z of the mesh's non-degenerate triangles (what top_at's ray spans).
+  static std::pair<double, double> vertical_extent(const TriangleMesh& mesh);
 
   // The distance from segment a-b to the nearest triangle, or `cutoff` if none is nearer than that.
   double segment_distance(Vec3 a, Vec3 b, double cutoff) const;

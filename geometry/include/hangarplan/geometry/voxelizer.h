@@ -11,6 +11,11 @@
 //   3. octree: the occupied voxels into an octomap::OcTree, pruned.
 // Voxel (i, j, k) is the box grid.origin + [i, i+1) x [j, j+1) x [k, k+1) times the resolution; the
 // origin is a multiple of the resolution, so voxels line up with the octree's cells.
+//
+// A window voxelizes part of a scene (a tile): the voxels of the window only, each exactly as the
+// whole scene's voxelization has it, provided the mesh holds every triangle whose bounding box meets
+// the window's closed footprint. That is why voxel centres are computed from global voxel indices
+// (the same bits in every window), and why the open-mesh ground is the scene's, not the window's.
 
 #include <cstdint>
 #include <memory>
@@ -35,6 +40,17 @@ struct VoxelizeConfig {
 };
 inline constexpr double kBytesPerGridCell = 1.5;
 
+// Voxels [i0, i0 + nx) x [j0, j0 + ny) x [k0, k0 + nz) of the global grid (voxel i spans
+// [i, i + 1) resolutions from the frame's origin), and the height an open mesh's solid reaches down to.
+struct VoxelWindow {
+  long long i0 = 0, j0 = 0, k0 = 0;
+  int nx = 0, ny = 0, nz = 0;
+  double ground_z_m = 0.0;
+};
+
+// The window of a whole scene: every voxel its bounds meet, down to its lowest point.
+VoxelWindow scene_window(const Box3& bounds, double resolution_m);
+
 struct VoxelGrid {
   Vec3 origin;  // min corner of voxel (0, 0, 0), in the octree's frame
   double resolution_m = 1.0;
@@ -49,9 +65,12 @@ struct VoxelGrid {
 // The grid a mesh needs at a resolution (nx * ny * nz cells), without building it.
 std::uint64_t estimate_voxel_grid(const Box3& bounds, double resolution_m);
 
-// The mesh must already be in the octree's frame (see MeshFrame). Throws std::invalid_argument, with
-// the numbers, if the grid's estimated memory exceeds config.max_memory_bytes.
+// The whole mesh (its scene_window). Throws std::invalid_argument, with the numbers, if the grid's
+// estimated memory exceeds config.max_memory_bytes.
 VoxelGrid voxelize(const TriangleMesh& mesh, const VoxelizeConfig& config, Diagnostics& diagnostics = silent_diagnostics());
+// The voxels of a window; the grid's origin is the window's corner in the mesh's frame.
+VoxelGrid voxelize(const TriangleMesh& mesh, const VoxelWindow& window, const VoxelizeConfig& config,
+                   Diagnostics& diagnostics = silent_diagnostics());
 
 std::shared_ptr<octomap::OcTree> build_octree(const VoxelGrid& grid, Diagnostics& diagnostics = silent_diagnostics());
 

@@ -16,17 +16,12 @@
 #include "hangarplan/geometry/diagnostics.h"
 #include "hangarplan/geometry/ground_model.h"
 #include "hangarplan/geometry/mesh_classes.h"
-#include "hangarplan/geometry/mesh_distance.h"
 #include "hangarplan/geometry/mesh_import.h"
-#include "hangarplan/geometry/octree_collision.h"
+#include "hangarplan/geometry/scene_tiles.h"
 #include "hangarplan/planning/hangar_placement.h"
 #include "hangarplan/planning/mesh_layer_space.h"
 #include "hangarplan/planning/scenario.h"
 #include "hangarplan/planning/world.h"
-
-namespace octomap {
-class OcTree;
-}
 
 namespace hp {
 
@@ -37,17 +32,21 @@ struct MeshWorldConfig {
   double clearance_m = 1.5;         // the drone's radius + safety margin
   double hangar_spacing_m = 12000.0;  // a generated layout's spacing: its candidate sites are a sixth of it apart
   std::string cache_dir;            // empty: no voxel cache
-  std::uint64_t max_memory_bytes = std::uint64_t{8} << 30;  // the voxelizer's limit (--max-memory)
+  std::uint64_t max_memory_bytes = std::uint64_t{8} << 30;  // the resident tiles' budget (--max-memory)
+  unsigned workers = 0;             // tiles built at once; 0: one per core
   std::optional<GeoOrigin> origin;  // world.origin; with a CRS and none, the middle of the model
 };
 
 // What was built, for the terminal and the benchmark (the times of the stages go to Diagnostics).
 struct MeshWorldStats {
-  bool from_cache = false;
-  std::string cache_file;
-  std::size_t occupied_voxels = 0;  // 0 when loaded from the cache
-  std::size_t octree_nodes = 0;
+  bool from_cache = false;      // every tile loaded from the cache
+  std::string cache_dir;        // empty: no cache
+  std::size_t tiles = 0;
+  std::size_t octree_nodes = 0;  // over all tiles
 };
+
+// world.tile_m when the scenario gives none: tiles of this many voxels a side (512 m at 1 m).
+inline constexpr double kDefaultTileVoxels = 512.0;
 
 // Given where pads can stand, the hangars (the pipeline passes place_hangars over the scenario).
 using HangarPlacer = std::function<std::vector<Hangar>(const PadSites&)>;
@@ -74,10 +73,8 @@ class MeshPlanWorld final : public World, private PadSites {
   const GroundModel& ground() const { return ground_; }
   // The height the layer of altitude h (one of layers_m) is flown at over xy.
   double layer_height(int h, Vec2 xy) const;
-  const octomap::OcTree& octree() const { return *tree_; }
-  Vec3 tree_offset() const { return tree_offset_; }
-  const OctreeCollision& collision() const { return *collision_; }
-  const MeshDistance& distance() const { return *distance_; }
+  // The voxels, FCL and CGAL, tile by tile.
+  const SceneTiles& tiles() const { return *tiles_; }
   const MeshWorldStats& stats() const { return stats_; }
   double clearance_m() const { return config_.clearance_m; }
   // The pad height for a hangar at (x, y): the top surface there (a roof or the ground).
@@ -109,10 +106,7 @@ class MeshPlanWorld final : public World, private PadSites {
   ImportedMesh imported_;
   SelectedMesh selected_;
   GroundModel ground_;
-  Vec3 tree_offset_;
-  std::shared_ptr<octomap::OcTree> tree_;
-  std::unique_ptr<OctreeCollision> collision_;
-  std::unique_ptr<MeshDistance> distance_;
+  std::unique_ptr<SceneTiles> tiles_;
   std::vector<std::unique_ptr<MeshLayerSpace>> spaces_;
   std::unique_ptr<MeshLayerSpace> footprint_;
   std::vector<Hangar> hangars_;

@@ -67,6 +67,7 @@ struct MeshSpec {
   ClassSelection classes;     // world.obstacles, world.ground (mesh_classes.h)
   LayersReference layers_reference = LayersReference::ground;
   double ground_step_m = 10.0;  // the flight surface's grid over the ground (flight_surface.h)
+  double tile_m = 0.0;          // world.tile_m, the voxel tiles' side (tile_grid.h); 0: the program's choice
 };
 
 using WorldSpec = std::variant<GridSpec, MeshSpec>;

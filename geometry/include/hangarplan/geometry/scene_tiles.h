@@ -1,0 +1,118 @@
+#pragma once
+// A mesh world's voxels as tiles (tile_grid.h), built, cached and held on their own: a tile is its
+// triangles, their octree (a .bt in the voxel cache, keyed by the scene's key, the tile size and the
+// tile), the index of the voxels FCL can report (VoxelColumns), FCL's object and, once a check asks,
+// the CGAL tree of its triangles. Tiles are loaded on demand and the least recently used evicted
+// while the resident ones exceed the memory budget, so no stage holds the voxels of the whole scene;
+// an evicted tile comes back from the cache (or is built again, to the same voxels).
+//
+// The queries span tiles: a segment is asked of every tile its capsule's bounding box meets. Each
+// tile's octree holds exactly the scene's voxels within its footprint, so the union of the tiles'
+// answers is the whole scene's. Not for concurrent use (like OctreeCollision).
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hangarplan/geometry/diagnostics.h"
+#include "hangarplan/geometry/tile_grid.h"
+#include "hangarplan/geometry/triangle_mesh.h"
+#include "hangarplan/geometry/vec.h"
+
+namespace octomap {
+class OcTree;
+}
+
+namespace hp {
+
+class MeshDistance;
+class VoxelColumns;
+
+struct SceneTilesConfig {
+  double tile_m = 512.0;       // a whole number of voxels a side
+  double resolution_m = 1.0;   // voxels
+  bool fill_interior = true;
+  std::string cache_dir;       // empty: no cache (an evicted tile is voxelized again)
+  std::string cache_key;       // the scene's voxel cache key (voxel_cache_key); each tile's entry is named from it
+  std::uint64_t max_resident_bytes = std::uint64_t{8} << 30;  // the budget of the resident tiles (--max-memory)
+  unsigned workers = 0;        // tiles built at once by prepare(); 0: one per core
+};
+
+struct SceneTilesStats {
+  std::size_t tiles = 0;           // tiles holding triangles
+  std::size_t built = 0;           // voxelized (cold)
+  std::size_t loaded = 0;          // read from the cache
+  std::size_t evicted = 0;
+  std::size_t octree_nodes = 0;    // over all tiles, as prepare() found them
+  std::uint64_t peak_resident_bytes = 0;
+};
+
+class SceneTiles {
+ public:
+  // solid: the triangles to voxelize and check against, planning frame; kept by reference.
+  // Throws std::invalid_argument on a tile size that is no whole number of voxels.
+  SceneTiles(const TriangleMesh& solid, const SceneTilesConfig& config);
+  ~SceneTiles();
+  SceneTiles(const SceneTiles&) = delete;
+  SceneTiles& operator=(const SceneTiles&) = delete;
+
+  const TileGrid& grid() const { return grid_; }
+  // The tiles holding triangles, row by row from the south-west.
+  std::vector<TileId> tiles() const;
+  bool has(TileId id) const { return bins_.count(id) != 0; }
+  // Where a tile's octree is cached (empty without a cache).
+  std::string tile_file(TileId id) const;
+  // The octree frame of a tile is the planning frame minus this (its south-west corner).
+  Vec3 tree_offset(TileId id) const;
+
+  // Every tile built or loaded, `workers` at once; visit(id, voxel index, tree offset) once per
+  // tile, one call at a time, in no fixed order.
+  using TileVisitor = std::function<void(TileId, const VoxelColumns&, Vec3)>;
+  void prepare(const TileVisitor& visit, Diagnostics& diagnostics);
+  // One tile into the cache (`hangarplan tiles build`): false if it was there already.
+  bool build_into_cache(TileId id, Diagnostics& diagnostics);
+
+  // Segment a-b in the planning frame: the voxel index settles what it can, FCL the rest
+  // (OctreeCollision::capsule_hits); fcl_capsule_hits asks FCL alone.
+  bool capsule_hits(Vec3 a, Vec3 b, double radius) const;
+  bool fcl_capsule_hits(Vec3 a, Vec3 b, double radius) const;
+  // CGAL: the distance from a-b to the nearest triangle, or cutoff if none is nearer.
+  double segment_distance(Vec3 a, Vec3 b, double cutoff) const;
+  // CGAL: the highest triangle above xy.
+  std::optional<double> top_at(Vec2 xy) const;
+  // f(tree, tree offset) for every tile, loading each in turn.
+  void for_each_octree(const std::function<void(const octomap::OcTree&, Vec3)>& f) const;
+
+  const SceneTilesStats& stats() const { return stats_; }
+  std::uint64_t fcl_queries() const;  // FCL collision queries so far, by both checks
+  std::uint64_t resident_bytes() const { return resident_bytes_; }
+
+ private:
+  struct Tile;
+  std::unique_ptr<Tile> make_tile(TileId id, bool* from_cache) const;  // from the cache, else voxelized (and stored)
+  Tile& resident(TileId id) const;  // loaded if need be, the least recently used evicted to make room
+  void admit(TileId id, std::unique_ptr<Tile> tile) const;
+  void evict_beyond(std::uint64_t budget, TileId keep) const;
+  const MeshDistance& distance(TileId id, Tile& tile) const;  // built on first use
+  template <class F>
+  bool any_tile_meeting(Vec3 a, Vec3 b, double grow, F&& f) const;
+
+  const TriangleMesh& solid_;
+  SceneTilesConfig config_;
+  TileGrid grid_;
+  std::map<TileId, std::vector<std::uint32_t>> bins_;
+  mutable std::map<TileId, std::unique_ptr<Tile>> resident_;
+  mutable std::uint64_t resident_bytes_ = 0;
+  mutable std::uint64_t clock_ = 0;
+  mutable SceneTilesStats stats_;
+  mutable std::uint64_t fcl_queries_of_evicted_ = 0;
+  std::pair<double, double> ray_z_;  // MeshDistance::vertical_extent of the whole scene
+  mutable std::mutex mutex_;  // prepare()'s workers
+};
+
+}  // namespace hp
