@@ -7,6 +7,7 @@ add_library(hp_commands STATIC
   huge_page_heap.cpp
   plan_command.cpp
   table.cpp
+  tiles_command.cpp
   validate_command.cpp
 )
 target_include_directories(hp_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

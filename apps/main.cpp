@@ -16,6 +16,7 @@
 #include "huge_page_heap.h"
 #include "plan_command.h"
 #include "terminal_diagnostics.h"
+#include "tiles_command.h"
 #include "validate_command.h"
 
 int main(int argc, char** argv) {
@@ -33,7 +34,7 @@ int main(int argc, char** argv) {
   plan->add_flag("--isolated", plan_options.isolated, "plan every mission as if alone (the paper's tables), not as a fleet");
   plan->add_flag("--strict", plan_options.strict, "write no plan when a mission cannot be planned");
   plan->add_option("--cache-dir", plan_options.cache_dir, "voxel cache folder for mesh worlds (default ~/.cache/hangarplan)");
-  plan->add_option("--max-memory", plan_options.max_memory_gib, "GiB: refuse voxel grids estimated above this")->capture_default_str();
+  plan->add_option("--max-memory", plan_options.max_memory_gib, "GiB: mesh worlds keep their resident voxel tiles under this (the least recently used are evicted)")->capture_default_str();
 
   hp::ChargeCommandOptions charge_options;
   CLI::App* charge = app.add_subcommand("charge", "Charging times of the four strategies for given leg lengths (Table 6)");
@@ -62,6 +63,17 @@ int main(int argc, char** argv) {
   exporter->add_option("--format", export_options.format, "geojson, kml, qgc, wpl, csv, svg, gltf, glb, f3548 (ASTM F3548-21 volumes) or html (the fleet in time, in a browser)")->required();
   exporter->add_option("-o,--output", export_options.output, "output file (a folder for qgc and wpl)")->required();
 
+  hp::TilesOptions tiles_options;
+  CLI::App* tiles = app.add_subcommand("tiles", "A mesh scenario's voxel tiles, one job each, for a batch system (README: \"Tiles on many machines\")");
+  tiles->require_subcommand(1);
+  CLI::App* tiles_list = tiles->add_subcommand("list", "Print the scenario's tile names, one per line and nothing else");
+  tiles_list->add_option("scenario", tiles_options.scenario, "mesh scenario.json")->required();
+  tiles_list->add_option("--cache-dir", tiles_options.cache_dir, "voxel cache folder (the import is kept there)");
+  CLI::App* tiles_build = tiles->add_subcommand("build", "Voxelize one tile into the cache folder");
+  tiles_build->add_option("scenario", tiles_options.scenario, "mesh scenario.json")->required();
+  tiles_build->add_option("--tile", tiles_options.tile, "the tile, as `tiles list` names it")->required();
+  tiles_build->add_option("--cache-dir", tiles_options.cache_dir, "voxel cache folder shared by the jobs (default ~/.cache/hangarplan)");
+
   std::string check_plan;
   CLI::App* check = app.add_subcommand("check", "Check a plan's fleet: pad bookings and the separation of every pair of flights");
   check->add_option("plan", check_plan, "plan.json")->required();
@@ -79,6 +91,8 @@ int main(int argc, char** argv) {
     if (*demo) return hp::run_demo_command(demo_options, diagnostics, std::cout, std::cerr);
     if (*exporter) return hp::run_export_command(export_options, std::cout);
     if (*check) return hp::run_check_command(check_plan, std::cout);
+    if (*tiles_list) return hp::run_tiles_list(tiles_options, diagnostics, std::cout);
+    if (*tiles_build) return hp::run_tiles_build(tiles_options, diagnostics, std::cout);
     if (*validate) return hp::run_validate_command(validate_options, diagnostics, std::cout, std::cerr);
   } catch (const hp::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

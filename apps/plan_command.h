@@ -19,7 +19,7 @@ struct PlanCommandOptions {
   bool isolated = false;  // plan every mission as if alone (the paper's tables), not as a fleet
   bool strict = false;    // all or nothing: write no plan when a mission cannot be planned
   std::optional<std::string> cache_dir;  // mesh worlds: the voxel cache (default: default_voxel_cache_dir())
-  double max_memory_gib = 8.0;           // mesh worlds: refuse voxel grids estimated above this
+  double max_memory_gib = 8.0;           // mesh worlds: the resident voxel tiles' budget
 };
 
 // Returns the exit code: 0 every mission planned, 1 some mission not planned (the others are written,

@@ -37,6 +37,7 @@ hangarplan_tests(geometry_tests LIBS hp_geometry hp_exact SOURCES
   test_grid_generator.cpp
   test_mesh_classes.cpp
   test_mesh_import.cpp
+  test_tiles.cpp
   test_voxels.cpp
 )
 hangarplan_tests(charging_tests LIBS hp_charging SOURCES
@@ -69,6 +70,7 @@ hangarplan_tests(cli_tests LIBS hp_data SOURCES
   test_cli_bench.cpp
   test_cli_mesh.cpp
   test_cli_plan.cpp
+  test_cli_tiles.cpp
   test_export.cpp
   test_same_plans.cpp
   test_viewer.cpp

@@ -185,6 +185,8 @@ TEST_CASE("bad inputs: exit code, where in the message, and no output left", "[e
       {"ground classes not a list", [] { return with_mesh("groundtext", classed_obj(), [](json& d) { d["world"]["ground"] = "Terrain"; }); }, 2, {"world.ground", "list of class names"}},
       {"no class selected", [] { return with_mesh("noclass", classed_obj(), [](json& d) { d["world"]["obstacles"] = {"Tree"}; d["world"]["ground"] = json::array(); }); }, 2, {"world.obstacles", "no triangle"}},
       {"flight surface finer than the voxels", [] { return with_mesh("groundstep", classed_obj(), [](json& d) { d["world"]["ground_step_m"] = 0.001; }); }, 2, {"world.ground_step_m", "finer than the voxels"}},
+      {"tile not whole voxels", [] { return with_mesh("tilehalf", classed_obj(), [](json& d) { d["world"]["tile_m"] = 16.5; d["world"]["resolution_m"] = 1.0; }); }, 2, {"world.tile_m", "whole number of voxels"}},
+      {"tile of a few voxels", [] { return with_mesh("tilesmall", classed_obj(), [](json& d) { d["world"]["tile_m"] = 4; }); }, 2, {"world.tile_m", "16 to 30000"}},
       {"unknown layers reference", [] { return with_mesh("reference", classed_obj(), [](json& d) { d["world"]["layers_reference"] = "sea"; }); }, 2, {"world.layers_reference", "\"ground\"", "\"datum\""}},
       {"mesh resolution zero", [] { return with_mesh("res0", box_stl(), [](json& d) { d["world"]["resolution_m"] = 0; }); }, 2, {"world.resolution_m"}},
       // Plan files read back by export.

@@ -84,7 +84,6 @@ std::unique_ptr<SceneTiles::Tile> SceneTiles::make_tile(TileId id, bool* from_ca
     VoxelizeConfig voxels;
     voxels.resolution_m = config_.resolution_m;
     voxels.fill_interior = config_.fill_interior;
-    voxels.max_memory_bytes = config_.max_resident_bytes;
     VoxelGrid grid = voxelize(submesh(solid_, bins_.at(id)), grid_.window(id), voxels);
     grid.origin = grid.origin - offset;
     tile->tree = build_octree(grid);

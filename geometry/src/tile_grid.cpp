@@ -38,9 +38,10 @@ Rect TileGrid::footprint(TileId id) const {
 
 VoxelWindow TileGrid::window(TileId id) const {
   VoxelWindow w = scene_;
-  w.i0 = static_cast<long long>(id.i) * n_;
-  w.j0 = static_cast<long long>(id.j) * n_;
-  w.nx = w.ny = n_;
+  w.i0 = std::max(scene_.i0, static_cast<long long>(id.i) * n_);
+  w.j0 = std::max(scene_.j0, static_cast<long long>(id.j) * n_);
+  w.nx = static_cast<int>(std::max(0LL, std::min(scene_.i0 + scene_.nx, static_cast<long long>(id.i + 1) * n_) - w.i0));
+  w.ny = static_cast<int>(std::max(0LL, std::min(scene_.j0 + scene_.ny, static_cast<long long>(id.j + 1) * n_) - w.j0));
   return w;
 }
 
@@ -61,13 +62,14 @@ std::vector<TileId> TileGrid::meeting(const Rect& r) const {
 std::vector<std::pair<TileId, std::vector<std::uint32_t>>> TileGrid::bin(const TriangleMesh& mesh) const {
   std::map<TileId, std::vector<std::uint32_t>> bins;
   const double r = resolution_m_;
+  const TileId first = tile_of_voxel(scene_.i0, scene_.j0), last = tile_of_voxel(scene_.i0 + scene_.nx - 1, scene_.j0 + scene_.ny - 1);
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     Box3 b;
     for (const Vec3& v : mesh.triangle(t)) b.add(v);
     const TileId lo = tile_of_voxel(static_cast<long long>(std::floor(b.min.x / r)) - 1, static_cast<long long>(std::floor(b.min.y / r)) - 1);
     const TileId hi = tile_of_voxel(static_cast<long long>(std::floor(b.max.x / r)), static_cast<long long>(std::floor(b.max.y / r)));
-    for (int j = lo.j; j <= hi.j; ++j)
-      for (int i = lo.i; i <= hi.i; ++i) bins[{i, j}].push_back(static_cast<std::uint32_t>(t));
+    for (int j = std::max(lo.j, first.j); j <= std::min(hi.j, last.j); ++j)
+      for (int i = std::max(lo.i, first.i); i <= std::min(hi.i, last.i); ++i) bins[{i, j}].push_back(static_cast<std::uint32_t>(t));
   }
   return {std::make_move_iterator(bins.begin()), std::make_move_iterator(bins.end())};
 }

@@ -23,37 +23,6 @@ Rect padded_xy(const Box3& b, double pad, double step) {
           {std::ceil((b.max.x + pad) / step) * step, std::ceil((b.max.y + pad) / step) * step}};
 }
 
-// A scene smaller than a house or wider than a region is a unit mistake (an error); one taller than
-// its narrower side is wide is probably lying on its side (a warning: a lone tower is such a scene).
-void check_scene_size(const Box3& b, const MeshSource& source, const std::string& file, Diagnostics& diagnostics) {
-  const double dx = b.max.x - b.min.x, dy = b.max.y - b.min.y, tall = b.max.z - b.min.z;
-  char size[160];
-  std::snprintf(size, sizeof size, "%.4g m x %.4g m x %.4g m", dx, dy, tall);
-  char scale[32];
-  std::snprintf(scale, sizeof scale, "%g", source.scale);
-  const std::string units = " (0.001 for millimetres, 0.3048 for feet, 1 for metres)";
-  if (std::max({dx, dy, tall}) < 10.0)
-    throw InputError(file, "world.scale", std::string("with scale ") + scale + " the scene is " + size + ", smaller than a house: check world.scale" + units);
-  if (std::max(dx, dy) > 100000.0)
-    throw InputError(file, "world.scale", std::string("with scale ") + scale + " the scene is " + size + ", wider than 100 km: check world.scale" + units);
-  if (tall > 50.0 && tall > 1.5 * std::min(dx, dy))
-    diagnostics.warning(file + ": world.up: the scene is " + size + " (x, y, z), taller than its narrower side is wide; if its buildings lie on their side, check world.up (\"" +
-                        (source.up == UpAxis::z ? "z" : "y") + "\" now; city models in STL, OBJ and CityJSON are usually Z-up, glTF Y-up)");
-}
-
-// The classes taken and left, and any name in world.obstacles or world.ground that no class matches
-// (probably a typo: it says which classes there are).
-void report_selection(const SelectedMesh& sel, const TriangleMesh& mesh, const std::string& file, Diagnostics& diagnostics) {
-  if (sel.solid.triangles.empty())
-    throw InputError(file, "world.obstacles", "no triangle is of a class selected as an obstacle or the ground");
-  if (sel.unmatched.empty()) return;
-  std::string present;
-  for (std::size_t k = 0; k < mesh.class_names.size() && k < 12; ++k) present += (k ? ", \"" : "\"") + mesh.class_names[k] + "\"";
-  if (mesh.class_names.size() > 12) present += ", ... (" + std::to_string(mesh.class_names.size()) + " in all)";
-  for (const std::string& u : sel.unmatched)
-    diagnostics.warning(file + ": " + u + " matches no class of the model; its classes are " + (present.empty() ? "none" : present));
-}
-
 // With layers over the datum, the ceiling still stands over the ground.
 void check_datum_ceiling(const GroundModel& ground, const std::vector<int>& layers_m, const std::string& file, Diagnostics& diagnostics) {
   std::size_t lowest = 0;
@@ -91,43 +60,17 @@ std::string MeshPlanWorld::extent() const {
   return text;
 }
 
-MeshImportConfig mesh_import_config(const MeshSource& s, const std::optional<GeoOrigin>& origin) {
-  MeshImportConfig c{s.files, s.scale, s.up, s.offset_m};
-  c.lod = s.lod;
-  c.crs = s.crs;
-  c.origin = origin;
-  return c;
-}
-
 MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& place, Diagnostics& diagnostics) : config_(config) {
   const MeshSpec& m = config_.mesh;
   const double r = m.resolution_m;
 
-  // Stage 1: import (or the triangles kept in the cache).
+  // Stage 1: the triangles, imported (or from the cache), their classes selected.
   auto t0 = std::chrono::steady_clock::now();
-  const std::string key =
-      config_.cache_dir.empty() ? "" : voxel_cache_key(mesh_import_config(m.source, config_.origin), m.classes, r, m.fill_interior);
-  const VoxelCache cache(config_.cache_dir, key);
-  if (auto cached = cache.load_mesh()) {
-    imported_ = std::move(*cached);
-  } else {
-    try {
-      imported_ = import_meshes(mesh_import_config(m.source, config_.origin), diagnostics);
-    } catch (const MeshImportError& e) {
-      throw InputError(config_.file, "world.sources", e.what());
-    }
-    for (const ImportedFile& f : imported_.report.files)
-      if (f.unused_vertices > 10 * f.triangles)
-        diagnostics.warning(f.path + ": " + std::to_string(f.unused_vertices) +
-                            " vertices are used by no triangle (meshes sharing one buffer?); they were skipped, but assimp read them "
-                            "all: a welded copy loads far faster");
-    cache.store_mesh(imported_, diagnostics);
-  }
+  MeshScene scene = load_mesh_scene(config_, diagnostics);
+  imported_ = std::move(scene.imported);
+  selected_ = std::move(scene.selected);
   diagnostics.timing("import", seconds_since(t0));
   const Box3 bounds = imported_.report.bounds;
-  check_scene_size(bounds, m.source, config_.file, diagnostics);
-  selected_ = select_classes(imported_.mesh, m.classes);
-  report_selection(selected_, imported_.mesh, config_.file, diagnostics);
 
   // Stage 2: the ground, then the voxels tile by tile (built, or loaded from the cache), each tile
   // marked into the layer rasters as it comes.
@@ -157,16 +100,8 @@ MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& 
   std::vector<LayerRaster> rasters(bands.size(), empty_layer_raster(area, r));
 
   t0 = std::chrono::steady_clock::now();
-  SceneTilesConfig tiles;
-  tiles.tile_m = m.tile_m > 0.0 ? m.tile_m : kDefaultTileVoxels * r;
-  tiles.resolution_m = r;
-  tiles.fill_interior = m.fill_interior;
-  tiles.cache_dir = config_.cache_dir;
-  tiles.cache_key = key;
-  tiles.max_resident_bytes = config_.max_memory_bytes;
-  tiles.workers = config_.workers;
   try {
-    tiles_ = std::make_unique<SceneTiles>(selected_.solid, tiles);
+    tiles_ = std::make_unique<SceneTiles>(selected_.solid, scene_tiles_config(config_, scene.cache_key));
     tiles_->prepare(
         [&](TileId, const VoxelColumns& voxels, Vec3 offset) {
           for (std::size_t k = 0; k < bands.size(); ++k) mark_layer_raster(rasters[k], voxels, offset, bands[k], clearance);

@@ -21,11 +21,7 @@ std::vector<double> leg_lengths_m(const MissionPlan& plan) {
   return out;
 }
 
-BuiltWorld build_world(const Scenario& s, const WorldBuildOptions& options, Diagnostics& diagnostics) {
-  if (const GridSpec* grid = s.grid()) {
-    GridBuild g = build_grid_world(s, *grid);
-    return {std::move(g.world), std::move(g.mission_ends)};
-  }
+MeshWorldConfig mesh_world_config(const Scenario& s, const WorldBuildOptions& options) {
   MeshWorldConfig config;
   config.file = s.file;
   config.mesh = *s.mesh();
@@ -36,9 +32,17 @@ BuiltWorld build_world(const Scenario& s, const WorldBuildOptions& options, Diag
   config.origin = s.origin;
   config.max_memory_bytes = options.max_memory_bytes;
   config.workers = options.workers;
+  return config;
+}
+
+BuiltWorld build_world(const Scenario& s, const WorldBuildOptions& options, Diagnostics& diagnostics) {
+  if (const GridSpec* grid = s.grid()) {
+    GridBuild g = build_grid_world(s, *grid);
+    return {std::move(g.world), std::move(g.mission_ends)};
+  }
   std::vector<MissionEnds> ends;
   auto world = std::make_unique<MeshPlanWorld>(
-      config,
+      mesh_world_config(s, options),
       [&](const PadSites& sites) {
         HangarPlacement placement = place_hangars(sites, s, diagnostics);
         ends = std::move(placement.mission_ends);

@@ -35,14 +35,15 @@ class TileGrid {
   int voxels_per_tile() const { return n_; }
   // The tile's closed footprint, planning frame.
   Rect footprint(TileId id) const;
-  // The tile's voxels over the scene's height, the scene's lowest point as the open-mesh ground.
+  // The tile's voxels within the scene's (its bounds' voxels: a tile at the edge is cut there), over
+  // the scene's height, the scene's lowest point as the open-mesh ground.
   VoxelWindow window(TileId id) const;
   // The tiles whose closed footprint meets the closed rectangle r, row by row.
   std::vector<TileId> meeting(const Rect& r) const;
   // The tile of global voxel column (i, j).
   TileId tile_of_voxel(long long i, long long j) const;
 
-  // Per tile of the grid, the triangles that can touch it: those whose voxel range, as the voxelizer
+  // Per tile of the scene, the triangles that can touch it: those whose voxel range, as the voxelizer
   // walks it (one voxel before the bounding box's first, for touching), meets the tile. A superset
   // of the triangles whose closed bounding box meets the closed footprint.
   std::vector<std::pair<TileId, std::vector<std::uint32_t>>> bin(const TriangleMesh& mesh) const;

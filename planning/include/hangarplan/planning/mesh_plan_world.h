@@ -16,26 +16,14 @@
 #include "hangarplan/geometry/diagnostics.h"
 #include "hangarplan/geometry/ground_model.h"
 #include "hangarplan/geometry/mesh_classes.h"
-#include "hangarplan/geometry/mesh_import.h"
 #include "hangarplan/geometry/scene_tiles.h"
 #include "hangarplan/planning/hangar_placement.h"
 #include "hangarplan/planning/mesh_layer_space.h"
+#include "hangarplan/planning/mesh_scene.h"
 #include "hangarplan/planning/scenario.h"
 #include "hangarplan/planning/world.h"
 
 namespace hp {
-
-struct MeshWorldConfig {
-  std::string file;                 // the scenario, for error messages
-  MeshSpec mesh;
-  std::vector<int> layers_m;        // ascending
-  double clearance_m = 1.5;         // the drone's radius + safety margin
-  double hangar_spacing_m = 12000.0;  // a generated layout's spacing: its candidate sites are a sixth of it apart
-  std::string cache_dir;            // empty: no voxel cache
-  std::uint64_t max_memory_bytes = std::uint64_t{8} << 30;  // the resident tiles' budget (--max-memory)
-  unsigned workers = 0;             // tiles built at once; 0: one per core
-  std::optional<GeoOrigin> origin;  // world.origin; with a CRS and none, the middle of the model
-};
 
 // What was built, for the terminal and the benchmark (the times of the stages go to Diagnostics).
 struct MeshWorldStats {
@@ -45,15 +33,8 @@ struct MeshWorldStats {
   std::size_t octree_nodes = 0;  // over all tiles
 };
 
-// world.tile_m when the scenario gives none: tiles of this many voxels a side (512 m at 1 m).
-inline constexpr double kDefaultTileVoxels = 512.0;
-
 // Given where pads can stand, the hangars (the pipeline passes place_hangars over the scenario).
 using HangarPlacer = std::function<std::vector<Hangar>(const PadSites&)>;
-
-// The import settings of a scenario's mesh source; origin: the planning frame's, if the scenario (or
-// the plan) gives one.
-MeshImportConfig mesh_import_config(const MeshSource& source, const std::optional<GeoOrigin>& origin);
 
 class MeshPlanWorld final : public World, private PadSites {
  public:

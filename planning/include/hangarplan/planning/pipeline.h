@@ -13,6 +13,7 @@
 #include "hangarplan/charging/timeline.h"
 #include "hangarplan/geometry/diagnostics.h"
 #include "hangarplan/planning/altitude_assignment.h"
+#include "hangarplan/planning/mesh_scene.h"
 #include "hangarplan/planning/mission_planner.h"
 #include "hangarplan/planning/plan_in_time.h"
 #include "hangarplan/planning/scenario.h"
@@ -34,6 +35,8 @@ struct BuiltWorld {
 
 // The world a scenario describes (grid or mesh), with its hangars placed.
 BuiltWorld build_world(const Scenario& scenario, const WorldBuildOptions& options, Diagnostics& diagnostics);
+// The settings build_world gives a mesh scenario's world (scenario.mesh() must be set).
+MeshWorldConfig mesh_world_config(const Scenario& scenario, const WorldBuildOptions& options);
 
 struct MissionResult {
   std::optional<std::vector<int>> coarse_sequence;  // A* on straight-line costs

@@ -1,0 +1,52 @@
+#pragma once
+// The first stage of a mesh world, on its own so that `hangarplan tiles` can build tiles without
+// the rest: the scenario's meshes imported (or the triangles kept in the voxel cache), checked for a
+// unit or up-axis mistake, their classes selected into obstacles and ground (mesh_classes.h); and
+// the settings of the scene's tiles (scene_tiles.h).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hangarplan/geometry/diagnostics.h"
+#include "hangarplan/geometry/georef.h"
+#include "hangarplan/geometry/mesh_classes.h"
+#include "hangarplan/geometry/mesh_import.h"
+#include "hangarplan/geometry/scene_tiles.h"
+#include "hangarplan/planning/scenario.h"
+
+namespace hp {
+
+struct MeshWorldConfig {
+  std::string file;                 // the scenario, for error messages
+  MeshSpec mesh;
+  std::vector<int> layers_m;        // ascending
+  double clearance_m = 1.5;         // the drone's radius + safety margin
+  double hangar_spacing_m = 12000.0;  // a generated layout's spacing: its candidate sites are a sixth of it apart
+  std::string cache_dir;            // empty: no voxel cache
+  std::uint64_t max_memory_bytes = std::uint64_t{8} << 30;  // the resident tiles' budget (--max-memory)
+  unsigned workers = 0;             // tiles built at once; 0: one per core
+  std::optional<GeoOrigin> origin;  // world.origin; with a CRS and none, the middle of the model
+};
+
+// world.tile_m when the scenario gives none: tiles of this many voxels a side (512 m at 1 m).
+inline constexpr double kDefaultTileVoxels = 512.0;
+
+// The import settings of a scenario's mesh source; origin: the planning frame's, if the scenario (or
+// the plan) gives one.
+MeshImportConfig mesh_import_config(const MeshSource& source, const std::optional<GeoOrigin>& origin);
+
+struct MeshScene {
+  ImportedMesh imported;
+  SelectedMesh selected;   // what is voxelized and checked against
+  std::string cache_key;   // voxel_cache_key of the scene; empty without a cache
+};
+
+// Throws InputError (file, key path) on meshes that cannot be read, probably wrong units or no
+// triangle selected.
+MeshScene load_mesh_scene(const MeshWorldConfig& config, Diagnostics& diagnostics);
+
+SceneTilesConfig scene_tiles_config(const MeshWorldConfig& config, const std::string& cache_key);
+
+}  // namespace hp

@@ -1,0 +1,176 @@
+#include <catch2/catch.hpp>
+
+#include <octomap/OcTree.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "hangarplan/data/scenario_reader.h"
+#include "hangarplan/geometry/mesh_distance.h"
+#include "hangarplan/geometry/octree_collision.h"
+#include "hangarplan/geometry/voxelizer.h"
+#include "hangarplan/planning/mesh_plan_world.h"
+#include "hangarplan/planning/pipeline.h"
+#include "support/geometry_reference.h"
+#include "support/plan_check.h"
+
+using namespace hp;
+
+namespace {
+
+const std::string kCli = HANGARPLAN_CLI;
+
+// The demo's city and scenario in a fresh folder.
+std::string demo_scenario(const std::string& name) {
+  const std::string dir = test::temp_path(name);
+  std::filesystem::remove_all(dir);
+  int code = -1;
+  test::run_command(kCli + " demo --dir " + dir + " --cache-dir " + dir + "/unused-cache", &code);
+  REQUIRE(code == 0);
+  return dir;
+}
+
+// Beside it, the same scenario with world.tile_m set: its path.
+std::string with_tile_m(const std::string& dir, double tile_m) {
+  auto scenario = nlohmann::json::parse(test::read_text(dir + "/demo_city.json"));
+  scenario["world"]["tile_m"] = tile_m;
+  const std::string path = dir + "/demo_city_" + std::to_string(static_cast<int>(tile_m)) + ".json";
+  std::ofstream(path) << scenario.dump(1);
+  return path;
+}
+
+std::map<std::string, std::string> files_in(const std::string& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) out[e.path().filename().string()] = test::read_text(e.path().string());
+  return out;
+}
+
+std::string plan(const std::string& scenario, const std::string& options, const std::string& output, std::string* log = nullptr) {
+  int code = -1;
+  const std::string text = test::run_command(kCli + " plan " + scenario + " " + options + " -o " + output, &code);
+  INFO(text);
+  REQUIRE(code == 0);
+  if (log) *log = text;
+  return test::read_text(output);
+}
+
+}  // namespace
+
+TEST_CASE("tiles list prints tile names only, and tiles build jobs under xargs -P 2 fill the cache a plan fills", "[cli][e2e][mesh][tiles]") {
+  const std::string dir = demo_scenario("tiles-jobs");
+  const std::string scenario = with_tile_m(dir, 128.0);
+  int code = -1;
+  const std::string listed = test::run_command(kCli + " tiles list " + scenario + " --cache-dir " + dir + "/jobs 2>/dev/null", &code);
+  REQUIRE(code == 0);
+  std::istringstream lines(listed);
+  std::size_t tiles = 0;
+  for (std::string line; std::getline(lines, line); ++tiles) CHECK(std::regex_match(line, std::regex("x-?[0-9]+y-?[0-9]+")));
+  CHECK(tiles == 36);  // 720 m of city, and the streets around it, in 128 m tiles
+
+  // One job per tile, two at a time, into one folder; then the same tiles from one plan process.
+  const std::string jobs = test::run_command(kCli + " tiles list " + scenario + " --cache-dir " + dir + "/jobs | xargs -P 2 -I{} " + kCli +
+                                                 " tiles build " + scenario + " --tile {} --cache-dir " + dir + "/jobs",
+                                             &code);
+  INFO(jobs);
+  REQUIRE(code == 0);
+  CHECK(std::count(jobs.begin(), jobs.end(), '\n') == static_cast<long>(tiles));
+  std::string log;
+  const std::string planned = plan(scenario, "--cache-dir " + dir + "/one", dir + "/one.json", &log);
+  CHECK_THAT(log, Catch::Contains("voxelized"));
+  const auto from_jobs = files_in(dir + "/jobs"), from_plan = files_in(dir + "/one");
+  CHECK(from_jobs.size() == tiles + 1);  // and the imported triangles
+  CHECK(from_jobs == from_plan);
+  // A plan over the jobs' cache loads every tile and plans the same bytes.
+  CHECK(plan(scenario, "--cache-dir " + dir + "/jobs", dir + "/jobs.json", &log) == planned);
+  CHECK_THAT(log, Catch::Contains("loaded from the cache"));
+  // A tile again: already there.
+  const std::string again = test::run_command(kCli + " tiles build " + scenario + " --tile x0y0 --cache-dir " + dir + "/jobs", &code);
+  CHECK(code == 0);
+  CHECK_THAT(again, Catch::Contains("x0y0: already in"));
+  // A name that is none, a tile the scene does not have, a grid scenario: usage errors that say why.
+  for (auto [arguments, message] : {std::pair<std::string, std::string>{"build " + scenario + " --tile 0_0", "not a tile name"},
+                                    {"build " + scenario + " --tile x40y40", "holds no triangle"},
+                                    {"list " + std::string(HANGARPLAN_SOURCE_DIR) + "/data/scenarios/paper.json", "world.kind"}}) {
+    const std::string log = test::run_command(kCli + " tiles " + arguments + " --cache-dir " + dir + "/jobs", &code);
+    INFO(log);
+    CHECK(code == 2);
+    CHECK_THAT(log, Catch::Contains(message));
+  }
+}
+
+TEST_CASE("a mesh plan is the same bytes whatever the tile size and however few tiles stay in memory", "[cli][e2e][mesh][tiles]") {
+  const std::string dir = demo_scenario("tiles-same");
+  std::string log;
+  const std::string whole = plan(dir + "/demo_city.json", "--cache-dir " + dir + "/a", dir + "/default.json", &log);
+  CHECK_THAT(log, Catch::Contains("in 4 tiles of 512 m"));
+  const std::string small = with_tile_m(dir, 64.0);
+  CHECK(plan(small, "--cache-dir " + dir + "/a", dir + "/tiled.json", &log) == whole);
+  CHECK_THAT(log, Catch::Contains("in 140 tiles of 64 m") && Catch::Contains("(0 evicted"));
+  // About one tile's worth of memory: tiles come and go, from the cache and without one.
+  CHECK(plan(small, "--cache-dir " + dir + "/a --max-memory 0.0005", dir + "/evicted.json", &log) == whole);
+  CHECK_THAT(log, Catch::Contains("loaded from the cache") && !Catch::Contains("(0 evicted"));
+  CHECK(plan(small, "--cache-dir '' --max-memory 0.0005", dir + "/rebuilt.json", &log) == whole);
+  CHECK_THAT(log, Catch::Contains("voxelized") && !Catch::Contains("(0 evicted"));
+}
+
+TEST_CASE("a leg across four tiles is verified by FCL and CGAL tile by tile, as over the whole scene", "[cli][e2e][mesh][tiles]") {
+  const Scenario s = load_scenario(with_tile_m(demo_scenario("tiles-leg"), 64.0));
+  WorldBuildOptions options;
+  options.max_memory_bytes = 1 << 20;  // a few tiles resident at a time
+  const ScenarioPlan result = plan_scenario(s, options, silent_diagnostics(), FleetMode::isolated);
+  const auto& world = dynamic_cast<const MeshPlanWorld&>(result.world());
+  const TileGrid& grid = world.tiles().grid();
+
+  // The whole scene as one octree and one CGAL tree: the reference the tiles must agree with.
+  const TriangleMesh& solid = world.selected().solid;
+  const auto tree = build_octree(voxelize(solid, VoxelizeConfig{}));
+  tree->toMaxLikelihood();
+  tree->prune();
+  const OctreeCollision whole(tree, {0.0, 0.0, 0.0});
+  const MeshDistance whole_distance(solid);
+  const double clearance = world.clearance_m(), lift = world.pad_lift_m();
+
+  std::size_t long_legs = 0;
+  for (const MissionResult& m : result.plan.missions) {
+    REQUIRE(m.outcome.plan);
+    for (const PlannedLeg& leg : m.outcome.plan->legs) {
+      std::set<TileId> passed;
+      for (std::size_t k = 0; k + 1 < leg.waypoints_m.size(); ++k)
+        for (double t = 0.0; t <= 1.0; t += 0.01) {
+          const Vec3 p = leg.waypoints_m[k] + t * (leg.waypoints_m[k + 1] - leg.waypoints_m[k]);
+          passed.insert(grid.tile_of_voxel(static_cast<long long>(std::floor(p.x)), static_cast<long long>(std::floor(p.y))));
+        }
+      if (passed.size() < 4) continue;
+      ++long_legs;
+      INFO("mission " << m.outcome.plan->id << ", a leg over " << passed.size() << " tiles");
+      const LegCheck check = world.check_leg(leg.waypoints_m);
+      CHECK(check.collision_free);
+      std::vector<Vec3> w = leg.waypoints_m;
+      w.front().z += lift;
+      w.back().z += lift;
+      double nearest = 1e9;
+      for (std::size_t k = 0; k + 1 < w.size(); ++k) {
+        CHECK_FALSE(whole.fcl_capsule_hits(w[k], w[k + 1], clearance));
+        nearest = std::min(nearest, whole_distance.segment_distance(w[k], w[k + 1], 100.0));
+      }
+      CHECK(nearest >= clearance);
+      CHECK(check.min_clearance_m == nearest);
+    }
+  }
+  CHECK(long_legs >= 2);
+
+  // Straight through the city at 20 m, over a dozen tiles: the tiles find what the whole scene finds.
+  const Rect area = world.layers().begin()->second->bounds();
+  const std::vector<Vec3> low{{area.min.x + 5.0, area.min.y + 5.0, 20.0}, {area.max.x - 5.0, area.max.y - 5.0, 20.0}};
+  const LegCheck through = world.check_leg(low);
+  CHECK_FALSE(through.collision_free);
+  CHECK_THAT(through.problem, Catch::Contains("touches the octree"));
+  CHECK(whole.fcl_capsule_hits(low[0], low[1], clearance));
+  CHECK(world.tiles().stats().evicted > 0);
+}

@@ -1,0 +1,174 @@
+#include <catch2/catch.hpp>
+
+#include <octomap/OcTree.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "hangarplan/geometry/city_generator.h"
+#include "hangarplan/geometry/mesh_distance.h"
+#include "hangarplan/geometry/octree_collision.h"
+#include "hangarplan/geometry/rng.h"
+#include "hangarplan/geometry/scene_tiles.h"
+#include "hangarplan/geometry/tile_grid.h"
+#include "hangarplan/geometry/voxel_columns.h"
+#include "hangarplan/geometry/voxelizer.h"
+
+using namespace hp;
+
+namespace {
+
+// A small city whose geometry crosses tile borders every way it can: blocks over the 16 m borders,
+// walls exactly on a border and on voxel faces, a rotated tower, a roof sloping across a corner and
+// an open mesh (a lone slope without a floor, whose rays cross it once).
+TriangleMesh border_scene() {
+  CityConfig city;
+  city.blocks = 3;
+  city.block_m = 20.0;
+  city.street_m = 7.0;
+  TriangleMesh m = generate_city(city);
+  add_box(m, {32.0 + 4.0, 20.0}, {4.0, 3.0}, 0.0, 0.0, 14.0);  // its west wall on the border x = 32
+  add_box(m, {47.7, 48.3}, {5.1, 6.2}, 0.61, 2.0, 37.0);       // rotated, over the corner (48, 48)
+  const auto v = static_cast<std::uint32_t>(m.vertices.size());
+  m.vertices.insert(m.vertices.end(), {{10.0, 60.0, 3.0}, {40.0, 62.0, 19.5}, {38.5, 90.0, 21.0}, {9.0, 88.0, 4.2}});
+  const std::uint16_t roof = m.class_index("roof");
+  m.add_triangle({v, v + 1, v + 2}, roof);
+  m.add_triangle({v, v + 2, v + 3}, roof);
+  return m;
+}
+
+// Global voxel column (i, j) -> its occupied global k ranges.
+using Columns = std::map<std::pair<long long, long long>, std::vector<std::pair<long long, long long>>>;
+
+void add_columns(const VoxelGrid& g, const VoxelWindow& w, Columns& out) {
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const auto& runs = g.columns[static_cast<std::size_t>(j) * g.nx + i];
+      if (runs.empty()) continue;
+      auto& col = out[{w.i0 + i, w.j0 + j}];
+      REQUIRE(col.empty());  // no column in two tiles
+      for (auto [lo, hi] : runs) col.push_back({w.k0 + lo, w.k0 + hi});
+    }
+}
+
+Columns whole_scene(const TriangleMesh& m, const VoxelizeConfig& config) {
+  Columns out;
+  add_columns(voxelize(m, config), scene_window(m.bounds(), config.resolution_m), out);
+  return out;
+}
+
+Columns tile_by_tile(const TriangleMesh& m, const VoxelizeConfig& config, double tile_m, std::size_t* tiles) {
+  const TileGrid grid(m.bounds(), tile_m, config.resolution_m);
+  Columns out;
+  const auto bins = grid.bin(m);
+  *tiles = bins.size();
+  for (const auto& [id, triangles] : bins) add_columns(voxelize(submesh(m, triangles), grid.window(id), config), grid.window(id), out);
+  return out;
+}
+
+std::map<std::string, std::string> files_in(const std::string& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    std::ifstream in(e.path(), std::ios::binary);
+    out[e.path().filename().string()] = std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("tile names round-trip, and only the names this program writes parse", "[tiles]") {
+  for (TileId id : {TileId{0, 0}, TileId{3, -2}, TileId{-17, 40}}) CHECK(parse_tile_name(tile_name(id)) == id);
+  CHECK(tile_name({3, -2}) == "x3y-2");
+  for (const char* bad : {"", "x1", "x1y", "y1x2", "x1y2 ", "x+1y2", "x01y2", "3_-2", "x1y2z3"}) CHECK_FALSE(parse_tile_name(bad));
+  CHECK_THROWS_AS(TileGrid(border_scene().bounds(), 16.5, 1.0), std::invalid_argument);
+}
+
+TEST_CASE("voxelized tile by tile, a scene has exactly the voxels of its whole-scene voxelization, at the borders too", "[tiles][voxels]") {
+  const TriangleMesh m = border_scene();
+  for (auto [resolution_m, tile_m] : {std::pair{1.0, 16.0}, std::pair{0.5, 8.0}, std::pair{1.0, 512.0}})
+    for (bool fill : {true, false}) {
+      CAPTURE(resolution_m, tile_m, fill);
+      VoxelizeConfig config;
+      config.resolution_m = resolution_m;
+      config.fill_interior = fill;
+      std::size_t tiles = 0;
+      const Columns whole = whole_scene(m, config), tiled = tile_by_tile(m, config, tile_m, &tiles);
+      if (tile_m == 512.0) CHECK(tiles == 1);
+      else CHECK(tiles > 20);
+      CHECK(whole.size() > 1000);
+      CHECK(tiled == whole);
+    }
+}
+
+TEST_CASE("the tiles answer capsule, distance and height queries as the whole scene does, evicting under a tight budget", "[tiles][fcl][cgal]") {
+  const TriangleMesh m = border_scene();
+  // The whole scene as one octree (its frame the planning frame) and one CGAL tree.
+  const auto whole_tree = build_octree(voxelize(m, VoxelizeConfig{}));
+  whole_tree->toMaxLikelihood();
+  whole_tree->prune();
+  const OctreeCollision whole(whole_tree, {0.0, 0.0, 0.0});
+  const MeshDistance whole_distance(m);
+
+  SceneTilesConfig config;
+  config.tile_m = 16.0;
+  config.max_resident_bytes = 1;  // one tile at a time
+  SceneTiles tiles(m, config);
+  Rng rng(11);
+  std::size_t hits = 0, near = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const Vec3 a{-5.0 + 100.0 * rng.uniform(), -5.0 + 100.0 * rng.uniform(), 40.0 * rng.uniform()};
+    const double length = k % 3 == 0 ? 5.0 : 40.0 * rng.uniform();
+    const double angle = 2 * M_PI * rng.uniform(), climb = rng.uniform() - 0.5;
+    const Vec3 b{a.x + length * std::cos(angle), a.y + length * std::sin(angle), a.z + length * climb};
+    const double radius = 0.25 + 2.0 * rng.uniform();
+    CAPTURE(a.x, a.y, a.z, b.x, b.y, b.z, radius);
+    const bool hit = whole.fcl_capsule_hits(a, b, radius);
+    REQUIRE(tiles.fcl_capsule_hits(a, b, radius) == hit);
+    REQUIRE(tiles.capsule_hits(a, b, radius) == hit);
+    const double d = whole_distance.segment_distance(a, b, 30.0);
+    REQUIRE(tiles.segment_distance(a, b, 30.0) == d);
+    hits += hit;
+    near += d < 30.0;
+    const Vec2 xy{a.x, a.y};
+    REQUIRE(tiles.top_at(xy) == whole_distance.top_at(xy.x, xy.y));
+  }
+  CHECK(hits > 300);
+  CHECK(hits < 2700);
+  CHECK(near > 1000);
+  CHECK(tiles.stats().evicted > 1000);
+  CHECK(tiles.resident_bytes() > 0);
+}
+
+TEST_CASE("tiles built by several workers, or one by one into the cache, are the bytes one worker builds", "[tiles][cache]") {
+  const TriangleMesh m = border_scene();
+  const std::string root = (std::filesystem::temp_directory_path() / "hangarplan-tiles-test").string();
+  std::filesystem::remove_all(root);
+  std::map<std::string, std::map<std::string, std::string>> caches;
+  for (const char* way : {"one", "two", "each"}) {
+    SceneTilesConfig config;
+    config.tile_m = 16.0;
+    config.cache_dir = root + "/" + way;
+    config.cache_key = "scene";
+    config.workers = std::string(way) == "one" ? 1 : 2;
+    SceneTiles tiles(m, config);
+    std::size_t visited = 0;
+    if (std::string(way) == "each") {
+      for (TileId id : tiles.tiles()) CHECK(tiles.build_into_cache(id, silent_diagnostics()));
+      CHECK_FALSE(tiles.build_into_cache(tiles.tiles().front(), silent_diagnostics()));  // there already
+    } else {
+      tiles.prepare([&](TileId, const VoxelColumns&, Vec3) { ++visited; }, silent_diagnostics());
+      CHECK(visited == tiles.tiles().size());
+      CHECK(tiles.stats().built == visited);
+    }
+    caches[way] = files_in(config.cache_dir);
+    CHECK(caches[way].size() == tiles.tiles().size());
+    CHECK(caches[way].count("scene.t16.x2y3.bt") == 1);
+  }
+  CHECK(caches["two"] == caches["one"]);
+  CHECK(caches["each"] == caches["one"]);
+  std::filesystem::remove_all(root);
+}
