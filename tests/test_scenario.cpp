@@ -206,3 +206,24 @@ TEST_CASE("random missions: drawn from the seed over the grid, at least min_dist
   doc["missions"] = {{"randm", {{"count", 3}}}};
   CHECK_THAT(error_of(doc), Catch::Contains("randm"));
 }
+
+TEST_CASE("the docked drone preset: a Matrice 30's speed and endurance, a reserve and the physical charging profile", "[scenario]") {
+  auto doc = paper();
+  doc["drone"] = {{"preset", "docked"}};
+  doc.erase("charging");
+  Scenario s = load_scenario(write_scenario("docked.json", doc));
+  CHECK(s.drone.speed_mps == 15.0);
+  CHECK(s.drone.endurance_s == 2460.0);
+  CHECK(s.drone.range_m() == 36900.0);
+  CHECK(s.charging.preset == ChargingPreset::physical);
+  CHECK(s.charging.reserve_soc == 0.25);
+  // The scenario's own keys win over the preset's.
+  doc["drone"]["speed_mps"] = 12.0;
+  doc["charging"] = {{"reserve_soc", 0.1}, {"preset", "paper"}};
+  s = load_scenario(write_scenario("docked2.json", doc));
+  CHECK(s.drone.speed_mps == 12.0);
+  CHECK(s.charging.reserve_soc == 0.1);
+  CHECK(s.charging.preset == ChargingPreset::paper);
+  doc["drone"] = {{"preset", "docking"}};
+  CHECK_THROWS_WITH(load_scenario(write_scenario("docked3.json", doc)), Catch::Contains("drone.preset") && Catch::Contains("docked"));
+}

@@ -14,6 +14,10 @@
 namespace hp {
 namespace {
 
+// The docked preset's reserve: a quarter of the battery left at every landing, for wind, a missed
+// approach and the hover before the dock opens (our choice; FORMATS: "drone").
+constexpr double kDockedReserveSoc = 0.25;
+
 constexpr std::string_view kFormat = "hangarplan.scenario/1";
 
 // The names of strategies and planners, parsed the same way from the scenario and the command line;
@@ -222,8 +226,11 @@ DroneSpec read_drone(const JsonView& v) {
     if (preset == "city-tile") {  // a range of 600 m, so that a 1 km city tile needs hangar stops
       d.speed_mps = 5.0;
       d.endurance_s = 120.0;
+    } else if (preset == "docked") {  // a docked DJI Matrice 30 (docs/FORMATS.md gives the sources)
+      d.speed_mps = 15.0;
+      d.endurance_s = 41.0 * 60.0;
     } else if (preset != "paper") {
-      x->fail("unknown drone preset \"" + preset + "\" (expected paper or city-tile)");
+      x->fail("unknown drone preset \"" + preset + "\" (expected paper, city-tile or docked)");
     }
   }
   if (auto x = v.find("speed_mps")) d.speed_mps = x->positive();
@@ -314,9 +321,10 @@ std::vector<double> fractions(const JsonView& v) {
   return out;
 }
 
-ChargingSpec read_charging(const JsonView& v) {
+// defaults: what the drone's preset brings (the docked drone keeps a reserve).
+ChargingSpec read_charging(const JsonView& v, const ChargingSpec& defaults) {
   v.only_keys({"preset", "strategy", "reserve_soc", "thresholds", "targets"});
-  ChargingSpec c;
+  ChargingSpec c = defaults;
   if (auto p = v.find("preset")) {
     const auto preset = parse_charging_preset(p->string());
     if (!preset) p->fail("unknown preset \"" + p->string() + "\" (expected paper or physical)");
@@ -432,7 +440,11 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   if (auto x = top.find("drone")) s.drone = read_drone(*x);
   if (s.mesh() && !(s.drone.clearance_m() > 0.0))
     top.at("drone").fail("radius_m + safety_margin_m must be positive in a mesh world (the drone is a capsule)");
-  if (auto x = top.find("charging")) s.charging = read_charging(*x);
+  if (auto x = top.find("drone"); x && x->find("preset") && x->at("preset").string() == "docked") {
+    s.charging.preset = ChargingPreset::physical;
+    s.charging.reserve_soc = kDockedReserveSoc;
+  }
+  if (auto x = top.find("charging")) s.charging = read_charging(*x, s.charging);
   if (auto x = top.find("priority")) {
     x->only_keys({"alpha", "omega", "gamma"});
     if (auto w = x->find("alpha")) s.priority.alpha = fraction(*w);
