@@ -5,6 +5,7 @@ add_library(hp_commands STATIC
   demo_command.cpp
   export_command.cpp
   huge_page_heap.cpp
+  mosaic_command.cpp
   plan_command.cpp
   table.cpp
   tiles_command.cpp

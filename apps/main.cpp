@@ -14,6 +14,7 @@
 #include "export_command.h"
 #include "hangarplan/geometry/errors.h"
 #include "huge_page_heap.h"
+#include "mosaic_command.h"
 #include "plan_command.h"
 #include "terminal_diagnostics.h"
 #include "tiles_command.h"
@@ -49,6 +50,14 @@ int main(int argc, char** argv) {
   demo->add_option("--seed", demo_options.seed, "seed of the city and the plan")->capture_default_str();
   demo->add_option("--planner", demo_options.plan.overrides.planner, "local planner");
   demo->add_option("--cache-dir", demo_options.plan.cache_dir, "voxel cache folder");
+
+  hp::MosaicOptions mosaic_options;
+  CLI::App* mosaic = app.add_subcommand("mosaic", "Lay the real NYC tiles on a street grid: a city-scale mesh scenario (docked drones)");
+  mosaic->add_option("--size-m", mosaic_options.size_m, "the city's side, in whole km")->capture_default_str();
+  mosaic->add_option("--dir", mosaic_options.dir, "folder for buildings.stl, ground.stl and mosaic.json")->capture_default_str();
+  mosaic->add_option("--data", mosaic_options.data, "city data folder (default $HANGARPLAN_CITY_DATA, else ../shared/data/cities)");
+  mosaic->add_option("--seed", mosaic_options.seed, "seed of the layout and the missions")->capture_default_str();
+  mosaic->add_option("--missions", mosaic_options.missions, "missions between street crossings")->capture_default_str();
 
   hp::ValidateOptions validate_options;
   CLI::App* validate = app.add_subcommand("validate", "Check the paper's grid abstraction of a mesh scenario against the real geometry");
@@ -90,6 +99,7 @@ int main(int argc, char** argv) {
     if (*charge) return hp::run_charge_command(charge_options, std::cout);
     if (*demo) return hp::run_demo_command(demo_options, diagnostics, std::cout, std::cerr);
     if (*exporter) return hp::run_export_command(export_options, std::cout);
+    if (*mosaic) return hp::run_mosaic_command(mosaic_options, diagnostics, std::cout);
     if (*check) return hp::run_check_command(check_plan, std::cout);
     if (*tiles_list) return hp::run_tiles_list(tiles_options, diagnostics, std::cout);
     if (*tiles_build) return hp::run_tiles_build(tiles_options, diagnostics, std::cout);

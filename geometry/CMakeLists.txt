@@ -24,6 +24,7 @@ add_library(hp_geometry
   src/layer_raster.cpp
   src/map_projection.cpp
   src/mesh_import.cpp
+  src/mosaic.cpp
   src/octree_collision.cpp
   src/scene_tiles.cpp
   src/tile_grid.cpp

@@ -1,0 +1,115 @@
+#include "mosaic_command.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "hangarplan/geometry/atomic_file.h"
+#include "hangarplan/geometry/errors.h"
+#include "hangarplan/geometry/mesh_import.h"
+#include "hangarplan/geometry/mosaic.h"
+#include "hangarplan/geometry/rng.h"
+
+namespace hp {
+namespace {
+
+std::string city_data_folder(const MosaicOptions& options) {
+  if (!options.data.empty()) return options.data;
+  if (const char* d = std::getenv("HANGARPLAN_CITY_DATA"); d && *d) return d;
+  return "../shared/data/cities";
+}
+
+TriangleMesh read_block(const std::vector<std::string>& files, Diagnostics& diagnostics) {
+  for (const std::string& f : files)
+    if (!std::filesystem::exists(f))
+      throw InputError("--data", "", f + " is missing: the mosaic is made of the NYC tiles in the city data folder (give --data or set HANGARPLAN_CITY_DATA)");
+  MeshImportConfig config;
+  config.sources = files;
+  try {
+    return import_meshes(config, diagnostics).mesh;
+  } catch (const MeshImportError& e) {
+    throw InputError("--data", "", e.what());
+  }
+}
+
+void write_stl(const TriangleMesh& mesh, const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  std::error_code ec;
+  if (!write_binary_stl(mesh, tmp)) throw OutputError(path, "cannot write the mosaic");
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw OutputError(path, "cannot write the mosaic: " + ec.message());
+}
+
+// Missions between points on the streets (the cell borders, 2 m inside the city's edge), each
+// endpoint its own, start and goal at least half the city's side apart, seeded.
+nlohmann::ordered_json missions(int cells, double cell_m, const MosaicOptions& options) {
+  Rng rng(options.seed ^ 0x6d6f73616963ULL);
+  const double side = cells * cell_m;
+  auto on_street = [&] {
+    const double line = std::clamp(static_cast<double>(rng.below(static_cast<std::uint64_t>(cells) + 1)) * cell_m, 2.0, side - 2.0);
+    const double along = std::round(2.0 + rng.uniform() * (side - 4.0));
+    return rng.below(2) ? Vec2{line, along} : Vec2{along, line};
+  };
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  while (static_cast<int>(out.size()) < options.missions) {
+    const Vec2 a = on_street(), b = on_street();
+    if (distance(a, b) < 0.5 * side) continue;
+    out.push_back({{"id", std::to_string(out.size() + 1)}, {"start", {{"xy_m", {a.x, a.y}}}}, {"goal", {{"xy_m", {b.x, b.y}}}}});
+  }
+  return out;
+}
+
+}  // namespace
+
+MosaicFiles write_mosaic(const MosaicOptions& options, Diagnostics& diagnostics) {
+  if (!(options.size_m >= 1000.0) || options.size_m > 100000.0) throw InputError("--size-m", "", "expected a side of 1000 to 100000 m");
+  if (options.missions < 1 || options.missions > 10000) throw InputError("--missions", "", "expected 1 to 10000 missions");
+  const std::string data = city_data_folder(options);
+  const std::vector<TriangleMesh> blocks = {
+      read_block({data + "/nyc_midtown_east/surroundings.stl", data + "/nyc_midtown_east/citicorp_tower.stl",
+                  data + "/nyc_midtown_east/citicorp_stilts.stl"},
+                 diagnostics),
+      read_block({data + "/nyc_turtle_bay/un_hq_surroundings.stl"}, diagnostics)};
+  MosaicConfig config;
+  config.size_m = options.size_m;
+  config.seed = options.seed;
+  const TriangleMesh buildings = make_mosaic(blocks, config);
+  const int cells = mosaic_cells(config);
+  const double side = cells * config.cell_m;
+  TriangleMesh ground;
+  ground.vertices = {{0, 0, 0}, {side, 0, 0}, {side, side, 0}, {0, side, 0}};
+  ground.triangles = {{0, 1, 2}, {0, 2, 3}};
+
+  std::error_code ec;
+  std::filesystem::create_directories(options.dir, ec);
+  if (ec) throw OutputError(options.dir, "cannot create the mosaic folder: " + ec.message());
+  write_stl(buildings, options.dir + "/buildings.stl");
+  write_stl(ground, options.dir + "/ground.stl");
+  nlohmann::ordered_json s = {
+      {"format", "hangarplan.scenario/1"},
+      {"description", "A " + std::to_string(cells) + " x " + std::to_string(cells) +
+                          " km mosaic of the real NYC tiles (Midtown East, Turtle Bay: NYC 3D Building Model, see their PROVENANCE.md), "
+                          "turned and mirrored on a 1 km street grid by hangarplan mosaic; flat ground. Docked drones."},
+      {"seed", options.seed},
+      {"world", {{"kind", "mesh"}, {"sources", {"buildings.stl", "ground.stl"}}, {"scale", 1.0}, {"up", "z"}, {"resolution_m", 1.0},
+                 {"lattice_m", 5.0}, {"origin", {{"lat", 40.70}, {"lon", -74.02}}}}},
+      {"layers_m", {30, 60, 90, 120}},
+      {"drone", {{"preset", "docked"}, {"radius_m", 0.5}, {"safety_margin_m", 1.0}}},
+      {"charging", {{"strategy", "DMCC"}}},
+      {"hangars", {{"spacing_m", std::max(1000.0, side / 4.0)}, {"pads", 2}}},
+      {"missions", missions(cells, config.cell_m, options)}};
+  const std::string scenario = options.dir + "/mosaic.json";
+  write_file_atomically(scenario, s.dump(1) + "\n");
+  return {scenario, buildings.triangles.size() + ground.triangles.size()};
+}
+
+int run_mosaic_command(const MosaicOptions& options, TerminalDiagnostics& diagnostics, std::ostream& out) {
+  const MosaicFiles files = write_mosaic(options, diagnostics);
+  out << "mosaic: " << files.triangles << " triangles, scenario " << files.scenario << "\n";
+  return 0;
+}
+
+}  // namespace hp

@@ -1,0 +1,32 @@
+#pragma once
+// hangarplan mosaic: the city-scale scenario without outside data. The real NYC tiles of
+// ../shared/data/cities (Midtown East, Turtle Bay) laid on a street grid (geometry/mosaic.h) over
+// size x size metres, written as two binary STL files (buildings.stl; ground.stl, one flat quad) and
+// a scenario with the docked drone and seeded missions between street crossings.
+
+#include <cstdint>
+#include <ostream>
+#include <string>
+
+#include "terminal_diagnostics.h"
+
+namespace hp {
+
+struct MosaicOptions {
+  double size_m = 10000.0;
+  std::string dir = "mosaic";  // gets buildings.stl, ground.stl and mosaic.json
+  std::string data;            // the city data folder; empty: $HANGARPLAN_CITY_DATA, else ../shared/data/cities
+  std::uint64_t seed = 7;
+  int missions = 20;
+};
+
+struct MosaicFiles {
+  std::string scenario;
+  std::size_t triangles = 0;
+};
+
+// Throws InputError naming --data (and the file) if the NYC tiles are not there.
+MosaicFiles write_mosaic(const MosaicOptions& options, Diagnostics& diagnostics);
+int run_mosaic_command(const MosaicOptions& options, TerminalDiagnostics& diagnostics, std::ostream& out);
+
+}  // namespace hp
