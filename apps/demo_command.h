@@ -14,12 +14,13 @@ namespace hp {
 struct DemoOptions {
   std::string dir = "demo";  // gets demo_city.stl, demo_city.json and plan.json
   std::uint64_t seed = 7;
+  double size_m = 720.0;     // the city's side, rounded to whole 90 m blocks
   PlanCommandOptions plan;   // scenario and output are filled in
 };
 
 int run_demo_command(DemoOptions options, TerminalDiagnostics& diagnostics, std::ostream& out, std::ostream& err);
 
-// The demo scenario for a city mesh file name (relative to the scenario).
-std::string demo_scenario_json(const std::string& mesh_file, std::uint64_t seed);
+// The demo scenario for a city mesh file name (relative to the scenario) and the city's side.
+std::string demo_scenario_json(const std::string& mesh_file, std::uint64_t seed, double side_m);
 
 }  // namespace hp

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   CLI::App* demo = app.add_subcommand("demo", "Generate a city, write it as a mesh scenario and plan it (no outside data)");
   demo->add_option("--dir", demo_options.dir, "folder for demo_city.stl, demo_city.json and plan.json")->capture_default_str();
   demo->add_option("--seed", demo_options.seed, "seed of the city and the plan")->capture_default_str();
+  demo->add_option("--size-m", demo_options.size_m, "the city's side (whole 90 m blocks; beyond 2 km flown by docked drones)")->capture_default_str();
   demo->add_option("--planner", demo_options.plan.overrides.planner, "local planner");
   demo->add_option("--cache-dir", demo_options.plan.cache_dir, "voxel cache folder");
 

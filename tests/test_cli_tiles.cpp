@@ -17,6 +17,7 @@
 #include "hangarplan/geometry/voxelizer.h"
 #include "hangarplan/planning/mesh_plan_world.h"
 #include "hangarplan/planning/pipeline.h"
+#include "support/city_data.h"
 #include "support/geometry_reference.h"
 #include "support/plan_check.h"
 
@@ -173,4 +174,67 @@ TEST_CASE("a leg across four tiles is verified by FCL and CGAL tile by tile, as 
   CHECK_THAT(through.problem, Catch::Contains("touches the octree"));
   CHECK(whole.fcl_capsule_hits(low[0], low[1], clearance));
   CHECK(world.tiles().stats().evicted > 0);
+}
+
+TEST_CASE("demo --size-m generates a city of that size, flown by docked drones beyond 2 km", "[cli][e2e][mesh][tiles]") {
+  const std::string dir = test::temp_path("demo-size");
+  std::filesystem::remove_all(dir);
+  int code = -1;
+  const std::string log = test::run_command(kCli + " demo --size-m 2500 --dir " + dir + " --cache-dir " + dir + "/cache", &code);
+  INFO(log);
+  REQUIRE(code == 0);
+  CHECK_THAT(log, Catch::Contains("2494 x 2494") && Catch::Contains("in 25 tiles of 512 m"));
+  const auto scenario = nlohmann::json::parse(test::read_text(dir + "/demo_city.json"));
+  CHECK(scenario.at("drone").at("preset") == "docked");
+  CHECK(scenario.at("missions")[0].at("goal").at("xy_m") == nlohmann::json::array({2518.0, 2518.0}));
+  const auto planned = nlohmann::json::parse(test::read_text(dir + "/plan.json"));
+  CHECK(planned.at("missions").size() == 4);
+  CHECK(planned.at("drone").at("range_m") == 36900.0);
+  for (const auto& m : planned.at("missions"))
+    for (const auto& leg : m.at("legs")) CHECK(leg.at("verified").at("collision_free") == true);
+  CHECK(test::run_command(kCli + " demo --size-m 10 --dir " + dir, &code).find("--size-m") != std::string::npos);
+  CHECK(code == 2);
+}
+
+TEST_CASE("mosaic lays the real NYC tiles over 2 km x 2 km, and its 20 missions plan clear of the real triangles", "[cli][e2e][mesh][city][tiles]") {
+  const auto data = test::city_or_skip("nyc_midtown_east");
+  if (!data) return;
+  const std::string dir = test::temp_path("mosaic");
+  std::filesystem::remove_all(dir);
+  int code = -1;
+  const std::string made = test::run_command(kCli + " mosaic --size-m 2000 --dir " + dir + " --data " + *data + "/..", &code);
+  INFO(made);
+  REQUIRE(code == 0);
+  // Four blocks of Midtown East (55 470 triangles) or Turtle Bay (23 575), and the ground's two.
+  const auto buildings = test::read_binary_stl(dir + "/buildings.stl");
+  std::size_t midtown = 0;
+  for (std::size_t n = buildings.size(), k = 0; k <= 4; ++k)
+    if (n == k * 55470 + (4 - k) * 23575) midtown = k + 1;
+  CHECK(midtown > 0);
+  CHECK(test::read_binary_stl(dir + "/ground.stl").size() == 2);
+  const std::string log = test::run_command(kCli + " plan " + dir + "/mosaic.json --cache-dir " + dir + "/cache -o " + dir + "/plan.json", &code);
+  INFO(log);
+  REQUIRE(code == 0);
+  CHECK_THAT(log, Catch::Contains("in 16 tiles of 512 m") && Catch::Contains("20 of 20 missions planned"));
+  CHECK(log.find("has no data at this point") == std::string::npos);
+  const auto plan = nlohmann::json::parse(test::read_text(dir + "/plan.json"));
+  REQUIRE(plan.at("missions").size() == 20);
+  const double clearance = plan.at("world").at("clearance_m"), lift = clearance + 1.0;
+  std::size_t legs = 0;
+  for (const auto& m : plan.at("missions"))
+    for (const auto& leg : m.at("legs")) {
+      ++legs;
+      CHECK(leg.at("verified").at("collision_free") == true);
+      std::vector<Vec3> w;
+      for (const auto& p : leg.at("waypoints_m")) w.push_back({p[0], p[1], p[2]});
+      w.front().z += lift;
+      w.back().z += lift;
+      for (std::size_t k = 0; k + 1 < w.size(); ++k) CHECK(test::segment_mesh_distance(w[k], w[k + 1], buildings, clearance + 1.0) >= clearance - 1e-6);
+    }
+  CHECK(legs >= 20);
+  // The same seed lays the same city.
+  const std::string again = test::temp_path("mosaic-again");
+  test::run_command(kCli + " mosaic --size-m 2000 --dir " + again + " --data " + *data + "/..", &code);
+  CHECK(test::read_text(again + "/buildings.stl") == test::read_text(dir + "/buildings.stl"));
+  CHECK(test::read_text(again + "/mosaic.json") == test::read_text(dir + "/mosaic.json"));
 }
