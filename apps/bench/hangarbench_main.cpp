@@ -7,6 +7,8 @@
 #include <iostream>
 #include <map>
 
+#include <filesystem>
+
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -22,6 +24,7 @@
 #include "hangarplan/planning/pipeline.h"
 #include "hangarplan/planning/planner_registry.h"
 #include "cityjson_benchmark.h"
+#include "scale_benchmark.h"
 #include "viewer_benchmark.h"
 #include "fleet_benchmark.h"
 #include "huge_page_heap.h"
@@ -50,6 +53,9 @@ struct Options {
   std::string cityjson;  // a CityJSON file: the import's timings
   std::string viewer;    // a plan.json: its HTML viewer's size and first frame in Chromium
   int tiles = 1;
+  bool mesh_scale = false;
+  int mesh_scale_one = 0;  // the child of --mesh-scale: one size
+  hp::ScaleBenchmarkOptions scale;
 };
 
 nlohmann::ordered_json summary_json(const PlannerSummary& s) {
@@ -190,6 +196,13 @@ int main(int argc, char** argv) {
                  "repeats; --json writes the figures)");
   app.add_option("--cityjson", o.cityjson, "FILE: time the CityJSON import of it (and of a copy tiled --tiles times) and print JSON");
   app.add_option("--viewer", o.viewer, "PLAN.json: export its HTML viewer and time its first frame in headless Chromium; prints JSON");
+  app.add_flag("--mesh-scale", o.mesh_scale,
+               "the NYC mosaic at --sizes-km (1, 2, 4, 10: 1 to 100 km2), a process each: cold build, warm plan of 20 missions, peak "
+               "memory, capsule checks; JSON on stdout, a Markdown table on stderr");
+  app.add_option("--sizes-km", o.scale.sizes_km, "with --mesh-scale: the mosaic's sides in km")->delimiter(',');
+  app.add_option("--data", o.scale.data, "with --mesh-scale: the city data folder (default $HANGARPLAN_CITY_DATA, else ../shared/data/cities)");
+  app.add_option("--max-memory", o.scale.max_memory_gib, "with --mesh-scale: GiB for the resident tiles")->capture_default_str();
+  app.add_option("--mesh-scale-one", o.mesh_scale_one, "one size of --mesh-scale (what it runs in a child)")->group("");
   app.add_option("--tiles", o.tiles, "with --cityjson: copies side by side in the tiled file")->check(CLI::Range(1, 10000));
   try {
     app.parse(argc, argv);
@@ -197,6 +210,8 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
+    if (o.mesh_scale_one > 0) return run_scale_benchmark_one(o.mesh_scale_one, o.scale, std::cout);
+    if (o.mesh_scale) return run_scale_benchmark(std::filesystem::read_symlink("/proc/self/exe").string(), o.scale, std::cout, std::cerr);
     if (o.mesh_timings) return run_mesh_benchmark(o.scenario, std::min(o.runs, 5), std::cout);
     if (!o.cityjson.empty()) return run_cityjson_benchmark(o.cityjson, o.tiles, std::min(o.runs, 5), std::cout);
     if (!o.viewer.empty()) return run_viewer_benchmark(o.viewer, std::min(o.runs, 10), std::cout);

@@ -103,6 +103,7 @@ void SceneTiles::evict_beyond(std::uint64_t budget, TileId keep) const {
     for (auto it = resident_.begin(); it != resident_.end(); ++it)
       if (!(it->first == keep) && (oldest == resident_.end() || it->second->last_use < oldest->second->last_use)) oldest = it;
     if (oldest == resident_.end()) return;
+    if (oldest->second.get() == last_) last_ = nullptr;
     resident_bytes_ -= oldest->second->bytes;
     fcl_queries_of_evicted_ += oldest->second->collision->fcl_queries();
     resident_.erase(oldest);
@@ -173,10 +174,29 @@ bool SceneTiles::build_into_cache(TileId id, Diagnostics& diagnostics) {
 
 template <class F>
 bool SceneTiles::any_tile_meeting(Vec3 a, Vec3 b, double grow, F&& f) const {
-  const Rect box{{std::min(a.x, b.x) - grow, std::min(a.y, b.y) - grow}, {std::max(a.x, b.x) + grow, std::max(a.y, b.y) + grow}};
-  for (TileId id : grid_.meeting(box))
-    if (bins_.count(id) && f(id, resident(id))) return true;
+  // The tiles whose closed footprint meets the closed box (TileGrid::meeting, without its vector:
+  // this runs once per capsule check).
+  const double t = grid_.tile_m();
+  const int i0 = static_cast<int>(std::ceil((std::min(a.x, b.x) - grow) / t)) - 1, i1 = static_cast<int>(std::floor((std::max(a.x, b.x) + grow) / t));
+  const int j0 = static_cast<int>(std::ceil((std::min(a.y, b.y) - grow) / t)) - 1, j1 = static_cast<int>(std::floor((std::max(a.y, b.y) + grow) / t));
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      const TileId id{i, j};
+      if (Tile* tile = present(id); tile && f(id, *tile)) return true;
+    }
   return false;
+}
+
+SceneTiles::Tile* SceneTiles::present(TileId id) const {
+  if (last_ && last_id_ == id) {
+    last_->last_use = ++clock_;
+    return last_;
+  }
+  if (!bins_.count(id)) return nullptr;
+  Tile* tile = &resident(id);
+  last_id_ = id;
+  last_ = tile;
+  return tile;
 }
 
 const MeshDistance& SceneTiles::distance(TileId id, Tile& tile) const {

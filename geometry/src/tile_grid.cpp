@@ -47,18 +47,6 @@ VoxelWindow TileGrid::window(TileId id) const {
 
 TileId TileGrid::tile_of_voxel(long long i, long long j) const { return {static_cast<int>(floor_div(i, n_)), static_cast<int>(floor_div(j, n_))}; }
 
-std::vector<TileId> TileGrid::meeting(const Rect& r) const {
-  const int i0 = static_cast<int>(std::ceil(r.min.x / tile_m_)) - 1, i1 = static_cast<int>(std::floor(r.max.x / tile_m_));
-  const int j0 = static_cast<int>(std::ceil(r.min.y / tile_m_)) - 1, j1 = static_cast<int>(std::floor(r.max.y / tile_m_));
-  std::vector<TileId> out;
-  for (int j = j0; j <= j1; ++j)
-    for (int i = i0; i <= i1; ++i) {
-      const Rect f = footprint({i, j});
-      if (f.max.x >= r.min.x && f.min.x <= r.max.x && f.max.y >= r.min.y && f.min.y <= r.max.y) out.push_back({i, j});
-    }
-  return out;
-}
-
 std::vector<std::pair<TileId, std::vector<std::uint32_t>>> TileGrid::bin(const TriangleMesh& mesh) const {
   std::map<TileId, std::vector<std::uint32_t>> bins;
   const double r = resolution_m_;

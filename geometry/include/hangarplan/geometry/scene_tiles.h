@@ -96,6 +96,7 @@ class SceneTiles {
   struct Tile;
   std::unique_ptr<Tile> make_tile(TileId id, bool* from_cache) const;  // from the cache, else voxelized (and stored)
   Tile& resident(TileId id) const;  // loaded if need be, the least recently used evicted to make room
+  Tile* present(TileId id) const;   // resident(id) if the scene has the tile, else null; the last one asked is remembered
   void admit(TileId id, std::unique_ptr<Tile> tile) const;
   void evict_beyond(std::uint64_t budget, TileId keep) const;
   const MeshDistance& distance(TileId id, Tile& tile) const;  // built on first use
@@ -109,6 +110,8 @@ class SceneTiles {
   mutable std::map<TileId, std::unique_ptr<Tile>> resident_;
   mutable std::uint64_t resident_bytes_ = 0;
   mutable std::uint64_t clock_ = 0;
+  mutable Tile* last_ = nullptr;  // the tile present() gave last (reset when it is evicted)
+  mutable TileId last_id_;
   mutable SceneTilesStats stats_;
   mutable std::uint64_t fcl_queries_of_evicted_ = 0;
   std::pair<double, double> ray_z_;  // MeshDistance::vertical_extent of the whole scene

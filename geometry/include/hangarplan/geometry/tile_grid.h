@@ -38,8 +38,6 @@ class TileGrid {
   // The tile's voxels within the scene's (its bounds' voxels: a tile at the edge is cut there), over
   // the scene's height, the scene's lowest point as the open-mesh ground.
   VoxelWindow window(TileId id) const;
-  // The tiles whose closed footprint meets the closed rectangle r, row by row.
-  std::vector<TileId> meeting(const Rect& r) const;
   // The tile of global voxel column (i, j).
   TileId tile_of_voxel(long long i, long long j) const;
 

@@ -1,0 +1,155 @@
+#include "scale_benchmark.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "hangarplan/data/scenario_reader.h"
+#include "hangarplan/geometry/errors.h"
+#include "hangarplan/geometry/rng.h"
+#include "hangarplan/planning/mesh_plan_world.h"
+#include "hangarplan/planning/pipeline.h"
+#include "bench_support.h"
+#include "mosaic_command.h"
+
+namespace hp {
+namespace {
+
+class StageClock final : public Diagnostics {
+ public:
+  void timing(std::string_view stage, double seconds) override { seconds_[std::string(stage)] += seconds; }
+  double operator[](const std::string& stage) const { return seconds_.count(stage) ? seconds_.at(stage) : 0.0; }
+
+ private:
+  std::map<std::string, double> seconds_;
+};
+
+std::string run_child(const std::string& command) {
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  if (!pipe) throw std::runtime_error("cannot run " + command);
+  std::string text;
+  char buffer[4096];
+  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe.get())) > 0;) text.append(buffer, n);
+  return text;
+}
+
+}  // namespace
+
+int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, std::ostream& out) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("hangarplan-scale-" + std::to_string(size_km));
+  std::filesystem::remove_all(dir);
+  MosaicOptions mosaic;
+  mosaic.size_m = size_km * 1000.0;
+  mosaic.dir = dir.string();
+  mosaic.data = options.data;
+  const MosaicFiles files = write_mosaic(mosaic, silent_diagnostics());
+  const Scenario scenario = load_scenario(files.scenario);
+  WorldBuildOptions build;
+  build.cache_dir = (dir / "cache").string();
+  build.max_memory_bytes = static_cast<std::uint64_t>(options.max_memory_gib * (1 << 30));
+
+  // Cold: every tile voxelized (both cores), the layers, the hangars.
+  StageClock cold;
+  double t0 = now_s();
+  std::size_t nodes = 0, tiles = 0;
+  {
+    const BuiltWorld world = build_world(scenario, build, cold);
+    const auto& mesh = dynamic_cast<const MeshPlanWorld&>(*world.world);
+    nodes = mesh.stats().octree_nodes;
+    tiles = mesh.stats().tiles;
+  }
+  const double cold_s = now_s() - t0;
+  const double cold_peak_mb = peak_rss_mb();
+
+  // Warm: the whole plan of the 20 missions as a fleet, tiles from the cache.
+  StageClock warm;
+  t0 = now_s();
+  const ScenarioPlan plan = plan_scenario(scenario, build, warm, FleetMode::fleet);
+  const double warm_s = now_s() - t0;
+  std::size_t planned = 0;
+  for (const MissionResult& m : plan.plan.missions) planned += m.outcome.plan.has_value();
+  const auto& world = dynamic_cast<const MeshPlanWorld&>(plan.world());
+
+  // Capsule checks of 5 m segments on the layers (at the height each is flown at there), anywhere over
+  // the city: 200 000 drawn first, then checked in turn for about 3 s.
+  const Rect area = world.layers().begin()->second->bounds();
+  Rng rng(1);
+  std::vector<std::pair<Vec3, Vec3>> segments;
+  for (int k = 0; k < 200000; ++k) {
+    const int h = scenario.layers_m[rng.below(scenario.layers_m.size())];
+    const Vec2 xy{area.min.x + rng.uniform() * area.width(), area.min.y + rng.uniform() * area.height()};
+    const double z = world.layer_height(h, xy), angle = 2 * M_PI * rng.uniform();
+    segments.push_back({{xy.x, xy.y, z}, {xy.x + 5.0 * std::cos(angle), xy.y + 5.0 * std::sin(angle), z}});
+  }
+  std::size_t checks = 0, hits = 0;
+  const double c0 = now_s();
+  while (now_s() - c0 < 3.0)
+    for (int k = 0; k < 1000; ++k, ++checks) {
+      const auto& [a, b] = segments[checks % segments.size()];
+      hits += world.tiles().capsule_hits(a, b, world.clearance_m());
+    }
+  const double checks_per_s = checks / (now_s() - c0);
+  const double km2 = size_km * size_km;
+  nlohmann::ordered_json j = {{"area_km2", km2},
+                              {"triangles", files.triangles},
+                              {"tiles", tiles},
+                              {"octree_nodes", nodes},
+                              {"cold_build_s", cold_s},
+                              {"cold_stages_s", {{"import", cold["import"]}, {"ground", cold["ground"]}, {"voxelize", cold["voxelize"]}, {"layers", cold["layers"]}}},
+                              {"cold_peak_rss_mb", cold_peak_mb},
+                              {"warm_plan_20_missions_s", warm_s},
+                              {"warm_tile_load_s", warm["voxel cache load"]},
+                              {"missions_planned", planned},
+                              {"hangars", world.hangars().size()},
+                              {"evicted_tiles_warm", world.tiles().stats().evicted},
+                              {"capsule_checks_5m_per_s", checks_per_s},
+                              {"capsule_hit_share", static_cast<double>(hits) / checks},
+                              {"peak_rss_mb", peak_rss_mb()},
+                              {"per_km2", {{"triangles", files.triangles / km2}, {"octree_nodes", nodes / km2}, {"cold_build_s", cold_s / km2},
+                                           {"warm_plan_s", warm_s / km2}}}};
+  out << j.dump() << "\n";
+  std::filesystem::remove_all(dir);
+  return 0;
+}
+
+int run_scale_benchmark(const std::string& argv0, const ScaleBenchmarkOptions& options, std::ostream& out, std::ostream& err) {
+  nlohmann::ordered_json sizes = nlohmann::ordered_json::array();
+  for (int km : options.sizes_km) {
+    char memory[32];
+    std::snprintf(memory, sizeof memory, "%g", options.max_memory_gib);
+    std::string command = argv0 + " --mesh-scale-one " + std::to_string(km) + " --max-memory " + memory;
+    if (!options.data.empty()) command += " --data '" + options.data + "'";
+    const std::string text = run_child(command);
+    try {
+      sizes.push_back(nlohmann::ordered_json::parse(text));
+    } catch (const nlohmann::json::exception&) {
+      throw std::runtime_error("the " + std::to_string(km) + " km run printed no figures: " + text);
+    }
+  }
+  const auto& first = sizes.front().at("per_km2"), &last = sizes.back().at("per_km2");
+  nlohmann::ordered_json j = {{"benchmark", "mesh-scale"},
+                              {"max_memory_gib", options.max_memory_gib},
+                              {"sizes", sizes},
+                              {"growth_per_km2_largest_over_smallest",
+                               {{"cold_build_s", last.at("cold_build_s").get<double>() / first.at("cold_build_s").get<double>()},
+                                {"warm_plan_s", last.at("warm_plan_s").get<double>() / first.at("warm_plan_s").get<double>()},
+                                {"octree_nodes", last.at("octree_nodes").get<double>() / first.at("octree_nodes").get<double>()}}}};
+  out << j.dump(1) << "\n";
+  err << "| km² | triangles | tiles | octree nodes | cold build s | peak RSS MB (cold / all) | warm plan 20 missions s (tile loads) | capsule checks/s (5 m) |\n"
+      << "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& s : sizes) {
+    char row[400];
+    std::snprintf(row, sizeof row, "| %.0f | %zu | %zu | %zu | %.1f | %.0f / %.0f | %.1f (%.1f) | %.0f |\n", s.at("area_km2").get<double>(),
+                  s.at("triangles").get<std::size_t>(), s.at("tiles").get<std::size_t>(), s.at("octree_nodes").get<std::size_t>(),
+                  s.at("cold_build_s").get<double>(), s.at("cold_peak_rss_mb").get<double>(), s.at("peak_rss_mb").get<double>(),
+                  s.at("warm_plan_20_missions_s").get<double>(), s.at("warm_tile_load_s").get<double>(), s.at("capsule_checks_5m_per_s").get<double>());
+    err << row;
+  }
+  return 0;
+}
+
+}  // namespace hp
