@@ -9,6 +9,7 @@
 #include <exception>
 #include <thread>
 
+#include "hangarplan/geometry/indexed_capsule.h"
 #include "hangarplan/geometry/mesh_distance.h"
 #include "hangarplan/geometry/octree_collision.h"
 #include "hangarplan/geometry/voxel_cache.h"
@@ -20,6 +21,10 @@ namespace {
 // CGAL's AABB tree over a tile's triangles, per triangle (primitive, node and the triangle's copy;
 // measured on NYC Midtown East: about 170 bytes).
 constexpr std::uint64_t kDistanceBytesPerTriangle = 200;
+// What an octree takes of the heap for each byte OctoMap's memoryUsage() counts: every node is
+// allocated on its own, and the allocator's headers and rounding are not in that count (measured on
+// the NYC mosaic: the process grew by about 1.5 bytes per byte counted).
+constexpr double kOctreeHeapFactor = 1.5;
 
 // Warnings from the workers, one at a time, to the caller's sink.
 class SerialDiagnostics final : public Diagnostics {
@@ -39,7 +44,7 @@ class SerialDiagnostics final : public Diagnostics {
 
 struct SceneTiles::Tile {
   std::shared_ptr<octomap::OcTree> tree;
-  std::unique_ptr<OctreeCollision> collision;  // the voxel index and FCL's object
+  std::unique_ptr<OctreeCollision> collision;  // FCL's object (the index is kept apart, in indexes_)
   std::unique_ptr<TriangleMesh> triangles;     // with distance, once a CGAL query asks
   std::unique_ptr<MeshDistance> distance;
   std::uint64_t bytes = 0;
@@ -92,8 +97,8 @@ std::unique_ptr<SceneTiles::Tile> SceneTiles::make_tile(TileId id, bool* from_ca
     tile->tree->prune();
     cache.store_octree(*tile->tree, silent_diagnostics());
   }
-  tile->collision = std::make_unique<OctreeCollision>(tile->tree, offset);
-  tile->bytes = tile->tree->memoryUsage() + tile->collision->voxels().bytes();
+  tile->collision = std::make_unique<OctreeCollision>(tile->tree, offset, false);
+  tile->bytes = static_cast<std::uint64_t>(kOctreeHeapFactor * static_cast<double>(tile->tree->memoryUsage()));
   return tile;
 }
 
@@ -103,7 +108,6 @@ void SceneTiles::evict_beyond(std::uint64_t budget, TileId keep) const {
     for (auto it = resident_.begin(); it != resident_.end(); ++it)
       if (!(it->first == keep) && (oldest == resident_.end() || it->second->last_use < oldest->second->last_use)) oldest = it;
     if (oldest == resident_.end()) return;
-    if (oldest->second.get() == last_) last_ = nullptr;
     resident_bytes_ -= oldest->second->bytes;
     fcl_queries_of_evicted_ += oldest->second->collision->fcl_queries();
     resident_.erase(oldest);
@@ -143,9 +147,12 @@ void SceneTiles::prepare(const TileVisitor& visit, Diagnostics& diagnostics) {
       try {
         bool from_cache = false;
         auto tile = make_tile(ids[k], &from_cache);
+        VoxelColumns index(*tile->tree);
         const std::lock_guard<std::mutex> lock(mutex_);
         if (error) return;
-        visit(ids[k], tile->collision->voxels(), tree_offset(ids[k]));
+        visit(ids[k], index, tree_offset(ids[k]));
+        index_bytes_ += index.bytes();
+        indexes_[ids[k]] = std::make_unique<VoxelColumns>(std::move(index));
         ++(from_cache ? stats_.loaded : stats_.built);
         stats_.octree_nodes += tile->tree->size();
         admit(ids[k], std::move(tile));
@@ -174,29 +181,23 @@ bool SceneTiles::build_into_cache(TileId id, Diagnostics& diagnostics) {
 
 template <class F>
 bool SceneTiles::any_tile_meeting(Vec3 a, Vec3 b, double grow, F&& f) const {
-  // The tiles whose closed footprint meets the closed box (TileGrid::meeting, without its vector:
-  // this runs once per capsule check).
+  // The tiles whose closed footprint meets the closed box.
   const double t = grid_.tile_m();
   const int i0 = static_cast<int>(std::ceil((std::min(a.x, b.x) - grow) / t)) - 1, i1 = static_cast<int>(std::floor((std::max(a.x, b.x) + grow) / t));
   const int j0 = static_cast<int>(std::ceil((std::min(a.y, b.y) - grow) / t)) - 1, j1 = static_cast<int>(std::floor((std::max(a.y, b.y) + grow) / t));
   for (int j = j0; j <= j1; ++j)
-    for (int i = i0; i <= i1; ++i) {
-      const TileId id{i, j};
-      if (Tile* tile = present(id); tile && f(id, *tile)) return true;
-    }
+    for (int i = i0; i <= i1; ++i)
+      if (const TileId id{i, j}; bins_.count(id) && f(id)) return true;
   return false;
 }
 
-SceneTiles::Tile* SceneTiles::present(TileId id) const {
-  if (last_ && last_id_ == id) {
-    last_->last_use = ++clock_;
-    return last_;
+const VoxelColumns& SceneTiles::index(TileId id) const {
+  auto& slot = indexes_[id];
+  if (!slot) {
+    slot = std::make_unique<VoxelColumns>(*resident(id).tree);
+    index_bytes_ += slot->bytes();
   }
-  if (!bins_.count(id)) return nullptr;
-  Tile* tile = &resident(id);
-  last_id_ = id;
-  last_ = tile;
-  return tile;
+  return *slot;
 }
 
 const MeshDistance& SceneTiles::distance(TileId id, Tile& tile) const {
@@ -212,18 +213,24 @@ const MeshDistance& SceneTiles::distance(TileId id, Tile& tile) const {
   return *tile.distance;
 }
 
+// The index of every tile stays in memory; a tile's octree is loaded only when FCL must decide.
 bool SceneTiles::capsule_hits(Vec3 a, Vec3 b, double radius) const {
-  return any_tile_meeting(a, b, radius + config_.resolution_m, [&](TileId, const Tile& t) { return t.collision->capsule_hits(a, b, radius); });
+  return any_tile_meeting(a, b, radius + config_.resolution_m, [&](TileId id) {
+    const Vec3 offset = tree_offset(id);
+    return indexed_capsule_hits(index(id), config_.resolution_m, a - offset, b - offset, radius,
+                                [&](Vec3 p, Vec3 q) { return resident(id).collision->fcl_capsule_hits(p + offset, q + offset, radius); },
+                                undecided_);
+  });
 }
 
 bool SceneTiles::fcl_capsule_hits(Vec3 a, Vec3 b, double radius) const {
-  return any_tile_meeting(a, b, radius + config_.resolution_m, [&](TileId, const Tile& t) { return t.collision->fcl_capsule_hits(a, b, radius); });
+  return any_tile_meeting(a, b, radius + config_.resolution_m, [&](TileId id) { return resident(id).collision->fcl_capsule_hits(a, b, radius); });
 }
 
 double SceneTiles::segment_distance(Vec3 a, Vec3 b, double cutoff) const {
   double nearest = cutoff;
-  any_tile_meeting(a, b, cutoff, [&](TileId id, Tile& t) {
-    nearest = std::min(nearest, distance(id, t).segment_distance(a, b, cutoff));
+  any_tile_meeting(a, b, cutoff, [&](TileId id) {
+    nearest = std::min(nearest, distance(id, resident(id)).segment_distance(a, b, cutoff));
     return false;
   });
   return nearest;

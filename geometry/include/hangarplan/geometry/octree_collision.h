@@ -4,9 +4,8 @@
 // with an occupied voxel (unknown space counts as free, as in FCL). An empty tree is never handed
 // to FCL (its distance query crashes on one).
 //
-// capsule_hits gives FCL's answer faster: an index of the voxels FCL can report (VoxelColumns)
-// settles the pieces of the segment with no occupied voxel in reach (free) and those that pass
-// through an occupied voxel (a hit); FCL decides the rest, the pieces that pass near a building.
+// capsule_hits gives FCL's answer faster, through an index of the voxels FCL can report
+// (indexed_capsule.h).
 // fcl_capsule_hits asks FCL alone, for the independent re-check of output legs.
 
 #include <cstdint>
@@ -24,8 +23,9 @@ class VoxelColumns;
 
 class OctreeCollision {
  public:
-  // tree_offset_m: the octree's frame is the planning frame minus this offset.
-  OctreeCollision(std::shared_ptr<const octomap::OcTree> tree, Vec3 tree_offset_m);
+  // tree_offset_m: the octree's frame is the planning frame minus this offset. Without the index,
+  // only fcl_capsule_hits may be asked (the scene's tiles keep their indexes apart).
+  OctreeCollision(std::shared_ptr<const octomap::OcTree> tree, Vec3 tree_offset_m, bool with_index = true);
   ~OctreeCollision();
   OctreeCollision(const OctreeCollision&) = delete;
   OctreeCollision& operator=(const OctreeCollision&) = delete;

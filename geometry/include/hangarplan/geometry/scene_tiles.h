@@ -2,9 +2,11 @@
 // A mesh world's voxels as tiles (tile_grid.h), built, cached and held on their own: a tile is its
 // triangles, their octree (a .bt in the voxel cache, keyed by the scene's key, the tile size and the
 // tile), the index of the voxels FCL can report (VoxelColumns), FCL's object and, once a check asks,
-// the CGAL tree of its triangles. Tiles are loaded on demand and the least recently used evicted
-// while the resident ones exceed the memory budget, so no stage holds the voxels of the whole scene;
-// an evicted tile comes back from the cache (or is built again, to the same voxels).
+// the CGAL tree of its triangles. The indexes (some 5 MB per km2 of Manhattan) stay in memory and
+// settle most capsule checks; octrees and CGAL trees (some 150 MB per km2) are loaded on demand and
+// the least recently used evicted while they exceed the memory budget, so no stage holds the voxels
+// of the whole scene; an evicted tile comes back from the cache (or is built again, to the same
+// voxels).
 //
 // The queries span tiles: a segment is asked of every tile its capsule's bounding box meets. Each
 // tile's octree holds exactly the scene's voxels within its footprint, so the union of the tiles'
@@ -90,13 +92,16 @@ class SceneTiles {
 
   const SceneTilesStats& stats() const { return stats_; }
   std::uint64_t fcl_queries() const;  // FCL collision queries so far, by both checks
+  // The resident tiles (octrees, CGAL trees): what --max-memory bounds; and the voxel indexes of
+  // every tile, which stay.
   std::uint64_t resident_bytes() const { return resident_bytes_; }
+  std::uint64_t index_bytes() const { return index_bytes_; }
 
  private:
   struct Tile;
   std::unique_ptr<Tile> make_tile(TileId id, bool* from_cache) const;  // from the cache, else voxelized (and stored)
   Tile& resident(TileId id) const;  // loaded if need be, the least recently used evicted to make room
-  Tile* present(TileId id) const;   // resident(id) if the scene has the tile, else null; the last one asked is remembered
+  const VoxelColumns& index(TileId id) const;  // kept from prepare(), else made from the tile's octree
   void admit(TileId id, std::unique_ptr<Tile> tile) const;
   void evict_beyond(std::uint64_t budget, TileId keep) const;
   const MeshDistance& distance(TileId id, Tile& tile) const;  // built on first use
@@ -110,8 +115,9 @@ class SceneTiles {
   mutable std::map<TileId, std::unique_ptr<Tile>> resident_;
   mutable std::uint64_t resident_bytes_ = 0;
   mutable std::uint64_t clock_ = 0;
-  mutable Tile* last_ = nullptr;  // the tile present() gave last (reset when it is evicted)
-  mutable TileId last_id_;
+  mutable std::map<TileId, std::unique_ptr<VoxelColumns>> indexes_;  // every tile's, never evicted
+  mutable std::uint64_t index_bytes_ = 0;
+  mutable std::vector<std::pair<int, int>> undecided_;  // capsule_hits' scratch
   mutable SceneTilesStats stats_;
   mutable std::uint64_t fcl_queries_of_evicted_ = 0;
   std::pair<double, double> ray_z_;  // MeshDistance::vertical_extent of the whole scene
