@@ -74,25 +74,34 @@ int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, s
   for (const MissionResult& m : plan.plan.missions) planned += m.outcome.plan.has_value();
   const auto& world = dynamic_cast<const MeshPlanWorld&>(plan.world());
 
-  // Capsule checks of 5 m segments on the layers (at the height each is flown at there), anywhere over
-  // the city: 200 000 drawn first, then checked in turn for about 3 s.
+  // Capsule checks of 5 m segments on the layers (at the height each is flown at there): drawn over
+  // the whole city (the worst case for the tiles: a near-wall piece needs its tile's octree, loaded
+  // if evicted), and within the 1 km2 at the city's centre (what the checks along one leg see).
+  // 200 000 drawn first, then checked in turn for about 3 s each.
   const Rect area = world.layers().begin()->second->bounds();
-  Rng rng(1);
-  std::vector<std::pair<Vec3, Vec3>> segments;
-  for (int k = 0; k < 200000; ++k) {
-    const int h = scenario.layers_m[rng.below(scenario.layers_m.size())];
-    const Vec2 xy{area.min.x + rng.uniform() * area.width(), area.min.y + rng.uniform() * area.height()};
-    const double z = world.layer_height(h, xy), angle = 2 * M_PI * rng.uniform();
-    segments.push_back({{xy.x, xy.y, z}, {xy.x + 5.0 * std::cos(angle), xy.y + 5.0 * std::sin(angle), z}});
-  }
-  std::size_t checks = 0, hits = 0;
-  const double c0 = now_s();
-  while (now_s() - c0 < 3.0)
-    for (int k = 0; k < 1000; ++k, ++checks) {
-      const auto& [a, b] = segments[checks % segments.size()];
-      hits += world.tiles().capsule_hits(a, b, world.clearance_m());
+  const Vec2 middle{0.5 * (area.min.x + area.max.x), 0.5 * (area.min.y + area.max.y)};
+  auto checks_per_s = [&](const Rect& where, double* hit_share) {
+    Rng rng(1);
+    std::vector<std::pair<Vec3, Vec3>> segments;
+    for (int k = 0; k < 200000; ++k) {
+      const int h = scenario.layers_m[rng.below(scenario.layers_m.size())];
+      const Vec2 xy{where.min.x + rng.uniform() * where.width(), where.min.y + rng.uniform() * where.height()};
+      const double z = world.layer_height(h, xy), angle = 2 * M_PI * rng.uniform();
+      segments.push_back({{xy.x, xy.y, z}, {xy.x + 5.0 * std::cos(angle), xy.y + 5.0 * std::sin(angle), z}});
     }
-  const double checks_per_s = checks / (now_s() - c0);
+    std::size_t checks = 0, hits = 0;
+    const double c0 = now_s();
+    while (now_s() - c0 < 3.0)
+      for (int k = 0; k < 1000; ++k, ++checks) {
+        const auto& [a, b] = segments[checks % segments.size()];
+        hits += world.tiles().capsule_hits(a, b, world.clearance_m());
+      }
+    *hit_share = static_cast<double>(hits) / checks;
+    return checks / (now_s() - c0);
+  };
+  double hit_share = 0.0, local_hit_share = 0.0;
+  const double local_per_s = checks_per_s({middle - Vec2{500.0, 500.0}, middle + Vec2{500.0, 500.0}}, &local_hit_share);
+  const double city_per_s = checks_per_s(area, &hit_share);
   const double km2 = size_km * size_km;
   nlohmann::ordered_json j = {{"area_km2", km2},
                               {"triangles", files.triangles},
@@ -106,8 +115,12 @@ int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, s
                               {"missions_planned", planned},
                               {"hangars", world.hangars().size()},
                               {"evicted_tiles_warm", world.tiles().stats().evicted},
-                              {"capsule_checks_5m_per_s", checks_per_s},
-                              {"capsule_hit_share", static_cast<double>(hits) / checks},
+                              {"capsule_checks_5m_per_s", city_per_s},
+                              {"capsule_hit_share", hit_share},
+                              {"capsule_checks_5m_per_s_in_1km2", local_per_s},
+                              {"capsule_hit_share_in_1km2", local_hit_share},
+                              {"voxel_index_mb", world.tiles().index_bytes() / 1e6},
+                              {"resident_tiles_peak_mb", world.tiles().stats().peak_resident_bytes / 1e6},
                               {"peak_rss_mb", peak_rss_mb()},
                               {"per_km2", {{"triangles", files.triangles / km2}, {"octree_nodes", nodes / km2}, {"cold_build_s", cold_s / km2},
                                            {"warm_plan_s", warm_s / km2}}}};
@@ -139,14 +152,15 @@ int run_scale_benchmark(const std::string& argv0, const ScaleBenchmarkOptions& o
                                 {"warm_plan_s", last.at("warm_plan_s").get<double>() / first.at("warm_plan_s").get<double>()},
                                 {"octree_nodes", last.at("octree_nodes").get<double>() / first.at("octree_nodes").get<double>()}}}};
   out << j.dump(1) << "\n";
-  err << "| km² | triangles | tiles | octree nodes | cold build s | peak RSS MB (cold / all) | warm plan 20 missions s (tile loads) | capsule checks/s (5 m) |\n"
+  err << "| km² | triangles | tiles | octree nodes | cold build s | peak RSS MB (cold / all) | warm plan 20 missions s (tile loads) | capsule checks/s, 5 m: in 1 km² / over the city |\n"
       << "|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : sizes) {
     char row[400];
-    std::snprintf(row, sizeof row, "| %.0f | %zu | %zu | %zu | %.1f | %.0f / %.0f | %.1f (%.1f) | %.0f |\n", s.at("area_km2").get<double>(),
+    std::snprintf(row, sizeof row, "| %.0f | %zu | %zu | %zu | %.1f | %.0f / %.0f | %.1f (%.1f) | %.0f / %.0f |\n", s.at("area_km2").get<double>(),
                   s.at("triangles").get<std::size_t>(), s.at("tiles").get<std::size_t>(), s.at("octree_nodes").get<std::size_t>(),
                   s.at("cold_build_s").get<double>(), s.at("cold_peak_rss_mb").get<double>(), s.at("peak_rss_mb").get<double>(),
-                  s.at("warm_plan_20_missions_s").get<double>(), s.at("warm_tile_load_s").get<double>(), s.at("capsule_checks_5m_per_s").get<double>());
+                  s.at("warm_plan_20_missions_s").get<double>(), s.at("warm_tile_load_s").get<double>(), s.at("capsule_checks_5m_per_s_in_1km2").get<double>(),
+                  s.at("capsule_checks_5m_per_s").get<double>());
     err << row;
   }
   return 0;
