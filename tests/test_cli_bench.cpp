@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/browser.h"
+#include "support/city_data.h"
 #include "support/plan_check.h"
 
 // hangarbench end to end: its JSON, its progress (one updating line on a terminal, nothing in a log),
@@ -116,4 +117,29 @@ TEST_CASE("hangarbench --viewer reports the page's size and its first frame in C
   CHECK(doc.at("html_bytes").get<std::size_t>() > 10000);
   CHECK(doc.at("first_frame_ms").size() == 2);
   CHECK(doc.at("first_frame_ms_median").get<double>() > 0.0);
+}
+
+TEST_CASE("hangarbench --mesh-scale measures the mosaic size by size, each in a process of its own", "[bench][cli][city][tiles]") {
+  const auto data = hp::test::city_or_skip("nyc_midtown_east");
+  if (!data) return;
+  int code = -1;
+  const std::string out = hp::test::run_command("(" + kBench + " --mesh-scale --sizes-km 1,2 --max-memory 1 --data " + *data + "/.. 2>/dev/null)", &code);
+  INFO(out);
+  REQUIRE(code == 0);
+  const auto j = nlohmann::json::parse(out);
+  REQUIRE(j.at("sizes").size() == 2);
+  const auto& small = j.at("sizes")[0];
+  const auto& large = j.at("sizes")[1];
+  CHECK(small.at("area_km2") == 1.0);
+  CHECK(large.at("area_km2") == 4.0);
+  CHECK(large.at("tiles") == 16);
+  CHECK(large.at("triangles").get<double>() > 3.0 * small.at("triangles").get<double>());
+  CHECK(large.at("octree_nodes").get<double>() > 3.0 * small.at("octree_nodes").get<double>());
+  for (const auto& s : j.at("sizes")) {
+    CHECK(s.at("missions_planned") == 20);
+    CHECK(s.at("cold_build_s").get<double>() > 0.0);
+    CHECK(s.at("capsule_checks_5m_per_s_in_1km2").get<double>() > 0.0);
+    CHECK(s.at("peak_rss_mb").get<double>() >= s.at("cold_peak_rss_mb").get<double>());
+  }
+  CHECK(j.at("growth_per_km2_largest_over_smallest").contains("cold_build_s"));
 }

@@ -67,7 +67,7 @@ TEST_CASE("tiles list prints tile names only, and tiles build jobs under xargs -
   const std::string dir = demo_scenario("tiles-jobs");
   const std::string scenario = with_tile_m(dir, 128.0);
   int code = -1;
-  const std::string listed = test::run_command(kCli + " tiles list " + scenario + " --cache-dir " + dir + "/jobs 2>/dev/null", &code);
+  const std::string listed = test::run_command("(" + kCli + " tiles list " + scenario + " --cache-dir " + dir + "/jobs 2>/dev/null)", &code);
   REQUIRE(code == 0);
   std::istringstream lines(listed);
   std::size_t tiles = 0;
