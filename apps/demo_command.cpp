@@ -50,10 +50,7 @@ int run_demo_command(DemoOptions options, TerminalDiagnostics& diagnostics, std:
   if (!(options.size_m >= pitch) || options.size_m > 100000.0) throw InputError("--size-m", "", "expected a side of 90 to 100000 m");
   city.blocks = static_cast<int>(std::lround(options.size_m / pitch));
   const std::string mesh = options.dir + "/demo_city.stl";
-  const std::string tmp = mesh + ".tmp";
-  if (!write_binary_stl(generate_city(city), tmp)) throw OutputError(mesh, "cannot write the demo city");
-  std::filesystem::rename(tmp, mesh, ec);
-  if (ec) throw OutputError(mesh, "cannot write the demo city: " + ec.message());
+  if (!write_binary_stl(generate_city(city), mesh)) throw OutputError(mesh, "cannot write the demo city");
   const std::string scenario = options.dir + "/demo_city.json";
   write_file_atomically(scenario, demo_scenario_json("demo_city.stl", options.seed, city.blocks * pitch));
   out << "demo city: " << mesh << ", scenario: " << scenario << "\n";

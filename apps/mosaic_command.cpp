@@ -36,11 +36,7 @@ TriangleMesh read_block(const std::vector<std::string>& files, Diagnostics& diag
 }
 
 void write_stl(const TriangleMesh& mesh, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  std::error_code ec;
-  if (!write_binary_stl(mesh, tmp)) throw OutputError(path, "cannot write the mosaic");
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw OutputError(path, "cannot write the mosaic: " + ec.message());
+  if (!write_binary_stl(mesh, path)) throw OutputError(path, "cannot write the mosaic");
 }
 
 // Missions between points on the streets (the cell borders, 2 m inside the city's edge), each

@@ -24,11 +24,7 @@ SceneAndTiles scene_tiles(const TilesOptions& options, Diagnostics& diagnostics)
   build.cache_dir = options.cache_dir.value_or(default_voxel_cache_dir());
   SceneAndTiles out{mesh_world_config(scenario, build), {}, nullptr};
   out.scene = load_mesh_scene(out.config, diagnostics);
-  try {
-    out.tiles = std::make_unique<SceneTiles>(out.scene.selected.solid, scene_tiles_config(out.config, out.scene.cache_key));
-  } catch (const std::invalid_argument& e) {
-    throw InputError(options.scenario, "world.tile_m", e.what());
-  }
+  out.tiles = make_scene_tiles(out.config, out.scene.selected.solid, out.scene.cache_key);
   return out;
 }
 

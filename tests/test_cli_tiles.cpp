@@ -103,6 +103,12 @@ TEST_CASE("tiles list prints tile names only, and tiles build jobs under xargs -
     CHECK(code == 2);
     CHECK_THAT(log, Catch::Contains(message));
   }
+  // A cache folder that cannot be made (under a file): the job fails, it does not report a tile built.
+  std::ofstream(dir + "/a-file") << "x";
+  const std::string unwritable = test::run_command(kCli + " tiles build " + scenario + " --tile x0y0 --cache-dir " + dir + "/a-file/cache", &code);
+  INFO(unwritable);
+  CHECK(code == 4);
+  CHECK_THAT(unwritable, Catch::Contains("could not be written into the cache"));
 }
 
 TEST_CASE("a mesh plan is the same bytes whatever the tile size and however few tiles stay in memory", "[cli][e2e][mesh][tiles]") {

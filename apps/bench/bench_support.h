@@ -1,9 +1,18 @@
 #pragma once
-// What every benchmark of hangarbench measures with: a monotonic clock and the process's peak memory.
+// What every benchmark of hangarbench measures with: a monotonic clock, the process's peak memory,
+// the stages' times a build reports, and the output of a command it runs.
 
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "hangarplan/geometry/diagnostics.h"
+#include "hangarplan/geometry/errors.h"
 
 namespace hp {
 
@@ -14,6 +23,31 @@ inline double peak_rss_mb() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return usage.ru_maxrss / 1024.0;
+}
+
+// The seconds of each stage a build reported (Diagnostics::timing), summed per stage name.
+class StageClock final : public Diagnostics {
+ public:
+  void timing(std::string_view stage, double seconds) override { seconds_[std::string(stage)] += seconds; }
+  double operator[](const std::string& stage) const { return seconds_.count(stage) ? seconds_.at(stage) : 0.0; }
+  double total_except(const std::string& stage) const {
+    double total = 0.0;
+    for (const auto& [name, s] : seconds_) total += name == stage ? 0.0 : s;
+    return total;
+  }
+
+ private:
+  std::map<std::string, double> seconds_;
+};
+
+// What a shell command prints on standard output.
+inline std::string output_of(const std::string& command) {
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  if (!pipe) throw InfeasibleError("cannot run " + command);
+  std::string out;
+  char buffer[65536];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe.get())) > 0;) out.append(buffer, n);
+  return out;
 }
 
 }  // namespace hp

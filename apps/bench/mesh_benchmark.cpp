@@ -16,21 +16,6 @@
 #include "planner_benchmark.h"
 
 namespace hp {
-namespace {
-
-// The stages' times of one world build: up to the octree (import, then voxelizing or the cache load).
-class StageTimes final : public Diagnostics {
- public:
-  void timing(std::string_view stage, double seconds) override {
-    if (stage != "layers") up_to_octree_s_ += seconds;
-  }
-  double up_to_octree_s() const { return up_to_octree_s_; }
-
- private:
-  double up_to_octree_s_ = 0.0;
-};
-
-}  // namespace
 
 int run_mesh_benchmark(const std::string& file, int repeats, std::ostream& out) {
   const Scenario scenario = load_scenario(file);
@@ -44,7 +29,7 @@ int run_mesh_benchmark(const std::string& file, int repeats, std::ostream& out) 
     WorldBuildOptions options;
     options.cache_dir = cache;
     // Import and voxelize (a cold cache), then the same from the cache; up to the octree, then ready to plan.
-    StageTimes fresh_times, cached_times;
+    StageClock fresh_times, cached_times;  // up to the octree: every stage but the layers
     double t0 = now_s();
     const BuiltWorld fresh_world = build_world(scenario, options, fresh_times);
     const auto& fresh = dynamic_cast<const MeshPlanWorld&>(*fresh_world.world);
@@ -53,8 +38,8 @@ int run_mesh_benchmark(const std::string& file, int repeats, std::ostream& out) 
     t0 = now_s();
     BuiltWorld cached_world = build_world(scenario, options, cached_times);
     ready.push_back(now_s() - t0);
-    build.push_back(fresh_times.up_to_octree_s());
-    reload.push_back(cached_times.up_to_octree_s());
+    build.push_back(fresh_times.total_except("layers"));
+    reload.push_back(cached_times.total_except("layers"));
     const auto* cached = dynamic_cast<const MeshPlanWorld*>(cached_world.world.get());
 
     // Capsule checks: random segments of a fixed length at the layers, over the scene, for about a

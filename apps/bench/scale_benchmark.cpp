@@ -17,27 +17,6 @@
 #include "mosaic_command.h"
 
 namespace hp {
-namespace {
-
-class StageClock final : public Diagnostics {
- public:
-  void timing(std::string_view stage, double seconds) override { seconds_[std::string(stage)] += seconds; }
-  double operator[](const std::string& stage) const { return seconds_.count(stage) ? seconds_.at(stage) : 0.0; }
-
- private:
-  std::map<std::string, double> seconds_;
-};
-
-std::string run_child(const std::string& command) {
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  if (!pipe) throw std::runtime_error("cannot run " + command);
-  std::string text;
-  char buffer[4096];
-  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe.get())) > 0;) text.append(buffer, n);
-  return text;
-}
-
-}  // namespace
 
 int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, std::ostream& out) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("hangarplan-scale-" + std::to_string(size_km));
@@ -136,7 +115,7 @@ int run_scale_benchmark(const std::string& argv0, const ScaleBenchmarkOptions& o
     std::snprintf(memory, sizeof memory, "%g", options.max_memory_gib);
     std::string command = argv0 + " --mesh-scale-one " + std::to_string(km) + " --max-memory " + memory;
     if (!options.data.empty()) command += " --data '" + options.data + "'";
-    const std::string text = run_child(command);
+    const std::string text = output_of(command);
     try {
       sizes.push_back(nlohmann::ordered_json::parse(text));
     } catch (const nlohmann::json::exception&) {

@@ -15,15 +15,6 @@
 namespace hp {
 namespace {
 
-std::string output_of(const std::string& command) {
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  if (!pipe) throw InfeasibleError("cannot run " + command);
-  std::string out;
-  char buffer[65536];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe.get())) > 0;) out.append(buffer, n);
-  return out;
-}
-
 // The page's report of its first frame, from the DOM Chromium dumps.
 double first_frame_ms(const std::string& chromium, const std::string& html) {
   const std::string dom = output_of(chromium + " --headless --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader --no-first-run 'file://" +

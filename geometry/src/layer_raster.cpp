@@ -68,13 +68,8 @@ void mark_layer_raster(LayerRaster& r, const VoxelColumns& voxels, Vec3 offset, 
 
 LayerRaster rasterize_layer(const VoxelColumns& voxels, Vec3 offset, const Rect& bounds, double cell_m, double z_lo, double z_hi,
                             double clearance_m) {
-  return rasterize_layer(voxels, offset, bounds, cell_m, [&](const Rect&) { return std::pair<double, double>{z_lo, z_hi}; }, clearance_m);
-}
-
-LayerRaster rasterize_layer(const VoxelColumns& voxels, Vec3 offset, const Rect& bounds, double cell_m, const ColumnBand& band,
-                            double clearance_m) {
   LayerRaster r = empty_layer_raster(bounds, cell_m);
-  mark_layer_raster(r, voxels, offset, band, clearance_m);
+  mark_layer_raster(r, voxels, offset, [&](const Rect&) { return std::pair<double, double>{z_lo, z_hi}; }, clearance_m);
   grow_layer_raster(r, clearance_m);
   return r;
 }

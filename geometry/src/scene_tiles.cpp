@@ -7,8 +7,10 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <thread>
 
+#include "hangarplan/geometry/errors.h"
 #include "hangarplan/geometry/indexed_capsule.h"
 #include "hangarplan/geometry/mesh_distance.h"
 #include "hangarplan/geometry/octree_collision.h"
@@ -45,8 +47,7 @@ class SerialDiagnostics final : public Diagnostics {
 struct SceneTiles::Tile {
   std::shared_ptr<octomap::OcTree> tree;
   std::unique_ptr<OctreeCollision> collision;  // FCL's object (the index is kept apart, in indexes_)
-  std::unique_ptr<TriangleMesh> triangles;     // with distance, once a CGAL query asks
-  std::unique_ptr<MeshDistance> distance;
+  std::unique_ptr<MeshDistance> distance;      // once a CGAL query asks
   std::uint64_t bytes = 0;
   std::uint64_t last_use = 0;
 };
@@ -66,21 +67,21 @@ std::vector<TileId> SceneTiles::tiles() const {
   return out;
 }
 
-std::string SceneTiles::tile_file(TileId id) const {
+VoxelCache SceneTiles::tile_cache(TileId id) const {
   char size[32];
   std::snprintf(size, sizeof size, "%g", config_.tile_m);
-  return VoxelCache(config_.cache_dir, config_.cache_key + ".t" + size + "." + tile_name(id)).octree_file();
+  return VoxelCache(config_.cache_dir, config_.cache_key + ".t" + size + "." + tile_name(id));
 }
+
+std::string SceneTiles::tile_file(TileId id) const { return tile_cache(id).octree_file(); }
 
 Vec3 SceneTiles::tree_offset(TileId id) const {
   const Rect f = grid_.footprint(id);
   return {f.min.x, f.min.y, 0.0};
 }
 
-std::unique_ptr<SceneTiles::Tile> SceneTiles::make_tile(TileId id, bool* from_cache) const {
-  char size[32];
-  std::snprintf(size, sizeof size, "%g", config_.tile_m);
-  const VoxelCache cache(config_.cache_dir, config_.cache_key + ".t" + size + "." + tile_name(id));
+std::unique_ptr<SceneTiles::Tile> SceneTiles::make_tile(TileId id, bool* from_cache, Diagnostics& diagnostics) const {
+  const VoxelCache cache = tile_cache(id);
   auto tile = std::make_unique<Tile>();
   tile->tree = cache.load_octree(config_.resolution_m);
   *from_cache = tile->tree != nullptr;
@@ -95,7 +96,7 @@ std::unique_ptr<SceneTiles::Tile> SceneTiles::make_tile(TileId id, bool* from_ca
     // The tree as the cache holds it, so that nothing depends on whether it came from there.
     tile->tree->toMaxLikelihood();
     tile->tree->prune();
-    cache.store_octree(*tile->tree, silent_diagnostics());
+    cache.store_octree(*tile->tree, diagnostics);
   }
   tile->collision = std::make_unique<OctreeCollision>(tile->tree, offset, false);
   tile->bytes = static_cast<std::uint64_t>(kOctreeHeapFactor * static_cast<double>(tile->tree->memoryUsage()));
@@ -129,7 +130,8 @@ SceneTiles::Tile& SceneTiles::resident(TileId id) const {
     return *it->second;
   }
   bool from_cache = false;
-  auto tile = make_tile(id, &from_cache);
+  // Written to the cache already, unless that failed when prepare() said so.
+  auto tile = make_tile(id, &from_cache, silent_diagnostics());
   ++(from_cache ? stats_.loaded : stats_.built);
   admit(id, std::move(tile));
   return *resident_.at(id);
@@ -141,12 +143,13 @@ void SceneTiles::prepare(const TileVisitor& visit, Diagnostics& diagnostics) {
                                                            static_cast<unsigned>(ids.size())));
   std::atomic<std::size_t> next{0};
   std::exception_ptr error;
+  SerialDiagnostics warnings(diagnostics, mutex_);
   std::size_t done = 0;
   auto work = [&] {
     for (std::size_t k; (k = next++) < ids.size();) {
       try {
         bool from_cache = false;
-        auto tile = make_tile(ids[k], &from_cache);
+        auto tile = make_tile(ids[k], &from_cache, warnings);
         VoxelColumns index(*tile->tree);
         const std::lock_guard<std::mutex> lock(mutex_);
         if (error) return;
@@ -172,10 +175,11 @@ void SceneTiles::prepare(const TileVisitor& visit, Diagnostics& diagnostics) {
 }
 
 bool SceneTiles::build_into_cache(TileId id, Diagnostics& diagnostics) {
-  (void)diagnostics;
   if (!bins_.count(id)) throw std::invalid_argument("the scene has no tile " + tile_name(id));
   bool from_cache = false;
-  make_tile(id, &from_cache);
+  make_tile(id, &from_cache, diagnostics);
+  // A job whose tile did not reach the cache has done nothing: an error, not the plan's warning.
+  if (!std::filesystem::exists(tile_file(id))) throw OutputError(tile_file(id), "the tile could not be written into the cache");
   return !from_cache;
 }
 
@@ -202,9 +206,8 @@ const VoxelColumns& SceneTiles::index(TileId id) const {
 
 const MeshDistance& SceneTiles::distance(TileId id, Tile& tile) const {
   if (!tile.distance) {
-    tile.triangles = std::make_unique<TriangleMesh>(submesh(solid_, bins_.at(id)));
-    tile.distance = std::make_unique<MeshDistance>(*tile.triangles, ray_z_);
-    const std::uint64_t more = tile.triangles->triangles.size() * kDistanceBytesPerTriangle;
+    tile.distance = std::make_unique<MeshDistance>(submesh(solid_, bins_.at(id)), ray_z_);
+    const std::uint64_t more = bins_.at(id).size() * kDistanceBytesPerTriangle;
     tile.bytes += more;
     resident_bytes_ += more;
     evict_beyond(config_.max_resident_bytes, id);

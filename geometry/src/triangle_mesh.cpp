@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
+
+#include <unistd.h>
 
 namespace hp {
 
@@ -60,7 +64,9 @@ double doubled_area(Vec3 a, Vec3 b, Vec3 c) {
   return norm(n);
 }
 
-bool write_binary_stl(const TriangleMesh& mesh, const std::string& path) {
+namespace {
+
+bool write_stl_to(const TriangleMesh& mesh, const std::string& path) {
   std::ofstream out(path, std::ios::binary);
   if (!out) return false;
   char header[80] = {};
@@ -81,6 +87,20 @@ bool write_binary_stl(const TriangleMesh& mesh, const std::string& path) {
     out.write(reinterpret_cast<const char*>(&attributes), 2);
   }
   return static_cast<bool>(out);
+}
+
+}  // namespace
+
+bool write_binary_stl(const TriangleMesh& mesh, const std::string& path) {
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  if (!write_stl_to(mesh, tmp)) {
+    std::remove(tmp.c_str());
+    return false;
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) std::remove(tmp.c_str());
+  return !ec;
 }
 
 }  // namespace hp

@@ -49,12 +49,6 @@ bool triangle_box_overlap(Vec3 centre, Vec3 half, Vec3 a, Vec3 b, Vec3 c) {
   return true;
 }
 
-std::uint64_t estimate_voxel_grid(const Box3& b, double r) {
-  if (b.empty() || !(r > 0.0)) return 0;
-  auto cells = [&](double lo, double hi) { return static_cast<std::uint64_t>(std::floor(hi / r) - std::floor(lo / r)) + 1; };
-  return cells(b.min.x, b.max.x) * cells(b.min.y, b.max.y) * cells(b.min.z, b.max.z);
-}
-
 std::size_t VoxelGrid::occupied() const {
   std::size_t n = 0;
   for (const auto& c : columns)

@@ -100,21 +100,20 @@ MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& 
   std::vector<LayerRaster> rasters(bands.size(), empty_layer_raster(area, r));
 
   t0 = std::chrono::steady_clock::now();
+  tiles_ = make_scene_tiles(config_, selected_.solid, scene.cache_key);
   try {
-    tiles_ = std::make_unique<SceneTiles>(selected_.solid, scene_tiles_config(config_, scene.cache_key));
     tiles_->prepare(
         [&](TileId, const VoxelColumns& voxels, Vec3 offset) {
           for (std::size_t k = 0; k < bands.size(); ++k) mark_layer_raster(rasters[k], voxels, offset, bands[k], clearance);
         },
         diagnostics);
   } catch (const std::invalid_argument& e) {
-    throw InputError(config_.file, m.tile_m > 0.0 ? "world.tile_m" : "world.resolution_m", e.what());
+    throw InputError(config_.file, "world.resolution_m", e.what());  // a tile's voxel grid over the voxelizer's limit
   }
   const SceneTilesStats& built = tiles_->stats();
   stats_.from_cache = built.built == 0;
   stats_.tiles = built.tiles;
   stats_.octree_nodes = built.octree_nodes;
-  stats_.cache_dir = config_.cache_dir;
   diagnostics.timing(stats_.from_cache ? "voxel cache load" : "voxelize", seconds_since(t0));
 
   // Stage 3: the layer spaces.

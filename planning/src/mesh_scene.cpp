@@ -90,4 +90,12 @@ SceneTilesConfig scene_tiles_config(const MeshWorldConfig& config, const std::st
   return tiles;
 }
 
+std::unique_ptr<SceneTiles> make_scene_tiles(const MeshWorldConfig& config, const TriangleMesh& solid, const std::string& cache_key) {
+  try {
+    return std::make_unique<SceneTiles>(solid, scene_tiles_config(config, cache_key));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(config.file, "world.tile_m", e.what());
+  }
+}
+
 }  // namespace hp

@@ -26,7 +26,8 @@ struct LayerRaster {
 // A raster is built in three steps, so that the voxels can come tile by tile: an empty raster over
 // bounds (the planning-frame rectangle to cover), the occupied cells marked from each set of voxels
 // (whose frame, the octree's, is the planning frame minus tree_offset_m), then grown by
-// grow_cells = floor(clearance_m / cell) + 1. rasterize_layer does all three for one set.
+// grow_cells = floor(clearance_m / cell) + 1. rasterize_layer does all three for one set of voxels
+// and one band (z_lo to z_hi) everywhere.
 using ColumnBand = std::function<std::pair<double, double>(const Rect&)>;
 LayerRaster empty_layer_raster(const Rect& bounds, double cell_m);
 // Marks the cells that a column holding an occupied voxel within its band meets; band(r) gives z_lo,
@@ -36,8 +37,5 @@ void grow_layer_raster(LayerRaster& raster, double clearance_m);
 
 LayerRaster rasterize_layer(const VoxelColumns& voxels, Vec3 tree_offset_m, const Rect& bounds, double cell_m, double z_lo,
                             double z_hi, double clearance_m);
-// The same with a height band per column.
-LayerRaster rasterize_layer(const VoxelColumns& voxels, Vec3 tree_offset_m, const Rect& bounds, double cell_m, const ColumnBand& band,
-                            double clearance_m);
 
 }  // namespace hp

@@ -33,6 +33,7 @@ class OcTree;
 namespace hp {
 
 class MeshDistance;
+class VoxelCache;
 class VoxelColumns;
 
 struct SceneTilesConfig {
@@ -76,7 +77,8 @@ class SceneTiles {
   // tile, one call at a time, in no fixed order.
   using TileVisitor = std::function<void(TileId, const VoxelColumns&, Vec3)>;
   void prepare(const TileVisitor& visit, Diagnostics& diagnostics);
-  // One tile into the cache (`hangarplan tiles build`): false if it was there already.
+  // One tile into the cache (`hangarplan tiles build`): false if it was there already. Throws
+  // OutputError if it cannot be written there.
   bool build_into_cache(TileId id, Diagnostics& diagnostics);
 
   // Segment a-b in the planning frame: the voxel index settles what it can, FCL the rest
@@ -99,7 +101,9 @@ class SceneTiles {
 
  private:
   struct Tile;
-  std::unique_ptr<Tile> make_tile(TileId id, bool* from_cache) const;  // from the cache, else voxelized (and stored)
+  // From the cache, else voxelized and stored (a store that fails is a warning to diagnostics).
+  std::unique_ptr<Tile> make_tile(TileId id, bool* from_cache, Diagnostics& diagnostics) const;
+  VoxelCache tile_cache(TileId id) const;
   Tile& resident(TileId id) const;  // loaded if need be, the least recently used evicted to make room
   const VoxelColumns& index(TileId id) const;  // kept from prepare(), else made from the tile's octree
   void admit(TileId id, std::unique_ptr<Tile> tile) const;

@@ -44,7 +44,8 @@ struct TriangleMesh {
 // Twice the triangle's area.
 double doubled_area(Vec3 a, Vec3 b, Vec3 c);
 
-// Writes a binary STL (float32, so keep coordinates small); returns false on an I/O error.
+// Writes a binary STL (float32, so keep coordinates small) under a temporary name, then renames it;
+// returns false on an I/O error, leaving nothing behind.
 bool write_binary_stl(const TriangleMesh& mesh, const std::string& path);
 
 }  // namespace hp

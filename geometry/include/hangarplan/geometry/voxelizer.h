@@ -34,8 +34,8 @@ namespace hp {
 struct VoxelizeConfig {
   double resolution_m = 1.0;
   bool fill_interior = true;
-  // Refuse a grid whose estimated peak memory exceeds this: kBytesPerGridCell per cell of the scene's
-  // voxel grid (measured: NYC Midtown East at 1 m, 223 M cells, 347 MB peak for the whole process).
+  // Refuse a grid whose estimated peak memory exceeds this: kBytesPerGridCell per cell of the grid
+  // voxelized, a whole scene or a tile (measured: NYC Midtown East whole at 1 m, 223 M cells, 347 MB peak).
   std::uint64_t max_memory_bytes = std::uint64_t{8} << 30;
 };
 inline constexpr double kBytesPerGridCell = 1.5;
@@ -61,9 +61,6 @@ struct VoxelGrid {
   std::size_t occupied() const;
   bool occupied(int i, int j, int k) const;
 };
-
-// The grid a mesh needs at a resolution (nx * ny * nz cells), without building it.
-std::uint64_t estimate_voxel_grid(const Box3& bounds, double resolution_m);
 
 // The whole mesh (its scene_window). Throws std::invalid_argument, with the numbers, if the grid's
 // estimated memory exceeds config.max_memory_bytes.

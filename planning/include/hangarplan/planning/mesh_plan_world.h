@@ -28,7 +28,6 @@ namespace hp {
 // What was built, for the terminal and the benchmark (the times of the stages go to Diagnostics).
 struct MeshWorldStats {
   bool from_cache = false;      // every tile loaded from the cache
-  std::string cache_dir;        // empty: no cache
   std::size_t tiles = 0;
   std::size_t octree_nodes = 0;  // over all tiles
 };

@@ -5,6 +5,7 @@
 // the settings of the scene's tiles (scene_tiles.h).
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -48,5 +49,8 @@ struct MeshScene {
 MeshScene load_mesh_scene(const MeshWorldConfig& config, Diagnostics& diagnostics);
 
 SceneTilesConfig scene_tiles_config(const MeshWorldConfig& config, const std::string& cache_key);
+// The tiles of a scene's selected triangles (kept by reference); throws InputError at world.tile_m
+// on a size that is no whole number of voxels.
+std::unique_ptr<SceneTiles> make_scene_tiles(const MeshWorldConfig& config, const TriangleMesh& solid, const std::string& cache_key);
 
 }  // namespace hp
