@@ -22,6 +22,7 @@ add_library(hp_geometry
   src/grid_generator.cpp
   src/grid_route_check.cpp
   src/layer_raster.cpp
+  src/parallel.cpp
   src/map_projection.cpp
   src/mesh_import.cpp
   src/mosaic.cpp

@@ -2,10 +2,12 @@
 
 #include <octomap/OcTree.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <sstream>
 
 #include "hangarplan/geometry/city_generator.h"
@@ -14,6 +16,7 @@
 #include "hangarplan/geometry/rng.h"
 #include "hangarplan/geometry/scene_tiles.h"
 #include "hangarplan/geometry/tile_grid.h"
+#include "hangarplan/geometry/voxel_cache.h"
 #include "hangarplan/geometry/voxel_columns.h"
 #include "hangarplan/geometry/voxelizer.h"
 
@@ -155,7 +158,7 @@ TEST_CASE("tiles built by several workers, or one by one into the cache, are the
     config.cache_key = "scene";
     config.workers = std::string(way) == "one" ? 1 : 2;
     SceneTiles tiles(m, config);
-    std::size_t visited = 0;
+    std::atomic<std::size_t> visited{0};
     if (std::string(way) == "each") {
       for (TileId id : tiles.tiles()) CHECK(tiles.build_into_cache(id, silent_diagnostics()));
       CHECK_FALSE(tiles.build_into_cache(tiles.tiles().front(), silent_diagnostics()));  // there already
@@ -165,10 +168,103 @@ TEST_CASE("tiles built by several workers, or one by one into the cache, are the
       CHECK(tiles.stats().built == visited);
     }
     caches[way] = files_in(config.cache_dir);
-    CHECK(caches[way].size() == tiles.tiles().size());
+    CHECK(caches[way].size() == 2 * tiles.tiles().size());  // an octree and an index each
     CHECK(caches[way].count("scene.t16.x2y3.bt") == 1);
+    CHECK(caches[way].count("scene.t16.x2y3.idx") == 1);
   }
   CHECK(caches["two"] == caches["one"]);
   CHECK(caches["each"] == caches["one"]);
   std::filesystem::remove_all(root);
+}
+
+TEST_CASE("a warm start reads the tiles' indexes alone, loads an octree only when FCL must decide, and remakes a lost index", "[tiles][cache]") {
+  const TriangleMesh m = border_scene();
+  const std::string dir = (std::filesystem::temp_directory_path() / "hangarplan-tiles-warm").string();
+  std::filesystem::remove_all(dir);
+  SceneTilesConfig config;
+  config.tile_m = 16.0;
+  config.cache_dir = dir;
+  config.cache_key = "scene";
+  config.workers = 2;
+  Rng rng(5);
+  std::vector<std::pair<Vec3, Vec3>> segments;
+  for (int k = 0; k < 400; ++k) {
+    const Vec3 a{100.0 * rng.uniform(), 100.0 * rng.uniform(), 40.0 * rng.uniform()};
+    segments.push_back({a, a + Vec3{8.0 * rng.uniform() - 4.0, 8.0 * rng.uniform() - 4.0, 0.0}});
+  }
+  // A voxel index (serialized column by column) per tile, and the answers to the capsule checks.
+  auto run = [&](std::size_t* built, std::size_t* loaded, std::uint64_t* resident_after_prepare) {
+    SceneTiles tiles(m, config);
+    std::map<std::string, std::string> indexes;
+    std::mutex m;
+    tiles.prepare(
+        [&](TileId id, const VoxelColumns& v, Vec3) {
+          const std::lock_guard<std::mutex> lock(m);
+          indexes[tile_name(id)] = v.serialize();
+        },
+        silent_diagnostics());
+    *built = tiles.stats().built;
+    *loaded = tiles.stats().loaded;
+    *resident_after_prepare = tiles.resident_bytes();
+    std::vector<bool> hits;
+    for (const auto& [a, b] : segments) hits.push_back(tiles.capsule_hits(a, b, 1.0));
+    return std::pair{indexes, hits};
+  };
+  std::size_t built = 0, loaded = 0;
+  std::uint64_t resident = 0;
+  const auto cold = run(&built, &loaded, &resident);
+  CHECK(built == cold.first.size());
+  CHECK(resident > 0);
+  const auto files = files_in(dir);
+
+  const auto warm = run(&built, &loaded, &resident);
+  CHECK(built == 0);
+  CHECK(loaded == cold.first.size());
+  CHECK(resident == 0);  // no octree read to start with
+  CHECK(warm == cold);
+  CHECK(files_in(dir) == files);
+
+  // An older cache (octrees, no indexes), or indexes lost or damaged: made again from the octrees, to the same bytes.
+  std::size_t removed = 0;
+  for (const auto& [name, bytes] : files)
+    if (name.size() > 4 && name.substr(name.size() - 4) == ".idx") {
+      if (removed++ % 2) std::filesystem::remove(dir + "/" + name);
+      else std::ofstream(dir + "/" + name, std::ios::binary) << bytes.substr(0, bytes.size() - 3);
+    }
+  REQUIRE(removed > 10);
+  CHECK(run(&built, &loaded, &resident) == cold);
+  CHECK(built == 0);
+  CHECK(resident > 0);
+  CHECK(files_in(dir) == files);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a voxel index entry reads back to itself, and a damaged one is refused", "[tiles][cache][voxels]") {
+  const auto tree = build_octree(voxelize(border_scene(), VoxelizeConfig{}));
+  tree->toMaxLikelihood();
+  tree->prune();
+  VoxelIndexEntry entry{VoxelColumns(*tree), tree->size(), 12345};
+  REQUIRE(entry.columns.intervals() > 1000);
+  const std::string bytes = serialize(entry);
+  const auto back = deserialize_index(bytes);
+  REQUIRE(back);
+  CHECK(back->octree_nodes == tree->size());
+  CHECK(back->octree_bytes == 12345);
+  CHECK(serialize(*back) == bytes);
+  Rng rng(3);
+  for (int k = 0; k < 2000; ++k) {  // the answers of the index read back are the tree's
+    const Vec3 p{-2.0 + 100.0 * rng.uniform(), -2.0 + 100.0 * rng.uniform(), 40.0 * rng.uniform()};
+    REQUIRE(back->columns.occupied_at(p) == entry.columns.occupied_at(p));
+    REQUIRE(back->columns.any_occupied(p, p + Vec3{1.5, 0.7, 2.0}) == entry.columns.any_occupied(p, p + Vec3{1.5, 0.7, 2.0}));
+  }
+  CHECK(deserialize_index(serialize(VoxelIndexEntry{})));  // an empty tile
+  CHECK_FALSE(deserialize_index(""));
+  CHECK_FALSE(deserialize_index(bytes.substr(0, bytes.size() - 1)));  // cut short
+  CHECK_FALSE(deserialize_index(bytes + "x"));                        // trailing bytes
+  std::string upside_down = bytes;  // the last run's low end over its high end
+  upside_down[upside_down.size() - 4] = upside_down[upside_down.size() - 3] = '\xff';
+  CHECK_FALSE(deserialize_index(upside_down));
+  std::string other = bytes;
+  other[3] = 'X';  // not our magic
+  CHECK_FALSE(deserialize_index(other));
 }

@@ -22,6 +22,7 @@
 #include "hangarplan/geometry/cityjson.h"
 #include "hangarplan/geometry/map_projection.h"
 #include "hangarplan/geometry/zip_archive.h"
+#include "byte_codec.h"
 
 namespace hp {
 namespace {
@@ -141,17 +142,8 @@ std::pair<TriangleMesh, ImportedFile> import_file(const std::string& path, const
 }
 
 // The child's answer on the pipe: an error message, or the mesh and the file's counts.
-template <class T>
-void put(std::string& out, const T& v) {
-  out.append(reinterpret_cast<const char*>(&v), sizeof v);
-}
-template <class T>
-bool get(const std::string& in, std::size_t& at, T& v) {
-  if (at + sizeof v > in.size()) return false;
-  std::memcpy(&v, in.data() + at, sizeof v);
-  at += sizeof v;
-  return true;
-}
+using bytes::get;
+using bytes::put;
 
 std::string encode(const TriangleMesh& mesh, const ImportedFile& f) {
   std::string out(1, 'M');

@@ -3,17 +3,16 @@
 #include <octomap/OcTree.h>
 
 #include <algorithm>
-#include <atomic>
+#include <array>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <filesystem>
-#include <thread>
 
 #include "hangarplan/geometry/errors.h"
 #include "hangarplan/geometry/indexed_capsule.h"
 #include "hangarplan/geometry/mesh_distance.h"
 #include "hangarplan/geometry/octree_collision.h"
+#include "hangarplan/geometry/parallel.h"
 #include "hangarplan/geometry/voxel_cache.h"
 #include "hangarplan/geometry/voxel_columns.h"
 
@@ -27,6 +26,31 @@ constexpr std::uint64_t kDistanceBytesPerTriangle = 200;
 // allocated on its own, and the allocator's headers and rounding are not in that count (measured on
 // the NYC mosaic: the process grew by about 1.5 bytes per byte counted).
 constexpr double kOctreeHeapFactor = 1.5;
+
+// The rectangle grown by d on every side, and a micrometre more against rounding: it holds every
+// point within d of the rectangle.
+Rect grown(const Rect& r, double d) {
+  const double e = d + 1e-6;
+  return {{r.min.x - e, r.min.y - e}, {r.max.x + e, r.max.y + e}};
+}
+
+// Does segment a-b meet the closed rectangle? (Clipped to it slab by slab, as Liang and Barsky.) A
+// long diagonal leg's bounding box holds many tiles it never comes near; this leaves them unloaded.
+bool segment_meets(Vec2 a, Vec2 b, const Rect& r) {
+  double t0 = 0.0, t1 = 1.0;
+  for (const auto [p, d, lo, hi] : {std::array<double, 4>{a.x, b.x - a.x, r.min.x, r.max.x}, std::array<double, 4>{a.y, b.y - a.y, r.min.y, r.max.y}}) {
+    if (d == 0.0) {
+      if (p < lo || p > hi) return false;
+      continue;
+    }
+    double enter = (lo - p) / d, leave = (hi - p) / d;
+    if (enter > leave) std::swap(enter, leave);
+    t0 = std::max(t0, enter);
+    t1 = std::min(t1, leave);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
 
 // Warnings from the workers, one at a time, to the caller's sink.
 class SerialDiagnostics final : public Diagnostics {
@@ -45,10 +69,10 @@ class SerialDiagnostics final : public Diagnostics {
 }  // namespace
 
 struct SceneTiles::Tile {
-  std::shared_ptr<octomap::OcTree> tree;
+  std::shared_ptr<octomap::OcTree> tree;       // once FCL asks (or prepare() made the index from it)
   std::unique_ptr<OctreeCollision> collision;  // FCL's object (the index is kept apart, in indexes_)
   std::unique_ptr<MeshDistance> distance;      // once a CGAL query asks
-  std::uint64_t bytes = 0;
+  std::uint64_t bytes = 0;                     // of both
   std::uint64_t last_use = 0;
 };
 
@@ -80,7 +104,7 @@ Vec3 SceneTiles::tree_offset(TileId id) const {
   return {f.min.x, f.min.y, 0.0};
 }
 
-std::unique_ptr<SceneTiles::Tile> SceneTiles::make_tile(TileId id, bool* from_cache, Diagnostics& diagnostics) const {
+std::unique_ptr<SceneTiles::Tile> SceneTiles::make_tile(TileId id, bool* from_cache, std::uint64_t known_bytes, Diagnostics& diagnostics) const {
   const VoxelCache cache = tile_cache(id);
   auto tile = std::make_unique<Tile>();
   tile->tree = cache.load_octree(config_.resolution_m);
@@ -99,9 +123,12 @@ std::unique_ptr<SceneTiles::Tile> SceneTiles::make_tile(TileId id, bool* from_ca
     cache.store_octree(*tile->tree, diagnostics);
   }
   tile->collision = std::make_unique<OctreeCollision>(tile->tree, offset, false);
-  tile->bytes = static_cast<std::uint64_t>(kOctreeHeapFactor * static_cast<double>(tile->tree->memoryUsage()));
+  // OctoMap counts its memory by walking the whole tree; the index entry has the count already.
+  tile->bytes = known_bytes ? known_bytes : static_cast<std::uint64_t>(kOctreeHeapFactor * static_cast<double>(tile->tree->memoryUsage()));
   return tile;
 }
+
+VoxelIndexEntry SceneTiles::index_of(const Tile& tile) { return {VoxelColumns(*tile.tree), tile.tree->size(), tile.bytes}; }
 
 void SceneTiles::evict_beyond(std::uint64_t budget, TileId keep) const {
   while (resident_bytes_ > budget && resident_.size() > 1) {
@@ -110,28 +137,42 @@ void SceneTiles::evict_beyond(std::uint64_t budget, TileId keep) const {
       if (!(it->first == keep) && (oldest == resident_.end() || it->second->last_use < oldest->second->last_use)) oldest = it;
     if (oldest == resident_.end()) return;
     resident_bytes_ -= oldest->second->bytes;
-    fcl_queries_of_evicted_ += oldest->second->collision->fcl_queries();
+    if (oldest->second->collision) fcl_queries_of_evicted_ += oldest->second->collision->fcl_queries();
     resident_.erase(oldest);
     ++stats_.evicted;
   }
 }
 
-void SceneTiles::admit(TileId id, std::unique_ptr<Tile> tile) const {
+SceneTiles::Tile& SceneTiles::slot(TileId id) const {
+  auto& tile = resident_[id];
+  if (!tile) tile = std::make_unique<Tile>();
   tile->last_use = ++clock_;
-  resident_bytes_ += tile->bytes;
-  resident_[id] = std::move(tile);
+  return *tile;
+}
+
+void SceneTiles::grow(TileId id, Tile& tile, std::uint64_t bytes) const {
+  tile.bytes += bytes;
+  resident_bytes_ += bytes;
   evict_beyond(config_.max_resident_bytes, id);
   stats_.peak_resident_bytes = std::max(stats_.peak_resident_bytes, resident_bytes_);
 }
 
-SceneTiles::Tile& SceneTiles::resident(TileId id) const {
-  if (auto it = resident_.find(id); it != resident_.end()) {
+void SceneTiles::admit(TileId id, std::unique_ptr<Tile> loaded) const {
+  Tile& tile = slot(id);
+  tile.tree = std::move(loaded->tree);
+  tile.collision = std::move(loaded->collision);
+  grow(id, tile, loaded->bytes);
+}
+
+SceneTiles::Tile& SceneTiles::with_octree(TileId id) const {
+  if (const auto it = resident_.find(id); it != resident_.end() && it->second->tree) {
     it->second->last_use = ++clock_;
     return *it->second;
   }
   bool from_cache = false;
+  const auto indexed = indexes_.find(id);
   // Written to the cache already, unless that failed when prepare() said so.
-  auto tile = make_tile(id, &from_cache, silent_diagnostics());
+  auto tile = make_tile(id, &from_cache, indexed != indexes_.end() ? indexed->second->octree_bytes : 0, silent_diagnostics());
   ++(from_cache ? stats_.loaded : stats_.built);
   admit(id, std::move(tile));
   return *resident_.at(id);
@@ -139,79 +180,69 @@ SceneTiles::Tile& SceneTiles::resident(TileId id) const {
 
 void SceneTiles::prepare(const TileVisitor& visit, Diagnostics& diagnostics) {
   const std::vector<TileId> ids = tiles();
-  const unsigned workers = std::max(1u, std::min<unsigned>(config_.workers ? config_.workers : std::thread::hardware_concurrency(),
-                                                           static_cast<unsigned>(ids.size())));
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr error;
   SerialDiagnostics warnings(diagnostics, mutex_);
   std::size_t done = 0;
-  auto work = [&] {
-    for (std::size_t k; (k = next++) < ids.size();) {
-      try {
-        bool from_cache = false;
-        auto tile = make_tile(ids[k], &from_cache, warnings);
-        VoxelColumns index(*tile->tree);
-        const std::lock_guard<std::mutex> lock(mutex_);
-        if (error) return;
-        visit(ids[k], index, tree_offset(ids[k]));
-        index_bytes_ += index.bytes();
-        indexes_[ids[k]] = std::make_unique<VoxelColumns>(std::move(index));
-        ++(from_cache ? stats_.loaded : stats_.built);
-        stats_.octree_nodes += tile->tree->size();
-        admit(ids[k], std::move(tile));
-        diagnostics.progress("tiles", static_cast<double>(++done) / ids.size());
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(mutex_);
-        if (!error) error = std::current_exception();
-        return;
-      }
+  parallel_for(ids.size(), config_.workers, [&](std::size_t k) {
+    // The cached index is enough (the octree stays on disk until FCL asks); without one, the
+    // octree is loaded or built, and its index made and stored.
+    const TileId id = ids[k];
+    const VoxelCache cache = tile_cache(id);
+    bool from_cache = true;
+    std::unique_ptr<Tile> tile;
+    std::optional<VoxelIndexEntry> entry = cache.load_index(config_.resolution_m);
+    if (!entry) {
+      tile = make_tile(id, &from_cache, 0, warnings);
+      entry = index_of(*tile);
+      cache.store_index(*entry, warnings);
     }
-  };
-  std::vector<std::thread> threads;
-  for (unsigned w = 1; w < workers; ++w) threads.emplace_back(work);
-  work();
-  for (std::thread& t : threads) t.join();
-  if (error) std::rethrow_exception(error);
+    visit(id, entry->columns, tree_offset(id));
+    const std::lock_guard<std::mutex> lock(mutex_);
+    index_bytes_ += entry->columns.bytes();
+    stats_.octree_nodes += entry->octree_nodes;
+    ++(from_cache ? stats_.loaded : stats_.built);
+    indexes_[id] = std::make_unique<VoxelIndexEntry>(std::move(*entry));
+    if (tile) admit(id, std::move(tile));
+    diagnostics.progress("tiles", static_cast<double>(++done) / ids.size());
+  });
 }
 
 bool SceneTiles::build_into_cache(TileId id, Diagnostics& diagnostics) {
   if (!bins_.count(id)) throw std::invalid_argument("the scene has no tile " + tile_name(id));
   bool from_cache = false;
-  make_tile(id, &from_cache, diagnostics);
+  const VoxelCache cache = tile_cache(id);
+  const auto tile = make_tile(id, &from_cache, 0, diagnostics);
+  const bool indexed = cache.load_index(config_.resolution_m).has_value();
+  if (!indexed) cache.store_index(index_of(*tile), diagnostics);
   // A job whose tile did not reach the cache has done nothing: an error, not the plan's warning.
-  if (!std::filesystem::exists(tile_file(id))) throw OutputError(tile_file(id), "the tile could not be written into the cache");
-  return !from_cache;
+  for (const std::string& file : {cache.octree_file(), cache.index_file()})
+    if (!std::filesystem::exists(file)) throw OutputError(file, "the tile could not be written into the cache");
+  return !(from_cache && indexed);
 }
 
 template <class F>
 bool SceneTiles::any_tile_meeting(Vec3 a, Vec3 b, double grow, F&& f) const {
-  // The tiles whose closed footprint meets the closed box.
+  // Of the tiles whose closed footprint meets the grown box, those whose grown footprint the segment meets (in xy).
   const double t = grid_.tile_m();
   const int i0 = static_cast<int>(std::ceil((std::min(a.x, b.x) - grow) / t)) - 1, i1 = static_cast<int>(std::floor((std::max(a.x, b.x) + grow) / t));
   const int j0 = static_cast<int>(std::ceil((std::min(a.y, b.y) - grow) / t)) - 1, j1 = static_cast<int>(std::floor((std::max(a.y, b.y) + grow) / t));
   for (int j = j0; j <= j1; ++j)
     for (int i = i0; i <= i1; ++i)
-      if (const TileId id{i, j}; bins_.count(id) && f(id)) return true;
+      if (const TileId id{i, j}; bins_.count(id) && segment_meets({a.x, a.y}, {b.x, b.y}, grown(grid_.footprint(id), grow)) && f(id)) return true;
   return false;
 }
 
 const VoxelColumns& SceneTiles::index(TileId id) const {
-  auto& slot = indexes_[id];
-  if (!slot) {
-    slot = std::make_unique<VoxelColumns>(*resident(id).tree);
-    index_bytes_ += slot->bytes();
-  }
-  return *slot;
+  if (const auto it = indexes_.find(id); it != indexes_.end()) return it->second->columns;
+  auto entry = std::make_unique<VoxelIndexEntry>(index_of(with_octree(id)));
+  index_bytes_ += entry->columns.bytes();
+  return (indexes_[id] = std::move(entry))->columns;
 }
 
-const MeshDistance& SceneTiles::distance(TileId id, Tile& tile) const {
+const MeshDistance& SceneTiles::distance(TileId id) const {
+  Tile& tile = slot(id);
   if (!tile.distance) {
     tile.distance = std::make_unique<MeshDistance>(submesh(solid_, bins_.at(id)), ray_z_);
-    const std::uint64_t more = bins_.at(id).size() * kDistanceBytesPerTriangle;
-    tile.bytes += more;
-    resident_bytes_ += more;
-    evict_beyond(config_.max_resident_bytes, id);
-    stats_.peak_resident_bytes = std::max(stats_.peak_resident_bytes, resident_bytes_);
+    grow(id, tile, bins_.at(id).size() * kDistanceBytesPerTriangle);
   }
   return *tile.distance;
 }
@@ -221,19 +252,19 @@ bool SceneTiles::capsule_hits(Vec3 a, Vec3 b, double radius) const {
   return any_tile_meeting(a, b, radius + config_.resolution_m, [&](TileId id) {
     const Vec3 offset = tree_offset(id);
     return indexed_capsule_hits(index(id), config_.resolution_m, a - offset, b - offset, radius,
-                                [&](Vec3 p, Vec3 q) { return resident(id).collision->fcl_capsule_hits(p + offset, q + offset, radius); },
+                                [&](Vec3 p, Vec3 q) { return with_octree(id).collision->fcl_capsule_hits(p + offset, q + offset, radius); },
                                 undecided_);
   });
 }
 
 bool SceneTiles::fcl_capsule_hits(Vec3 a, Vec3 b, double radius) const {
-  return any_tile_meeting(a, b, radius + config_.resolution_m, [&](TileId id) { return resident(id).collision->fcl_capsule_hits(a, b, radius); });
+  return any_tile_meeting(a, b, radius + config_.resolution_m, [&](TileId id) { return with_octree(id).collision->fcl_capsule_hits(a, b, radius); });
 }
 
 double SceneTiles::segment_distance(Vec3 a, Vec3 b, double cutoff) const {
   double nearest = cutoff;
   any_tile_meeting(a, b, cutoff, [&](TileId id) {
-    nearest = std::min(nearest, distance(id, resident(id)).segment_distance(a, b, cutoff));
+    nearest = std::min(nearest, distance(id).segment_distance(a, b, cutoff));
     return false;
   });
   return nearest;
@@ -243,11 +274,11 @@ std::optional<double> SceneTiles::top_at(Vec2 xy) const {
   const TileId id = grid_.tile_of_voxel(static_cast<long long>(std::floor(xy.x / config_.resolution_m)),
                                         static_cast<long long>(std::floor(xy.y / config_.resolution_m)));
   if (!bins_.count(id)) return std::nullopt;
-  return distance(id, resident(id)).top_at(xy.x, xy.y);
+  return distance(id).top_at(xy.x, xy.y);
 }
 
 void SceneTiles::for_each_octree(const std::function<void(const octomap::OcTree&, Vec3)>& f) const {
-  for (TileId id : tiles()) f(*resident(id).tree, tree_offset(id));
+  for (TileId id : tiles()) f(*with_octree(id).tree, tree_offset(id));
 }
 
 std::uint64_t SceneTiles::fcl_queries() const {

@@ -11,14 +11,34 @@
 #include "hangarplan/geometry/atomic_file.h"
 #include "hangarplan/geometry/errors.h"
 #include "hangarplan/geometry/rng.h"
+#include "byte_codec.h"
 
 namespace hp {
 namespace {
 
 constexpr const char* kCacheVersion = "hangarplan-voxels/1";
 constexpr const char* kBtHeader = "# Octomap OcTree binary file";
+constexpr std::string_view kIndexMagic = "hangarplan-tile-index/1";
 
 }  // namespace
+
+std::string serialize(const VoxelIndexEntry& entry) {
+  std::string out(kIndexMagic);
+  bytes::put(out, entry.octree_nodes);
+  bytes::put(out, entry.octree_bytes);
+  return out + entry.columns.serialize();
+}
+
+std::optional<VoxelIndexEntry> deserialize_index(std::string_view in) {
+  if (in.substr(0, kIndexMagic.size()) != kIndexMagic) return std::nullopt;
+  std::size_t at = kIndexMagic.size();
+  VoxelIndexEntry entry;
+  if (!bytes::get(in, at, entry.octree_nodes) || !bytes::get(in, at, entry.octree_bytes)) return std::nullopt;
+  auto columns = VoxelColumns::deserialize(in.substr(at));
+  if (!columns) return std::nullopt;
+  entry.columns = std::move(*columns);
+  return entry;
+}
 
 std::string default_voxel_cache_dir() {
   if (const char* d = std::getenv("HANGARPLAN_CACHE_DIR"); d && *d) return d;
@@ -57,6 +77,7 @@ std::string voxel_cache_key(const MeshImportConfig& m, const ClassSelection& cla
 VoxelCache::VoxelCache(std::string folder, std::string key) : folder_(std::move(folder)), key_(std::move(key)) {}
 
 std::string VoxelCache::octree_file() const { return enabled() ? folder_ + "/" + key_ + ".bt" : ""; }
+std::string VoxelCache::index_file() const { return enabled() ? folder_ + "/" + key_ + ".idx" : ""; }
 
 std::optional<ImportedMesh> VoxelCache::load_mesh() const {
   std::string bytes;
@@ -70,6 +91,14 @@ std::shared_ptr<octomap::OcTree> VoxelCache::load_octree(double resolution_m) co
   std::istringstream in(bytes);
   auto tree = read_octree_bt(in);
   return tree && tree->getResolution() == resolution_m ? tree : nullptr;
+}
+
+std::optional<VoxelIndexEntry> VoxelCache::load_index(double resolution_m) const {
+  std::string bytes;
+  if (!enabled() || !read_file(index_file(), bytes)) return std::nullopt;
+  auto entry = deserialize_index(bytes);
+  if (!entry || entry->columns.resolution_m() != resolution_m) return std::nullopt;
+  return entry;
 }
 
 void VoxelCache::store(const std::string& file, const std::string& bytes, const char* what, Diagnostics& diagnostics) const {
@@ -91,6 +120,10 @@ void VoxelCache::store_octree(const octomap::OcTree& tree, Diagnostics& diagnost
   std::ostringstream bytes;
   write_octree_bt(tree, bytes);
   store(octree_file(), bytes.str(), "voxel", diagnostics);
+}
+
+void VoxelCache::store_index(const VoxelIndexEntry& index, Diagnostics& diagnostics) const {
+  if (enabled()) store(index_file(), serialize(index), "voxel index", diagnostics);
 }
 
 void write_octree_bt(const octomap::OcTree& tree, std::ostream& out) {

@@ -4,12 +4,16 @@
 
 #include <algorithm>
 #include <array>
+#include <cstring>
 #include <cmath>
+
+#include "byte_codec.h"
 
 namespace hp {
 namespace {
 
 constexpr int kKeyCount = 1 << 16;  // octomap's keys: 16 bits per axis, 0 at -32768 voxels
+constexpr std::string_view kMagic = "hangarplan-voxel-index/1";
 
 // The tree walked column block by column block (x and y halved at each depth, z kept whole), so
 // each column's runs come out in z order in one pass. An entry is a node at the current depth or
@@ -119,6 +123,47 @@ bool VoxelColumns::occupied_at(Vec3 p) const {
   const int x = key(std::floor(p.x / resolution_m_)) - x0_, y = key(std::floor(p.y / resolution_m_)) - y0_,
             z = key(std::floor(p.z / resolution_m_));
   return x >= 0 && y >= 0 && x < nx_ && y < ny_ && column_meets(static_cast<std::size_t>(y) * nx_ + x, z, z);
+}
+
+std::string VoxelColumns::serialize() const {
+  std::string out(kMagic);
+  bytes::put(out, resolution_m_);
+  for (std::int32_t v : {x0_, y0_, nx_, ny_}) bytes::put(out, v);
+  bytes::put(out, std::uint64_t{runs_.size()});
+  out.append(reinterpret_cast<const char*>(first_run_.data()), first_run_.size() * sizeof(std::uint32_t));
+  out.append(reinterpret_cast<const char*>(runs_.data()), runs_.size() * sizeof(Run));
+  return out;
+}
+
+std::optional<VoxelColumns> VoxelColumns::deserialize(std::string_view in) {
+  if (in.substr(0, kMagic.size()) != kMagic) return std::nullopt;
+  std::size_t at = kMagic.size();
+  VoxelColumns v;
+  std::int32_t x0 = 0, y0 = 0, nx = 0, ny = 0;
+  std::uint64_t runs = 0;
+  if (!bytes::get(in, at, v.resolution_m_) || !bytes::get(in, at, x0) || !bytes::get(in, at, y0) || !bytes::get(in, at, nx) ||
+      !bytes::get(in, at, ny) || !bytes::get(in, at, runs))
+    return std::nullopt;
+  // Columns within octomap's keys, and exactly the bytes the counts say.
+  if (!(v.resolution_m_ > 0.0 && std::isfinite(v.resolution_m_)) || x0 < 0 || y0 < 0 || nx < 0 || ny < 0 || nx > kKeyCount - x0 ||
+      ny > kKeyCount - y0 || (nx == 0) != (ny == 0))
+    return std::nullopt;
+  const std::uint64_t columns = static_cast<std::uint64_t>(nx) * static_cast<std::uint64_t>(ny);
+  const std::uint64_t left = in.size() - at;
+  if (runs > left / sizeof(Run) || columns + 1 > left / sizeof(std::uint32_t) ||
+      (columns + 1) * sizeof(std::uint32_t) + runs * sizeof(Run) != left)
+    return std::nullopt;
+  v.x0_ = x0, v.y0_ = y0, v.nx_ = nx, v.ny_ = ny;
+  v.first_run_.resize(columns + 1);
+  v.runs_.resize(runs);
+  std::memcpy(v.first_run_.data(), in.data() + at, v.first_run_.size() * sizeof(std::uint32_t));
+  std::memcpy(v.runs_.data(), in.data() + at + v.first_run_.size() * sizeof(std::uint32_t), v.runs_.size() * sizeof(Run));
+  if (v.first_run_.front() != 0 || v.first_run_.back() != runs) return std::nullopt;
+  if (!std::is_sorted(v.first_run_.begin(), v.first_run_.end())) return std::nullopt;
+  for (std::size_t c = 0; c < columns; ++c)
+    for (std::uint32_t r = v.first_run_[c]; r < v.first_run_[c + 1]; ++r)
+      if (v.runs_[r].lo > v.runs_[r].hi || (r > v.first_run_[c] && v.runs_[r].lo <= v.runs_[r - 1].hi)) return std::nullopt;
+  return v;
 }
 
 }  // namespace hp

@@ -1,18 +1,38 @@
-// libFuzzer target: our own code of the mesh import, in this process at thousands of inputs a second:
-// the cache form of an imported mesh (deserialize: the voxel cache reads it back from disk; whatever
-// it accepts must be a consistent mesh whose cache form reads back to itself) and the OBJ text
-// recentring done before assimp parses an OBJ. The first byte chooses. assimp itself runs in a child
+// libFuzzer target: our own code of the mesh import and the voxel cache, in this process at thousands
+// of inputs a second: the cache form of an imported mesh (deserialize: the voxel cache reads it back
+// from disk; whatever it accepts must be a consistent mesh whose cache form reads back to itself), a
+// tile's voxel index entry (deserialize_index: the same, and its queries must stay in bounds), the
+// tile names `hangarplan tiles build --tile` takes, and the OBJ text recentring done before assimp
+// parses an OBJ. The first byte chooses (0 OBJ text, 1 mesh, 2 index, 3 tile name). assimp itself runs in a child
 // process per file (mesh_import.h: it crashes and hangs on some malformed files, which is assimp's to
 // fix, not ours); fuzzing it through that fork would fuzz the fork.
 #include <cstdlib>
 #include <string>
 
 #include "hangarplan/geometry/mesh_import.h"
+#include "hangarplan/geometry/tile_grid.h"
+#include "hangarplan/geometry/voxel_cache.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
   const std::string bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
-  if (data[0] & 1) {
+  const int mode = data[0] % 4;
+  if (mode == 2) {
+    const auto entry = hp::deserialize_index(bytes);
+    if (!entry) return 0;
+    if (hp::serialize(*entry) != bytes) std::abort();
+    // Queries anywhere near the keys' range read only the index's own columns (ASan watches).
+    for (double x : {-40000.0, -1.0, 0.0, 0.5, 3.0, 40000.0})
+      for (double z : {-1.0, 0.0, 2.0, 9.5}) {
+        entry->columns.occupied_at({x, 0.5, z});
+        entry->columns.any_occupied({x - 2.0, -3.0, z}, {x + 2.0, 3.0, z + 1.0});
+      }
+    std::size_t columns = 0;
+    entry->columns.for_each_column_meeting(0.0, 10.0, [&](hp::Vec2, hp::Vec2) { ++columns; });
+  } else if (mode == 3) {
+    const auto id = hp::parse_tile_name(bytes);
+    if (id && hp::tile_name(*id) != bytes) std::abort();
+  } else if (mode == 1) {
     const auto mesh = hp::deserialize(bytes);
     if (!mesh) return 0;
     for (const auto& t : mesh->mesh.triangles)

@@ -1,14 +1,15 @@
 #pragma once
 // A mesh world's voxels as tiles (tile_grid.h), built, cached and held on their own: a tile is its
 // triangles, their octree (a .bt in the voxel cache, keyed by the scene's key, the tile size and the
-// tile), the index of the voxels FCL can report (VoxelColumns), FCL's object and, once a check asks,
-// the CGAL tree of its triangles. The indexes (some 5 MB per km2 of Manhattan) stay in memory and
-// settle most capsule checks; octrees and CGAL trees (some 150 MB per km2) are loaded on demand and
+// tile), the index of the voxels FCL can report (VoxelColumns; an .idx beside the .bt), FCL's object
+// and, once a check asks, the CGAL tree of its triangles. The indexes (some 5 MB per km2 of
+// Manhattan) stay in memory and settle most capsule checks; a warm start reads them alone. Octrees
+// and CGAL trees (some 150 MB per km2) are loaded on demand and
 // the least recently used evicted while they exceed the memory budget, so no stage holds the voxels
 // of the whole scene; an evicted tile comes back from the cache (or is built again, to the same
 // voxels).
 //
-// The queries span tiles: a segment is asked of every tile its capsule's bounding box meets. Each
+// The queries span tiles: a segment is asked of every tile its capsule can reach (in xy). Each
 // tile's octree holds exactly the scene's voxels within its footprint, so the union of the tiles'
 // answers is the whole scene's. Not for concurrent use (like OctreeCollision).
 
@@ -35,6 +36,7 @@ namespace hp {
 class MeshDistance;
 class VoxelCache;
 class VoxelColumns;
+struct VoxelIndexEntry;
 
 struct SceneTilesConfig {
   double tile_m = 512.0;       // a whole number of voxels a side
@@ -73,11 +75,12 @@ class SceneTiles {
   // The octree frame of a tile is the planning frame minus this (its south-west corner).
   Vec3 tree_offset(TileId id) const;
 
-  // Every tile built or loaded, `workers` at once; visit(id, voxel index, tree offset) once per
-  // tile, one call at a time, in no fixed order.
+  // Every tile's index, `workers` at once: read from the cache (the octree left there until a check
+  // needs it), else made from the octree, loaded or built; visit(id, voxel index, tree offset) once
+  // per tile, in no fixed order, from the workers at once (for different tiles).
   using TileVisitor = std::function<void(TileId, const VoxelColumns&, Vec3)>;
   void prepare(const TileVisitor& visit, Diagnostics& diagnostics);
-  // One tile into the cache (`hangarplan tiles build`): false if it was there already. Throws
+  // One tile, octree and index, into the cache (`hangarplan tiles build`): false if both were there already. Throws
   // OutputError if it cannot be written there.
   bool build_into_cache(TileId id, Diagnostics& diagnostics);
 
@@ -102,13 +105,19 @@ class SceneTiles {
  private:
   struct Tile;
   // From the cache, else voxelized and stored (a store that fails is a warning to diagnostics).
-  std::unique_ptr<Tile> make_tile(TileId id, bool* from_cache, Diagnostics& diagnostics) const;
+  // known_bytes: the octree's heap, if an index entry has it (else counted).
+  std::unique_ptr<Tile> make_tile(TileId id, bool* from_cache, std::uint64_t known_bytes, Diagnostics& diagnostics) const;
+  static VoxelIndexEntry index_of(const Tile& tile);
   VoxelCache tile_cache(TileId id) const;
-  Tile& resident(TileId id) const;  // loaded if need be, the least recently used evicted to make room
+  // A tile's octree and its CGAL tree are held apart (a height or distance query needs no octree),
+  // evicted together.
+  Tile& slot(TileId id) const;        // its entry among the resident tiles (made empty), marked as used
+  Tile& with_octree(TileId id) const;  // loaded if need be, the least recently used evicted to make room
+  void grow(TileId id, Tile& tile, std::uint64_t bytes) const;  // counted against the budget, others evicted
   const VoxelColumns& index(TileId id) const;  // kept from prepare(), else made from the tile's octree
-  void admit(TileId id, std::unique_ptr<Tile> tile) const;
+  void admit(TileId id, std::unique_ptr<Tile> loaded) const;  // its octree into the tile's entry
   void evict_beyond(std::uint64_t budget, TileId keep) const;
-  const MeshDistance& distance(TileId id, Tile& tile) const;  // built on first use
+  const MeshDistance& distance(TileId id) const;  // built on first use
   template <class F>
   bool any_tile_meeting(Vec3 a, Vec3 b, double grow, F&& f) const;
 
@@ -119,7 +128,7 @@ class SceneTiles {
   mutable std::map<TileId, std::unique_ptr<Tile>> resident_;
   mutable std::uint64_t resident_bytes_ = 0;
   mutable std::uint64_t clock_ = 0;
-  mutable std::map<TileId, std::unique_ptr<VoxelColumns>> indexes_;  // every tile's, never evicted
+  mutable std::map<TileId, std::unique_ptr<VoxelIndexEntry>> indexes_;  // every tile's, never evicted
   mutable std::uint64_t index_bytes_ = 0;
   mutable std::vector<std::pair<int, int>> undecided_;  // capsule_hits' scratch
   mutable SceneTilesStats stats_;

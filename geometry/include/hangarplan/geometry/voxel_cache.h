@@ -1,24 +1,37 @@
 #pragma once
 // The voxel cache: a city is imported and voxelized once, then loaded from a folder of entries keyed
 // by a hash of the mesh files' bytes and every parameter that changes the result. An entry is the
-// octree as an OctoMap .bt file (readable by OctoMap's own tools) and the imported triangles beside
-// it (".mesh"), so a cached scene is not parsed again. Files are written atomically; an entry that
-// cannot be read is treated as absent (and rebuilt), one that cannot be written is a warning.
+// octree as an OctoMap .bt file (readable by OctoMap's own tools), its voxel index beside it
+// (".idx", so that a warm plan reads the small indexes and loads an octree only when FCL must
+// decide) and the imported triangles (".mesh"), so a cached scene is not parsed again. Files are
+// written atomically; an entry that cannot be read is treated as absent (and rebuilt), one that
+// cannot be written is a warning.
 
 #include <iosfwd>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "hangarplan/geometry/diagnostics.h"
 #include "hangarplan/geometry/mesh_classes.h"
 #include "hangarplan/geometry/mesh_import.h"
+#include "hangarplan/geometry/voxel_columns.h"
 
 namespace octomap {
 class OcTree;
 }
 
 namespace hp {
+
+// An octree's voxel index with the octree's size, as the ".idx" entry holds them.
+struct VoxelIndexEntry {
+  VoxelColumns columns;
+  std::uint64_t octree_nodes = 0;
+  std::uint64_t octree_bytes = 0;  // what the octree takes of the heap once loaded
+};
+std::string serialize(const VoxelIndexEntry& entry);
+std::optional<VoxelIndexEntry> deserialize_index(std::string_view bytes);  // none unless whole and consistent
 
 // $HANGARPLAN_CACHE_DIR, else $XDG_CACHE_HOME/hangarplan, else ~/.cache/hangarplan (empty: none).
 std::string default_voxel_cache_dir();
@@ -33,11 +46,14 @@ class VoxelCache {
 
   bool enabled() const { return !folder_.empty(); }
   std::string octree_file() const;  // empty when disabled
+  std::string index_file() const;   // empty when disabled
 
   std::optional<ImportedMesh> load_mesh() const;
   std::shared_ptr<octomap::OcTree> load_octree(double resolution_m) const;  // null: absent or unreadable
+  std::optional<VoxelIndexEntry> load_index(double resolution_m) const;       // none: absent or unreadable
   void store_mesh(const ImportedMesh& mesh, Diagnostics& diagnostics) const;
   void store_octree(const octomap::OcTree& tree, Diagnostics& diagnostics) const;
+  void store_index(const VoxelIndexEntry& index, Diagnostics& diagnostics) const;
 
  private:
   void store(const std::string& file, const std::string& bytes, const char* what, Diagnostics& diagnostics) const;

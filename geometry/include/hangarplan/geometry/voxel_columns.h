@@ -8,6 +8,9 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -37,6 +40,13 @@ class VoxelColumns {
   template <class Band, class F>
   void for_each_column_meeting_band(Band&& band, F&& f) const;
 
+  // The index as bytes (a tile's ".idx" cache entry) and back: none unless the bytes are an index
+  // this version wrote, checked whole (every column's runs sorted and apart), so that a damaged
+  // entry is rebuilt rather than believed. serialize(deserialize(b)) == b.
+  std::string serialize() const;
+  static std::optional<VoxelColumns> deserialize(std::string_view bytes);
+
+  double resolution_m() const { return resolution_m_; }
   std::size_t intervals() const { return runs_.size(); }
   std::size_t bytes() const { return runs_.size() * sizeof(Run) + first_run_.size() * sizeof(std::uint32_t); }
 
