@@ -32,12 +32,12 @@ std::string world_summary(const World& world, const TerminalDiagnostics& d) {
   char buffer[512];
   std::snprintf(buffer, sizeof buffer,
                 "mesh world: %zu file(s), %zu triangles (%zu degenerate and %zu non-triangle faces dropped), %.0f x %.0f x %.0f m; "
-                "octree of %zu nodes at %.2f m in %zu tiles of %g m, %s in %.2f s (%zu evicted, peak %.0f MB resident); import %.2f s, layers %.2f s",
+                "octree of %zu nodes at %.2f m in %zu tiles of %g m, %s in %.2f s (%zu evicted, peak %.0f MB resident); import %.2f s, layers %.2f s, hangars %.2f s",
                 r.files.size(), r.triangles, r.dropped_degenerate, r.dropped_non_triangle, r.bounds.max.x - r.bounds.min.x,
                 r.bounds.max.y - r.bounds.min.y, r.bounds.max.z - r.bounds.min.z, m.stats().octree_nodes, m.config().mesh.resolution_m,
                 m.stats().tiles, m.tiles().grid().tile_m(), cached ? "loaded from the cache" : "voxelized", d.seconds(cached ? "voxel cache load" : "voxelize"),
                 m.tiles().stats().evicted, m.tiles().stats().peak_resident_bytes / 1e6, d.seconds("import"),
-                d.seconds("layers"));
+                d.seconds("layers"), d.seconds("hangars"));
   std::string out = buffer;
   const SelectedMesh& s = m.selected();
   const GroundModel& g = m.ground();

@@ -4,8 +4,10 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <string>
@@ -30,9 +32,9 @@ class StageClock final : public Diagnostics {
  public:
   void timing(std::string_view stage, double seconds) override { seconds_[std::string(stage)] += seconds; }
   double operator[](const std::string& stage) const { return seconds_.count(stage) ? seconds_.at(stage) : 0.0; }
-  double total_except(const std::string& stage) const {
+  double total_except(std::initializer_list<std::string_view> stages) const {
     double total = 0.0;
-    for (const auto& [name, s] : seconds_) total += name == stage ? 0.0 : s;
+    for (const auto& [name, s] : seconds_) total += std::find(stages.begin(), stages.end(), name) == stages.end() ? s : 0.0;
     return total;
   }
 

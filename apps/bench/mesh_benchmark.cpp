@@ -29,7 +29,7 @@ int run_mesh_benchmark(const std::string& file, int repeats, std::ostream& out) 
     WorldBuildOptions options;
     options.cache_dir = cache;
     // Import and voxelize (a cold cache), then the same from the cache; up to the octree, then ready to plan.
-    StageClock fresh_times, cached_times;  // up to the octree: every stage but the layers
+    StageClock fresh_times, cached_times;  // up to the octree: every stage but the layers and the hangars
     double t0 = now_s();
     const BuiltWorld fresh_world = build_world(scenario, options, fresh_times);
     const auto& fresh = dynamic_cast<const MeshPlanWorld&>(*fresh_world.world);
@@ -38,8 +38,8 @@ int run_mesh_benchmark(const std::string& file, int repeats, std::ostream& out) 
     t0 = now_s();
     BuiltWorld cached_world = build_world(scenario, options, cached_times);
     ready.push_back(now_s() - t0);
-    build.push_back(fresh_times.total_except("layers"));
-    reload.push_back(cached_times.total_except("layers"));
+    build.push_back(fresh_times.total_except({"layers", "hangars"}));
+    reload.push_back(cached_times.total_except({"layers", "hangars"}));
     const auto* cached = dynamic_cast<const MeshPlanWorld*>(cached_world.world.get());
 
     // Capsule checks: random segments of a fixed length at the layers, over the scene, for about a

@@ -90,7 +90,14 @@ int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, s
                               {"cold_stages_s", {{"import", cold["import"]}, {"ground", cold["ground"]}, {"voxelize", cold["voxelize"]}, {"layers", cold["layers"]}}},
                               {"cold_peak_rss_mb", cold_peak_mb},
                               {"warm_plan_20_missions_s", warm_s},
-                              {"warm_tile_load_s", warm["voxel cache load"]},
+                              {"warm_stages_s",
+                               {{"import", warm["import"]},
+                                {"ground", warm["ground"]},
+                                {"tile_indexes", warm["voxel cache load"]},
+                                {"layers", warm["layers"]},
+                                {"hangars", warm["hangars"]},
+                                {"missions", warm_s - warm.total_except({})}}},
+                              {"octrees_loaded_warm", world.tiles().stats().loaded - tiles},
                               {"missions_planned", planned},
                               {"hangars", world.hangars().size()},
                               {"evicted_tiles_warm", world.tiles().stats().evicted},
@@ -131,14 +138,17 @@ int run_scale_benchmark(const std::string& argv0, const ScaleBenchmarkOptions& o
                                 {"warm_plan_s", last.at("warm_plan_s").get<double>() / first.at("warm_plan_s").get<double>()},
                                 {"octree_nodes", last.at("octree_nodes").get<double>() / first.at("octree_nodes").get<double>()}}}};
   out << j.dump(1) << "\n";
-  err << "| km² | triangles | tiles | octree nodes | cold build s | peak RSS MB (cold / all) | warm plan 20 missions s (tile loads) | capsule checks/s, 5 m: in 1 km² / over the city |\n"
-      << "|---|---|---|---|---|---|---|---|\n";
+  err << "| km² | triangles | tiles | octree nodes | cold build s | peak RSS MB (cold / all) | warm plan 20 missions s (of it: tile indexes, hangars, missions) "
+         "| octrees loaded warm | capsule checks/s, 5 m: in 1 km² / over the city |\n"
+      << "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : sizes) {
     char row[400];
-    std::snprintf(row, sizeof row, "| %.0f | %zu | %zu | %zu | %.1f | %.0f / %.0f | %.1f (%.1f) | %.0f / %.0f |\n", s.at("area_km2").get<double>(),
+    const auto& stages = s.at("warm_stages_s");
+    std::snprintf(row, sizeof row, "| %.0f | %zu | %zu | %zu | %.1f | %.0f / %.0f | %.1f (%.1f, %.1f, %.1f) | %zu | %.0f / %.0f |\n", s.at("area_km2").get<double>(),
                   s.at("triangles").get<std::size_t>(), s.at("tiles").get<std::size_t>(), s.at("octree_nodes").get<std::size_t>(),
                   s.at("cold_build_s").get<double>(), s.at("cold_peak_rss_mb").get<double>(), s.at("peak_rss_mb").get<double>(),
-                  s.at("warm_plan_20_missions_s").get<double>(), s.at("warm_tile_load_s").get<double>(), s.at("capsule_checks_5m_per_s_in_1km2").get<double>(),
+                  s.at("warm_plan_20_missions_s").get<double>(), stages.at("tile_indexes").get<double>(), stages.at("hangars").get<double>(),
+                  stages.at("missions").get<double>(), s.at("octrees_loaded_warm").get<std::size_t>(), s.at("capsule_checks_5m_per_s_in_1km2").get<double>(),
                   s.at("capsule_checks_5m_per_s").get<double>());
     err << row;
   }

@@ -14,7 +14,7 @@ namespace hp {
 struct ScaleBenchmarkOptions {
   std::vector<int> sizes_km{1, 2, 4, 10};  // sides: 1, 4, 16 and 100 km2
   std::string data;                        // the city data folder (empty: the mosaic's default)
-  double max_memory_gib = 4.0;             // the resident tiles' budget
+  double max_memory_gib = 2.0;             // the resident tiles' budget
 };
 
 // The parent: one child per size (argv0 --mesh-scale-one KM ...), then JSON on out and a Markdown

@@ -86,11 +86,19 @@ GroundModel build_ground_model(const TriangleMesh& solid, const std::vector<bool
         }
       }
   }
-  // Columns without ground take their nearest neighbour's, breadth first from every column with ground.
+  // Columns without ground take their nearest neighbour's, breadth first from every column with
+  // ground. Only those beside a column without can pass theirs on: the others start no path, and
+  // leaving them out of the queue (a city's worth of columns) changes nothing else.
   std::deque<std::size_t> queue;
-  for (std::size_t k = 0; k < n; ++k)
-    if (ground[k] != unset) queue.push_back(k);
-  g.from_classes = !queue.empty();
+  g.from_classes = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (ground[k] == unset) continue;
+    g.from_classes = true;
+    const int row = static_cast<int>(k / g.cols), col = static_cast<int>(k % g.cols);
+    if ((col > 0 && ground[k - 1] == unset) || (col + 1 < g.cols && ground[k + 1] == unset) || (row > 0 && ground[k - g.cols] == unset) ||
+        (row + 1 < g.rows && ground[k + g.cols] == unset))
+      queue.push_back(k);
+  }
   if (!g.from_classes) {
     const Box3 b = solid.bounds();
     ground.assign(n, static_cast<float>(b.empty() ? 0.0 : b.min.z));

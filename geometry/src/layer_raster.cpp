@@ -47,7 +47,7 @@ void grow_layer_raster(LayerRaster& r, double clearance_m) {
   }
 }
 
-void mark_layer_raster(LayerRaster& r, const VoxelColumns& voxels, Vec3 offset, const ColumnBand& band, double clearance_m) {
+std::vector<CellBlock> layer_raster_marks(const LayerRaster& r, const VoxelColumns& voxels, Vec3 offset, const ColumnBand& band, double clearance_m) {
   const int rows = r.occupied.rows(), cols = r.occupied.cols();
   const double cell_m = r.cell_m;
   auto tree_band = [&](Vec2 lo, Vec2 hi) {
@@ -55,15 +55,26 @@ void mark_layer_raster(LayerRaster& r, const VoxelColumns& voxels, Vec3 offset, 
     const auto [z_lo, z_hi] = band(grown);
     return std::pair<double, double>{z_lo - offset.z, z_hi - offset.z};
   };
+  std::vector<CellBlock> out;
   voxels.for_each_column_meeting_band(tree_band, [&](Vec2 lo, Vec2 hi) {
     const double x0 = lo.x + offset.x - r.origin.x, x1 = hi.x + offset.x - r.origin.x;
     const double y0 = lo.y + offset.y - r.origin.y, y1 = hi.y + offset.y - r.origin.y;
     // Every raster cell that the column's footprint meets (closed: touching counts).
     const int c0 = std::max(0, static_cast<int>(std::ceil(x0 / cell_m)) - 1), c1 = std::min(cols - 1, static_cast<int>(std::floor(x1 / cell_m)));
     const int r0 = std::max(0, static_cast<int>(std::ceil(y0 / cell_m)) - 1), r1 = std::min(rows - 1, static_cast<int>(std::floor(y1 / cell_m)));
-    for (int row = r0; row <= r1; ++row)
-      for (int col = c0; col <= c1; ++col) r.occupied.set_blocked({row, col}, true);
+    if (r0 <= r1 && c0 <= c1) out.push_back({r0, r1, c0, c1});
   });
+  return out;
+}
+
+void apply_layer_marks(LayerRaster& r, const std::vector<CellBlock>& marks) {
+  for (const CellBlock& b : marks)
+    for (int row = b.row0; row <= b.row1; ++row)
+      for (int col = b.col0; col <= b.col1; ++col) r.occupied.set_blocked({row, col}, true);
+}
+
+void mark_layer_raster(LayerRaster& r, const VoxelColumns& voxels, Vec3 offset, const ColumnBand& band, double clearance_m) {
+  apply_layer_marks(r, layer_raster_marks(r, voxels, offset, band, clearance_m));
 }
 
 LayerRaster rasterize_layer(const VoxelColumns& voxels, Vec3 offset, const Rect& bounds, double cell_m, double z_lo, double z_hi,

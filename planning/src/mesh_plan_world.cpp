@@ -4,9 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <mutex>
 
 #include "hangarplan/geometry/errors.h"
 #include "hangarplan/geometry/layer_raster.h"
+#include "hangarplan/geometry/parallel.h"
 #include "hangarplan/geometry/voxel_cache.h"
 
 namespace hp {
@@ -102,9 +104,13 @@ MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& 
   t0 = std::chrono::steady_clock::now();
   tiles_ = make_scene_tiles(config_, selected_.solid, scene.cache_key);
   try {
+    std::mutex marking;
     tiles_->prepare(
         [&](TileId, const VoxelColumns& voxels, Vec3 offset) {
-          for (std::size_t k = 0; k < bands.size(); ++k) mark_layer_raster(rasters[k], voxels, offset, bands[k], clearance);
+          std::vector<std::vector<CellBlock>> marks;
+          for (std::size_t k = 0; k < bands.size(); ++k) marks.push_back(layer_raster_marks(rasters[k], voxels, offset, bands[k], clearance));
+          const std::lock_guard<std::mutex> lock(marking);
+          for (std::size_t k = 0; k < bands.size(); ++k) apply_layer_marks(rasters[k], marks[k]);
         },
         diagnostics);
   } catch (const std::invalid_argument& e) {
@@ -116,18 +122,23 @@ MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& 
   stats_.octree_nodes = built.octree_nodes;
   diagnostics.timing(stats_.from_cache ? "voxel cache load" : "voxelize", seconds_since(t0));
 
-  // Stage 3: the layer spaces.
+  // Stage 3: the layer spaces (and last the footprints), each on its own, on every core.
   t0 = std::chrono::steady_clock::now();
-  for (std::size_t k = 0; k < config_.layers_m.size(); ++k) {
+  std::vector<std::unique_ptr<MeshLayerSpace>> spaces(rasters.size());
+  parallel_for(rasters.size(), config_.workers, [&](std::size_t k) {
     grow_layer_raster(rasters[k], clearance);
-    spaces_.push_back(std::make_unique<MeshLayerSpace>(std::move(rasters[k]), config_.layers_m[k], m.lattice_m, surfaces[k]));
-  }
-  grow_layer_raster(rasters.back(), clearance);
-  footprint_ = std::make_unique<MeshLayerSpace>(std::move(rasters.back()), 0.0, m.lattice_m);
+    spaces[k] = k < config_.layers_m.size() ? std::make_unique<MeshLayerSpace>(std::move(rasters[k]), config_.layers_m[k], m.lattice_m, surfaces[k])
+                                            : std::make_unique<MeshLayerSpace>(std::move(rasters[k]), 0.0, m.lattice_m);
+  });
+  footprint_ = std::move(spaces.back());
+  spaces.pop_back();
+  spaces_ = std::move(spaces);
   diagnostics.timing("layers", seconds_since(t0));
 
   // Stage 4: the hangars.
+  t0 = std::chrono::steady_clock::now();
   hangars_ = place(*this);
+  diagnostics.timing("hangars", seconds_since(t0));
 }
 
 MeshPlanWorld::~MeshPlanWorld() = default;

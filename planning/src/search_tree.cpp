@@ -44,12 +44,14 @@ int SearchTree::nearest(Vec2 q) const {
   };
   // Rings of buckets around q's own; a node in ring r + 1 is at least r buckets away. Far from a
   // small tree (a sample kilometres down a long leg's corridor) the rings would pass many empty
-  // buckets: once they have cost more lookups than the tree has nodes, all nodes are scanned
-  // instead, with the same answer (the lowest index on ties).
+  // buckets: once they have cost more than a look at every node (a bucket's hash lookup costs
+  // about kLookupCost distances), all nodes are scanned instead, with the same answer (the lowest
+  // index on ties).
+  constexpr std::size_t kLookupCost = 8;
   std::size_t lookups = 0;
   for (std::int64_t r = 0;; ++r) {
     lookups += r == 0 ? 1 : static_cast<std::size_t>(8 * r);
-    if (lookups > nodes_.size() + 64) {
+    if (kLookupCost * lookups > nodes_.size() + 64) {
       best_d2 = std::numeric_limits<double>::infinity();
       for (int k = 0; k < size(); ++k) {
         const Vec2 d = nodes_[k].p - q;

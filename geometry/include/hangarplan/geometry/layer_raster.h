@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <utility>
+#include <vector>
 
 #include "hangarplan/geometry/cell_mask.h"
 #include "hangarplan/geometry/vec.h"
@@ -33,6 +34,15 @@ LayerRaster empty_layer_raster(const Rect& bounds, double cell_m);
 // Marks the cells that a column holding an occupied voxel within its band meets; band(r) gives z_lo,
 // z_hi (planning frame) for a column whose footprint, grown by the clearance, is r.
 void mark_layer_raster(LayerRaster& raster, const VoxelColumns& voxels, Vec3 tree_offset_m, const ColumnBand& band, double clearance_m);
+// The same in two halves, so that tiles can be read at once and marked one at a time: the cells to
+// mark (the raster only read; band must allow calls from several threads), then marked. Marks
+// only add, so the order the tiles come in does not matter.
+struct CellBlock {
+  int row0, row1, col0, col1;  // both ends included
+};
+std::vector<CellBlock> layer_raster_marks(const LayerRaster& raster, const VoxelColumns& voxels, Vec3 tree_offset_m, const ColumnBand& band,
+                                          double clearance_m);
+void apply_layer_marks(LayerRaster& raster, const std::vector<CellBlock>& marks);
 void grow_layer_raster(LayerRaster& raster, double clearance_m);
 
 LayerRaster rasterize_layer(const VoxelColumns& voxels, Vec3 tree_offset_m, const Rect& bounds, double cell_m, double z_lo,
