@@ -132,7 +132,7 @@ TEST_CASE("hangarbench --mesh-scale measures the mosaic size by size, each in a 
   const auto& large = j.at("sizes")[1];
   CHECK(small.at("area_km2") == 1.0);
   CHECK(large.at("area_km2") == 4.0);
-  CHECK(large.at("tiles") == 16);
+  CHECK(large.at("tiles") == 64);
   CHECK(large.at("triangles").get<double>() > 3.0 * small.at("triangles").get<double>());
   CHECK(large.at("octree_nodes").get<double>() > 3.0 * small.at("octree_nodes").get<double>());
   for (const auto& s : j.at("sizes")) {

@@ -85,7 +85,7 @@ TEST_CASE("tiles list prints tile names only, and tiles build jobs under xargs -
   const std::string planned = plan(scenario, "--cache-dir " + dir + "/one", dir + "/one.json", &log);
   CHECK_THAT(log, Catch::Contains("voxelized"));
   const auto from_jobs = files_in(dir + "/jobs"), from_plan = files_in(dir + "/one");
-  CHECK(from_jobs.size() == tiles + 1);  // and the imported triangles
+  CHECK(from_jobs.size() == 2 * tiles + 1);  // an octree and an index per tile, and the imported triangles
   CHECK(from_jobs == from_plan);
   // A plan over the jobs' cache loads every tile and plans the same bytes.
   CHECK(plan(scenario, "--cache-dir " + dir + "/jobs", dir + "/jobs.json", &log) == planned);
@@ -115,6 +115,8 @@ TEST_CASE("a mesh plan is the same bytes whatever the tile size and however few 
   const std::string dir = demo_scenario("tiles-same");
   std::string log;
   const std::string whole = plan(dir + "/demo_city.json", "--cache-dir " + dir + "/a", dir + "/default.json", &log);
+  CHECK_THAT(log, Catch::Contains("in 9 tiles of 256 m"));
+  CHECK(plan(with_tile_m(dir, 512.0), "--cache-dir " + dir + "/a", dir + "/large.json", &log) == whole);
   CHECK_THAT(log, Catch::Contains("in 4 tiles of 512 m"));
   const std::string small = with_tile_m(dir, 64.0);
   CHECK(plan(small, "--cache-dir " + dir + "/a", dir + "/tiled.json", &log) == whole);
@@ -189,7 +191,7 @@ TEST_CASE("demo --size-m generates a city of that size, flown by docked drones b
   const std::string log = test::run_command(kCli + " demo --size-m 2500 --dir " + dir + " --cache-dir " + dir + "/cache", &code);
   INFO(log);
   REQUIRE(code == 0);
-  CHECK_THAT(log, Catch::Contains("2494 x 2494") && Catch::Contains("in 25 tiles of 512 m"));
+  CHECK_THAT(log, Catch::Contains("2494 x 2494") && Catch::Contains("in 100 tiles of 256 m"));
   const auto scenario = nlohmann::json::parse(test::read_text(dir + "/demo_city.json"));
   CHECK(scenario.at("drone").at("preset") == "docked");
   CHECK(scenario.at("missions")[0].at("goal").at("xy_m") == nlohmann::json::array({2518.0, 2518.0}));
@@ -221,7 +223,7 @@ TEST_CASE("mosaic lays the real NYC tiles over 2 km x 2 km, and its 20 missions 
   const std::string log = test::run_command(kCli + " plan " + dir + "/mosaic.json --cache-dir " + dir + "/cache -o " + dir + "/plan.json", &code);
   INFO(log);
   REQUIRE(code == 0);
-  CHECK_THAT(log, Catch::Contains("in 16 tiles of 512 m") && Catch::Contains("20 of 20 missions planned"));
+  CHECK_THAT(log, Catch::Contains("in 64 tiles of 256 m") && Catch::Contains("20 of 20 missions planned"));
   CHECK(log.find("has no data at this point") == std::string::npos);
   const auto plan = nlohmann::json::parse(test::read_text(dir + "/plan.json"));
   REQUIRE(plan.at("missions").size() == 20);

@@ -213,7 +213,7 @@ MeshSpec read_mesh(const JsonView& v) {
     m.tile_m = x->positive();
     const double voxels = m.tile_m / m.resolution_m;
     if (voxels < 16.0 || voxels > 30000.0 || std::fabs(voxels - std::round(voxels)) > 1e-9 * voxels)
-      x->fail("a tile must be a whole number of voxels a side, 16 to 30000 of world.resolution_m (512 m at 1 m is the default)");
+      x->fail("a tile must be a whole number of voxels a side, 16 to 30000 of world.resolution_m (256 m at 1 m is the default)");
   }
   return m;
 }

@@ -31,8 +31,10 @@ struct MeshWorldConfig {
   std::optional<GeoOrigin> origin;  // world.origin; with a CRS and none, the middle of the model
 };
 
-// world.tile_m when the scenario gives none: tiles of this many voxels a side (512 m at 1 m).
-inline constexpr double kDefaultTileVoxels = 512.0;
+// world.tile_m when the scenario gives none: tiles of this many voxels a side (256 m at 1 m). A leg
+// loads the octree of every tile it passes for FCL's check: at 100 km2 of the NYC mosaic, 256 m
+// tiles plan 20 warm missions in 54 s where 512 m tiles take 66 s, with the same cold build.
+inline constexpr double kDefaultTileVoxels = 256.0;
 
 // The import settings of a scenario's mesh source; origin: the planning frame's, if the scenario (or
 // the plan) gives one.
