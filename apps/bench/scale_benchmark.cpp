@@ -52,14 +52,16 @@ int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, s
   std::size_t planned = 0;
   for (const MissionResult& m : plan.plan.missions) planned += m.outcome.plan.has_value();
   const auto& world = dynamic_cast<const MeshPlanWorld&>(plan.world());
+  const SceneTilesStats after_plan = world.tiles().stats();  // before the capsule checks below load tiles of their own
 
   // Capsule checks of 5 m segments on the layers (at the height each is flown at there): drawn over
   // the whole city (the worst case for the tiles: a near-wall piece needs its tile's octree, loaded
-  // if evicted), and within the 1 km2 at the city's centre (what the checks along one leg see).
-  // 200 000 drawn first, then checked in turn for about 3 s each.
+  // if evicted), and within the 1 km2 at the city's centre (what the checks along one leg see, once
+  // its tiles are loaded: one untimed pass first). 200 000 drawn first, then checked in turn for
+  // about 3 s each.
   const Rect area = world.layers().begin()->second->bounds();
   const Vec2 middle{0.5 * (area.min.x + area.max.x), 0.5 * (area.min.y + area.max.y)};
-  auto checks_per_s = [&](const Rect& where, double* hit_share) {
+  auto checks_per_s = [&](const Rect& where, bool warm_up, double* hit_share) {
     Rng rng(1);
     std::vector<std::pair<Vec3, Vec3>> segments;
     for (int k = 0; k < 200000; ++k) {
@@ -68,6 +70,8 @@ int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, s
       const double z = world.layer_height(h, xy), angle = 2 * M_PI * rng.uniform();
       segments.push_back({{xy.x, xy.y, z}, {xy.x + 5.0 * std::cos(angle), xy.y + 5.0 * std::sin(angle), z}});
     }
+    if (warm_up)
+      for (const auto& [a, b] : segments) world.tiles().capsule_hits(a, b, world.clearance_m());
     std::size_t checks = 0, hits = 0;
     const double c0 = now_s();
     while (now_s() - c0 < 3.0)
@@ -79,8 +83,8 @@ int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, s
     return checks / (now_s() - c0);
   };
   double hit_share = 0.0, local_hit_share = 0.0;
-  const double local_per_s = checks_per_s({middle - Vec2{500.0, 500.0}, middle + Vec2{500.0, 500.0}}, &local_hit_share);
-  const double city_per_s = checks_per_s(area, &hit_share);
+  const double local_per_s = checks_per_s({middle - Vec2{500.0, 500.0}, middle + Vec2{500.0, 500.0}}, true, &local_hit_share);
+  const double city_per_s = checks_per_s(area, false, &hit_share);
   const double km2 = size_km * size_km;
   nlohmann::ordered_json j = {{"area_km2", km2},
                               {"triangles", files.triangles},
@@ -97,16 +101,16 @@ int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, s
                                 {"layers", warm["layers"]},
                                 {"hangars", warm["hangars"]},
                                 {"missions", warm_s - warm.total_except({})}}},
-                              {"octrees_loaded_warm", world.tiles().stats().loaded - tiles},
+                              {"octrees_loaded_warm", after_plan.loaded - tiles},
                               {"missions_planned", planned},
                               {"hangars", world.hangars().size()},
-                              {"evicted_tiles_warm", world.tiles().stats().evicted},
+                              {"evicted_tiles_warm", after_plan.evicted},
                               {"capsule_checks_5m_per_s", city_per_s},
                               {"capsule_hit_share", hit_share},
                               {"capsule_checks_5m_per_s_in_1km2", local_per_s},
                               {"capsule_hit_share_in_1km2", local_hit_share},
                               {"voxel_index_mb", world.tiles().index_bytes() / 1e6},
-                              {"resident_tiles_peak_mb", world.tiles().stats().peak_resident_bytes / 1e6},
+                              {"resident_tiles_peak_mb", after_plan.peak_resident_bytes / 1e6},
                               {"peak_rss_mb", peak_rss_mb()},
                               {"per_km2", {{"triangles", files.triangles / km2}, {"octree_nodes", nodes / km2}, {"cold_build_s", cold_s / km2},
                                            {"warm_plan_s", warm_s / km2}}}};
