@@ -150,7 +150,7 @@ SceneTiles::Tile& SceneTiles::slot(TileId id) const {
   return *tile;
 }
 
-void SceneTiles::grow(TileId id, Tile& tile, std::uint64_t bytes) const {
+void SceneTiles::take_bytes(TileId id, Tile& tile, std::uint64_t bytes) const {
   tile.bytes += bytes;
   resident_bytes_ += bytes;
   evict_beyond(config_.max_resident_bytes, id);
@@ -161,7 +161,7 @@ void SceneTiles::admit(TileId id, std::unique_ptr<Tile> loaded) const {
   Tile& tile = slot(id);
   tile.tree = std::move(loaded->tree);
   tile.collision = std::move(loaded->collision);
-  grow(id, tile, loaded->bytes);
+  take_bytes(id, tile, loaded->bytes);
 }
 
 SceneTiles::Tile& SceneTiles::with_octree(TileId id) const {
@@ -242,7 +242,7 @@ const MeshDistance& SceneTiles::distance(TileId id) const {
   Tile& tile = slot(id);
   if (!tile.distance) {
     tile.distance = std::make_unique<MeshDistance>(submesh(solid_, bins_.at(id)), ray_z_);
-    grow(id, tile, bins_.at(id).size() * kDistanceBytesPerTriangle);
+    take_bytes(id, tile, bins_.at(id).size() * kDistanceBytesPerTriangle);
   }
   return *tile.distance;
 }

@@ -131,7 +131,7 @@ std::string VoxelColumns::serialize() const {
   for (std::int32_t v : {x0_, y0_, nx_, ny_}) bytes::put(out, v);
   bytes::put(out, std::uint64_t{runs_.size()});
   out.append(reinterpret_cast<const char*>(first_run_.data()), first_run_.size() * sizeof(std::uint32_t));
-  out.append(reinterpret_cast<const char*>(runs_.data()), runs_.size() * sizeof(Run));
+  if (!runs_.empty()) out.append(reinterpret_cast<const char*>(runs_.data()), runs_.size() * sizeof(Run));
   return out;
 }
 
@@ -157,7 +157,8 @@ std::optional<VoxelColumns> VoxelColumns::deserialize(std::string_view in) {
   v.first_run_.resize(columns + 1);
   v.runs_.resize(runs);
   std::memcpy(v.first_run_.data(), in.data() + at, v.first_run_.size() * sizeof(std::uint32_t));
-  std::memcpy(v.runs_.data(), in.data() + at + v.first_run_.size() * sizeof(std::uint32_t), v.runs_.size() * sizeof(Run));
+  if (!v.runs_.empty())  // (an empty vector's data() may be null, which memcpy may not be given)
+    std::memcpy(v.runs_.data(), in.data() + at + v.first_run_.size() * sizeof(std::uint32_t), v.runs_.size() * sizeof(Run));
   if (v.first_run_.front() != 0 || v.first_run_.back() != runs) return std::nullopt;
   if (!std::is_sorted(v.first_run_.begin(), v.first_run_.end())) return std::nullopt;
   for (std::size_t c = 0; c < columns; ++c)

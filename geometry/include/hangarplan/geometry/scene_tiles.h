@@ -113,7 +113,7 @@ class SceneTiles {
   // evicted together.
   Tile& slot(TileId id) const;        // its entry among the resident tiles (made empty), marked as used
   Tile& with_octree(TileId id) const;  // loaded if need be, the least recently used evicted to make room
-  void grow(TileId id, Tile& tile, std::uint64_t bytes) const;  // counted against the budget, others evicted
+  void take_bytes(TileId id, Tile& tile, std::uint64_t bytes) const;  // the tile grows by bytes of the budget, others evicted
   const VoxelColumns& index(TileId id) const;  // kept from prepare(), else made from the tile's octree
   void admit(TileId id, std::unique_ptr<Tile> loaded) const;  // its octree into the tile's entry
   void evict_beyond(std::uint64_t budget, TileId keep) const;
