@@ -32,6 +32,7 @@ class StageClock final : public Diagnostics {
  public:
   void timing(std::string_view stage, double seconds) override { seconds_[std::string(stage)] += seconds; }
   double operator[](const std::string& stage) const { return seconds_.count(stage) ? seconds_.at(stage) : 0.0; }
+  double total() const { return total_except({}); }
   double total_except(std::initializer_list<std::string_view> stages) const {
     double total = 0.0;
     for (const auto& [name, s] : seconds_) total += std::find(stages.begin(), stages.end(), name) == stages.end() ? s : 0.0;

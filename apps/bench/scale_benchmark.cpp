@@ -100,7 +100,8 @@ int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, s
                                 {"tile_indexes", warm["voxel cache load"]},
                                 {"layers", warm["layers"]},
                                 {"hangars", warm["hangars"]},
-                                {"missions", warm_s - warm.total_except({})}}},
+                                {"missions", warm_s - warm.total()}}},
+                              // A warm start reads every tile's index (one load each), then octrees as FCL asks.
                               {"octrees_loaded_warm", after_plan.loaded - tiles},
                               {"missions_planned", planned},
                               {"hangars", world.hangars().size()},

@@ -127,8 +127,8 @@ MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& 
   std::vector<std::unique_ptr<MeshLayerSpace>> spaces(rasters.size());
   parallel_for(rasters.size(), config_.workers, [&](std::size_t k) {
     grow_layer_raster(rasters[k], clearance);
-    spaces[k] = k < config_.layers_m.size() ? std::make_unique<MeshLayerSpace>(std::move(rasters[k]), config_.layers_m[k], m.lattice_m, surfaces[k])
-                                            : std::make_unique<MeshLayerSpace>(std::move(rasters[k]), 0.0, m.lattice_m);
+    const bool layer = k < config_.layers_m.size();
+    spaces[k] = std::make_unique<MeshLayerSpace>(std::move(rasters[k]), layer ? config_.layers_m[k] : 0.0, m.lattice_m, layer ? surfaces[k] : nullptr);
   });
   footprint_ = std::move(spaces.back());
   spaces.pop_back();
