@@ -78,8 +78,8 @@ int main(int argc, char** argv) {
   tiles->require_subcommand(1);
   CLI::App* tiles_list = tiles->add_subcommand("list", "Print the scenario's tile names, one per line and nothing else");
   tiles_list->add_option("scenario", tiles_options.scenario, "mesh scenario.json")->required();
-  tiles_list->add_option("--cache-dir", tiles_options.cache_dir, "voxel cache folder (the import is kept there)");
-  CLI::App* tiles_build = tiles->add_subcommand("build", "Voxelize one tile into the cache folder");
+  tiles_list->add_option("--cache-dir", tiles_options.cache_dir, "voxel cache folder: the import, each tile's triangles and their manifest are kept there for the build jobs");
+  CLI::App* tiles_build = tiles->add_subcommand("build", "Voxelize one tile into the cache folder, from the triangles `tiles list` kept there");
   tiles_build->add_option("scenario", tiles_options.scenario, "mesh scenario.json")->required();
   tiles_build->add_option("--tile", tiles_options.tile, "the tile, as `tiles list` names it")->required();
   tiles_build->add_option("--cache-dir", tiles_options.cache_dir, "voxel cache folder shared by the jobs (default ~/.cache/hangarplan)");

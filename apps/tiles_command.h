@@ -1,7 +1,9 @@
 #pragma once
 // hangarplan tiles: a mesh scenario's voxel tiles as separate jobs, so that a batch system (xargs -P,
 // GNU parallel, Slurm array jobs, Kubernetes Jobs) builds them in parallel into one cache folder that
-// `plan` then loads. `list` prints one tile name per line and nothing else on standard output.
+// `plan` then loads. `list` prints one tile name per line and nothing else on standard output, after
+// storing each tile's triangles and their manifest in the cache; a `build` job then reads the
+// manifest and its own tile's triangles alone (the whole scene only if they are not there).
 
 #include <optional>
 #include <ostream>

@@ -2,6 +2,7 @@
 
 #include <octomap/OcTree.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -75,17 +76,41 @@ TEST_CASE("tiles list prints tile names only, and tiles build jobs under xargs -
   CHECK(tiles == 36);  // 720 m of city, and the streets around it, in 128 m tiles
 
   // One job per tile, two at a time, into one folder; then the same tiles from one plan process.
-  const std::string jobs = test::run_command(kCli + " tiles list " + scenario + " --cache-dir " + dir + "/jobs | xargs -P 2 -I{} " + kCli +
-                                                 " tiles build " + scenario + " --tile {} --cache-dir " + dir + "/jobs",
+  // `tiles list` (above) kept each tile's triangles: the jobs read those and not the source, which is
+  // garbage of the same size and time while they run (as make and rsync, they go by size and time).
+  const std::string source = dir + "/demo_city.stl";
+  const std::string city = test::read_text(source);
+  const auto written = std::filesystem::last_write_time(source);
+  std::ofstream(source, std::ios::binary) << std::string(city.size(), 'x');
+  std::filesystem::last_write_time(source, written);
+  std::ofstream(dir + "/tiles.txt") << listed;
+  const std::string jobs = test::run_command("xargs -P 2 -I{} " + kCli + " tiles build " + scenario + " --tile {} --cache-dir " + dir + "/jobs < " + dir +
+                                                 "/tiles.txt",
                                              &code);
   INFO(jobs);
+  std::ofstream(source, std::ios::binary) << city;
+  std::filesystem::last_write_time(source, written);
   REQUIRE(code == 0);
   CHECK(std::count(jobs.begin(), jobs.end(), '\n') == static_cast<long>(tiles));
+  std::size_t from_own = 0;  // "x0y0: built into ... from its 123 triangles"
+  for (std::size_t at = 0; (at = jobs.find(" triangles\n", at)) != std::string::npos; ++at) ++from_own;
+  CHECK(from_own == tiles);
   std::string log;
   const std::string planned = plan(scenario, "--cache-dir " + dir + "/one", dir + "/one.json", &log);
   CHECK_THAT(log, Catch::Contains("voxelized"));
-  const auto from_jobs = files_in(dir + "/jobs"), from_plan = files_in(dir + "/one");
-  CHECK(from_jobs.size() == 2 * tiles + 1);  // an octree and an index per tile, and the imported triangles
+  auto from_jobs = files_in(dir + "/jobs");
+  const auto from_plan = files_in(dir + "/one");
+  // An octree, an index and the triangles per tile, the imported scene and the tiles' manifest.
+  CHECK(from_jobs.size() == 3 * tiles + 2);
+  std::size_t kept_for_jobs = 0;
+  for (auto it = from_jobs.begin(); it != from_jobs.end();)
+    if (std::regex_match(it->first, std::regex("[0-9a-f]{16}\\.t128\\.x-?[0-9]+y-?[0-9]+\\.mesh|[0-9a-f]{16}\\.t128\\.tiles"))) {
+      ++kept_for_jobs;
+      it = from_jobs.erase(it);
+    } else {
+      ++it;
+    }
+  CHECK(kept_for_jobs == tiles + 1);
   CHECK(from_jobs == from_plan);
   // A plan over the jobs' cache loads every tile and plans the same bytes.
   CHECK(plan(scenario, "--cache-dir " + dir + "/jobs", dir + "/jobs.json", &log) == planned);
@@ -94,6 +119,23 @@ TEST_CASE("tiles list prints tile names only, and tiles build jobs under xargs -
   const std::string again = test::run_command(kCli + " tiles build " + scenario + " --tile x0y0 --cache-dir " + dir + "/jobs", &code);
   CHECK(code == 0);
   CHECK_THAT(again, Catch::Contains("x0y0: already in"));
+  // A tile whose triangles are lost, and a source changed since the list: the job reads the whole
+  // scene (and says so), to the same bytes.
+  const auto octree = std::find_if(from_plan.begin(), from_plan.end(), [](const auto& f) { return f.first.ends_with(".bt"); });
+  REQUIRE(octree != from_plan.end());
+  const std::string tile_file = dir + "/jobs/" + octree->first;
+  const std::string stem = tile_file.substr(0, tile_file.size() - 3);
+  const std::string tile = stem.substr(stem.rfind('.') + 1);
+  for (const char* lost : {".bt", ".idx", ".mesh"}) std::filesystem::remove(stem + lost);
+  const std::string whole = test::run_command(kCli + " tiles build " + scenario + " --tile " + tile + " --cache-dir " + dir + "/jobs", &code);
+  INFO(whole);
+  CHECK(code == 0);
+  CHECK_THAT(whole, Catch::Contains("the tile's triangles are missing or damaged: reading the whole scene") && Catch::Contains("from the whole scene"));
+  CHECK(test::read_text(tile_file) == octree->second);
+  std::filesystem::last_write_time(source, written + std::chrono::seconds(5));
+  const std::string changed = test::run_command(kCli + " tiles build " + scenario + " --tile " + tile + " --cache-dir " + dir + "/jobs", &code);
+  CHECK(code == 0);
+  CHECK_THAT(changed, Catch::Contains("no tile manifest for") && Catch::Contains("already in"));
   // A name that is none, a tile the scene does not have, a grid scenario: usage errors that say why.
   for (auto [arguments, message] : {std::pair<std::string, std::string>{"build " + scenario + " --tile 0_0", "not a tile name"},
                                     {"build " + scenario + " --tile x40y40", "holds no triangle"},

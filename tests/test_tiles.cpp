@@ -3,6 +3,7 @@
 #include <octomap/OcTree.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -174,7 +175,94 @@ TEST_CASE("tiles built by several workers, or one by one into the cache, are the
   }
   CHECK(caches["two"] == caches["one"]);
   CHECK(caches["each"] == caches["one"]);
+
+  // As tile jobs build them: each tile's triangles stored, then each tile built from its own
+  // triangles read back and the grid of the scene's bounds, without the scene.
+  SceneTilesConfig config;
+  config.tile_m = 16.0;
+  config.cache_dir = root + "/triangles";
+  config.cache_key = "scene";
+  std::vector<TileId> ids;
+  {
+    const SceneTiles tiles(m, config);
+    tiles.store_triangles(silent_diagnostics());
+    ids = tiles.tiles();
+  }
+  CHECK(files_in(config.cache_dir).size() == ids.size());
+  const TileGrid grid(m.bounds(), config.tile_m, config.resolution_m);
+  SceneTilesConfig jobs = config;
+  jobs.cache_dir = root + "/jobs";
+  for (TileId id : ids) {
+    const auto triangles = tile_cache(config, id).load_mesh();
+    REQUIRE(triangles);
+    CHECK(build_tile_into_cache(triangles->mesh, grid, id, jobs, silent_diagnostics()));
+  }
+  CHECK(files_in(jobs.cache_dir) == caches["one"]);
   std::filesystem::remove_all(root);
+}
+
+TEST_CASE("a tile manifest reads back to itself, and a damaged one is refused", "[tiles][cache]") {
+  TileManifest m{"0123456789abcdef", 0.5, 128.0, {{-12.25, 3.0000000000000004, -1.5}, {700.125, 1e5 / 3.0, 43.2}}, {{0, 0}, {-3, 2}, {12, -40}}};
+  const std::string text = serialize(m);
+  const auto back = deserialize_manifest(text);
+  REQUIRE(back);
+  CHECK(back->scene_key == m.scene_key);
+  CHECK(back->resolution_m == 0.5);
+  CHECK(back->tile_m == 128.0);
+  CHECK(back->scene_bounds.min.y == m.scene_bounds.min.y);  // to the last bit
+  CHECK(back->scene_bounds.max.y == m.scene_bounds.max.y);
+  CHECK(back->tiles == m.tiles);
+  CHECK(back->has({-3, 2}));
+  CHECK_FALSE(back->has({2, -3}));
+  CHECK(serialize(*back) == text);
+  CHECK_FALSE(deserialize_manifest(""));
+  CHECK_FALSE(deserialize_manifest(text.substr(0, text.size() - 4)));  // a tile cut short
+  CHECK_FALSE(deserialize_manifest(text + "x1y1\n"));               // more tiles than it says
+  CHECK_FALSE(deserialize_manifest(text + " "));
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"tile_m 128", "tile_m -128"},
+                                 {"resolution_m 0.5", "resolution_m nan"},
+                                 {"bounds -12.25", "bounds 800"},  // min over max
+                                 {"tiles 3", "tiles 2"},
+                                 {"x-3y2", "x-3y02"},
+                                 {"manifest/1", "manifest/2"}}) {
+    std::string damaged = text;
+    REQUIRE(damaged.find(from) != std::string::npos);
+    damaged.replace(damaged.find(from), from.size(), to);
+    INFO(damaged);
+    CHECK_FALSE(deserialize_manifest(damaged));
+  }
+}
+
+TEST_CASE("the sources' stamp changes with a file's size or time, not with bytes rewritten behind them", "[tiles][cache]") {
+  const std::string dir = (std::filesystem::temp_directory_path() / "hangarplan-stamp-test").string();
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string file = dir + "/city.stl";
+  std::ofstream(file) << "solid a\nendsolid a\n";
+  MeshImportConfig import;
+  import.sources = {file};
+  const ClassSelection classes;
+  const auto stamp = voxel_source_stamp(import, classes, 1.0, true);
+  const std::string key = voxel_cache_key(import, classes, 1.0, true);
+  REQUIRE(stamp);
+  CHECK(stamp->size() == 16);
+  CHECK(*stamp != key);
+  CHECK(voxel_source_stamp(import, classes, 0.5, true) != stamp);  // the parameters count as in the key
+  CHECK(voxel_source_stamp(import, classes, 1.0, false) != stamp);
+  const auto time = std::filesystem::last_write_time(file);
+  std::ofstream(file) << "solid b\nendsolid b\n";  // the same size
+  std::filesystem::last_write_time(file, time);
+  CHECK(voxel_source_stamp(import, classes, 1.0, true) == stamp);
+  CHECK(voxel_cache_key(import, classes, 1.0, true) != key);  // the key reads the bytes
+  std::filesystem::last_write_time(file, time + std::chrono::seconds(1));
+  CHECK(voxel_source_stamp(import, classes, 1.0, true) != stamp);
+  std::filesystem::last_write_time(file, time);
+  std::ofstream(file) << "solid bb\nendsolid bb\n";
+  std::filesystem::last_write_time(file, time);
+  CHECK(voxel_source_stamp(import, classes, 1.0, true) != stamp);
+  import.sources.push_back(dir + "/missing.stl");
+  CHECK_FALSE(voxel_source_stamp(import, classes, 1.0, true));
+  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("a warm start reads the tiles' indexes alone, loads an octree only when FCL must decide, and remakes a lost index", "[tiles][cache]") {

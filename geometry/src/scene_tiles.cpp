@@ -91,13 +91,7 @@ std::vector<TileId> SceneTiles::tiles() const {
   return out;
 }
 
-VoxelCache SceneTiles::tile_cache(TileId id) const {
-  char size[32];
-  std::snprintf(size, sizeof size, "%g", config_.tile_m);
-  return VoxelCache(config_.cache_dir, config_.cache_key + ".t" + size + "." + tile_name(id));
-}
-
-std::string SceneTiles::tile_file(TileId id) const { return tile_cache(id).octree_file(); }
+std::string SceneTiles::tile_file(TileId id) const { return tile_cache(config_, id).octree_file(); }
 
 Vec3 SceneTiles::tree_offset(TileId id) const {
   const Rect f = grid_.footprint(id);
@@ -105,30 +99,61 @@ Vec3 SceneTiles::tree_offset(TileId id) const {
 }
 
 std::unique_ptr<SceneTiles::Tile> SceneTiles::make_tile(TileId id, bool* from_cache, std::uint64_t known_bytes, Diagnostics& diagnostics) const {
-  const VoxelCache cache = tile_cache(id);
+  const VoxelCache cache = tile_cache(config_, id);
   auto tile = std::make_unique<Tile>();
   tile->tree = cache.load_octree(config_.resolution_m);
   *from_cache = tile->tree != nullptr;
-  const Vec3 offset = tree_offset(id);
   if (!tile->tree) {
-    VoxelizeConfig voxels;
-    voxels.resolution_m = config_.resolution_m;
-    voxels.fill_interior = config_.fill_interior;
-    VoxelGrid grid = voxelize(submesh(solid_, bins_.at(id)), grid_.window(id), voxels);
-    grid.origin = grid.origin - offset;
-    tile->tree = build_octree(grid);
-    // The tree as the cache holds it, so that nothing depends on whether it came from there.
-    tile->tree->toMaxLikelihood();
-    tile->tree->prune();
+    tile->tree = voxelize_tile(submesh(solid_, bins_.at(id)), grid_, id, config_.fill_interior);
     cache.store_octree(*tile->tree, diagnostics);
   }
-  tile->collision = std::make_unique<OctreeCollision>(tile->tree, offset, false);
+  tile->collision = std::make_unique<OctreeCollision>(tile->tree, tree_offset(id), false);
   // OctoMap counts its memory by walking the whole tree; the index entry has the count already.
-  tile->bytes = known_bytes ? known_bytes : static_cast<std::uint64_t>(kOctreeHeapFactor * static_cast<double>(tile->tree->memoryUsage()));
+  tile->bytes = known_bytes ? known_bytes : octree_heap_bytes(*tile->tree);
   return tile;
 }
 
 VoxelIndexEntry SceneTiles::index_of(const Tile& tile) { return {VoxelColumns(*tile.tree), tile.tree->size(), tile.bytes}; }
+
+VoxelCache tile_cache(const SceneTilesConfig& config, TileId id) {
+  char size[32];
+  std::snprintf(size, sizeof size, "%g", config.tile_m);
+  return VoxelCache(config.cache_dir, config.cache_key + ".t" + size + "." + tile_name(id));
+}
+
+std::shared_ptr<octomap::OcTree> voxelize_tile(const TriangleMesh& triangles, const TileGrid& grid, TileId id, bool fill_interior) {
+  VoxelizeConfig voxels;
+  voxels.resolution_m = grid.resolution_m();
+  voxels.fill_interior = fill_interior;
+  VoxelGrid cells = voxelize(triangles, grid.window(id), voxels);
+  const Rect f = grid.footprint(id);
+  cells.origin = cells.origin - Vec3{f.min.x, f.min.y, 0.0};
+  auto tree = build_octree(cells);
+  // The tree as the cache holds it, so that nothing depends on whether it came from there.
+  tree->toMaxLikelihood();
+  tree->prune();
+  return tree;
+}
+
+std::uint64_t octree_heap_bytes(const octomap::OcTree& tree) {
+  return static_cast<std::uint64_t>(kOctreeHeapFactor * static_cast<double>(tree.memoryUsage()));
+}
+
+bool build_tile_into_cache(const TriangleMesh& triangles, const TileGrid& grid, TileId id, const SceneTilesConfig& config, Diagnostics& diagnostics) {
+  const VoxelCache cache = tile_cache(config, id);
+  auto tree = cache.load_octree(config.resolution_m);
+  const bool from_cache = tree != nullptr;
+  if (!tree) {
+    tree = voxelize_tile(triangles, grid, id, config.fill_interior);
+    cache.store_octree(*tree, diagnostics);
+  }
+  const bool indexed = cache.load_index(config.resolution_m).has_value();
+  if (!indexed) cache.store_index({VoxelColumns(*tree), tree->size(), octree_heap_bytes(*tree)}, diagnostics);
+  // A job whose tile did not reach the cache has done nothing: an error, not the plan's warning.
+  for (const std::string& file : {cache.octree_file(), cache.index_file()})
+    if (!std::filesystem::exists(file)) throw OutputError(file, "the tile could not be written into the cache");
+  return !(from_cache && indexed);
+}
 
 void SceneTiles::evict_beyond(std::uint64_t budget, TileId keep) const {
   while (resident_bytes_ > budget && resident_.size() > 1) {
@@ -186,7 +211,7 @@ void SceneTiles::prepare(const TileVisitor& visit, Diagnostics& diagnostics) {
     // The cached index is enough (the octree stays on disk until FCL asks); without one, the
     // octree is loaded or built, and its index made and stored.
     const TileId id = ids[k];
-    const VoxelCache cache = tile_cache(id);
+    const VoxelCache cache = tile_cache(config_, id);
     bool from_cache = true;
     std::unique_ptr<Tile> tile;
     std::optional<VoxelIndexEntry> entry = cache.load_index(config_.resolution_m);
@@ -208,15 +233,15 @@ void SceneTiles::prepare(const TileVisitor& visit, Diagnostics& diagnostics) {
 
 bool SceneTiles::build_into_cache(TileId id, Diagnostics& diagnostics) {
   if (!bins_.count(id)) throw std::invalid_argument("the scene has no tile " + tile_name(id));
-  bool from_cache = false;
-  const VoxelCache cache = tile_cache(id);
-  const auto tile = make_tile(id, &from_cache, 0, diagnostics);
-  const bool indexed = cache.load_index(config_.resolution_m).has_value();
-  if (!indexed) cache.store_index(index_of(*tile), diagnostics);
-  // A job whose tile did not reach the cache has done nothing: an error, not the plan's warning.
-  for (const std::string& file : {cache.octree_file(), cache.index_file()})
-    if (!std::filesystem::exists(file)) throw OutputError(file, "the tile could not be written into the cache");
-  return !(from_cache && indexed);
+  return build_tile_into_cache(triangles(id), grid_, id, config_, diagnostics);
+}
+
+TriangleMesh SceneTiles::triangles(TileId id) const { return submesh(solid_, bins_.at(id)); }
+
+void SceneTiles::store_triangles(Diagnostics& diagnostics) const {
+  const std::vector<TileId> ids = tiles();
+  SerialDiagnostics warnings(diagnostics, mutex_);
+  parallel_for(ids.size(), config_.workers, [&](std::size_t k) { tile_cache(config_, ids[k]).store_mesh({triangles(ids[k]), {}}, warnings); });
 }
 
 template <class F>

@@ -1,5 +1,7 @@
 #include "hangarplan/geometry/voxel_cache.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -17,8 +19,10 @@ namespace hp {
 namespace {
 
 constexpr const char* kCacheVersion = "hangarplan-voxels/1";
+constexpr const char* kStampVersion = "hangarplan-sources/1";
 constexpr const char* kBtHeader = "# Octomap OcTree binary file";
 constexpr std::string_view kIndexMagic = "hangarplan-tile-index/1";
+constexpr const char* kManifestMagic = "hangarplan-tile-manifest/1";
 
 }  // namespace
 
@@ -40,6 +44,45 @@ std::optional<VoxelIndexEntry> deserialize_index(std::string_view in) {
   return entry;
 }
 
+bool TileManifest::has(TileId id) const { return std::find(tiles.begin(), tiles.end(), id) != tiles.end(); }
+
+std::string serialize(const TileManifest& m) {
+  char head[512];
+  const Box3& b = m.scene_bounds;
+  std::snprintf(head, sizeof head, "%s\nscene_key %s\nresolution_m %.17g\ntile_m %.17g\nbounds %.17g %.17g %.17g %.17g %.17g %.17g\ntiles %zu\n",
+                kManifestMagic, m.scene_key.substr(0, 64).c_str(), m.resolution_m, m.tile_m, b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z,
+                m.tiles.size());
+  std::string out = head;
+  for (TileId id : m.tiles) out += tile_name(id) + "\n";
+  return out;
+}
+
+std::optional<TileManifest> deserialize_manifest(std::string_view text) {
+  std::istringstream in{std::string(text)};
+  std::string line, word;
+  if (!std::getline(in, line) || line != kManifestMagic) return std::nullopt;
+  TileManifest m;
+  std::size_t tiles = 0;
+  Box3 b;
+  if (!(in >> word >> m.scene_key) || word != "scene_key" || !(in >> word >> m.resolution_m) || word != "resolution_m" ||
+      !(in >> word >> m.tile_m) || word != "tile_m" || !(in >> word >> b.min.x >> b.min.y >> b.min.z >> b.max.x >> b.max.y >> b.max.z) ||
+      word != "bounds" || !(in >> word >> tiles) || word != "tiles" || tiles > text.size())
+    return std::nullopt;
+  if (!(m.resolution_m > 0.0) || !(m.tile_m > 0.0) || !std::isfinite(m.resolution_m + m.tile_m) ||
+      !std::isfinite(b.min.x + b.min.y + b.min.z + b.max.x + b.max.y + b.max.z) || !(b.min.x <= b.max.x && b.min.y <= b.max.y && b.min.z <= b.max.z))
+    return std::nullopt;
+  m.scene_bounds = b;
+  for (std::size_t k = 0; k < tiles; ++k) {
+    if (!(in >> word)) return std::nullopt;
+    const auto id = parse_tile_name(word);
+    if (!id) return std::nullopt;
+    m.tiles.push_back(*id);
+  }
+  // Only the form serialize writes (no other spacing, nothing after): what is accepted reads back to itself.
+  if (serialize(m) != text) return std::nullopt;
+  return m;
+}
+
 std::string default_voxel_cache_dir() {
   if (const char* d = std::getenv("HANGARPLAN_CACHE_DIR"); d && *d) return d;
   if (const char* d = std::getenv("XDG_CACHE_HOME"); d && *d) return std::string(d) + "/hangarplan";
@@ -47,13 +90,10 @@ std::string default_voxel_cache_dir() {
   return "";
 }
 
-std::string voxel_cache_key(const MeshImportConfig& m, const ClassSelection& classes, double resolution_m, bool fill_interior) {
-  std::uint64_t h = hash_name(kCacheVersion);
-  for (const std::string& path : m.sources) {
-    std::string bytes;
-    read_file(path, bytes);
-    h = hash_name(bytes, hash_name(std::to_string(bytes.size()), h));
-  }
+namespace {
+
+// Every parameter of the key but the files: the import transform, the voxels and the classes.
+std::uint64_t hash_parameters(const MeshImportConfig& m, const ClassSelection& classes, double resolution_m, bool fill_interior, std::uint64_t h) {
   char params[512];
   std::snprintf(params, sizeof params, "%.17g|%s|%.17g|%.17g|%.17g|%.17g|%d", m.scale, m.up == UpAxis::y ? "y" : "z", m.offset_m.x,
                 m.offset_m.y, m.offset_m.z, resolution_m, fill_interior ? 1 : 0);
@@ -69,20 +109,57 @@ std::string voxel_cache_key(const MeshImportConfig& m, const ClassSelection& cla
     h = hash_name(list == &none && !classes.ground ? "|default classes" : "|classes", h);
     for (const std::string& name : *list) h = hash_name(name, hash_name(std::to_string(name.size()), h));
   }
+  return h;
+}
+
+std::string hex_key(std::uint64_t h) {
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
   return hex;
+}
+
+}  // namespace
+
+std::string voxel_cache_key(const MeshImportConfig& m, const ClassSelection& classes, double resolution_m, bool fill_interior) {
+  std::uint64_t h = hash_name(kCacheVersion);
+  for (const std::string& path : m.sources) {
+    std::string bytes;
+    read_file(path, bytes);
+    h = hash_name(bytes, hash_name(std::to_string(bytes.size()), h));
+  }
+  return hex_key(hash_parameters(m, classes, resolution_m, fill_interior, h));
+}
+
+std::optional<std::string> voxel_source_stamp(const MeshImportConfig& m, const ClassSelection& classes, double resolution_m, bool fill_interior) {
+  std::uint64_t h = hash_name(kStampVersion);
+  for (const std::string& path : m.sources) {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    if (ec) return std::nullopt;
+    const auto mtime = std::filesystem::last_write_time(path, ec);
+    if (ec) return std::nullopt;
+    h = hash_name(path + "|" + std::to_string(size) + "|" + std::to_string(mtime.time_since_epoch().count()), h);
+  }
+  return hex_key(hash_parameters(m, classes, resolution_m, fill_interior, h));
 }
 
 VoxelCache::VoxelCache(std::string folder, std::string key) : folder_(std::move(folder)), key_(std::move(key)) {}
 
 std::string VoxelCache::octree_file() const { return enabled() ? folder_ + "/" + key_ + ".bt" : ""; }
 std::string VoxelCache::index_file() const { return enabled() ? folder_ + "/" + key_ + ".idx" : ""; }
+std::string VoxelCache::mesh_file() const { return enabled() ? folder_ + "/" + key_ + ".mesh" : ""; }
+std::string VoxelCache::manifest_file() const { return enabled() ? folder_ + "/" + key_ + ".tiles" : ""; }
 
 std::optional<ImportedMesh> VoxelCache::load_mesh() const {
   std::string bytes;
-  if (!enabled() || !read_file(folder_ + "/" + key_ + ".mesh", bytes)) return std::nullopt;
+  if (!enabled() || !read_file(mesh_file(), bytes)) return std::nullopt;
   return deserialize(bytes);
+}
+
+std::optional<TileManifest> VoxelCache::load_manifest() const {
+  std::string bytes;
+  if (!enabled() || !read_file(manifest_file(), bytes)) return std::nullopt;
+  return deserialize_manifest(bytes);
 }
 
 std::shared_ptr<octomap::OcTree> VoxelCache::load_octree(double resolution_m) const {
@@ -112,7 +189,11 @@ void VoxelCache::store(const std::string& file, const std::string& bytes, const 
 }
 
 void VoxelCache::store_mesh(const ImportedMesh& mesh, Diagnostics& diagnostics) const {
-  if (enabled()) store(folder_ + "/" + key_ + ".mesh", serialize(mesh), "mesh", diagnostics);
+  if (enabled()) store(mesh_file(), serialize(mesh), "mesh", diagnostics);
+}
+
+void VoxelCache::store_manifest(const TileManifest& manifest, Diagnostics& diagnostics) const {
+  if (enabled()) store(manifest_file(), serialize(manifest), "tile manifest", diagnostics);
 }
 
 void VoxelCache::store_octree(const octomap::OcTree& tree, Diagnostics& diagnostics) const {

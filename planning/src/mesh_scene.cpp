@@ -40,6 +40,17 @@ void report_selection(const SelectedMesh& sel, const TriangleMesh& mesh, const s
     diagnostics.warning(file + ": " + u + " matches no class of the model; its classes are " + (present.empty() ? "none" : present));
 }
 
+// The tile manifest's entry: none without a cache or when a source cannot be looked at.
+std::optional<VoxelCache> tile_manifest_cache(const MeshWorldConfig& config) {
+  if (config.cache_dir.empty()) return std::nullopt;
+  const MeshSpec& m = config.mesh;
+  const auto stamp = voxel_source_stamp(mesh_import_config(m.source, config.origin), m.classes, m.resolution_m, m.fill_interior);
+  if (!stamp) return std::nullopt;
+  char size[32];
+  std::snprintf(size, sizeof size, "%g", scene_tiles_config(config, "").tile_m);
+  return VoxelCache(config.cache_dir, *stamp + ".t" + size);
+}
+
 }  // namespace
 
 MeshImportConfig mesh_import_config(const MeshSource& s, const std::optional<GeoOrigin>& origin) {
@@ -96,6 +107,25 @@ std::unique_ptr<SceneTiles> make_scene_tiles(const MeshWorldConfig& config, cons
   } catch (const std::invalid_argument& e) {
     throw InputError(config.file, "world.tile_m", e.what());
   }
+}
+
+void store_tile_sources(const MeshWorldConfig& config, const MeshScene& scene, const SceneTiles& tiles, Diagnostics& diagnostics) {
+  const auto cache = tile_manifest_cache(config);
+  if (!cache) return;
+  if (const auto there = cache->load_manifest(); there && there->scene_key == scene.cache_key) return;
+  const SceneTilesConfig c = scene_tiles_config(config, scene.cache_key);
+  // The triangles first: a manifest in the cache says its tiles' triangles are there.
+  tiles.store_triangles(diagnostics);
+  cache->store_manifest({scene.cache_key, c.resolution_m, c.tile_m, scene.selected.solid.bounds(), tiles.tiles()}, diagnostics);
+}
+
+std::optional<TileManifest> load_tile_manifest(const MeshWorldConfig& config) {
+  const auto cache = tile_manifest_cache(config);
+  if (!cache) return std::nullopt;
+  auto manifest = cache->load_manifest();
+  const SceneTilesConfig c = scene_tiles_config(config, "");
+  if (!manifest || manifest->tile_m != c.tile_m || manifest->resolution_m != c.resolution_m) return std::nullopt;
+  return manifest;
 }
 
 }  // namespace hp

@@ -2,8 +2,10 @@
 // of inputs a second: the cache form of an imported mesh (deserialize: the voxel cache reads it back
 // from disk; whatever it accepts must be a consistent mesh whose cache form reads back to itself), a
 // tile's voxel index entry (deserialize_index: the same, and its queries must stay in bounds), the
-// tile names `hangarplan tiles build --tile` takes, and the OBJ text recentring done before assimp
-// parses an OBJ. The first byte chooses (0 OBJ text, 1 mesh, 2 index, 3 tile name). assimp itself runs in a child
+// tile names `hangarplan tiles build --tile` takes, the tile manifest those jobs read
+// (deserialize_manifest: what it accepts reads back to itself), and the OBJ text recentring done
+// before assimp parses an OBJ. The first byte chooses (0 OBJ text, 1 mesh, 2 index, 3 tile name,
+// 4 manifest). assimp itself runs in a child
 // process per file (mesh_import.h: it crashes and hangs on some malformed files, which is assimp's to
 // fix, not ours); fuzzing it through that fork would fuzz the fork.
 #include <cstdlib>
@@ -16,7 +18,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
   const std::string bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
-  const int mode = data[0] % 4;
+  const int mode = data[0] % 5;
   if (mode == 2) {
     const auto entry = hp::deserialize_index(bytes);
     if (!entry) return 0;
@@ -29,6 +31,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
     std::size_t columns = 0;
     entry->columns.for_each_column_meeting(0.0, 10.0, [&](hp::Vec2, hp::Vec2) { ++columns; });
+  } else if (mode == 4) {
+    const auto manifest = hp::deserialize_manifest(bytes);
+    if (!manifest) return 0;
+    if (hp::serialize(*manifest) != bytes) std::abort();
+    if (!manifest->tiles.empty() && !manifest->has(manifest->tiles.back())) std::abort();
   } else if (mode == 3) {
     const auto id = hp::parse_tile_name(bytes);
     if (id && hp::tile_name(*id) != bytes) std::abort();

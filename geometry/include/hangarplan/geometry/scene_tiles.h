@@ -80,9 +80,12 @@ class SceneTiles {
   // per tile, in no fixed order, from the workers at once (for different tiles).
   using TileVisitor = std::function<void(TileId, const VoxelColumns&, Vec3)>;
   void prepare(const TileVisitor& visit, Diagnostics& diagnostics);
-  // One tile, octree and index, into the cache (`hangarplan tiles build`): false if both were there already. Throws
-  // OutputError if it cannot be written there.
+  // One tile, octree and index, into the cache (build_tile_into_cache).
   bool build_into_cache(TileId id, Diagnostics& diagnostics);
+  // A tile's triangles (those TileGrid::bin gives it, in the scene's order); every tile's into the
+  // cache as its ".mesh", `workers` at once (`hangarplan tiles list`, for the jobs that build them).
+  TriangleMesh triangles(TileId id) const;
+  void store_triangles(Diagnostics& diagnostics) const;
 
   // Segment a-b in the planning frame: the voxel index settles what it can, FCL the rest
   // (OctreeCollision::capsule_hits); fcl_capsule_hits asks FCL alone.
@@ -108,7 +111,6 @@ class SceneTiles {
   // known_bytes: the octree's heap, if an index entry has it (else counted).
   std::unique_ptr<Tile> make_tile(TileId id, bool* from_cache, std::uint64_t known_bytes, Diagnostics& diagnostics) const;
   static VoxelIndexEntry index_of(const Tile& tile);
-  VoxelCache tile_cache(TileId id) const;
   // A tile's octree and its CGAL tree are held apart (a height or distance query needs no octree),
   // evicted together.
   Tile& slot(TileId id) const;        // its entry among the resident tiles (made empty), marked as used
@@ -134,7 +136,18 @@ class SceneTiles {
   mutable SceneTilesStats stats_;
   mutable std::uint64_t fcl_queries_of_evicted_ = 0;
   std::pair<double, double> ray_z_;  // MeshDistance::vertical_extent of the whole scene
-  mutable std::mutex mutex_;  // prepare()'s workers
+  mutable std::mutex mutex_;  // the workers of prepare() and store_triangles()
 };
+
+// A tile's entry in the voxel cache: its octree (.bt), index (.idx) and triangles (.mesh).
+VoxelCache tile_cache(const SceneTilesConfig& config, TileId id);
+// A tile's octree from its triangles (SceneTiles::triangles), in the tile's frame and as the cache
+// holds it: every tile is voxelized by this, whoever builds it.
+std::shared_ptr<octomap::OcTree> voxelize_tile(const TriangleMesh& triangles, const TileGrid& grid, TileId id, bool fill_interior);
+// What an octree takes of the heap (VoxelIndexEntry::octree_bytes).
+std::uint64_t octree_heap_bytes(const octomap::OcTree& tree);
+// One tile's octree and index into the cache from its triangles, unless there already (`hangarplan
+// tiles build`): false if both were. Throws OutputError if they cannot be written there.
+bool build_tile_into_cache(const TriangleMesh& triangles, const TileGrid& grid, TileId id, const SceneTilesConfig& config, Diagnostics& diagnostics);
 
 }  // namespace hp

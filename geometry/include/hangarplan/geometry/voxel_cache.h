@@ -3,7 +3,10 @@
 // by a hash of the mesh files' bytes and every parameter that changes the result. An entry is the
 // octree as an OctoMap .bt file (readable by OctoMap's own tools), its voxel index beside it
 // (".idx", so that a warm plan reads the small indexes and loads an octree only when FCL must
-// decide) and the imported triangles (".mesh"), so a cached scene is not parsed again. Files are
+// decide) and the imported triangles (".mesh"), so a cached scene is not parsed again. For jobs
+// that build one tile each (`hangarplan tiles`), a tile's own triangles (a ".mesh" per tile) and a
+// manifest of the tiles (".tiles"), found by the sources' stamp so that a job reads neither the
+// sources nor the whole scene. Files are
 // written atomically; an entry that cannot be read is treated as absent (and rebuilt), one that
 // cannot be written is a warning.
 
@@ -12,10 +15,12 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "hangarplan/geometry/diagnostics.h"
 #include "hangarplan/geometry/mesh_classes.h"
 #include "hangarplan/geometry/mesh_import.h"
+#include "hangarplan/geometry/tile_grid.h"
 #include "hangarplan/geometry/voxel_columns.h"
 
 namespace octomap {
@@ -33,11 +38,28 @@ struct VoxelIndexEntry {
 std::string serialize(const VoxelIndexEntry& entry);
 std::optional<VoxelIndexEntry> deserialize_index(std::string_view bytes);  // none unless whole and consistent
 
+// What a tile job needs of the whole scene, written by `hangarplan tiles list`: the scene's key, the
+// bounds its tile grid is cut by (TileGrid) and its tiles.
+struct TileManifest {
+  std::string scene_key;
+  double resolution_m = 1.0;
+  double tile_m = 256.0;
+  Box3 scene_bounds;
+  std::vector<TileId> tiles;
+  bool has(TileId id) const;
+};
+std::string serialize(const TileManifest& manifest);  // text, one tile name per line at the end
+std::optional<TileManifest> deserialize_manifest(std::string_view text);  // none unless whole and as serialize writes it
+
 // $HANGARPLAN_CACHE_DIR, else $XDG_CACHE_HOME/hangarplan, else ~/.cache/hangarplan (empty: none).
 std::string default_voxel_cache_dir();
 
 // The key of an entry: the mesh files' contents, the import transform, the voxel size and the fill.
 std::string voxel_cache_key(const MeshImportConfig& import, const ClassSelection& classes, double resolution_m, bool fill_interior);
+// The same parameters with each file's path, size and modification time instead of its bytes (as
+// make and rsync tell a changed file): found without reading the sources, it names the tile
+// manifest. None if a source cannot be looked at.
+std::optional<std::string> voxel_source_stamp(const MeshImportConfig& import, const ClassSelection& classes, double resolution_m, bool fill_interior);
 
 class VoxelCache {
  public:
@@ -47,13 +69,17 @@ class VoxelCache {
   bool enabled() const { return !folder_.empty(); }
   std::string octree_file() const;  // empty when disabled
   std::string index_file() const;   // empty when disabled
+  std::string mesh_file() const;    // empty when disabled
+  std::string manifest_file() const;  // empty when disabled
 
   std::optional<ImportedMesh> load_mesh() const;
   std::shared_ptr<octomap::OcTree> load_octree(double resolution_m) const;  // null: absent or unreadable
   std::optional<VoxelIndexEntry> load_index(double resolution_m) const;       // none: absent or unreadable
+  std::optional<TileManifest> load_manifest() const;                          // none: absent or unreadable
   void store_mesh(const ImportedMesh& mesh, Diagnostics& diagnostics) const;
   void store_octree(const octomap::OcTree& tree, Diagnostics& diagnostics) const;
   void store_index(const VoxelIndexEntry& index, Diagnostics& diagnostics) const;
+  void store_manifest(const TileManifest& manifest, Diagnostics& diagnostics) const;
 
  private:
   void store(const std::string& file, const std::string& bytes, const char* what, Diagnostics& diagnostics) const;

@@ -15,6 +15,7 @@
 #include "hangarplan/geometry/mesh_classes.h"
 #include "hangarplan/geometry/mesh_import.h"
 #include "hangarplan/geometry/scene_tiles.h"
+#include "hangarplan/geometry/voxel_cache.h"
 #include "hangarplan/planning/scenario.h"
 
 namespace hp {
@@ -54,5 +55,12 @@ SceneTilesConfig scene_tiles_config(const MeshWorldConfig& config, const std::st
 // The tiles of a scene's selected triangles (kept by reference); throws InputError at world.tile_m
 // on a size that is no whole number of voxels.
 std::unique_ptr<SceneTiles> make_scene_tiles(const MeshWorldConfig& config, const TriangleMesh& solid, const std::string& cache_key);
+
+// For tile jobs (`hangarplan tiles`): `list` stores each tile's triangles and then their manifest in
+// the cache (nothing if the manifest there is this scene's already), found by the sources' stamp
+// (voxel_source_stamp) and the tile size, so that a `build` job reads the manifest and its own tile
+// alone, not the sources. load_tile_manifest: the one stored for the sources as they are now, if any.
+void store_tile_sources(const MeshWorldConfig& config, const MeshScene& scene, const SceneTiles& tiles, Diagnostics& diagnostics);
+std::optional<TileManifest> load_tile_manifest(const MeshWorldConfig& config);
 
 }  // namespace hp
