@@ -7,6 +7,7 @@
 #include "hangarplan/geometry/errors.h"
 #include "hangarplan/geometry/voxel_cache.h"
 #include "hangarplan/planning/pipeline.h"
+#include "hangarplan/planning/tile_sources.h"
 
 namespace hp {
 namespace {
@@ -68,11 +69,9 @@ std::optional<TileBuilt> build_from_manifest(const TilesOptions& options, const 
 }  // namespace
 
 int run_tiles_list(const TilesOptions& options, TerminalDiagnostics& diagnostics, std::ostream& out) {
-  const MeshWorldConfig config = tiles_config(options);
-  const SceneAndTiles s = scene_tiles(config, diagnostics);
-  // Before the names: a batch system may start a job on the first line.
-  store_tile_sources(config, s.scene, *s.tiles, diagnostics);
-  for (TileId id : s.tiles->tiles()) out << tile_name(id) << "\n";
+  if (options.cache_dir && options.cache_dir->empty()) throw InputError("--cache-dir", "", "the tiles' triangles are kept for the jobs in a cache folder: give one");
+  // The names last: a batch system may start a job on the first line.
+  for (TileId id : list_tile_sources(tiles_config(options), diagnostics).tiles) out << tile_name(id) << "\n";
   return 0;
 }
 

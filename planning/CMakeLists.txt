@@ -20,6 +20,7 @@ add_library(hp_planning
   src/mesh_layer_space.cpp
   src/mesh_plan_world.cpp
   src/mesh_scene.cpp
+  src/tile_sources.cpp
   src/mission_planner.cpp
   src/optimal_planner.cpp
   src/path_shortcut.cpp

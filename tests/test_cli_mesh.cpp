@@ -295,20 +295,26 @@ Vec3 local_of(const GeoOrigin& origin, double lat, double lon, double alt_m) {
   return Georef(origin).to_local({lat, lon, alt_m});
 }
 
-}  // namespace
-
-TEST_CASE("a CityJSON model in RD New + NAP lands where PROJ's cs2cs puts its vertices", "[cli][mesh][crs]") {
-  // A 12 m x 8 m block, 20 m tall, at the Delft centre, its vertices in EPSG:7415 through a transform.
+// A 12 m x 8 m block, 20 m tall, in the Delft centre (its south-west corner east_m of it), its
+// vertices in EPSG:7415 through a transform: a CityJSON file, its path.
+std::string delft_block(const std::string& name, double east_m) {
   const nlohmann::json model = {
       {"type", "CityJSON"}, {"version", "2.0"},
-      {"transform", {{"scale", {0.001, 0.001, 0.001}}, {"translate", {84880.0, 447590.0, 0.0}}}},
+      {"transform", {{"scale", {0.001, 0.001, 0.001}}, {"translate", {84880.0 + east_m, 447590.0, 0.0}}}},
       {"metadata", {{"referenceSystem", "https://www.opengis.net/def/crs/EPSG/0/7415"}}},
       {"CityObjects", {{"b", {{"type", "Building"},
                               {"geometry", {{{"type", "Solid"}, {"lod", "1"},
                                              {"boundaries", nlohmann::json::parse("[[[[0,3,2,1]],[[4,5,6,7]],[[0,1,5,4]],[[1,2,6,5]],[[2,3,7,6]],[[3,0,4,7]]]]")}}}}}}}},
       {"vertices", {{0, 0, 0}, {12000, 0, 0}, {12000, 8000, 0}, {0, 8000, 0}, {0, 0, 20000}, {12000, 0, 20000}, {12000, 8000, 20000}, {0, 8000, 20000}}}};
-  const std::string file = test::temp_path("block.city.json");
+  const std::string file = test::temp_path(name);
   std::ofstream(file) << model.dump();
+  return file;
+}
+
+}  // namespace
+
+TEST_CASE("a CityJSON model in RD New + NAP lands where PROJ's cs2cs puts its vertices", "[cli][mesh][crs]") {
+  const std::string file = delft_block("block.city.json", 0.0);
   MeshImportConfig config;
   config.sources = {file};
   const ImportedMesh m = import_meshes(config);  // the CRS as the file declares it
@@ -327,6 +333,41 @@ TEST_CASE("a CityJSON model in RD New + NAP lands where PROJ's cs2cs puts its ve
   // A CRS PROJ does not know is named.
   config.crs = "EPSG:999999";
   CHECK_THROWS_WITH(import_meshes(config), Catch::Contains("world.crs") && Catch::Contains("EPSG:999999"));
+}
+
+TEST_CASE("the import file by file gives import_meshes' triangles, placed by the CRS a later file declares, at the middle of them all",
+          "[cli][mesh][crs][tiles]") {
+  // An STL in RD New coordinates that declares nothing, then two CityJSON blocks that declare EPSG:7415.
+  TriangleMesh plinth;
+  add_box(plinth, {84860.0, 447580.0}, {4.0, 4.0}, 0.0, 0.0, 3.0);
+  const std::string stl = test::temp_path("plinth.stl");
+  REQUIRE(write_binary_stl(plinth, stl));
+  MeshImportConfig config;
+  config.sources = {stl, delft_block("block-a.city.json", 0.0), delft_block("block-b.city.json", 300.0)};
+  for (const bool given : {false, true}) {
+    if (given) {
+      config.crs = "EPSG:7415";
+      config.origin = GeoOrigin{52.0, 4.36, 0.0};
+    }
+    const ImportedMesh whole = import_meshes(config);
+    REQUIRE(whole.report.crs == "EPSG:7415");
+    TriangleMesh by_file;
+    std::size_t files = 0;
+    const ImportReport report = import_meshes_by_file(config, silent_diagnostics(), [&](TriangleMesh& mesh, const ImportedFile& file) {
+      CHECK(file.path == config.sources[files++]);
+      by_file.append(mesh);
+    });
+    CHECK(files == 3);
+    CHECK(by_file.vertices == whole.mesh.vertices);  // to the last bit
+    CHECK(by_file.triangles == whole.mesh.triangles);
+    CHECK(report.crs == whole.report.crs);
+    REQUIRE(report.origin);
+    CHECK(report.origin->lat == whole.report.origin->lat);
+    CHECK(report.origin->lon == whole.report.origin->lon);
+    CHECK(report.triangles == whole.report.triangles);
+    CHECK(report.bounds.min == whole.report.bounds.min);
+    CHECK(report.bounds.max == whole.report.bounds.max);
+  }
 }
 
 TEST_CASE("the committed Delft scenario: CityJSON in its CRS, vertices where cs2cs puts them, missions in WGS 84, all planned",

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hangarplan/data/scenario_reader.h"
+#include "hangarplan/geometry/city_generator.h"
 #include "hangarplan/geometry/mesh_distance.h"
 #include "hangarplan/geometry/octree_collision.h"
 #include "hangarplan/geometry/voxelizer.h"
@@ -99,9 +100,11 @@ TEST_CASE("tiles list prints tile names only, and tiles build jobs under xargs -
   const std::string planned = plan(scenario, "--cache-dir " + dir + "/one", dir + "/one.json", &log);
   CHECK_THAT(log, Catch::Contains("voxelized"));
   auto from_jobs = files_in(dir + "/jobs");
-  const auto from_plan = files_in(dir + "/one");
-  // An octree, an index and the triangles per tile, the imported scene and the tiles' manifest.
-  CHECK(from_jobs.size() == 3 * tiles + 2);
+  auto from_plan = files_in(dir + "/one");
+  // An octree, an index and the triangles per tile and their manifest: the list read the sources
+  // file by file and kept no whole scene (the plan keeps one, <key>.mesh).
+  CHECK(from_jobs.size() == 3 * tiles + 1);
+  CHECK(std::erase_if(from_plan, [](const auto& f) { return std::regex_match(f.first, std::regex("[0-9a-f]{16}\\.mesh")); }) == 1);
   std::size_t kept_for_jobs = 0;
   for (auto it = from_jobs.begin(); it != from_jobs.end();)
     if (std::regex_match(it->first, std::regex("[0-9a-f]{16}\\.t128\\.x-?[0-9]+y-?[0-9]+\\.mesh|[0-9a-f]{16}\\.t128\\.tiles"))) {
@@ -151,6 +154,51 @@ TEST_CASE("tiles list prints tile names only, and tiles build jobs under xargs -
   INFO(unwritable);
   CHECK(code == 4);
   CHECK_THAT(unwritable, Catch::Contains("could not be written into the cache"));
+}
+
+TEST_CASE("tiles list reads the sources a file at a time, and its tiles, with a class left out, are a plan's", "[cli][e2e][mesh][tiles]") {
+  const std::string dir = demo_scenario("tiles-files");
+  // The demo city in two files, cut at x = 300 m, and a mast beyond it in a third whose class is left
+  // out: it widens the model, not the solid, whose bounds cut the tile grid.
+  TriangleMesh west, east, mast;
+  for (const test::Tri& t : test::read_binary_stl(dir + "/demo_city.stl")) {
+    TriangleMesh& half = t[0].x + t[1].x + t[2].x < 900.0 ? west : east;
+    const auto v = static_cast<std::uint32_t>(half.vertices.size());
+    half.vertices.insert(half.vertices.end(), t.begin(), t.end());
+    half.triangles.push_back({v, v + 1, v + 2});
+  }
+  add_box(mast, {900.0, 350.0}, {2.0, 2.0}, 0.0, 0.0, 260.0);
+  for (const auto& [name, mesh] : {std::pair<std::string, const TriangleMesh*>{"west", &west}, {"east", &east}, {"mast", &mast}})
+    REQUIRE(write_binary_stl(*mesh, dir + "/" + name + ".stl"));
+  auto json = nlohmann::json::parse(test::read_text(dir + "/demo_city.json"));
+  json["world"]["sources"] = {"west.stl", "east.stl", "mast.stl"};
+  json["world"]["obstacles"] = {"west", "east"};
+  json["world"]["tile_m"] = 128.0;
+  const std::string scenario = dir + "/three_files.json";
+  std::ofstream(scenario) << json.dump(1);
+
+  int code = -1;
+  const std::string listed = test::run_command("(" + kCli + " tiles list " + scenario + " --cache-dir " + dir + "/jobs 2>/dev/null)", &code);
+  REQUIRE(code == 0);
+  const std::string jobs = test::run_command("echo '" + listed + "' | xargs -P 2 -I{} " + kCli + " tiles build " + scenario +
+                                                 " --tile {} --cache-dir " + dir + "/jobs",
+                                             &code);
+  INFO(jobs);
+  REQUIRE(code == 0);
+  CHECK(jobs.find("whole scene") == std::string::npos);
+  plan(scenario, "--cache-dir " + dir + "/one", dir + "/one.json");
+  std::set<std::string> names;
+  std::istringstream lines(listed);
+  for (std::string line; std::getline(lines, line);) names.insert(line);
+  std::size_t octrees = 0;
+  for (const auto& [file, bytes] : files_in(dir + "/one")) {
+    if (!file.ends_with(".bt") && !file.ends_with(".idx")) continue;
+    octrees += file.ends_with(".bt");
+    CHECK(names.count(file.substr(file.find(".t128.") + 6, file.rfind('.') - file.find(".t128.") - 6)) == 1);
+    CHECK(test::read_text(dir + "/jobs/" + file) == bytes);
+  }
+  CHECK(octrees == names.size());
+  CHECK(names.size() == 36);  // as one file: the mast, 260 m tall and 190 m east of the city, is not in it
 }
 
 TEST_CASE("a mesh plan is the same bytes whatever the tile size and however few tiles stay in memory", "[cli][e2e][mesh][tiles]") {

@@ -185,8 +185,8 @@ TEST_CASE("tiles built by several workers, or one by one into the cache, are the
   std::vector<TileId> ids;
   {
     const SceneTiles tiles(m, config);
-    tiles.store_triangles(silent_diagnostics());
     ids = tiles.tiles();
+    for (TileId id : ids) tile_cache(config, id).store_mesh({tiles.triangles(id), {}}, silent_diagnostics());
   }
   CHECK(files_in(config.cache_dir).size() == ids.size());
   const TileGrid grid(m.bounds(), config.tile_m, config.resolution_m);

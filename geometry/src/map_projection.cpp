@@ -77,8 +77,7 @@ LatLonAlt MapProjection::to_wgs84(double x, double y) const {
   return {out.lpzt.phi, out.lpzt.lam, 0.0};
 }
 
-GeoOrigin centre_origin(const TriangleMesh& mesh, const MapProjection& crs) {
-  const Box3 b = mesh.bounds();
+GeoOrigin centre_origin(const Box3& b, const MapProjection& crs) {
   const LatLonAlt c = crs.to_wgs84(0.5 * (b.min.x + b.max.x), 0.5 * (b.min.y + b.max.y));
   return {c.lat, c.lon, 0.0, crs.has_heights()};
 }

@@ -73,6 +73,7 @@ SelectedMesh select_classes(const TriangleMesh& mesh, const ClassSelection& sele
       if (!used) out.unmatched.push_back(std::string(key) + "[" + std::to_string(k) + "]: \"" + (*list)[k] + "\"");
     }
   if (std::find(kind.begin(), kind.end(), 0) == kind.end()) {  // all kept: the mesh as it is
+    out.whole = true;
     out.solid.vertices = mesh.vertices;
     out.solid.triangles = mesh.triangles;
     out.solid.triangle_class = mesh.triangle_class;

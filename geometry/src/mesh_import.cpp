@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "hangarplan/geometry/cityjson.h"
 #include "hangarplan/geometry/map_projection.h"
@@ -326,44 +327,124 @@ std::string recentred_obj_text(const std::string& text, Vec3& centre) {
 
 Vec3 to_z_up(Vec3 v, UpAxis up) { return up == UpAxis::y ? Vec3{v.x, -v.z, v.y} : v; }
 
+namespace {
+
+// One source as its format and the transform give it (before a map projection places it); declared:
+// the CRS a CityJSON file names ("" if none). Throws MeshImportError naming the file.
+struct SourceTriangles {
+  TriangleMesh mesh;
+  ImportedFile file;
+  std::string declared;
+};
+
+SourceTriangles read_source(const std::string& path, const MeshImportConfig& config, Diagnostics& diagnostics) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw MeshImportError(path, "no such file");
+  if (std::filesystem::file_size(path, ec) == 0) throw MeshImportError(path, "the file is empty");
+  SourceTriangles s;
+  std::tie(s.mesh, s.file) = is_cityjson_name(path) ? import_cityjson(path, config, diagnostics, s.declared)
+                             : config.isolate        ? import_file_isolated(path, config)
+                                                     : import_file(path, config);
+  if (s.file.triangles == 0)
+    throw MeshImportError(path, "no triangles (after dropping " + std::to_string(s.file.dropped_degenerate + s.file.dropped_non_triangle) +
+                                    " degenerate or non-triangle faces)");
+  return s;
+}
+
+void count(ImportReport& report, const ImportedFile& file) {
+  report.triangles += file.triangles;
+  report.dropped_degenerate += file.dropped_degenerate;
+  report.dropped_non_triangle += file.dropped_non_triangle;
+  report.files.push_back(file);
+}
+
+// The map projection the model is placed by: world.crs, else the first one a CityJSON source names
+// (when the sources are taken as they are: scale 1, up z, no offset).
+std::optional<std::string> placing_crs(const MeshImportConfig& config, const std::optional<std::string>& declared) {
+  if (config.crs) return config.crs;
+  if (config.scale == 1.0 && config.up == UpAxis::z && config.offset_m == Vec3{}) return declared;
+  return std::nullopt;
+}
+
+// A model in a map projection, into the local frame at its origin.
+class Placement {
+ public:
+  // bounds_in_crs: of the whole model, for the middle of it when the config gives no origin.
+  Placement(const MeshImportConfig& config, const std::string& crs, const std::function<Box3()>& bounds_in_crs) : source_(config.sources.front()) {
+    guarded([&] {
+      projection_.emplace(crs);
+      origin_ = config.origin ? *config.origin : centre_origin(bounds_in_crs(), *projection_);
+    });
+    crs_ = normalized_crs(crs);
+  }
+  void place(TriangleMesh& mesh) const {
+    guarded([&] { to_planning_frame(mesh, *projection_, origin_); });
+  }
+  void report(ImportReport& report) const {
+    report.crs = crs_;
+    report.origin = origin_;
+  }
+
+ private:
+  template <class F>
+  void guarded(F&& f) const {
+    try {
+      f();
+    } catch (const std::invalid_argument& e) {
+      throw MeshImportError(source_, std::string("world.crs: ") + e.what());
+    }
+  }
+  std::string source_, crs_;
+  std::optional<MapProjection> projection_;
+  GeoOrigin origin_;
+};
+
+}  // namespace
+
 ImportedMesh import_meshes(const MeshImportConfig& config, Diagnostics& diagnostics) {
   ImportedMesh result;
   std::optional<std::string> declared;  // the first CRS a CityJSON source names
   if (config.sources.empty()) throw MeshImportError("(no file)", "no mesh sources given");
   for (const std::string& path : config.sources) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) throw MeshImportError(path, "no such file");
-    if (std::filesystem::file_size(path, ec) == 0) throw MeshImportError(path, "the file is empty");
-    std::string names_crs;
-    auto [mesh, file] = is_cityjson_name(path) ? import_cityjson(path, config, diagnostics, names_crs)
-                        : config.isolate        ? import_file_isolated(path, config)
-                                                : import_file(path, config);
-    if (!declared && !names_crs.empty()) declared = names_crs;
-    if (file.triangles == 0)
-      throw MeshImportError(path, "no triangles (after dropping " + std::to_string(file.dropped_degenerate + file.dropped_non_triangle) +
-                                      " degenerate or non-triangle faces)");
-    result.mesh.append(mesh);
-    result.report.triangles += file.triangles;
-    result.report.dropped_degenerate += file.dropped_degenerate;
-    result.report.dropped_non_triangle += file.dropped_non_triangle;
-    result.report.files.push_back(file);
+    SourceTriangles s = read_source(path, config, diagnostics);
+    if (!declared && !s.declared.empty()) declared = s.declared;
+    result.mesh.append(s.mesh);
+    count(result.report, s.file);
   }
-  // A model in a map projection goes into the local frame at its origin.
-  std::optional<std::string> crs = config.crs;
-  if (!crs && config.scale == 1.0 && config.up == UpAxis::z && config.offset_m == Vec3{}) crs = declared;
-  if (crs) {
-    try {
-      const MapProjection projection(*crs);
-      const GeoOrigin origin = config.origin ? *config.origin : centre_origin(result.mesh, projection);
-      to_planning_frame(result.mesh, projection, origin);
-      result.report.crs = normalized_crs(*crs);
-      result.report.origin = origin;
-    } catch (const std::invalid_argument& e) {
-      throw MeshImportError(config.sources.front(), std::string("world.crs: ") + e.what());
-    }
+  if (const auto crs = placing_crs(config, declared)) {
+    const Placement placement(config, *crs, [&] { return result.mesh.bounds(); });
+    placement.place(result.mesh);
+    placement.report(result.report);
   }
   result.report.bounds = result.mesh.bounds();
   return result;
+}
+
+ImportReport import_meshes_by_file(const MeshImportConfig& config, Diagnostics& diagnostics, const FileVisitor& visit) {
+  if (config.sources.empty()) throw MeshImportError("(no file)", "no mesh sources given");
+  // Which CRS places the model, and the middle of it, may need every file first.
+  std::optional<std::string> declared;
+  Box3 in_crs;
+  const bool may_declare = !config.crs && placing_crs(config, std::string("?")) &&
+                           std::any_of(config.sources.begin(), config.sources.end(), [](const std::string& p) { return is_cityjson_name(p); });
+  if (may_declare || (config.crs && !config.origin))
+    for (const std::string& path : config.sources) {
+      const SourceTriangles s = read_source(path, config, diagnostics);
+      if (!declared && !s.declared.empty()) declared = s.declared;
+      in_crs.merge(s.mesh.bounds());
+    }
+  std::optional<Placement> placement;
+  if (const auto crs = placing_crs(config, declared)) placement.emplace(config, *crs, [&] { return in_crs; });
+  ImportReport report;
+  if (placement) placement->report(report);
+  for (const std::string& path : config.sources) {
+    SourceTriangles s = read_source(path, config, diagnostics);
+    if (placement) placement->place(s.mesh);
+    count(report, s.file);
+    report.bounds.merge(s.mesh.bounds());
+    visit(s.mesh, s.file);
+  }
+  return report;
 }
 
 std::string serialize(const ImportedMesh& m) {

@@ -238,12 +238,6 @@ bool SceneTiles::build_into_cache(TileId id, Diagnostics& diagnostics) {
 
 TriangleMesh SceneTiles::triangles(TileId id) const { return submesh(solid_, bins_.at(id)); }
 
-void SceneTiles::store_triangles(Diagnostics& diagnostics) const {
-  const std::vector<TileId> ids = tiles();
-  SerialDiagnostics warnings(diagnostics, mutex_);
-  parallel_for(ids.size(), config_.workers, [&](std::size_t k) { tile_cache(config_, ids[k]).store_mesh({triangles(ids[k]), {}}, warnings); });
-}
-
 template <class F>
 bool SceneTiles::any_tile_meeting(Vec3 a, Vec3 b, double grow, F&& f) const {
   // Of the tiles whose closed footprint meets the grown box, those whose grown footprint the segment meets (in xy).

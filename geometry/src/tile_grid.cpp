@@ -47,19 +47,29 @@ VoxelWindow TileGrid::window(TileId id) const {
 
 TileId TileGrid::tile_of_voxel(long long i, long long j) const { return {static_cast<int>(floor_div(i, n_)), static_cast<int>(floor_div(j, n_))}; }
 
-std::vector<std::pair<TileId, std::vector<std::uint32_t>>> TileGrid::bin(const TriangleMesh& mesh) const {
+std::vector<std::pair<TileId, std::vector<std::uint32_t>>> TileGrid::bin_beyond_scene(const TriangleMesh& mesh) const {
   std::map<TileId, std::vector<std::uint32_t>> bins;
   const double r = resolution_m_;
-  const TileId first = tile_of_voxel(scene_.i0, scene_.j0), last = tile_of_voxel(scene_.i0 + scene_.nx - 1, scene_.j0 + scene_.ny - 1);
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     Box3 b;
     for (const Vec3& v : mesh.triangle(t)) b.add(v);
     const TileId lo = tile_of_voxel(static_cast<long long>(std::floor(b.min.x / r)) - 1, static_cast<long long>(std::floor(b.min.y / r)) - 1);
     const TileId hi = tile_of_voxel(static_cast<long long>(std::floor(b.max.x / r)), static_cast<long long>(std::floor(b.max.y / r)));
-    for (int j = std::max(lo.j, first.j); j <= std::min(hi.j, last.j); ++j)
-      for (int i = std::max(lo.i, first.i); i <= std::min(hi.i, last.i); ++i) bins[{i, j}].push_back(static_cast<std::uint32_t>(t));
+    for (int j = lo.j; j <= hi.j; ++j)
+      for (int i = lo.i; i <= hi.i; ++i) bins[{i, j}].push_back(static_cast<std::uint32_t>(t));
   }
   return {std::make_move_iterator(bins.begin()), std::make_move_iterator(bins.end())};
+}
+
+std::vector<std::pair<TileId, std::vector<std::uint32_t>>> TileGrid::bin(const TriangleMesh& mesh) const {
+  auto bins = bin_beyond_scene(mesh);
+  std::erase_if(bins, [&](const auto& bin) { return !holds(bin.first); });
+  return bins;
+}
+
+bool TileGrid::holds(TileId id) const {
+  const TileId first = tile_of_voxel(scene_.i0, scene_.j0), last = tile_of_voxel(scene_.i0 + scene_.nx - 1, scene_.j0 + scene_.ny - 1);
+  return id.i >= first.i && id.i <= last.i && id.j >= first.j && id.j <= last.j;
 }
 
 TriangleMesh submesh(const TriangleMesh& mesh, const std::vector<std::uint32_t>& keep) {

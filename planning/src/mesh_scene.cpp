@@ -7,7 +7,6 @@
 #include "hangarplan/geometry/voxel_cache.h"
 
 namespace hp {
-namespace {
 
 // A scene smaller than a house or wider than a region is a unit mistake (an error); one taller than
 // its narrower side is wide is probably lying on its side (a warning: a lone tower is such a scene).
@@ -27,31 +26,23 @@ void check_scene_size(const Box3& b, const MeshSource& source, const std::string
                         (source.up == UpAxis::z ? "z" : "y") + "\" now; city models in STL, OBJ and CityJSON are usually Z-up, glTF Y-up)");
 }
 
-// The classes taken and left, and any name in world.obstacles or world.ground that no class matches
-// (probably a typo: it says which classes there are).
-void report_selection(const SelectedMesh& sel, const TriangleMesh& mesh, const std::string& file, Diagnostics& diagnostics) {
-  if (sel.solid.triangles.empty())
-    throw InputError(file, "world.obstacles", "no triangle is of a class selected as an obstacle or the ground");
-  if (sel.unmatched.empty()) return;
+void report_selection(std::size_t solid_triangles, const std::vector<std::string>& unmatched, const std::vector<std::string>& class_names,
+                      const std::string& file, Diagnostics& diagnostics) {
+  if (solid_triangles == 0) throw InputError(file, "world.obstacles", "no triangle is of a class selected as an obstacle or the ground");
+  if (unmatched.empty()) return;
   std::string present;
-  for (std::size_t k = 0; k < mesh.class_names.size() && k < 12; ++k) present += (k ? ", \"" : "\"") + mesh.class_names[k] + "\"";
-  if (mesh.class_names.size() > 12) present += ", ... (" + std::to_string(mesh.class_names.size()) + " in all)";
-  for (const std::string& u : sel.unmatched)
+  for (std::size_t k = 0; k < class_names.size() && k < 12; ++k) present += (k ? ", \"" : "\"") + class_names[k] + "\"";
+  if (class_names.size() > 12) present += ", ... (" + std::to_string(class_names.size()) + " in all)";
+  for (const std::string& u : unmatched)
     diagnostics.warning(file + ": " + u + " matches no class of the model; its classes are " + (present.empty() ? "none" : present));
 }
 
-// The tile manifest's entry: none without a cache or when a source cannot be looked at.
-std::optional<VoxelCache> tile_manifest_cache(const MeshWorldConfig& config) {
-  if (config.cache_dir.empty()) return std::nullopt;
-  const MeshSpec& m = config.mesh;
-  const auto stamp = voxel_source_stamp(mesh_import_config(m.source, config.origin), m.classes, m.resolution_m, m.fill_interior);
-  if (!stamp) return std::nullopt;
-  char size[32];
-  std::snprintf(size, sizeof size, "%g", scene_tiles_config(config, "").tile_m);
-  return VoxelCache(config.cache_dir, *stamp + ".t" + size);
+void warn_unused_vertices(const ImportedFile& f, Diagnostics& diagnostics) {
+  if (f.unused_vertices > 10 * f.triangles)
+    diagnostics.warning(f.path + ": " + std::to_string(f.unused_vertices) +
+                        " vertices are used by no triangle (meshes sharing one buffer?); they were skipped, but assimp read them "
+                        "all: a welded copy loads far faster");
 }
-
-}  // namespace
 
 MeshImportConfig mesh_import_config(const MeshSource& s, const std::optional<GeoOrigin>& origin) {
   MeshImportConfig c{s.files, s.scale, s.up, s.offset_m};
@@ -75,16 +66,12 @@ MeshScene load_mesh_scene(const MeshWorldConfig& config, Diagnostics& diagnostic
     } catch (const MeshImportError& e) {
       throw InputError(config.file, "world.sources", e.what());
     }
-    for (const ImportedFile& f : scene.imported.report.files)
-      if (f.unused_vertices > 10 * f.triangles)
-        diagnostics.warning(f.path + ": " + std::to_string(f.unused_vertices) +
-                            " vertices are used by no triangle (meshes sharing one buffer?); they were skipped, but assimp read them "
-                            "all: a welded copy loads far faster");
+    for (const ImportedFile& f : scene.imported.report.files) warn_unused_vertices(f, diagnostics);
     cache.store_mesh(scene.imported, diagnostics);
   }
   check_scene_size(scene.imported.report.bounds, m.source, config.file, diagnostics);
   scene.selected = select_classes(scene.imported.mesh, m.classes);
-  report_selection(scene.selected, scene.imported.mesh, config.file, diagnostics);
+  report_selection(scene.selected.solid.triangles.size(), scene.selected.unmatched, scene.imported.mesh.class_names, config.file, diagnostics);
   return scene;
 }
 
@@ -107,25 +94,6 @@ std::unique_ptr<SceneTiles> make_scene_tiles(const MeshWorldConfig& config, cons
   } catch (const std::invalid_argument& e) {
     throw InputError(config.file, "world.tile_m", e.what());
   }
-}
-
-void store_tile_sources(const MeshWorldConfig& config, const MeshScene& scene, const SceneTiles& tiles, Diagnostics& diagnostics) {
-  const auto cache = tile_manifest_cache(config);
-  if (!cache) return;
-  if (const auto there = cache->load_manifest(); there && there->scene_key == scene.cache_key) return;
-  const SceneTilesConfig c = scene_tiles_config(config, scene.cache_key);
-  // The triangles first: a manifest in the cache says its tiles' triangles are there.
-  tiles.store_triangles(diagnostics);
-  cache->store_manifest({scene.cache_key, c.resolution_m, c.tile_m, scene.selected.solid.bounds(), tiles.tiles()}, diagnostics);
-}
-
-std::optional<TileManifest> load_tile_manifest(const MeshWorldConfig& config) {
-  const auto cache = tile_manifest_cache(config);
-  if (!cache) return std::nullopt;
-  auto manifest = cache->load_manifest();
-  const SceneTilesConfig c = scene_tiles_config(config, "");
-  if (!manifest || manifest->tile_m != c.tile_m || manifest->resolution_m != c.resolution_m) return std::nullopt;
-  return manifest;
 }
 
 }  // namespace hp

@@ -43,7 +43,7 @@ class MapProjection {
 
 // The origin a model in a CRS gets when the scenario gives none: the middle of its footprint, at the
 // datum's zero (its height above mean sea level unknown if the CRS has no vertical datum).
-GeoOrigin centre_origin(const TriangleMesh& mesh_in_crs, const MapProjection& crs);
+GeoOrigin centre_origin(const Box3& bounds_in_crs, const MapProjection& crs);
 
 // Every vertex from the CRS into the planning frame at the origin: (lat, lon) through PROJ, then the
 // ground point's x, y in the local frame, and z = height * vertical unit - origin.alt_m.

@@ -31,6 +31,7 @@ struct SelectedMesh {
   std::size_t ground_triangles = 0;
   std::size_t ignored_triangles = 0;  // of neither selection
   std::vector<std::string> unmatched;  // "world.ground[1]: \"Terain\"" for a name no class matches
+  bool whole = false;  // every class kept: solid is the mesh as it is, vertices no triangle uses too
 };
 
 SelectedMesh select_classes(const TriangleMesh& mesh, const ClassSelection& selection);

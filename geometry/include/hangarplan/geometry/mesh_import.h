@@ -5,6 +5,7 @@
 // assimp parses it (assimp stores float32, which at 447 000 m keeps only 3 cm), so OBJ coordinates
 // keep their full precision; binary formats (STL, glTF) are float32 in the file already.
 
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -61,6 +62,13 @@ struct ImportedMesh {
 // assimp cannot read.
 // Progress (of the CityJSON reader, per file) goes to diagnostics.
 ImportedMesh import_meshes(const MeshImportConfig& config, Diagnostics& diagnostics = silent_diagnostics());
+
+// The same import one file at a time, for a model too large to hold (`hangarplan tiles list`): each
+// file's triangles, in the planning frame, to visit in the order of the sources (the triangles
+// import_meshes gives whole, file by file); the report of them all. A map projection whose origin is
+// the middle of the model, or a CRS a CityJSON file may declare, costs a first pass over the files.
+using FileVisitor = std::function<void(TriangleMesh& mesh, const ImportedFile& file)>;
+ImportReport import_meshes_by_file(const MeshImportConfig& config, Diagnostics& diagnostics, const FileVisitor& visit);
 
 // A compact binary form of an imported mesh and its report (the voxel cache keeps one beside the
 // octree, so that a cached scene is not parsed again); deserialize returns nothing if it is damaged.

@@ -82,10 +82,8 @@ class SceneTiles {
   void prepare(const TileVisitor& visit, Diagnostics& diagnostics);
   // One tile, octree and index, into the cache (build_tile_into_cache).
   bool build_into_cache(TileId id, Diagnostics& diagnostics);
-  // A tile's triangles (those TileGrid::bin gives it, in the scene's order); every tile's into the
-  // cache as its ".mesh", `workers` at once (`hangarplan tiles list`, for the jobs that build them).
+  // A tile's triangles: those TileGrid::bin gives it, in the scene's order.
   TriangleMesh triangles(TileId id) const;
-  void store_triangles(Diagnostics& diagnostics) const;
 
   // Segment a-b in the planning frame: the voxel index settles what it can, FCL the rest
   // (OctreeCollision::capsule_hits); fcl_capsule_hits asks FCL alone.
@@ -136,7 +134,7 @@ class SceneTiles {
   mutable SceneTilesStats stats_;
   mutable std::uint64_t fcl_queries_of_evicted_ = 0;
   std::pair<double, double> ray_z_;  // MeshDistance::vertical_extent of the whole scene
-  mutable std::mutex mutex_;  // the workers of prepare() and store_triangles()
+  std::mutex mutex_;  // prepare()'s workers
 };
 
 // A tile's entry in the voxel cache: its octree (.bt), index (.idx) and triangles (.mesh).

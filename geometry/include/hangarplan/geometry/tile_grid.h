@@ -45,6 +45,11 @@ class TileGrid {
   // walks it (one voxel before the bounding box's first, for touching), meets the tile. A superset
   // of the triangles whose closed bounding box meets the closed footprint.
   std::vector<std::pair<TileId, std::vector<std::uint32_t>>> bin(const TriangleMesh& mesh) const;
+  // The same, not cut to the scene's tiles: for a scene binned part by part (`hangarplan tiles list`,
+  // file by file), whose whole bounds are known only at the end; within them (holds), the same bins.
+  std::vector<std::pair<TileId, std::vector<std::uint32_t>>> bin_beyond_scene(const TriangleMesh& mesh) const;
+  // Is the tile one of the scene's (from its first to its last, row and column)?
+  bool holds(TileId id) const;
 
  private:
   double tile_m_, resolution_m_;

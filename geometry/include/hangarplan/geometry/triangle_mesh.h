@@ -17,6 +17,9 @@ struct Box3 {
   Vec3 max{-1e300, -1e300, -1e300};
   bool empty() const { return min.x > max.x; }
   void add(Vec3 p);
+  void merge(const Box3& b) {
+    if (!b.empty()) add(b.min), add(b.max);
+  }
 };
 
 struct TriangleMesh {

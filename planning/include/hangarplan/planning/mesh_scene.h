@@ -15,7 +15,6 @@
 #include "hangarplan/geometry/mesh_classes.h"
 #include "hangarplan/geometry/mesh_import.h"
 #include "hangarplan/geometry/scene_tiles.h"
-#include "hangarplan/geometry/voxel_cache.h"
 #include "hangarplan/planning/scenario.h"
 
 namespace hp {
@@ -51,16 +50,19 @@ struct MeshScene {
 // triangle selected.
 MeshScene load_mesh_scene(const MeshWorldConfig& config, Diagnostics& diagnostics);
 
+// The checks of an imported scene, whole or file by file (tile_sources.h): a size that is probably a
+// unit mistake (an error: smaller than a house, wider than a region) or an up-axis one (a warning:
+// taller than its narrower side is wide), from the bounds of every triangle imported; no triangle
+// selected (an error), or a name in world.obstacles or world.ground that no class matches (probably
+// a typo: it says which classes there are); a file most of whose vertices no triangle uses.
+void check_scene_size(const Box3& bounds, const MeshSource& source, const std::string& file, Diagnostics& diagnostics);
+void report_selection(std::size_t solid_triangles, const std::vector<std::string>& unmatched, const std::vector<std::string>& class_names,
+                      const std::string& file, Diagnostics& diagnostics);
+void warn_unused_vertices(const ImportedFile& file, Diagnostics& diagnostics);
+
 SceneTilesConfig scene_tiles_config(const MeshWorldConfig& config, const std::string& cache_key);
 // The tiles of a scene's selected triangles (kept by reference); throws InputError at world.tile_m
 // on a size that is no whole number of voxels.
 std::unique_ptr<SceneTiles> make_scene_tiles(const MeshWorldConfig& config, const TriangleMesh& solid, const std::string& cache_key);
-
-// For tile jobs (`hangarplan tiles`): `list` stores each tile's triangles and then their manifest in
-// the cache (nothing if the manifest there is this scene's already), found by the sources' stamp
-// (voxel_source_stamp) and the tile size, so that a `build` job reads the manifest and its own tile
-// alone, not the sources. load_tile_manifest: the one stored for the sources as they are now, if any.
-void store_tile_sources(const MeshWorldConfig& config, const MeshScene& scene, const SceneTiles& tiles, Diagnostics& diagnostics);
-std::optional<TileManifest> load_tile_manifest(const MeshWorldConfig& config);
 
 }  // namespace hp
