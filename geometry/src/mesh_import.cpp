@@ -358,12 +358,14 @@ void count(ImportReport& report, const ImportedFile& file) {
   report.files.push_back(file);
 }
 
-// The map projection the model is placed by: world.crs, else the first one a CityJSON source names
-// (when the sources are taken as they are: scale 1, up z, no offset).
+// A CRS a CityJSON source names places the model only if the sources are taken as they are.
+bool takes_declared_crs(const MeshImportConfig& config) {
+  return !config.crs && config.scale == 1.0 && config.up == UpAxis::z && config.offset_m == Vec3{};
+}
+
+// The map projection the model is placed by: world.crs, else the first one a CityJSON source names.
 std::optional<std::string> placing_crs(const MeshImportConfig& config, const std::optional<std::string>& declared) {
-  if (config.crs) return config.crs;
-  if (config.scale == 1.0 && config.up == UpAxis::z && config.offset_m == Vec3{}) return declared;
-  return std::nullopt;
+  return takes_declared_crs(config) ? declared : config.crs;
 }
 
 // A model in a map projection, into the local frame at its origin.
@@ -374,8 +376,8 @@ class Placement {
     guarded([&] {
       projection_.emplace(crs);
       origin_ = config.origin ? *config.origin : centre_origin(bounds_in_crs(), *projection_);
+      crs_ = normalized_crs(crs);
     });
-    crs_ = normalized_crs(crs);
   }
   void place(TriangleMesh& mesh) const {
     guarded([&] { to_planning_frame(mesh, *projection_, origin_); });
@@ -425,8 +427,8 @@ ImportReport import_meshes_by_file(const MeshImportConfig& config, Diagnostics& 
   // Which CRS places the model, and the middle of it, may need every file first.
   std::optional<std::string> declared;
   Box3 in_crs;
-  const bool may_declare = !config.crs && placing_crs(config, std::string("?")) &&
-                           std::any_of(config.sources.begin(), config.sources.end(), [](const std::string& p) { return is_cityjson_name(p); });
+  const bool may_declare =
+      takes_declared_crs(config) && std::any_of(config.sources.begin(), config.sources.end(), [](const std::string& p) { return is_cityjson_name(p); });
   if (may_declare || (config.crs && !config.origin))
     for (const std::string& path : config.sources) {
       const SourceTriangles s = read_source(path, config, diagnostics);

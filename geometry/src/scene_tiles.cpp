@@ -104,7 +104,7 @@ std::unique_ptr<SceneTiles::Tile> SceneTiles::make_tile(TileId id, bool* from_ca
   tile->tree = cache.load_octree(config_.resolution_m);
   *from_cache = tile->tree != nullptr;
   if (!tile->tree) {
-    tile->tree = voxelize_tile(submesh(solid_, bins_.at(id)), grid_, id, config_.fill_interior);
+    tile->tree = voxelize_tile(triangles(id), grid_, id, config_.fill_interior);
     cache.store_octree(*tile->tree, diagnostics);
   }
   tile->collision = std::make_unique<OctreeCollision>(tile->tree, tree_offset(id), false);

@@ -134,7 +134,7 @@ class SceneTiles {
   mutable SceneTilesStats stats_;
   mutable std::uint64_t fcl_queries_of_evicted_ = 0;
   std::pair<double, double> ray_z_;  // MeshDistance::vertical_extent of the whole scene
-  std::mutex mutex_;  // prepare()'s workers
+  mutable std::mutex mutex_;  // prepare()'s workers
 };
 
 // A tile's entry in the voxel cache: its octree (.bt), index (.idx) and triangles (.mesh).
