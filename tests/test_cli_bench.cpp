@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -123,7 +125,7 @@ TEST_CASE("hangarbench --mesh-scale measures the mosaic size by size, each in a 
   const auto data = hp::test::city_or_skip("nyc_midtown_east");
   if (!data) return;
   int code = -1;
-  const std::string out = hp::test::run_command("(" + kBench + " --mesh-scale --sizes-km 1,2 --max-memory 1 --data " + *data + "/.. 2>/dev/null)", &code);
+  const std::string out = hp::test::run_command("(" + kBench + " --mesh-scale --sizes-km 1,2 --max-memory 1 --warm-runs 3 --data " + *data + "/.. 2>/dev/null)", &code);
   INFO(out);
   REQUIRE(code == 0);
   const auto j = nlohmann::json::parse(out);
@@ -138,6 +140,10 @@ TEST_CASE("hangarbench --mesh-scale measures the mosaic size by size, each in a 
   for (const auto& s : j.at("sizes")) {
     CHECK(s.at("missions_planned") == 20);
     CHECK(s.at("cold_build_s").get<double>() > 0.0);
+    auto runs = s.at("warm_plan_runs_s").get<std::vector<double>>();
+    REQUIRE(runs.size() == 3);
+    std::sort(runs.begin(), runs.end());
+    CHECK(s.at("warm_plan_20_missions_s").get<double>() == runs[1]);  // the median
     CHECK(s.at("capsule_checks_5m_per_s_in_1km2").get<double>() > 0.0);
     CHECK(s.at("peak_rss_mb").get<double>() >= s.at("cold_peak_rss_mb").get<double>());
   }

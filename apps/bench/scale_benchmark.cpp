@@ -1,10 +1,12 @@
 #include "scale_benchmark.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -44,14 +46,24 @@ int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, s
   const double cold_s = now_s() - t0;
   const double cold_peak_mb = peak_rss_mb();
 
-  // Warm: the whole plan of the 20 missions as a fleet, tiles from the cache.
-  StageClock warm;
-  t0 = now_s();
-  const ScenarioPlan plan = plan_scenario(scenario, build, warm, FleetMode::fleet);
-  const double warm_s = now_s() - t0;
+  // Warm: the whole plan of the 20 missions as a fleet, tiles from the cache, from a fresh start each
+  // time (the same plan and the same tile loads; the times differ by some 20 %): the median run.
+  std::vector<std::pair<double, StageClock>> warm_runs;
+  std::optional<ScenarioPlan> plan;
+  for (int run = 0; run < std::max(1, options.warm_runs); ++run) {
+    plan.reset();
+    StageClock clock;
+    t0 = now_s();
+    plan.emplace(plan_scenario(scenario, build, clock, FleetMode::fleet));
+    warm_runs.emplace_back(now_s() - t0, clock);
+  }
+  std::vector<double> warm_times;
+  for (const auto& [s, clock] : warm_runs) warm_times.push_back(s);
+  std::sort(warm_runs.begin(), warm_runs.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  const auto& [warm_s, warm] = warm_runs[warm_runs.size() / 2];
   std::size_t planned = 0;
-  for (const MissionResult& m : plan.plan.missions) planned += m.outcome.plan.has_value();
-  const auto& world = dynamic_cast<const MeshPlanWorld&>(plan.world());
+  for (const MissionResult& m : plan->plan.missions) planned += m.outcome.plan.has_value();
+  const auto& world = dynamic_cast<const MeshPlanWorld&>(plan->world());
   const SceneTilesStats after_plan = world.tiles().stats();  // before the capsule checks below load tiles of their own
 
   // Capsule checks of 5 m segments on the layers (at the height each is flown at there): drawn over
@@ -94,6 +106,7 @@ int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, s
                               {"cold_stages_s", {{"import", cold["import"]}, {"ground", cold["ground"]}, {"voxelize", cold["voxelize"]}, {"layers", cold["layers"]}}},
                               {"cold_peak_rss_mb", cold_peak_mb},
                               {"warm_plan_20_missions_s", warm_s},
+                              {"warm_plan_runs_s", warm_times},
                               {"warm_stages_s",
                                {{"import", warm["import"]},
                                 {"ground", warm["ground"]},
@@ -125,7 +138,7 @@ int run_scale_benchmark(const std::string& argv0, const ScaleBenchmarkOptions& o
   for (int km : options.sizes_km) {
     char memory[32];
     std::snprintf(memory, sizeof memory, "%g", options.max_memory_gib);
-    std::string command = argv0 + " --mesh-scale-one " + std::to_string(km) + " --max-memory " + memory;
+    std::string command = argv0 + " --mesh-scale-one " + std::to_string(km) + " --max-memory " + memory + " --warm-runs " + std::to_string(options.warm_runs);
     if (!options.data.empty()) command += " --data '" + options.data + "'";
     const std::string text = output_of(command);
     try {

@@ -2,7 +2,7 @@
 // hangarbench --mesh-scale: the tiled mesh pipeline on the NYC mosaic (hangarplan mosaic) at growing
 // sizes, each in a process of its own so that its peak memory is its own: triangles, a cold build
 // (import, voxelize every tile, layers, hangars), a warm plan of the mosaic's 20 missions as a
-// fleet (tiles loaded from the cache), octree nodes, capsule checks per second on 5 m segments, and
+// fleet (tiles loaded from the cache; the median of warm_runs), octree nodes, capsule checks per second on 5 m segments, and
 // the figures per km2, to say how the cost grows with the area.
 
 #include <ostream>
@@ -15,6 +15,7 @@ struct ScaleBenchmarkOptions {
   std::vector<int> sizes_km{1, 2, 4, 10};  // sides: 1, 4, 16 and 100 km2
   std::string data;                        // the city data folder (empty: the mosaic's default)
   double max_memory_gib = 2.0;             // the resident tiles' budget
+  int warm_runs = 3;                       // warm plans, each from a fresh start: their median is reported
 };
 
 // The parent: one child per size (argv0 --mesh-scale-one KM ...), then JSON on out and a Markdown
