@@ -38,13 +38,18 @@ class VoxelCache;
 class VoxelColumns;
 struct VoxelIndexEntry;
 
+// --max-memory's default. At 100 km2 of the NYC mosaic on a 24 GB machine, 2 GiB plans cold with a
+// 6.5 GB peak and warm in 67 s, where 8 GiB peaks at 14.8 GB cold and plans warm in 72 s (the
+// octrees a leg passes are loaded once either way; what else grows with the area stays outside it).
+inline constexpr std::uint64_t kDefaultResidentTileBytes = std::uint64_t{2} << 30;
+
 struct SceneTilesConfig {
   double tile_m = 512.0;       // a whole number of voxels a side
   double resolution_m = 1.0;   // voxels
   bool fill_interior = true;
   std::string cache_dir;       // empty: no cache (an evicted tile is voxelized again)
   std::string cache_key;       // the scene's voxel cache key (voxel_cache_key); each tile's entry is named from it
-  std::uint64_t max_resident_bytes = std::uint64_t{8} << 30;  // the budget of the resident tiles (--max-memory)
+  std::uint64_t max_resident_bytes = kDefaultResidentTileBytes;  // the budget of the resident tiles (--max-memory)
   unsigned workers = 0;        // tiles built at once by prepare(); 0: one per core
 };
 

@@ -26,7 +26,7 @@ struct MeshWorldConfig {
   double clearance_m = 1.5;         // the drone's radius + safety margin
   double hangar_spacing_m = 12000.0;  // a generated layout's spacing: its candidate sites are a sixth of it apart
   std::string cache_dir;            // empty: no voxel cache
-  std::uint64_t max_memory_bytes = std::uint64_t{8} << 30;  // the resident tiles' budget (--max-memory)
+  std::uint64_t max_memory_bytes = kDefaultResidentTileBytes;  // the resident tiles' budget (--max-memory)
   unsigned workers = 0;             // tiles built at once; 0: one per core
   std::optional<GeoOrigin> origin;  // world.origin; with a CRS and none, the middle of the model
 };

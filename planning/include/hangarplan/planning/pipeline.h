@@ -24,7 +24,7 @@ namespace hp {
 // How a world is built beyond what the scenario says (mesh worlds only).
 struct WorldBuildOptions {
   std::string cache_dir;  // the voxel cache; empty: none
-  std::uint64_t max_memory_bytes = std::uint64_t{8} << 30;  // mesh worlds: the resident tiles' budget
+  std::uint64_t max_memory_bytes = kDefaultResidentTileBytes;  // mesh worlds: the resident tiles' budget
   unsigned workers = 0;   // mesh worlds: tiles built at once; 0: one per core
 };
 
