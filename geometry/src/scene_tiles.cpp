@@ -87,7 +87,7 @@ SceneTiles::~SceneTiles() = default;
 std::vector<TileId> SceneTiles::tiles() const {
   std::vector<TileId> out;
   for (const auto& [id, triangles] : bins_) out.push_back(id);
-  std::sort(out.begin(), out.end(), [](TileId a, TileId b) { return a.j != b.j ? a.j < b.j : a.i < b.i; });
+  std::sort(out.begin(), out.end(), row_by_row);
   return out;
 }
 
@@ -116,9 +116,7 @@ std::unique_ptr<SceneTiles::Tile> SceneTiles::make_tile(TileId id, bool* from_ca
 VoxelIndexEntry SceneTiles::index_of(const Tile& tile) { return {VoxelColumns(*tile.tree), tile.tree->size(), tile.bytes}; }
 
 VoxelCache tile_cache(const SceneTilesConfig& config, TileId id) {
-  char size[32];
-  std::snprintf(size, sizeof size, "%g", config.tile_m);
-  return VoxelCache(config.cache_dir, config.cache_key + ".t" + size + "." + tile_name(id));
+  return VoxelCache(config.cache_dir, config.cache_key + tile_size_name(config.tile_m) + "." + tile_name(id));
 }
 
 std::shared_ptr<octomap::OcTree> voxelize_tile(const TriangleMesh& triangles, const TileGrid& grid, TileId id, bool fill_interior) {

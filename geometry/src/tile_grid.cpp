@@ -24,13 +24,23 @@ std::optional<TileId> parse_tile_name(const std::string& name) {
   return id;
 }
 
-TileGrid::TileGrid(const Box3& scene, double tile_m, double resolution_m) : tile_m_(tile_m), resolution_m_(resolution_m) {
+bool row_by_row(TileId a, TileId b) { return a.j != b.j ? a.j < b.j : a.i < b.i; }
+
+std::string tile_size_name(double tile_m) {
+  char size[32];
+  std::snprintf(size, sizeof size, ".t%g", tile_m);
+  return size;
+}
+
+int TileGrid::check_tile_size(double tile_m, double resolution_m) {
   const double n = tile_m / resolution_m;
   if (!(tile_m > 0.0) || !(n >= 1.0) || std::fabs(n - std::round(n)) > 1e-9 * n || n > 30000.0)
     throw std::invalid_argument("a tile must be a whole number of voxels a side (1 to 30000 of world.resolution_m)");
-  n_ = static_cast<int>(std::round(n));
-  scene_ = scene_window(scene, resolution_m);
+  return static_cast<int>(std::round(n));
 }
+
+TileGrid::TileGrid(const Box3& scene, double tile_m, double resolution_m)
+    : tile_m_(tile_m), resolution_m_(resolution_m), n_(check_tile_size(tile_m, resolution_m)), scene_(scene_window(scene, resolution_m)) {}
 
 Rect TileGrid::footprint(TileId id) const {
   return {{id.i * tile_m_, id.j * tile_m_}, {(id.i + 1) * tile_m_, (id.j + 1) * tile_m_}};

@@ -23,9 +23,7 @@ std::optional<VoxelCache> tile_manifest_cache(const MeshWorldConfig& config) {
   const MeshSpec& m = config.mesh;
   const auto stamp = voxel_source_stamp(mesh_import_config(m.source, config.origin), m.classes, m.resolution_m, m.fill_interior);
   if (!stamp) return std::nullopt;
-  char size[32];
-  std::snprintf(size, sizeof size, "%g", scene_tiles_config(config, "").tile_m);
-  return VoxelCache(config.cache_dir, *stamp + ".t" + size);
+  return VoxelCache(config.cache_dir, *stamp + tile_size_name(scene_tiles_config(config, "").tile_m));
 }
 
 // Each tile's triangles, file by file, appended to a part of its own in the cache folder (named for
@@ -110,7 +108,7 @@ TileManifest list_tile_sources(const MeshWorldConfig& config, Diagnostics& diagn
   if (manifest_cache)
     if (auto there = manifest_cache->load_manifest(); there && there->scene_key == key) return *there;
   try {
-    TileGrid(Box3{{0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}}, tiles.tile_m, tiles.resolution_m);
+    TileGrid::check_tile_size(tiles.tile_m, tiles.resolution_m);
   } catch (const std::invalid_argument& e) {
     throw InputError(config.file, "world.tile_m", e.what());
   }
@@ -153,7 +151,7 @@ TileManifest list_tile_sources(const MeshWorldConfig& config, Diagnostics& diagn
   TileManifest manifest{key, tiles.resolution_m, tiles.tile_m, whole ? solid_whole : solid_used, {}};
   const TileGrid grid(manifest.scene_bounds, tiles.tile_m, tiles.resolution_m);
   std::vector<TileId> ids(parts.touched().begin(), parts.touched().end());
-  std::sort(ids.begin(), ids.end(), [](TileId a, TileId b) { return a.j != b.j ? a.j < b.j : a.i < b.i; });
+  std::sort(ids.begin(), ids.end(), row_by_row);
   for (TileId id : ids) {
     if (!grid.holds(id)) {
       parts.discard(id);

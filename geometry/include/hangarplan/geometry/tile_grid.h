@@ -23,12 +23,18 @@ struct TileId {
 
 std::string tile_name(TileId id);
 std::optional<TileId> parse_tile_name(const std::string& name);  // none unless exactly "x<int>y<int>"
+// Row by row from the south-west: the order tiles are listed in.
+bool row_by_row(TileId a, TileId b);
+// What names a tile size in the cache's entries: ".t256".
+std::string tile_size_name(double tile_m);
 
 class TileGrid {
  public:
   // scene: the bounds of the triangles to voxelize (planning frame). Throws std::invalid_argument
-  // unless tile_m is a positive whole number of voxels.
+  // unless tile_m is a positive whole number of voxels (check_tile_size).
   TileGrid(const Box3& scene, double tile_m, double resolution_m);
+  // The voxels a side of a tile; throws std::invalid_argument unless a whole number, 1 to 30000.
+  static int check_tile_size(double tile_m, double resolution_m);
 
   double tile_m() const { return tile_m_; }
   double resolution_m() const { return resolution_m_; }
