@@ -12,6 +12,7 @@ add_library(hp_planning
   src/fleet_check.cpp
   src/flight_surface.cpp
   src/fleet_planner.cpp
+  src/fleet_search.cpp
   src/fleet_timeline.cpp
   src/flight_index.cpp
   src/hangar_placement.cpp
@@ -21,7 +22,10 @@ add_library(hp_planning
   src/mesh_plan_world.cpp
   src/mesh_scene.cpp
   src/tile_sources.cpp
+  src/leg_library.cpp
+  src/leg_store.cpp
   src/mission_planner.cpp
+  src/pad_reservations.cpp
   src/optimal_planner.cpp
   src/path_shortcut.cpp
   src/pipeline.cpp

@@ -48,12 +48,14 @@ hangarplan_tests(planning_tests LIBS hp_planning SOURCES
   test_fake_world.cpp
   test_fleet_check.cpp
   test_fleet_planner.cpp
+  test_fleet_search.cpp
   test_flight_surface.cpp
   test_flight_index.cpp
   test_hangar_graph.cpp
   test_hangar_layout.cpp
   test_hangar_placement.cpp
   test_irrt.cpp
+  test_leg_library.cpp
   test_leg_path.cpp
   test_mesh_layer_space.cpp
   test_planners.cpp

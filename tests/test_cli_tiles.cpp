@@ -102,9 +102,10 @@ TEST_CASE("tiles list prints tile names only, and tiles build jobs under xargs -
   auto from_jobs = files_in(dir + "/jobs");
   auto from_plan = files_in(dir + "/one");
   // An octree, an index and the triangles per tile and their manifest: the list read the sources
-  // file by file and kept no whole scene (the plan keeps one, <key>.mesh).
+  // file by file and kept no whole scene (the plan keeps one, <key>.mesh, and its legs, <key>.legs).
   CHECK(from_jobs.size() == 3 * tiles + 1);
   CHECK(std::erase_if(from_plan, [](const auto& f) { return std::regex_match(f.first, std::regex("[0-9a-f]{16}\\.mesh")); }) == 1);
+  CHECK(std::erase_if(from_plan, [](const auto& f) { return std::regex_match(f.first, std::regex("[0-9a-f]{16}\\.legs")); }) == 1);
   std::size_t kept_for_jobs = 0;
   for (auto it = from_jobs.begin(); it != from_jobs.end();)
     if (std::regex_match(it->first, std::regex("[0-9a-f]{16}\\.t128\\.x-?[0-9]+y-?[0-9]+\\.mesh|[0-9a-f]{16}\\.t128\\.tiles"))) {

@@ -116,20 +116,36 @@ TEST_CASE("two missions share one pad in turn: the second waits on its start pad
 }
 
 TEST_CASE("a stop that stays full sends the mission round it through another hangar", "[fleet][planner]") {
+  // m0 lands on S at 106 s and holds its one pad for an hour; m3 (inserted after it: release order)
+  // would land on S at 113 s. Waiting for S costs an hour, the way round by S2 some two minutes.
   Scenario s = crossroads("S2", 2200);
-  add_mission(s, "m0", "S", "A", 100.0, 30);  // its drone stands on S from 100 s
-  add_mission(s, "m3", "C", "D", 0.0, 60);    // would land on S at 112 s
-  FleetPlanOptions options;
-  options.max_delay_s = 30.0;  // too short to wait for S
-  const Run r = run(s, options);
+  s.fleet.order = FleetOrder::release;
+  s.fleet.goal_dwell_s = 3600.0;
+  add_mission(s, "m0", "A", "S", 0.0, 30);
+  add_mission(s, "m3", "C", "D", 1.0, 60);
+  const Run r = run(s);
   REQUIRE(r.plan.plan.all_planned());
   CHECK(sequence(r, 1) == std::vector<std::string>{"C", "S2", "D"});
+  CHECK(r.plan.delay_s[1] > 0.0);
+  CHECK(r.plan.delay_s[1] < 300.0);
   CHECK(violations(s, r).empty());
-  // With time to wait, it keeps the shorter way through S and waits instead.
+  // When m0 leaves S soon (30 s of dwell), waiting for S is sooner than the way round.
+  s.fleet.goal_dwell_s = 30.0;
   const Run patient = run(s);
+  REQUIRE(patient.plan.plan.all_planned());
   CHECK(sequence(patient, 1) == std::vector<std::string>{"C", "S", "D"});
-  CHECK(patient.plan.timeline.missions[1]->start_wait_s > 30.0);
+  // It lands on S one turnaround after m0's dwell ends, and no sooner.
+  const double s_free = patient.plan.plan.missions[0].schedule->arrive_goal_s + 30.0 + s.fleet.pad_turnaround_s;
+  CHECK(patient.plan.plan.missions[1].schedule->stops[0].arrive_s == Approx(s_free).margin(1e-3));
   CHECK(violations(s, patient).empty());
+  // With a delay limit shorter than either, it fits nowhere, and the reason names S and m0.
+  FleetPlanOptions strict;
+  strict.max_delay_s = 20.0;
+  s.fleet.goal_dwell_s = 3600.0;
+  const Run none = run(s, strict);
+  REQUIRE_FALSE(none.plan.plan.missions[1].outcome.plan);
+  CHECK(none.plan.failure[1] == FleetFailure::too_late);
+  CHECK_THAT(none.plan.plan.missions[1].outcome.failure, Catch::Contains("S held by m0"));
 }
 
 TEST_CASE("a mission that cannot be flown at its assigned layer is planned at another", "[fleet][planner]") {
@@ -144,7 +160,9 @@ TEST_CASE("a mission that cannot be flown at its assigned layer is planned at an
   const auto built = build_grid_world(s, *s.grid());
   const MissionsPlan alone = plan_missions(s, *built.world, built.mission_ends);
   REQUIRE(alone.missions[0].assigned_layer_m == 120);
-  CHECK_FALSE(alone.missions[0].outcome.plan);
+  // Alone (--isolated), too, it falls back to the nearest layer that flies.
+  REQUIRE(alone.missions[0].outcome.plan);
+  CHECK(alone.missions[0].outcome.plan->layer_m == 90);
   REQUIRE(r.plan.plan.all_planned());
   CHECK(r.plan.plan.missions[0].outcome.plan->layer_m == 90);
   CHECK(r.plan.plan.missions[0].outcome.plan->legs[0].length_m == Approx(1480.0));
@@ -168,11 +186,10 @@ TEST_CASE("a mission that fits nowhere is left unplanned with its reason, the ot
   CHECK(run(s).plan.plan.all_planned());
 }
 
-TEST_CASE("a mission whose start pad is taken while it waits gets its pad to itself in a second pass", "[fleet][planner]") {
+TEST_CASE("a mission whose start pad is taken before it can leave is inserted first in a repair pass", "[fleet][planner]") {
   // One pad each. m1 flies A -> S -> B at 30 m and lands on S at 106 s; x starts on S at 0 for C, pinned
-  // to 30 m, and with 800 m of separation it must wait on S until m1 has passed, past m1's landing.
-  // In the first pass x loses S to m1; in the second S is x's until x is fitted, and m1 goes round
-  // by S2.
+  // to 30 m, and with 800 m of separation it cannot leave S before m1 has landed there. In the first
+  // pass x loses S to m1 and fits nowhere; the repair pass inserts x first, and m1 fits round it.
   Scenario s = small_fleet();
   s.fleet.separation_m = 800.0;
   add_hangar(s, "A", 500, 1500);
@@ -185,10 +202,13 @@ TEST_CASE("a mission whose start pad is taken while it waits gets its pad to its
   const Run r = run(s);
   REQUIRE(r.plan.plan.all_planned());
   REQUIRE(r.plan.plan.missions[0].priority->P > r.plan.plan.missions[1].priority->P);  // m1 is fitted first
-  // Alone, m1 goes through S; in the fleet it leaves S to x, which then need not wait at all.
-  const MissionsPlan alone = plan_missions(s, *r.built.world, r.built.mission_ends);
-  CHECK(alone.missions[0].outcome.plan->hangar_sequence == std::vector<int>{0, 1, 2});
-  CHECK(sequence(r, 0) == std::vector<std::string>{"A", "S2", "B"});
+  CHECK(r.plan.stats.passes == 2);
   CHECK(r.plan.timeline.missions[1]->start_wait_s == 0.0);
+  // Without the repair pass, x is left unplanned with its reason.
+  FleetPlanOptions one_pass;
+  one_pass.repair_passes = 0;
+  const Run first = run(s, one_pass);
+  REQUIRE_FALSE(first.plan.plan.missions[1].outcome.plan);
+  CHECK(first.plan.failure[1] != FleetFailure::no_route);
   CHECK(violations(s, r).empty());
 }

@@ -6,6 +6,7 @@
 #include "hangarplan/geometry/rng.h"
 #include "hangarplan/planning/grid_layer_space.h"
 #include "hangarplan/planning/hangar_graph.h"
+#include "hangarplan/planning/leg_library.h"
 #include "hangarplan/planning/mission_planner.h"
 #include "hangarplan/planning/optimal_planner.h"
 #include "hangarplan/planning/planner_registry.h"
@@ -17,6 +18,8 @@ namespace {
 
 constexpr double kCell = 1000.0;
 Vec2 centre(int row, int col) { return {(col + 0.5) * kCell, (row + 0.5) * kCell}; }
+
+std::unique_ptr<LocalPlanner> optimal_planners(const LayerSpace& s) { return make_planner(PlannerKind::optimal, s, {}); }
 
 GridWorld world_of(int rows, int cols, std::initializer_list<Cell> blocked) {
   std::vector<int> h(static_cast<std::size_t>(rows) * cols, 0);
@@ -185,10 +188,11 @@ TEST_CASE("the mission planner never returns a leg over the range", "[mission][p
     const double range = 9000.0;
     const HangarGraph graph(hangars, 0.85 * range);
     for (const std::string& name : planner_names()) {
-      MissionPlannerConfig config;
+      LegLibraryConfig config;
       config.max_leg_m = range;
       config.leg_iterations = 20000;
-      MissionPlanner planner(graph, {{30, &space}}, [&](const LayerSpace& s) { return make_planner(*parse_planner(name), s, {}); }, config);
+      LegLibrary legs(hangars, {{30, &space}}, [&](const LayerSpace& s) { return make_planner(*parse_planner(name), s, {}); }, config);
+      MissionPlanner planner(graph, legs, {range, 20});
       const MissionOutcome o = planner.plan({"m", 0, static_cast<int>(hangars.size()) - 1, 30, {}});
       if (!o.plan) {
         CHECK_THAT(o.failure, Catch::Contains("mission m"));
@@ -209,17 +213,20 @@ TEST_CASE("a leg over the range makes the mission planner take another chain", "
   const GridLayerSpace space(w, 30);
   const std::vector<Hangar> hangars{{"A", {500, 500, 0}}, {"B", {8500, 500, 0}}, {"C", {4500, 2500, 0}}};
   const HangarGraph graph(hangars, 8500.0);
-  MissionPlannerConfig config;
+  LegLibraryConfig config;
   config.max_leg_m = 8300.0;
-  MissionPlanner planner(graph, {{30, &space}}, [](const LayerSpace& s) { return make_planner(PlannerKind::optimal, s, {}); }, config);
+  LegLibrary legs(hangars, {{30, &space}}, optimal_planners, config);
+  MissionPlanner planner(graph, legs, {8300.0, 20});
   const MissionOutcome o = planner.plan({"m", 0, 1, 30, {}});
   REQUIRE(o.plan);
   CHECK(o.plan->hangar_sequence == std::vector<int>{0, 2, 1});
   CHECK(o.plan->replans == 1);
   for (const PlannedLeg& leg : o.plan->legs) CHECK(leg.length_m <= 8300.0);
   // With nothing in between, the failure names the mission, the leg and why.
-  const HangarGraph two({hangars[0], hangars[1]}, 8500.0);
-  MissionPlanner alone(two, {{30, &space}}, [](const LayerSpace& s) { return make_planner(PlannerKind::optimal, s, {}); }, config);
+  const std::vector<Hangar> two_hangars{hangars[0], hangars[1]};
+  const HangarGraph two(two_hangars, 8500.0);
+  LegLibrary two_legs(two_hangars, {{30, &space}}, optimal_planners, config);
+  MissionPlanner alone(two, two_legs, {8300.0, 20});
   const MissionOutcome f = alone.plan({"m", 0, 1, 30, {}});
   REQUIRE_FALSE(f.plan);
   CHECK_THAT(f.failure, Catch::Contains("mission m") && Catch::Contains("A->B") && Catch::Contains("> range 8300 m"));
@@ -230,9 +237,10 @@ TEST_CASE("legs whose climbs alone exceed the range are dropped before fine plan
   const GridLayerSpace space(w, 120);
   const std::vector<Hangar> hangars{{"A", {500, 500, 0}}, {"B", {8500, 500, 0}}, {"C", {4500, 1500, 0}}};
   const HangarGraph graph(hangars, 8500.0);
-  MissionPlannerConfig config;
+  LegLibraryConfig config;
   config.max_leg_m = 8100.0;  // 8 km + 240 m of climbs does not fit; 4.1 km + 240 m does
-  MissionPlanner planner(graph, {{120, &space}}, [](const LayerSpace& s) { return make_planner(PlannerKind::optimal, s, {}); }, config);
+  LegLibrary legs(hangars, {{120, &space}}, optimal_planners, config);
+  MissionPlanner planner(graph, legs, {8100.0, 20});
   const MissionOutcome o = planner.plan({"m", 0, 1, 120, {}});
   REQUIRE(o.plan);
   CHECK(o.plan->hangar_sequence == std::vector<int>{0, 2, 1});

@@ -300,12 +300,18 @@ bool is_rfc3339(const std::string& t) {
 }
 
 FleetSpec read_fleet(const JsonView& v) {
-  v.only_keys({"separation_m", "vertical_separation_m", "pad_turnaround_s", "goal_dwell_s"});
+  v.only_keys({"separation_m", "vertical_separation_m", "pad_turnaround_s", "goal_dwell_s", "order"});
   FleetSpec f;
   if (auto x = v.find("separation_m")) f.separation_m = x->non_negative();
   if (auto x = v.find("vertical_separation_m")) f.vertical_separation_m = x->non_negative();
   if (auto x = v.find("pad_turnaround_s")) f.pad_turnaround_s = x->non_negative();
   if (auto x = v.find("goal_dwell_s")) f.goal_dwell_s = x->non_negative();
+  if (auto x = v.find("order")) {
+    const std::string order = x->string();
+    if (order == "priority") f.order = FleetOrder::priority;
+    else if (order == "release") f.order = FleetOrder::release;
+    else x->fail("expected \"priority\" or \"release\", got " + x->raw().dump());
+  }
   return f;
 }
 

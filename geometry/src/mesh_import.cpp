@@ -23,7 +23,7 @@
 #include "hangarplan/geometry/cityjson.h"
 #include "hangarplan/geometry/map_projection.h"
 #include "hangarplan/geometry/zip_archive.h"
-#include "byte_codec.h"
+#include "hangarplan/geometry/byte_codec.h"
 
 namespace hp {
 namespace {

@@ -13,7 +13,7 @@
 #include "hangarplan/geometry/atomic_file.h"
 #include "hangarplan/geometry/errors.h"
 #include "hangarplan/geometry/rng.h"
-#include "byte_codec.h"
+#include "hangarplan/geometry/byte_codec.h"
 
 namespace hp {
 namespace {

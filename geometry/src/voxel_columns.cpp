@@ -7,7 +7,7 @@
 #include <cstring>
 #include <cmath>
 
-#include "byte_codec.h"
+#include "hangarplan/geometry/byte_codec.h"
 
 namespace hp {
 namespace {

@@ -3,321 +3,310 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <numeric>
 
+#include "hangarplan/planning/fleet_search.h"
 #include "hangarplan/planning/flight_index.h"
+#include "hangarplan/planning/pad_reservations.h"
 
 namespace hp {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// What the missions planned so far hold: flight segments and, per hangar and pad, the times it is
-// held ([from, to + turnaround), to = infinity for a drone parked at its goal), with whose drone.
-// Every mission's start pad is held at its release before any mission is fitted (a drone stands
-// there), so that no mission plans a stop onto a pad another drone starts from.
-class Reservations {
- public:
-  Reservations(const std::vector<Hangar>& hangars, const FleetRules& rules) : rules_(rules), flights_(rules) {
-    for (const Hangar& h : hangars) pads_[h.id].resize(static_cast<std::size_t>(std::max(1, h.pads)));
-  }
-
-  // A pad of the hangar free over the stay, or when the earliest one frees up (infinity: never).
-  struct PadAnswer {
-    std::optional<int> pad;
-    double free_from_s = kInf;
-  };
-  // owner: the mission asking, whose own holds do not count.
-  PadAnswer find_pad(const std::string& hangar, double from_s, std::optional<double> to_s, std::size_t owner) const {
-    const double end = to_s ? *to_s + rules_.pad_turnaround_s : kInf;
-    PadAnswer a;
-    const auto& pads = pads_.at(hangar);
-    for (std::size_t p = 0; p < pads.size(); ++p) {
-      double blocked_until = -kInf;
-      for (const Hold& h : pads[p])
-        if (h.owner != owner && h.from_s < end && from_s < h.until_s) blocked_until = std::max(blocked_until, h.until_s);
-      if (blocked_until == -kInf) return {static_cast<int>(p), from_s};
-      a.free_from_s = std::min(a.free_from_s, blocked_until);
-    }
-    return a;
-  }
-
-  // The first reserved flight segment the motion conflicts with, and when that conflict ends.
-  std::optional<FlightIndex::Conflict> flight_conflict(const SegmentMotion& m) const { return flights_.first_conflict(m); }
-
-  void hold(const std::string& hangar, int pad, double from_s, std::optional<double> to_s, std::size_t owner) {
-    pads_.at(hangar)[static_cast<std::size_t>(pad)].push_back({from_s, to_s ? *to_s + rules_.pad_turnaround_s : kInf, owner});
-  }
-  // Drops every hold of the owner's (its start pad held in advance, before its real holds go in).
-  void release(std::size_t owner) {
-    for (auto& [hangar, pads] : pads_)
-      for (auto& holds : pads) holds.erase(std::remove_if(holds.begin(), holds.end(), [&](const Hold& h) { return h.owner == owner; }), holds.end());
-  }
-  void fly(const SegmentMotion& m) { flights_.add(m); }
-
- private:
-  struct Hold {
-    double from_s, until_s;
-    std::size_t owner;
-  };
-  FleetRules rules_;
-  std::map<std::string, std::vector<std::vector<Hold>>> pads_;
-  FlightIndex flights_;
+// What a pass holds: the pads and the flights of the missions inserted so far.
+struct Reserved {
+  Reserved(const std::vector<Hangar>& hangars, const FleetRules& rules) : pads(hangars, rules.pad_turnaround_s), flights(rules) {}
+  PadReservations pads;
+  FlightIndex flights;
 };
 
-struct Fit {
-  std::vector<double> waits;
-  RouteTiming timing;
-  std::vector<int> pads;  // per stay
-  std::string failure;
-  std::optional<int> blocked_stop;  // the hangar (index) of a stop whose pads kept it out, if that was why
-  bool start_pad_ran_out = false;   // a pad of the start hangar was free at the release, but not to the take-off
-  std::optional<int> waited_stop;   // the hangar (index) of the first stop it waited for a pad at
-  bool ok() const { return failure.empty(); }
-  double arrival_s() const { return timing.stays.back().from_s; }
+// A mission inserted: its route, schedule and timeline, with the holds and flights to reserve.
+struct Inserted {
+  MissionResult result;
+  TimedMission timed;
+  std::vector<PadBooking> bookings;
+  std::vector<int> booking_hangars;  // per booking, the hangar's index
 };
 
-// The smallest waits (greedy, earliest conflict first) that fit the route around the reservations:
-// each conflict delays the take-off before it, or with start_only the first take-off (the whole route).
-Fit fit_route(std::size_t owner, const MissionPlan& m, const Schedule& s, const Reservations& reserved, const std::vector<Hangar>& hangars,
-              const Scenario& scenario, double max_delay_s, bool start_only) {
-  Fit fit;
-  fit.waits.assign(m.legs.size(), 0.0);
-  const FleetRules scenario_rules{scenario.fleet.separation_m, scenario.fleet.vertical_separation_m, scenario.fleet.pad_turnaround_s};
-  std::optional<int> stop_waited;  // the stop whose pads the last wait was for
-  // A later take-off leaves the legs before it and the stays before its own as they were (and clean):
-  // each round checks from the take-off delayed last.
-  std::size_t resume = 0;
+// The route the search found as the plan's types: legs, the schedule with its waits, the pads held.
+std::optional<Inserted> insert_route(const TimedRoute& route, const MissionSpec& m, int layer_m, const std::vector<Hangar>& hangars,
+                                     const FleetSearchConfig& config) {
+  Inserted in;
+  MissionPlan plan{m.id, layer_m, route.hangars, 0.0, {}, 0};
+  std::vector<double> lengths;
+  for (const PlannedLeg* leg : route.legs) {
+    plan.legs.push_back(*leg);
+    plan.coarse_length_m += distance(hangars[static_cast<std::size_t>(leg->from)].xy(), hangars[static_cast<std::size_t>(leg->to)].xy());
+    lengths.push_back(leg->length_m);
+  }
+  Schedule schedule = schedule_mission(lengths, m.release_s, config.energy, config.strategy);
+  if (!schedule.feasible()) return std::nullopt;  // the search charged otherwise: a bug, reported by the caller
+  const std::size_t n = route.legs.size();
+  in.timed.start_wait_s = route.depart_s.front() - m.release_s;
+  for (std::size_t leg = 0; leg < n; ++leg) in.timed.leg_times_s.push_back(waypoint_times_s(plan.legs[leg].waypoints_m, route.depart_s[leg], config.speed_mps));
+  for (std::size_t s = 0; s + 1 < n; ++s) {
+    ScheduleStop& stop = schedule.stops[s];
+    stop.arrive_s = route.arrive_s[s];
+    stop.depart_s = route.depart_s[s + 1];
+    in.timed.wait_s.push_back(stop.depart_s - (stop.arrive_s + stop.charge_s));  // as the search summed it: never below 0
+  }
+  schedule.arrive_goal_s = route.arrive_s.back();
+  schedule.total_s = schedule.arrive_goal_s - schedule.release_s;
+  auto book = [&](std::size_t k, double from, std::optional<double> to) {
+    in.bookings.push_back({hangars[static_cast<std::size_t>(route.hangars[k])].id, route.pads[k], m.id, from, to});
+    in.booking_hangars.push_back(route.hangars[k]);
+  };
+  book(0, m.release_s, route.depart_s.front());
+  for (std::size_t s = 1; s < n; ++s) book(s, route.arrive_s[s - 1], route.depart_s[s]);
+  book(n, route.arrive_s.back(), config.goal_dwell_s ? std::optional<double>(route.arrive_s.back() + *config.goal_dwell_s) : std::nullopt);
+  for (PlannedLeg& leg : plan.legs) leg.within_range = leg.length_m <= config.energy.max_leg_m();
+  in.result.outcome.plan = std::move(plan);
+  in.result.schedule = std::move(schedule);
+  return in;
+}
+
+void reserve(Reserved& reserved, std::size_t owner, const Inserted& in) {
+  reserved.pads.release(owner);
+  for (std::size_t b = 0; b < in.bookings.size(); ++b)
+    reserved.pads.hold(in.booking_hangars[b], in.bookings[b].pad, in.bookings[b].from_s, in.bookings[b].to_s, owner);
+  const MissionPlan& m = *in.result.outcome.plan;
+  for (std::size_t leg = 0; leg < m.legs.size(); ++leg)
+    for (std::size_t i = 0; i + 1 < m.legs[leg].waypoints_m.size(); ++i)
+      reserved.flights.add({m.legs[leg].waypoints_m[i], m.legs[leg].waypoints_m[i + 1], in.timed.leg_times_s[leg][i], in.timed.leg_times_s[leg][i + 1]});
+}
+
+std::string names_of(const std::vector<std::size_t>& owners, const Scenario& s) {
+  std::string out;
+  for (std::size_t k = 0; k < owners.size() && k < 5; ++k) out += (k ? ", " : "") + s.missions[owners[k]].id;
+  if (owners.size() > 5) out += " and " + std::to_string(owners.size() - 5) + " more";
+  return out;
+}
+
+// The ground-delay baseline: the route alone, its whole wait at the start, until every stay has a
+// free pad and every leg a clear sky.
+std::optional<Inserted> ground_delay_fit(std::size_t owner, const MissionResult& alone, const MissionSpec& spec, const Reserved& reserved,
+                                         const std::vector<Hangar>& hangars, const FleetSearchConfig& config, double deadline_s) {
+  const MissionPlan& m = *alone.outcome.plan;
+  const Schedule& s = *alone.schedule;
+  double wait = 0.0;
   for (int round = 0; round < 100000; ++round) {
-    fit.timing = time_route(m, s, fit.waits, hangars, scenario.drone.speed_mps, scenario.fleet.goal_dwell_s);
-    fit.pads.resize(resume);
-    std::optional<std::size_t> late_leg;  // the take-off to delay, and by how much
-    double delay = 0.0;
-    std::string why;
-    for (std::size_t k = resume; k < fit.timing.stays.size() && !late_leg; ++k) {
-      const PadStay& stay = fit.timing.stays[k];
-      const auto answer = reserved.find_pad(stay.hangar, stay.from_s, stay.to_s, owner);
-      if (!answer.pad) {
-        if (k == 0) {
-          fit.start_pad_ran_out = reserved.find_pad(stay.hangar, stay.from_s, stay.from_s, owner).pad.has_value();
-          fit.failure = fit.start_pad_ran_out
-                            ? "no pad of its start hangar " + stay.hangar + " stays free from its release (" + minutes_text(stay.from_s) +
-                                  ") to its take-off (" + minutes_text(*stay.to_s) + ")"
-                            : "every pad of its start hangar " + stay.hangar + " is held at its release (" + minutes_text(stay.from_s) + ")";
-          return fit;
-        }
-        const bool stop = k < m.legs.size();
-        if (answer.free_from_s == kInf) {
-          fit.failure = "every pad of " + stay.hangar + " is held to the end by drones parked there";
-          if (stop) fit.blocked_stop = m.hangar_sequence[k];
-          return fit;
-        }
-        if (stop) {
-          stop_waited = m.hangar_sequence[k];
-          if (!fit.waited_stop) fit.waited_stop = stop_waited;
-        }
-        // Land later: delay the take-off before it until a pad is free at the landing.
-        late_leg = k - 1;
-        delay = std::max(1.0, answer.free_from_s - stay.from_s);
-        why = "no free pad at " + stay.hangar;
+    std::vector<double> waits(m.legs.size(), 0.0);
+    waits[0] = wait;
+    const RouteTiming timing = time_route(m, s, waits, hangars, config.speed_mps, config.goal_dwell_s);
+    if (timing.stays.back().from_s > deadline_s) return std::nullopt;
+    double later = 0.0;
+    TimedRoute route{m.hangar_sequence, {}, {}, {}, {}};
+    for (std::size_t k = 0; k < timing.stays.size() && later == 0.0; ++k) {
+      const PadStay& stay = timing.stays[k];
+      const int hangar = m.hangar_sequence[k];
+      const auto pad = reserved.pads.free_pad(hangar, stay.from_s, stay.to_s, owner);
+      if (!pad) {
+        if (k == 0) return std::nullopt;  // the start pad is not free from the release: waiting cannot help
+        const double free = reserved.pads.free_again_s(hangar, stay.from_s, stay.to_s ? std::optional<double>(*stay.to_s - stay.from_s) : std::nullopt, owner);
+        if (free == kInf) return std::nullopt;
+        later = std::max(1e-3, free - stay.from_s);
         break;
       }
-      fit.pads.push_back(*answer.pad);
+      route.pads.push_back(*pad);
       if (k >= m.legs.size()) break;
-      const auto& times = fit.timing.leg_times_s[k];
-      const auto& w = m.legs[k].waypoints_m;
-      for (std::size_t i = 0; i + 1 < w.size(); ++i)
-        if (const auto c = reserved.flight_conflict({w[i], w[i + 1], times[i], times[i + 1]})) {
-          late_leg = k;
-          delay = delay_past({w[i], w[i + 1], times[i], times[i + 1]}, c->reserved, scenario_rules);
-          why = "leg " + hangars[m.legs[k].from].id + "->" + hangars[m.legs[k].to].id + " meets a reserved flight";
-          break;
-        }
+      const double depart = timing.leg_times_s[k].front();
+      const auto clear = clear_departure(m.legs[k], depart, kInf, reserved.flights, config);
+      if (!clear) return std::nullopt;
+      later = *clear - depart;
+      route.legs.push_back(&m.legs[k]);
+      route.depart_s.push_back(depart);
+      route.arrive_s.push_back(timing.leg_times_s[k].back());
     }
-    if (!late_leg) return fit;
-    resume = start_only ? 0 : *late_leg;
-    fit.waits[resume] += delay;
-    if (std::accumulate(fit.waits.begin(), fit.waits.end(), 0.0) > max_delay_s) {
-      fit.failure = why + " within a delay of " + minutes_text(max_delay_s);
-      fit.blocked_stop = why.rfind("no free pad", 0) == 0 ? stop_waited : std::nullopt;
-      return fit;
+    if (later == 0.0) {
+      std::optional<Inserted> in = insert_route(route, spec, m.layer_m, hangars, config);
+      if (in) in->result.outcome.plan->replans = m.replans;
+      return in;
     }
+    wait += later;
   }
-  fit.failure = "no fit after 100000 tries";
-  return fit;
+  return std::nullopt;
 }
 
-// The layers a mission tries: its own first, then the others, nearest first (lower on a tie); a
-// pinned layer, or in the ground-delay baseline, its own only.
-std::vector<int> layers_to_try(const Scenario& s, const MissionResult& r, bool ground_delay) {
-  if (r.layer_pinned || ground_delay) return {r.assigned_layer_m};
-  std::vector<int> layers = s.layers_m;
-  std::stable_sort(layers.begin(), layers.end(), [&](int a, int b) {
-    return std::abs(a - r.assigned_layer_m) < std::abs(b - r.assigned_layer_m);
-  });
-  return layers;
-}
+struct PassResult {
+  FleetPlan plan;
+  std::vector<bool> repairable;  // unplanned for want of room (not for want of a route)
+};
 
-// One pass of prioritized planning over the isolated plan. held_to_end: missions whose start pad is
-// held for them from the release until they are fitted (they ran out of start pad in a pass before).
-// short_start: set for the missions that fit nowhere because their start pad could not be held from
-// release to take-off.
-FleetPlan fleet_pass(const Scenario& scenario, const std::vector<Hangar>& hangars, const std::vector<MissionEnds>& ends,
-                     ScenarioPlanner& planner, const MissionsPlan& isolated, const std::vector<std::size_t>& order,
-                     const std::vector<bool>& held_to_end, std::vector<bool>& short_start, const FleetPlanOptions& options) {
+// One pass: every mission inserted in `order` against those before it.
+PassResult fleet_pass(const Scenario& scenario, const FleetConfig& fleet, const std::vector<Hangar>& hangars,
+                      const std::vector<MissionEnds>& ends, ScenarioPlanner& planner, const MissionsPlan& isolated,
+                      const std::vector<std::size_t>& order, const FleetSearchConfig& search, const FleetPlanOptions& options) {
   const std::size_t n = scenario.missions.size();
-  FleetPlan out{isolated, {std::vector<std::optional<TimedMission>>(n), {}}, std::vector<double>(n, 0.0)};
-  Reservations reserved(hangars, {scenario.fleet.separation_m, scenario.fleet.vertical_separation_m, scenario.fleet.pad_turnaround_s});
-
-  // Every start pad held at the release (for held_to_end: from the release on, or at the release if
-  // no pad is free that long), in priority order.
+  PassResult out{{isolated, {std::vector<std::optional<TimedMission>>(n), {}}, std::vector<double>(n, 0.0), std::vector<FleetFailure>(n, FleetFailure::none), {}},
+                 std::vector<bool>(n, false)};
+  Reserved reserved(hangars, fleet.rules);
+  // Every start pad held at the release, in the order, so that no mission plans a stop onto a pad
+  // another drone starts from.
   for (std::size_t k : order) {
     if (!isolated.missions[k].coarse_sequence) continue;
-    const std::string& start = hangars[ends[k].start].id;
     const double release = scenario.missions[k].release_s;
-    const std::optional<double> hold_to = held_to_end[k] ? std::nullopt : std::optional<double>(release);
-    for (const std::optional<double> until : {hold_to, std::optional<double>(release)})
-      if (const auto answer = reserved.find_pad(start, release, until, k); answer.pad) {
-        reserved.hold(start, *answer.pad, release, until, k);
-        break;
-      }
+    if (const auto pad = reserved.pads.free_pad(ends[k].start, release, release, k)) reserved.pads.hold(ends[k].start, *pad, release, release, k);
   }
+  std::map<int, HangarGraph> layer_graphs;
   for (std::size_t k : order) {
     const MissionResult& alone = isolated.missions[k];
-    MissionResult& result = out.plan.missions[k];
-    if (!alone.coarse_sequence) continue;  // unreachable: its failure stands
+    MissionResult& result = out.plan.plan.missions[k];
+    if (!alone.coarse_sequence) {
+      out.plan.failure[k] = FleetFailure::no_route;
+      continue;  // unreachable: its failure stands
+    }
+    const MissionSpec& spec = scenario.missions[k];
+    const double straight = distance(hangars[static_cast<std::size_t>(ends[k].start)].xy(), hangars[static_cast<std::size_t>(ends[k].goal)].xy());
+    // The latest arrival: max_delay_s after its arrival alone (or, unplanned alone, after a generous bound).
+    const double deadline = (alone.schedule ? alone.schedule->arrive_goal_s : spec.release_s + 3.0 * straight / search.speed_mps + 3600.0) + options.max_delay_s;
     std::vector<std::string> tried;
-    bool placed = false;
-    bool start_ran_out = false;
-    for (int layer : layers_to_try(scenario, alone, options.ground_delay)) {
-      // At each layer: the route, and while a stop's pads keep it out, another hangar sequence without
-      // it; each route fitted with waits before any take-off and with a wait at the start only; the
-      // earliest arrival of those kept. A fit that waited for a stop's pad is also tried once round it.
-      std::vector<int> avoid;
-      MissionResult candidate;
-      Fit fit;  // the fit with waits before any take-off (the ground-delay baseline: at the start only)
-      std::optional<std::pair<MissionResult, Fit>> best;
-      bool detoured = false;
-      auto keep_if_earlier = [&](const Fit& f) {
-        if (f.ok() && (!best || f.arrival_s() < best->second.arrival_s())) best = {candidate, f};
-      };
-      for (;;) {
-        candidate = layer == alone.assigned_layer_m && avoid.empty() ? alone : planner.route(k, layer, avoid);
-        if (!candidate.outcome.plan) break;
-        fit = fit_route(k, *candidate.outcome.plan, *candidate.schedule, reserved, hangars, scenario, options.max_delay_s, options.ground_delay);
-        keep_if_earlier(fit);
-        if (options.ground_delay) break;
-        // Waiting at the start only differs where the fit waited at a stop (or found no fit).
-        if (!fit.ok() || std::any_of(fit.waits.begin() + 1, fit.waits.end(), [](double w) { return w > 0.0; }))
-          keep_if_earlier(fit_route(k, *candidate.outcome.plan, *candidate.schedule, reserved, hangars, scenario, options.max_delay_s, true));
-        if (avoid.size() >= options.max_avoided_stops) break;
-        // A fit that failed goes round the stop that kept it out, or else the first it waited for.
-        const std::optional<int> culprit = fit.blocked_stop ? fit.blocked_stop : fit.waited_stop;
-        if (!fit.ok() && culprit && std::find(avoid.begin(), avoid.end(), *culprit) == avoid.end()) {
-          avoid.push_back(*culprit);
-        } else if (fit.ok() && fit.waited_stop && !detoured) {
-          avoid.push_back(*fit.waited_stop);
-          detoured = true;
-        } else {
+    std::optional<FleetFailure> first_failure;
+    std::optional<Inserted> placed;
+    const std::vector<int> layers =
+        options.ground_delay ? std::vector<int>{alone.outcome.plan ? alone.outcome.plan->layer_m : alone.assigned_layer_m} : layers_to_try(fleet.layers_m, alone.assigned_layer_m, alone.layer_pinned);
+    for (int layer : layers) {
+      const std::string at = std::to_string(layer) + " m: ";
+      if (options.ground_delay) {
+        if (alone.outcome.plan) placed = ground_delay_fit(k, alone, spec, reserved, hangars, search, deadline);
+        if (placed) break;
+        tried.push_back(at + (alone.outcome.plan ? "no start within a delay of " + minutes_text(options.max_delay_s) : alone.outcome.failure));
+        first_failure = first_failure.value_or(alone.outcome.plan ? FleetFailure::too_late : FleetFailure::no_route);
+        continue;
+      }
+      auto graph = layer_graphs.find(layer);
+      if (graph == layer_graphs.end()) graph = layer_graphs.emplace(layer, planner.mission_planner().layer_graph(layer, {}, -1)).first;
+      const SearchResult found =
+          earliest_route({k, ends[k].start, ends[k].goal, layer, spec.release_s, deadline}, graph->second, planner.legs(), reserved.pads, reserved.flights, search);
+      out.plan.stats.expansions += found.expansions;
+      if (found.route) {
+        placed = insert_route(*found.route, spec, layer, hangars, search);
+        if (placed) break;
+        tried.push_back(at + "internal error: the route found fails its schedule");
+        continue;
+      }
+      FleetFailure kind = FleetFailure::too_late;
+      std::string why;
+      switch (found.failure) {
+        case SearchFailure::start_pads_held:
+          kind = FleetFailure::start_pads_held;
+          why = "every pad of its start hangar " + hangars[static_cast<std::size_t>(ends[k].start)].id + " is held at its release (" +
+                minutes_text(spec.release_s) + ") by " + names_of(found.holders, scenario);
           break;
+        case SearchFailure::goal_pads_held:
+          kind = FleetFailure::goal_pads_held;
+          why = "every pad of its goal " + hangars[static_cast<std::size_t>(ends[k].goal)].id + " is held to the end by " + names_of(found.holders, scenario) +
+                (search.goal_dwell_s ? "" : " (drones park at their goal: fleet.goal_dwell_s is not set)");
+          break;
+        case SearchFailure::effort:
+          kind = FleetFailure::effort;
+          why = "the search gave up after " + std::to_string(found.expansions) + " steps";
+          break;
+        default: {
+          // Is there a route at this layer at all? The route alone says (and why not: the leg with no path).
+          const MissionResult static_route = alone.outcome.plan && layer == alone.outcome.plan->layer_m ? alone : planner.route(k, layer);
+          if (!static_route.outcome.plan) {
+            kind = FleetFailure::no_route;
+            why = static_route.outcome.failure;
+            break;
+          }
+          // The stays of the route alone and who holds their pads then.
+          const MissionPlan& route = *static_route.outcome.plan;
+          const RouteTiming timing = time_route(route, *static_route.schedule, std::vector<double>(route.legs.size(), 0.0), hangars,
+                                                search.speed_mps, search.goal_dwell_s);
+          why = "no arrival within " + minutes_text(options.max_delay_s) + " of its arrival alone";
+          std::string held;
+          for (std::size_t s = 1; s < timing.stays.size(); ++s) {
+            const PadStay& stay = timing.stays[s];
+            const int hangar = route.hangar_sequence[s];
+            const auto by = reserved.pads.holders(hangar, stay.from_s, stay.to_s ? *stay.to_s + fleet.rules.pad_turnaround_s : kInf, k);
+            if (by.size() >= static_cast<std::size_t>(reserved.pads.pads(hangar)))
+              held += (held.empty() ? "" : "; ") + hangars[static_cast<std::size_t>(hangar)].id + " held by " + names_of(by, scenario);
+          }
+          why += held.empty() ? ": its route alone meets reserved flights" : ": on its route alone, " + held;
         }
       }
-      if (best) {
-        candidate = std::move(best->first);
-        fit = std::move(best->second);
-      }
-      if (!candidate.outcome.plan) {
-        tried.push_back(std::to_string(layer) + " m: " + candidate.outcome.failure);
-        continue;
-      }
-      if (!fit.ok()) {
-        start_ran_out = start_ran_out || fit.start_pad_ran_out;
-        tried.push_back(std::to_string(layer) + " m: " + fit.failure);
-        continue;
-      }
-      // Reserve it, and put the waits into its schedule.
-      const MissionPlan& m = *candidate.outcome.plan;
-      reserved.release(k);
-      for (std::size_t s = 0; s < fit.timing.stays.size(); ++s) {
-        const PadStay& stay = fit.timing.stays[s];
-        reserved.hold(stay.hangar, fit.pads[s], stay.from_s, stay.to_s, k);
-        out.timeline.bookings.push_back({stay.hangar, fit.pads[s], m.id, stay.from_s, stay.to_s});
-      }
-      for (std::size_t leg = 0; leg < m.legs.size(); ++leg)
-        for (std::size_t i = 0; i + 1 < m.legs[leg].waypoints_m.size(); ++i)
-          reserved.fly({m.legs[leg].waypoints_m[i], m.legs[leg].waypoints_m[i + 1], fit.timing.leg_times_s[leg][i],
-                        fit.timing.leg_times_s[leg][i + 1]});
-      Schedule& schedule = *candidate.schedule;
-      for (std::size_t s = 0; s < schedule.stops.size(); ++s) {
-        schedule.stops[s].arrive_s = fit.timing.stays[s + 1].from_s;
-        schedule.stops[s].depart_s = *fit.timing.stays[s + 1].to_s;
-      }
-      schedule.arrive_goal_s = fit.timing.stays.back().from_s;
-      schedule.total_s = schedule.arrive_goal_s - schedule.release_s;
-      const double delay = alone.schedule ? schedule.arrive_goal_s - alone.schedule->arrive_goal_s : 0.0;
-      out.delay_s[k] = std::fabs(delay) < 1e-6 ? 0.0 : delay;  // the same arrival summed in another order
-      out.timeline.missions[k] =
-          TimedMission{fit.timing.leg_times_s, fit.waits.front(), std::vector<double>(fit.waits.begin() + 1, fit.waits.end())};
-      candidate.coarse_sequence = alone.coarse_sequence;
-      candidate.priority = alone.priority;
-      candidate.assigned_layer_m = alone.assigned_layer_m;
-      result = std::move(candidate);
-      placed = true;
-      break;
+      if (!first_failure || *first_failure == FleetFailure::no_route) first_failure = kind;
+      tried.push_back(at + why);
     }
-    if (placed) continue;
-    short_start[k] = start_ran_out;
+    if (placed) {
+      placed->result.coarse_sequence = alone.coarse_sequence;
+      placed->result.priority = alone.priority;
+      placed->result.layer_pinned = alone.layer_pinned;
+      placed->result.assigned_layer_m = alone.assigned_layer_m;
+      reserve(reserved, k, *placed);
+      const double delay = alone.schedule ? placed->result.schedule->arrive_goal_s - alone.schedule->arrive_goal_s : 0.0;
+      out.plan.delay_s[k] = std::fabs(delay) < 1e-6 ? 0.0 : delay;  // the same arrival summed in another order
+      out.plan.timeline.missions[k] = std::move(placed->timed);
+      for (PadBooking& b : placed->bookings) out.plan.timeline.bookings.push_back(std::move(b));
+      result = std::move(placed->result);
+      continue;
+    }
+    out.plan.failure[k] = first_failure.value_or(FleetFailure::too_late);
+    out.repairable[k] = out.plan.failure[k] != FleetFailure::no_route;
     result.outcome.plan.reset();
     result.schedule.reset();
-    result.outcome.failure = "mission " + scenario.missions[k].id + " fits at no layer:";
+    result.outcome.failure = "mission " + spec.id + " fits at no layer:";
     for (const std::string& t : tried) result.outcome.failure += " " + t + ";";
     result.outcome.failure.pop_back();
   }
-  std::stable_sort(out.timeline.bookings.begin(), out.timeline.bookings.end(),
+  std::stable_sort(out.plan.timeline.bookings.begin(), out.plan.timeline.bookings.end(),
                    [](const PadBooking& a, const PadBooking& b) { return a.from_s < b.from_s; });
   return out;
 }
 
+std::size_t planned_count(const FleetPlan& p) {
+  return static_cast<std::size_t>(
+      std::count_if(p.plan.missions.begin(), p.plan.missions.end(), [](const MissionResult& m) { return m.outcome.plan.has_value(); }));
+}
+
 }  // namespace
 
+FleetConfig fleet_config(const Scenario& s) {
+  return {{s.fleet.separation_m, s.fleet.vertical_separation_m, s.fleet.pad_turnaround_s}, s.fleet.goal_dwell_s, s.fleet.order, s.layers_m};
+}
+
 FleetPlan plan_fleet(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends, const FleetPlanOptions& options) {
-  ScenarioPlanner planner(scenario, world, ends);
+  ScenarioPlanner planner(scenario, world, ends, options.legs);
   const MissionsPlan isolated = planner.plan_isolated();
+  const FleetConfig fleet = fleet_config(scenario);
+  const FleetSearchConfig search{.rules = fleet.rules,
+                                 .goal_dwell_s = fleet.goal_dwell_s,
+                                 .speed_mps = scenario.drone.speed_mps,
+                                 .energy = planner.energy(),
+                                 .strategy = planner.strategy()};
   const std::size_t n = scenario.missions.size();
 
-  // The paper's priority order: P descending, ties by release, then id.
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t{0});
   auto p_of = [&](std::size_t k) { return isolated.missions[k].priority ? isolated.missions[k].priority->P : -1.0; };
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     const auto& ma = scenario.missions[a];
     const auto& mb = scenario.missions[b];
-    if (p_of(a) != p_of(b)) return p_of(a) > p_of(b);
+    if (fleet.order == FleetOrder::priority && p_of(a) != p_of(b)) return p_of(a) > p_of(b);
     if (ma.release_s != mb.release_s) return ma.release_s < mb.release_s;
     return ma.id < mb.id;
   });
 
-  // A mission whose start pad ran out before its take-off gets its start pad to itself in another
-  // pass (the missions before it plan around it), until no new such mission turns up; the pass that
-  // plans the most missions is kept (the first of those).
-  std::vector<bool> held_to_end(n, false);
-  std::optional<FleetPlan> best;
-  std::size_t best_planned = 0;
-  for (;;) {
-    std::vector<bool> short_start(n, false);
-    FleetPlan plan = fleet_pass(scenario, world.hangars(), ends, planner, isolated, order, held_to_end, short_start, options);
-    const auto planned = static_cast<std::size_t>(std::count_if(plan.plan.missions.begin(), plan.plan.missions.end(),
-                                                                [](const MissionResult& m) { return m.outcome.plan.has_value(); }));
-    if (!best || planned > best_planned) {
-      best = std::move(plan);
-      best_planned = planned;
-    }
-    bool again = false;
-    for (std::size_t k = 0; k < n; ++k)
-      if (short_start[k] && !held_to_end[k]) again = held_to_end[k] = true;
-    if (!again) return std::move(*best);
+  // Repair: the missions that found no room go first in another pass; a pass is kept only if it plans
+  // more missions than the best before it.
+  PassResult best = fleet_pass(scenario, fleet, world.hangars(), ends, planner, isolated, order, search, options);
+  std::size_t passes = 1, expansions = best.plan.stats.expansions;
+  for (std::size_t round = 0; round < options.repair_passes && !options.ground_delay; ++round) {
+    std::vector<std::size_t> first, rest;
+    for (std::size_t k : order) (best.repairable[k] ? first : rest).push_back(k);
+    if (first.empty()) break;
+    first.insert(first.end(), rest.begin(), rest.end());
+    PassResult again = fleet_pass(scenario, fleet, world.hangars(), ends, planner, isolated, first, search, options);
+    ++passes;
+    expansions += again.plan.stats.expansions;
+    if (planned_count(again.plan) <= planned_count(best.plan)) break;
+    best = std::move(again);
+    order = std::move(first);
   }
+  best.plan.stats = {passes, planner.legs().planned(), planner.legs().from_store(), planner.legs().reused(), expansions};
+  planner.save_legs();
+  return std::move(best.plan);
 }
 
 }  // namespace hp

@@ -71,8 +71,18 @@ GridBuild build_grid_world(const Scenario& s, const GridSpec& spec) {
 }
 
 GridPlanWorld::GridPlanWorld(GridWorld grid, std::vector<Hangar> hangars, const std::vector<int>& layers_m)
-    : grid_(std::move(grid)), hangars_(std::move(hangars)) {
+    : grid_(std::move(grid)), route_check_(grid_), hangars_(std::move(hangars)), layers_m_(layers_m) {
   for (int h : layers_m) spaces_.push_back(std::make_unique<GridLayerSpace>(grid_, h));
+}
+
+std::optional<std::uint64_t> GridPlanWorld::content_key() const {
+  KeyHash key;
+  key.add("grid").add(grid_.rows()).add(grid_.cols()).add(grid_.cell_m());
+  for (int r = 0; r < grid_.rows(); ++r)
+    for (int c = 0; c < grid_.cols(); ++c) key.add(grid_.height_m({r, c}));
+  key.add("layers");
+  for (int l : layers_m_) key.add(l);
+  return key.value();
 }
 
 std::map<int, const LayerSpace*> GridPlanWorld::layers() const {
@@ -84,7 +94,7 @@ std::map<int, const LayerSpace*> GridPlanWorld::layers() const {
 LegCheck GridPlanWorld::check_leg(const std::vector<Vec3>& waypoints_m) const {
   LegCheck check;
   check.checker = "grid cell-interior rule (exact)";
-  const auto hit = find_grid_collision(grid_, waypoints_m);
+  const auto hit = route_check_(waypoints_m);
   check.collision_free = !hit;
   if (hit) check.problem = hit->description;
   return check;

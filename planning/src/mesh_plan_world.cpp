@@ -9,6 +9,7 @@
 #include "hangarplan/geometry/errors.h"
 #include "hangarplan/geometry/layer_raster.h"
 #include "hangarplan/geometry/parallel.h"
+#include "hangarplan/geometry/rng.h"
 #include "hangarplan/geometry/voxel_cache.h"
 
 namespace hp {
@@ -103,6 +104,13 @@ MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& 
 
   t0 = std::chrono::steady_clock::now();
   tiles_ = make_scene_tiles(config_, selected_.solid, scene.cache_key);
+  if (!scene.cache_key.empty()) {
+    KeyHash key;
+    key.add("mesh").add(scene.cache_key).add(config_.mesh.lattice_m).add(config_.clearance_m).add(config_.mesh.ground_step_m);
+    key.add(config_.mesh.layers_reference == LayersReference::ground ? "ground" : "datum");
+    for (int l : config_.layers_m) key.add(l);
+    content_key_ = key.value();
+  }
   try {
     std::mutex marking;
     tiles_->prepare(

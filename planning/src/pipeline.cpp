@@ -5,7 +5,10 @@
 #include "hangarplan/planning/fleet_planner.h"
 #include "hangarplan/planning/fleet_timeline.h"
 #include "hangarplan/planning/grid_plan_world.h"
+#include "hangarplan/geometry/errors.h"
+#include "hangarplan/geometry/rng.h"
 #include "hangarplan/planning/leg_path.h"
+#include "hangarplan/planning/leg_store.h"
 #include "hangarplan/planning/mesh_plan_world.h"
 #include "hangarplan/planning/planner_registry.h"
 
@@ -65,35 +68,61 @@ BuiltWorld build_world(const Scenario& s, const WorldBuildOptions& options, Diag
 ScenarioPlan plan_scenario(const Scenario& s, const WorldBuildOptions& options, Diagnostics& diagnostics, FleetMode mode) {
   BuiltWorld built = build_world(s, options, diagnostics);
   if (mode == FleetMode::isolated) {
-    MissionsPlan plan = plan_missions(s, *built.world, built.mission_ends);
+    MissionsPlan plan = plan_missions(s, *built.world, built.mission_ends, {options.cache_dir, &diagnostics});
     FleetTimeline timeline = isolated_timeline(s, *built.world, plan);
     return {std::move(built), std::move(plan), mode, std::move(timeline), std::vector<double>(s.missions.size(), 0.0)};
   }
-  FleetPlan fleet = plan_fleet(s, *built.world, built.mission_ends);
+  FleetPlanOptions fleet_options;
+  fleet_options.legs = {options.cache_dir, &diagnostics};
+  FleetPlan fleet = plan_fleet(s, *built.world, built.mission_ends, fleet_options);
   return {std::move(built), std::move(fleet.plan), mode, std::move(fleet.timeline), std::move(fleet.delay_s)};
 }
 
-MissionPlannerConfig mission_planner_config(const Scenario& scenario, const World& w, double max_leg_m) {
-  MissionPlannerConfig config;
+LegLibraryConfig leg_library_config(const Scenario& scenario, const World& w, double max_leg_m, const LegStoreOptions& store) {
+  LegLibraryConfig config;
   config.max_leg_m = max_leg_m;
   config.leg_iterations = scenario.planner.leg_iterations;
   config.leg_time_s = scenario.planner.leg_time_s;
-  config.max_replans = scenario.planner.max_replans;
   config.seed = scenario.seed;
   config.check_leg = [&w](const std::vector<Vec3>& waypoints) { return w.check_leg(waypoints); };
+  if (const auto world_key = w.content_key(); world_key && !store.cache_dir.empty()) {
+    KeyHash key;
+    key.add("legs").add(static_cast<std::int64_t>(*world_key)).add(static_cast<std::int64_t>(planner_settings_key(scenario.planner.kind, scenario.planner.params)));
+    key.add(static_cast<std::int64_t>(config.leg_iterations)).add(config.leg_time_s).add(static_cast<std::int64_t>(config.seed)).add(max_leg_m);
+    key.add(config.exact_fallback ? 1 : 0);
+    config.store_key = key.value();
+    config.store_file = leg_store_file(store.cache_dir, config.store_key);
+  }
   return config;
 }
 
-ScenarioPlanner::ScenarioPlanner(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends)
+std::vector<int> layers_to_try(const std::vector<int>& layers_m, int own_layer_m, bool pinned) {
+  if (pinned) return {own_layer_m};
+  std::vector<int> layers = layers_m;
+  std::stable_sort(layers.begin(), layers.end(), [&](int a, int b) { return std::abs(a - own_layer_m) < std::abs(b - own_layer_m); });
+  return layers;
+}
+
+ScenarioPlanner::ScenarioPlanner(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends, const LegStoreOptions& store)
     : scenario_(scenario),
       world_(world),
       ends_(ends),
       strategy_(make_strategy(scenario.charging.strategy, scenario.charging.preset, scenario.charging.dynamic)),
       energy_{scenario.drone.range_m(), scenario.drone.speed_mps, scenario.charging.reserve_soc, 1.0},
       graph_(world.hangars(), scenario.drone.charge_range_m()),
-      planner_(graph_, world.layers(),
-               [params = scenario.planner.params, kind = scenario.planner.kind](const LayerSpace& s) { return make_planner(kind, s, params); },
-               mission_planner_config(scenario, world, energy_.max_leg_m())) {}
+      legs_(world.hangars(), world.layers(),
+            [params = scenario.planner.params, kind = scenario.planner.kind](const LayerSpace& s) { return make_planner(kind, s, params); },
+            leg_library_config(scenario, world, energy_.max_leg_m(), store)),
+      planner_(graph_, legs_, {energy_.max_leg_m(), scenario.planner.max_replans}),
+      diagnostics_(store.diagnostics) {}
+
+void ScenarioPlanner::save_legs() {
+  try {
+    legs_.save();
+  } catch (const OutputError& e) {
+    if (diagnostics_) diagnostics_->warning(std::string("the leg store: ") + e.what() + " (the plan is not affected; the next run plans its legs again)");
+  }
+}
 
 MissionResult ScenarioPlanner::route(std::size_t k, int layer_m, const std::vector<int>& avoid) {
   const MissionSpec& m = scenario_.missions[k];
@@ -158,7 +187,12 @@ MissionsPlan ScenarioPlanner::plan_isolated() {
 
   // Fine plans (each leg checked by the world as it is planned), range re-check, schedules.
   for (std::size_t k = 0; k < n; ++k) {
-    result.missions[k] = route(k, layer_of[k]);
+    const bool pinned = scenario.missions[k].layer_m.has_value();
+    for (int layer : layers_to_try(scenario.layers_m, layer_of[k], pinned || !coarse[k])) {
+      MissionResult r = route(k, layer);
+      if (r.outcome.plan || layer == layer_of[k]) result.missions[k] = std::move(r);  // the failure at its own layer stands
+      if (result.missions[k].outcome.plan) break;
+    }
     result.missions[k].coarse_sequence = coarse[k];
     result.missions[k].priority = priority_of[k];
     result.missions[k].assigned_layer_m = layer_of[k];
@@ -166,8 +200,11 @@ MissionsPlan ScenarioPlanner::plan_isolated() {
   return result;
 }
 
-MissionsPlan plan_missions(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends) {
-  return ScenarioPlanner(scenario, world, ends).plan_isolated();
+MissionsPlan plan_missions(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends, const LegStoreOptions& store) {
+  ScenarioPlanner planner(scenario, world, ends, store);
+  MissionsPlan plan = planner.plan_isolated();
+  planner.save_legs();
+  return plan;
 }
 
 }  // namespace hp

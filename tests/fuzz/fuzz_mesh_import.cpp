@@ -3,23 +3,31 @@
 // from disk; whatever it accepts must be a consistent mesh whose cache form reads back to itself), a
 // tile's voxel index entry (deserialize_index: the same, and its queries must stay in bounds), the
 // tile names `hangarplan tiles build --tile` takes, the tile manifest those jobs read
-// (deserialize_manifest: what it accepts reads back to itself), and the OBJ text recentring done
-// before assimp parses an OBJ. The first byte chooses (0 OBJ text, 1 mesh, 2 index, 3 tile name,
-// 4 manifest). assimp itself runs in a child
+// (deserialize_manifest: what it accepts reads back to itself), the leg store beside them
+// (decode_legs: the same), and the OBJ text recentring done before assimp parses an OBJ. The first
+// byte chooses (0 OBJ text, 1 mesh, 2 index, 3 tile name, 4 manifest, 5 leg store). assimp itself runs in a child
 // process per file (mesh_import.h: it crashes and hangs on some malformed files, which is assimp's to
 // fix, not ours); fuzzing it through that fork would fuzz the fork.
 #include <cstdlib>
+#include <cstring>
 #include <string>
 
 #include "hangarplan/geometry/mesh_import.h"
 #include "hangarplan/geometry/tile_grid.h"
 #include "hangarplan/geometry/voxel_cache.h"
+#include "hangarplan/planning/leg_store.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
   const std::string bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
-  const int mode = data[0] % 5;
-  if (mode == 2) {
+  const int mode = data[0] % 6;
+  if (mode == 5) {
+    // The key a store names itself by follows the 17 bytes of its format name.
+    std::uint64_t key = 0;
+    if (bytes.size() >= 25) std::memcpy(&key, bytes.data() + 17, sizeof key);
+    const auto legs = hp::decode_legs(bytes, key);
+    if (legs && hp::encode_legs(key, *legs) != bytes) std::abort();
+  } else if (mode == 2) {
     const auto entry = hp::deserialize_index(bytes);
     if (!entry) return 0;
     if (hp::serialize(*entry) != bytes) std::abort();

@@ -5,6 +5,7 @@
 // it stands strictly inside a building's cell below its top; a sloped segment is judged by its
 // lowest point (conservative).
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +17,18 @@ namespace hp {
 struct GridCollision {
   std::size_t segment = 0;  // index of the first colliding segment (waypoint k to k + 1)
   std::string description;
+};
+
+// The check over one world, its obstacle masks made once (one per distinct building height: the
+// cells of H >= z are those of the lowest height >= z). Safe to call from several threads at once.
+class GridRouteCheck {
+ public:
+  explicit GridRouteCheck(const GridWorld& world);
+  std::optional<GridCollision> operator()(const std::vector<Vec3>& waypoints) const;
+
+ private:
+  const GridWorld& world_;
+  std::map<int, CellMask> masks_;  // by building height: the cells at least that high
 };
 
 std::optional<GridCollision> find_grid_collision(const GridWorld& world, const std::vector<Vec3>& waypoints);

@@ -3,6 +3,7 @@
 // a plan made with them would differ between standard libraries; this generator and its bounded draws
 // are fully specified here, so a seed reproduces a plan bit for bit everywhere.
 
+#include <bit>
 #include <cstdint>
 #include <string_view>
 
@@ -21,6 +22,27 @@ constexpr std::uint64_t hash_name(std::string_view s, std::uint64_t h = 0xcbf29c
   for (unsigned char c : s) h = (h ^ c) * 0x100000001b3ULL;
   return h;
 }
+
+// A running key of values, FNV-1a over each one's bytes (doubles by their bit pattern): the keys of
+// cached results (the leg store's).
+class KeyHash {
+ public:
+  KeyHash& add(std::string_view s) {
+    h_ = hash_name(s, hash_name("|", h_));
+    return *this;
+  }
+  KeyHash& add(double v) { return add_bits(std::bit_cast<std::uint64_t>(v)); }
+  KeyHash& add(std::int64_t v) { return add_bits(static_cast<std::uint64_t>(v)); }
+  KeyHash& add(int v) { return add(static_cast<std::int64_t>(v)); }
+  std::uint64_t value() const { return h_; }
+
+ private:
+  KeyHash& add_bits(std::uint64_t bits) {
+    for (int k = 0; k < 8; ++k) h_ = (h_ ^ ((bits >> (8 * k)) & 0xff)) * 0x100000001b3ULL;
+    return *this;
+  }
+  std::uint64_t h_ = 0xcbf29ce484222325ULL;
+};
 
 // xoshiro256** (Blackman & Vigna), seeded through splitmix64.
 class Rng {

@@ -1,16 +1,16 @@
 #pragma once
 // The fleet planner: prioritized planning in space and time (as in the multi-agent path-finding
-// literature: reservation tables). Missions in the paper's priority order (P descending, ties by
-// release time, then id) reserve pads and flights; each later mission is fitted around what is
-// reserved: it waits on the pad before a take-off (a wait does not charge further: the drone waits
-// at its target SOC), or waits at its start for the whole route, or, where it waited for a stop's
-// pad, goes round that stop (the earliest arrival of these is kept); a stop whose pads keep it out
-// (held to the end, or not free within max_delay_s) is dropped from its hangar graph and the sequence
-// planned again (A* over the hangars still usable); if it cannot be fitted at its layer, it tries
-// the other layers (nearest first); a mission that fits nowhere is left unplanned with the reason.
-// A mission whose start pad was taken while it waited gets the pad to itself in another pass. No
-// waiting in the air. The result passes check_fleet by construction.
+// literature: reservation tables). Every mission's start pad is held at its release; then the missions
+// are inserted one at a time in the fleet's order (FleetOrder: the paper's priority P, or release
+// time), each at the earliest arrival that the missions before it leave room for: the search of
+// fleet_search.h over (hangar, pad, free gap), at its own layer first, then the others, nearest first
+// (a pinned mission at its own only). Missions that fit nowhere get a repair step: another pass with
+// them first in the order, kept only if it plans more missions (a bounded number of passes, so the
+// result never plans fewer missions than one pass). What fits nowhere is left unplanned with the
+// reason, typed (FleetFailure) and for people (the pad and the missions holding it, or the leg with
+// no path). The result passes check_fleet by construction.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -20,19 +20,42 @@
 namespace hp {
 
 struct FleetPlanOptions {
-  double max_delay_s = 8.0 * 3600.0;   // the longest wait a mission may collect over its take-offs
-  std::size_t max_avoided_stops = 8;  // stops a mission re-routes around (full pads) before it tries another layer
+  double max_delay_s = 8.0 * 3600.0;  // the latest a mission may arrive against its arrival planned alone
+  std::size_t repair_passes = 2;      // passes with the missions that fit nowhere first (0: none)
   // The first-come-first-served ground-delay baseline (hangarbench --fleet): each mission, in the
   // same order, keeps its isolated route and layer and waits at its start until the whole route is
   // free; no waits at stops, no other hangars, no other layer.
   bool ground_delay = false;
+  LegStoreOptions legs;  // where legs are kept between runs
+};
+
+// Why a mission fits at no layer (the kind at its own layer, or the first layer's that names a cause).
+enum class FleetFailure { none, no_route, start_pads_held, goal_pads_held, too_late, effort };
+
+struct FleetStats {
+  std::size_t passes = 0;
+  std::size_t legs_planned = 0;     // legs the planner planned, isolated plan included
+  std::size_t legs_from_store = 0;  // legs read from the leg store (planned by an earlier run)
+  std::size_t legs_reused = 0;      // requests for a leg answered from one planned (or read) before
+  std::size_t expansions = 0;    // search entries taken out, over all passes
 };
 
 struct FleetPlan {
   MissionsPlan plan;        // routes and schedules, the waits in the schedules' times
   FleetTimeline timeline;   // waypoint times, waits, pad bookings
   std::vector<double> delay_s;  // per mission: arrival at the goal against the mission planned alone (0 if unplanned)
+  std::vector<FleetFailure> failure;  // per mission: none if planned
+  FleetStats stats;
 };
+
+// The fleet's rules and order as the scenario gives them.
+struct FleetConfig {
+  FleetRules rules;
+  std::optional<double> goal_dwell_s;
+  FleetOrder order = FleetOrder::priority;
+  std::vector<int> layers_m;
+};
+FleetConfig fleet_config(const Scenario& scenario);
 
 FleetPlan plan_fleet(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends, const FleetPlanOptions& options = {});
 

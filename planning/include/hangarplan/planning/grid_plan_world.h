@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "hangarplan/geometry/grid_route_check.h"
 #include "hangarplan/geometry/grid_world.h"
 #include "hangarplan/planning/grid_layer_space.h"
 #include "hangarplan/planning/hangar_placement.h"
@@ -24,13 +25,16 @@ class GridPlanWorld final : public World {
   std::map<int, const LayerSpace*> layers() const override;
   const LayerSpace& footprint() const override { return *spaces_.front(); }
   LegCheck check_leg(const std::vector<Vec3>& waypoints_m) const override;
+  std::optional<std::uint64_t> content_key() const override;  // the cells, their heights and the layers
 
   const GridWorld& grid() const { return grid_; }
 
  private:
   GridWorld grid_;
+  GridRouteCheck route_check_;  // over grid_
   std::vector<Hangar> hangars_;
   std::vector<std::unique_ptr<GridLayerSpace>> spaces_;  // ascending layers
+  std::vector<int> layers_m_;
 };
 
 struct GridBuild {

@@ -45,6 +45,8 @@ class MeshPlanWorld final : public World, private PadSites {
   std::map<int, const LayerSpace*> layers() const override;
   const LayerSpace& footprint() const override { return *footprint_; }
   LegCheck check_leg(const std::vector<Vec3>& waypoints_m) const override;
+  // With a voxel cache: the scene's cache key and what the layer spaces are made with.
+  std::optional<std::uint64_t> content_key() const override { return content_key_; }
 
   const MeshWorldConfig& config() const { return config_; }
   const ImportedMesh& imported() const { return imported_; }
@@ -67,6 +69,7 @@ class MeshPlanWorld final : public World, private PadSites {
   double pad_lift_m() const;
 
  private:
+  std::optional<std::uint64_t> content_key_;
   // PadSites: free ground and flat low roofs with a free climb.
   std::vector<Vec2> candidates() const override;
   std::optional<Vec2> site_of(const Endpoint& where) const override;

@@ -3,8 +3,9 @@
 // sequence, the local planner fine-plans every consecutive pair, and every leg is checked against
 // the range. A leg that is longer than the range, or has no path, goes back into the graph with its
 // measured cost (removed, since it cannot be flown) and the sequence is planned again, a bounded
-// number of times. Legs are cached per (layer, from, to) and seeded from those alone, so the same
-// leg is the same path in every mission and the result does not depend on mission order.
+// number of times. Legs come from the world's LegLibrary, planned once per (layer, from, to) and seeded
+// from those alone, so the same leg is the same path in every mission and the result does not depend
+// on mission order.
 
 #include <functional>
 #include <map>
@@ -65,41 +66,36 @@ struct MissionOutcome {
 };
 
 struct MissionPlannerConfig {
-  double max_leg_m = 24000.0;          // the longest leg a drone can fly (d_max, less any reserve)
-  std::size_t leg_iterations = 200000; // iteration budget of one leg
-  double leg_time_s = 30.0;            // wall-clock cap of one leg
+  double max_leg_m = 24000.0;  // the longest leg a drone can fly (d_max, less any reserve)
   int max_replans = 20;
-  std::uint64_t seed = 0;
-  // Every leg the planner returns has passed this check; a leg that fails it counts as unflyable
-  // (its edge is dropped and the sequence re-planned).
-  LegChecker check_leg;
 };
 
 using PlannerFactory = std::function<std::unique_ptr<LocalPlanner>(const LayerSpace&)>;
+class LegLibrary;
 
+// Safe to call from one thread at a time; the legs it asks the library for may be shared with others.
 class MissionPlanner {
  public:
-  MissionPlanner(const HangarGraph& graph, std::map<int, const LayerSpace*> layers, PlannerFactory factory,
-                 MissionPlannerConfig config);
+  // Every leg comes from `legs` (leg_library.h), which has passed the world's check; a leg that fails
+  // it, has no path or is over range counts as unflyable (its edge is dropped and the sequence re-planned).
+  MissionPlanner(const HangarGraph& graph, LegLibrary& legs, MissionPlannerConfig config);
 
   // The hangar sequence on straight-line costs (the coarse plan), or nothing if unreachable.
   std::optional<std::vector<int>> coarse_sequence(int start, int goal) const;
   MissionOutcome plan(const MissionRequest& request);
 
   const HangarGraph& graph() const { return graph_; }
+  // The mission's hangar graph at a layer, before any fine planning: the avoided hangars' edges gone,
+  // every edge costed at its lower bound (straight plus the climbs to the layer and descents from it),
+  // and edges whose lower bound alone is over the range dropped.
+  HangarGraph layer_graph(int layer_m, const std::vector<int>& avoid, int goal) const;
+  // Why no chain of hangars joins start to goal in the graph.
+  std::string unreachable_reason(const HangarGraph& graph, int start, int goal) const;
 
  private:
-  struct CachedLeg {
-    std::optional<PlannedLeg> leg;  // nothing: the planner found no path
-  };
-  const CachedLeg& leg(int layer_m, int from, int to);
-  std::string unreachable_reason(const HangarGraph& graph, const MissionRequest& request) const;
-
   const HangarGraph& graph_;
-  std::map<int, const LayerSpace*> layers_;
-  PlannerFactory factory_;
+  LegLibrary& legs_;
   MissionPlannerConfig config_;
-  std::map<std::tuple<int, int, int>, CachedLeg> cache_;
 };
 
 }  // namespace hp

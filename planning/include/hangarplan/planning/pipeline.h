@@ -13,6 +13,7 @@
 #include "hangarplan/charging/timeline.h"
 #include "hangarplan/geometry/diagnostics.h"
 #include "hangarplan/planning/altitude_assignment.h"
+#include "hangarplan/planning/leg_library.h"
 #include "hangarplan/planning/mesh_scene.h"
 #include "hangarplan/planning/mission_planner.h"
 #include "hangarplan/planning/plan_in_time.h"
@@ -55,19 +56,35 @@ struct MissionsPlan {
 };
 
 // The missions of a scenario in a world, with its drone, charging, planner and priority settings
-// (scenario.world is not read: any World will do). Legs are planned once per (layer, from, to) and
-// kept, so routes at other layers (the fleet planner's) cost only their new legs.
+// (scenario.world is not read: any World will do). Legs come from one LegLibrary, planned once per
+// (layer, from, to) and kept, so routes at other layers and the fleet search's cost only their new legs.
+// Where a ScenarioPlanner keeps its legs between runs (the leg store, leg_store.h), and whom it tells
+// when it cannot. An empty folder, or a world without a content key: no store.
+struct LegStoreOptions {
+  std::string cache_dir;
+  Diagnostics* diagnostics = nullptr;
+};
+
 class ScenarioPlanner {
  public:
-  ScenarioPlanner(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends);
+  ScenarioPlanner(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends, const LegStoreOptions& store = {});
   ScenarioPlanner(const ScenarioPlanner&) = delete;
   ScenarioPlanner& operator=(const ScenarioPlanner&) = delete;
 
-  // Every mission as if it were alone: coarse A*, priorities, layers, fine routes, schedules.
+  // Every mission as if it were alone: coarse A*, priorities, layers, fine routes, schedules. A
+  // mission that cannot be flown at its assigned layer (and is not pinned to it) flies at the nearest
+  // other layer that it can (lower on a tie).
   MissionsPlan plan_isolated();
   // Mission k at a given layer, not stopping at the hangars in avoid: its route, every leg
   // re-checked, and its schedule (or why not).
   MissionResult route(std::size_t k, int layer_m, const std::vector<int>& avoid = {});
+
+  LegLibrary& legs() { return legs_; }
+  // The legs planned into the store; a store that cannot be written is a warning.
+  void save_legs();
+  const MissionPlanner& mission_planner() const { return planner_; }
+  const ChargingStrategy& strategy() const { return strategy_; }
+  const EnergyModel& energy() const { return energy_; }
 
  private:
   const Scenario& scenario_;
@@ -76,10 +93,12 @@ class ScenarioPlanner {
   ChargingStrategy strategy_;
   EnergyModel energy_;
   HangarGraph graph_;
+  LegLibrary legs_;
   MissionPlanner planner_;
+  Diagnostics* diagnostics_;
 };
 
-MissionsPlan plan_missions(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends);
+MissionsPlan plan_missions(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends, const LegStoreOptions& store = {});
 
 // How the missions share the world: each as if alone (the paper's tables), or as a fleet.
 enum class FleetMode { fleet, isolated };
@@ -96,6 +115,10 @@ struct ScenarioPlan {
 
 ScenarioPlan plan_scenario(const Scenario& scenario, const WorldBuildOptions& options, Diagnostics& diagnostics,
                            FleetMode mode = FleetMode::fleet);
+
+// The layers a mission may fly at: its own first, then the others, nearest first (lower on a tie);
+// a pinned mission its own only.
+std::vector<int> layers_to_try(const std::vector<int>& layers_m, int own_layer_m, bool pinned);
 
 // The leg lengths of a plan, in order.
 std::vector<double> leg_lengths_m(const MissionPlan& plan);

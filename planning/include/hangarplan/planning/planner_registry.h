@@ -2,6 +2,7 @@
 // The local planners by kind and name, so that scenarios, the CLI and the benchmark pick them the
 // same way: a name is parsed once (parse_planner) at the edge.
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -25,5 +26,7 @@ const std::vector<std::string>& planner_names();
 std::optional<PlannerKind> parse_planner(const std::string& name);
 const char* planner_name(PlannerKind kind);
 std::unique_ptr<LocalPlanner> make_planner(PlannerKind kind, const LayerSpace& space, const PlannerParams& params);
+// A key of the planner and every parameter it plans with (the leg store's): a new parameter goes in here.
+std::uint64_t planner_settings_key(PlannerKind kind, const PlannerParams& params);
 
 }  // namespace hp

@@ -115,12 +115,19 @@ struct MissionSpec {
   std::string path;
 };
 
+// The order the fleet planner inserts missions in (fleet.order).
+enum class FleetOrder {
+  priority,  // the paper's P descending, ties by release, then id
+  release,   // release time, ties by id: first come, first served
+};
+
 // The rules a fleet shares its pads and airspace by.
 struct FleetSpec {
   double separation_m = 30.0;           // no two drones in flight closer horizontally ...
   double vertical_separation_m = 15.0;  // ... while closer than this vertically
   double pad_turnaround_s = 60.0;       // a pad is free again this long after a drone leaves it
   std::optional<double> goal_dwell_s;   // how long a drone holds its goal's pad; none: to the end
+  FleetOrder order = FleetOrder::priority;
 };
 
 struct PlannerSpec {

@@ -3,7 +3,9 @@
 // hangars, a LayerSpace per layer, the footprint whose obstacles count as buildings for the
 // priority, and the world's own check of a flown leg. Nothing else of the world reaches them.
 
+#include <cstdint>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "hangarplan/planning/hangar_graph.h"
@@ -25,6 +27,9 @@ class World {
   virtual const LayerSpace& footprint() const = 0;
   // The world's verdict on a flown leg (take-off, the path at the layer, landing).
   virtual LegCheck check_leg(const std::vector<Vec3>& waypoints_m) const = 0;
+  // A key of everything the layer spaces and check_leg answer from (obstacles, layers, clearance),
+  // so that legs planned in it can be kept (leg_store.h); nothing: legs are not kept.
+  virtual std::optional<std::uint64_t> content_key() const { return std::nullopt; }
 };
 
 // A mission's start and goal as hangar indices of its world.

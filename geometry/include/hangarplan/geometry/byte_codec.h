@@ -1,6 +1,6 @@
 #pragma once
-// Plain values to bytes and back, in this machine's byte order: the cache entries (.mesh, .idx) and
-// the import child's answer on its pipe, all read back by the machine that wrote them.
+// Plain values to bytes and back, in this machine's byte order: the cache entries (.mesh, .idx, the
+// leg store) and the import child's answer on its pipe, all read back by the machine that wrote them.
 
 #include <cstddef>
 #include <cstring>

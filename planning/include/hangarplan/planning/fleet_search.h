@@ -1,0 +1,78 @@
+#pragma once
+// One mission's earliest-arrival route through the hangar network against what is already reserved: a
+// search over (hangar, pad, free gap of that pad) — safe intervals, as in SIPP (Phillips & Likhachev,
+// 2011) — whose edges are the legs of the LegLibrary. A state is reached at its earliest time: the
+// drone may wait on a pad while the pad stays free, never in the air. Each take-off waits at least
+// for the charge to the target SOC the next leg sets (the charging strategy: DMCC's target, raised to
+// what the leg needs), and for as long as clears every reserved flight it would conflict with (the
+// exact closest approach; the delay that clears a conflict computed by delay_past). The start pad is
+// held from the release to the take-off, every stop from landing to take-off, the goal from landing for
+// goal_dwell_s (or to the end), each with the turnaround after it.
+//
+// The states carry the SOC too: two arrivals at one (hangar, pad, gap) are both kept unless one is no
+// later and no emptier. The heuristic (straight distance to the goal at cruise speed) never
+// overestimates, so the first arrival at the goal taken from the queue is the earliest. Legs are
+// evaluated lazily: an edge is put into the queue with its lower bound (straight, climbs included)
+// and its leg planned only when that entry comes out.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hangarplan/charging/strategy.h"
+#include "hangarplan/charging/timeline.h"
+#include "hangarplan/planning/flight_index.h"
+#include "hangarplan/planning/hangar_graph.h"
+#include "hangarplan/planning/leg_library.h"
+#include "hangarplan/planning/pad_reservations.h"
+
+namespace hp {
+
+struct FleetSearchConfig {
+  FleetRules rules;                    // separation and turnaround
+  std::optional<double> goal_dwell_s;  // how long a drone holds its goal's pad; none: to the end
+  double speed_mps = 10.0;
+  EnergyModel energy;
+  ChargingStrategy strategy;
+  std::size_t max_expansions = 200000;  // queue entries taken out, per search: the effort bound
+};
+
+struct RouteQuery {
+  std::size_t owner = 0;  // the mission's index: its own holds do not count against it
+  int start = 0, goal = 0;
+  int layer_m = 30;
+  double release_s = 0.0;
+  double deadline_s = 0.0;  // no arrival at the goal later than this
+};
+
+// A route in time: hangars, the pad of each stay, the legs, the take-off and landing of each leg.
+struct TimedRoute {
+  std::vector<int> hangars;  // start ... goal
+  std::vector<int> pads;     // per hangar of the route
+  std::vector<const PlannedLeg*> legs;
+  std::vector<double> depart_s, arrive_s;  // per leg
+};
+
+// Why a search found nothing: the kind decides, the holders name who.
+// too_late: no arrival by the deadline (the network may have no route at this layer at all: the
+// caller tells that from the route planned alone).
+enum class SearchFailure { none, start_pads_held, goal_pads_held, too_late, effort };
+
+struct SearchResult {
+  std::optional<TimedRoute> route;
+  SearchFailure failure = SearchFailure::none;
+  std::vector<std::size_t> holders;  // start_pads_held, goal_pads_held: the missions holding those pads
+  std::size_t expansions = 0;
+};
+
+// graph: the mission's hangar graph at the layer (MissionPlanner::layer_graph: lower-bound costs).
+SearchResult earliest_route(const RouteQuery& query, const HangarGraph& graph, LegLibrary& legs, const PadReservations& pads,
+                            const FlightIndex& flights, const FleetSearchConfig& config);
+
+// The earliest take-off at or after depart_s, and no later than latest_s, at which the leg flown
+// from it meets no reserved flight (nothing if none).
+std::optional<double> clear_departure(const PlannedLeg& leg, double depart_s, double latest_s, const FlightIndex& flights,
+                                      const FleetSearchConfig& config);
+
+}  // namespace hp

@@ -1,0 +1,117 @@
+#pragma once
+// The legs of a world: the fine path between two hangars at a layer, planned once and shared by every
+// mission, pass, re-plan and layer that asks for it. A leg is a function of the world, the layer, its
+// two hangars and the planner settings, never of time or of the order legs are asked for: a sampling
+// planner's seed comes from the library's seed and the leg's hangar ids and layer alone. Legs are
+// planned lazily (only those a search asks for); plan_all plans a batch on every core with the same
+// results as one at a time.
+//
+// A leg the configured planner cannot fly is planned again by the exact planner (OptimalPlanner, with
+// a budget of at least 10 million steps and the same wall-clock cap) before it is declared to have no
+// path; the leg records which planner flew it. Every leg handed out
+// has passed the world's check (LegChecker) and is within max_leg_m.
+//
+// Thread safety: leg() and plan_all() may be called from several threads at once; the LayerSpaces,
+// the planner factory and the checker must then be safe for concurrent calls (as World's are,
+// world.h). A leg is planned by one thread; others asking for it wait for it.
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hangarplan/planning/hangar_graph.h"
+#include "hangarplan/planning/layer_space.h"
+#include "hangarplan/planning/local_planner.h"
+#include "hangarplan/planning/mission_planner.h"
+
+namespace hp {
+
+// Why a leg cannot be flown.
+enum class LegVerdict { flown, no_path, fails_check, over_range };
+
+struct LegResult {
+  LegVerdict verdict = LegVerdict::no_path;
+  std::optional<PlannedLeg> leg;  // the planned leg (also when over range or failing the check)
+  bool ok() const { return verdict == LegVerdict::flown; }
+};
+
+struct StoredLeg {
+  int layer_m = 0;
+  std::string from_id, to_id;
+  Vec3 from_m, to_m;  // the hangars' pads
+  LegVerdict verdict = LegVerdict::no_path;
+  PlannedLeg leg;     // from, to left 0: the library that reads it sets them; check not stored
+};
+
+struct LegLibraryConfig {
+  double max_leg_m = 24000.0;           // the longest leg a drone can fly
+  std::size_t leg_iterations = 200000;  // iteration budget of one leg, per planner
+  double leg_time_s = 30.0;             // wall-clock cap of one leg, per planner
+  std::uint64_t seed = 0;
+  bool exact_fallback = true;  // plan a leg the configured planner missed again with the exact planner
+  LegChecker check_leg;        // the world's own verdict on a flown leg
+  // The leg store (leg_store.h) read at construction and written by save(); empty: none. store_key
+  // names the world and the settings above (leg_settings_key): a store of another key is not read.
+  std::string store_file;
+  std::uint64_t store_key = 0;
+};
+
+class LegLibrary {
+ public:
+  LegLibrary(const std::vector<Hangar>& hangars, std::map<int, const LayerSpace*> layers, PlannerFactory factory,
+             LegLibraryConfig config);
+  LegLibrary(const LegLibrary&) = delete;
+  LegLibrary& operator=(const LegLibrary&) = delete;
+
+  // The leg from hangar `from` to `to` at the layer, planned on the first call.
+  const LegResult& leg(int layer_m, int from, int to);
+  // Plans every leg in the list that is not planned yet, on up to `workers` threads (0: one per core).
+  void plan_all(const std::vector<std::tuple<int, int, int>>& legs, unsigned workers = 0);
+
+  // Writes every leg known (planned, or read from the store and not asked for) to the store, if any
+  // leg was planned since it was read, merged with what another process wrote there meanwhile.
+  // Throws OutputError if it cannot be written. Not concurrently with leg().
+  void save();
+
+  bool has_layer(int layer_m) const { return layers_.count(layer_m) > 0; }
+  const LegLibraryConfig& config() const { return config_; }
+  // How many legs were planned, read from the store, and how many requests were answered from a leg
+  // planned (or read) before.
+  std::size_t planned() const { return planned_.load(); }
+  std::size_t from_store() const { return from_store_.load(); }
+  std::size_t reused() const { return reused_.load(); }
+
+ private:
+  struct Entry {
+    bool ready = false;
+    LegResult result;
+  };
+  LegResult plan(int layer_m, int from, int to) const;
+  // The stored leg, checked again by the world (a store is a cache, not a verdict); nothing if there
+  // is none for these hangars or it fails the check now.
+  std::optional<LegResult> from_store(int layer_m, int from, int to) const;
+  void read_store();
+
+  const std::vector<Hangar>& hangars_;
+  std::map<int, const LayerSpace*> layers_;
+  PlannerFactory factory_;
+  LegLibraryConfig config_;
+  std::mutex mutex_;
+  std::condition_variable planned_one_;
+  std::map<std::tuple<int, int, int>, Entry> entries_;  // node-based: references stay valid
+  std::map<std::tuple<int, std::string, std::string>, StoredLeg> stored_;  // by layer and ids
+  std::atomic<std::size_t> planned_{0}, from_store_{0}, reused_{0};
+};
+
+// "A->B (no path exists at 30 m: ...)": why a leg cannot be flown, for people.
+std::string leg_problem(const LegResult& leg, const std::string& from_id, const std::string& to_id, int layer_m, double max_leg_m);
+
+// The seed of a sampling planner for the leg: the library's seed and the leg alone.
+std::uint64_t leg_seed(std::uint64_t seed, const std::string& from_id, const std::string& to_id, int layer_m);
+
+}  // namespace hp

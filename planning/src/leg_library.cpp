@@ -1,0 +1,170 @@
+#include "hangarplan/planning/leg_library.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "hangarplan/geometry/atomic_file.h"
+#include "hangarplan/geometry/parallel.h"
+#include "hangarplan/geometry/rng.h"
+#include "hangarplan/planning/leg_path.h"
+#include "hangarplan/planning/leg_store.h"
+#include "hangarplan/planning/optimal_planner.h"
+
+namespace hp {
+namespace {
+
+// The exact planner's budget behind a sampling planner: its own (A* steps are not tree samples), the
+// wall-clock cap the same.
+constexpr std::size_t kExactIterations = 10000000;
+
+std::string metres(double m) { return std::to_string(static_cast<long long>(std::llround(m))) + " m"; }
+
+}  // namespace
+
+std::string leg_problem(const LegResult& leg, const std::string& from_id, const std::string& to_id, int layer_m, double max_leg_m) {
+  const std::string name = from_id + "->" + to_id;
+  switch (leg.verdict) {
+    case LegVerdict::flown: return name + " (flown)";
+    case LegVerdict::no_path: return name + " (no path exists at " + std::to_string(layer_m) + " m: the exact planner found none either)";
+    case LegVerdict::fails_check: return name + " (fails the world's check: " + leg.leg->check.problem + ")";
+    case LegVerdict::over_range: return name + " (" + metres(leg.leg->length_m) + " > range " + metres(max_leg_m) + ")";
+  }
+  return name;
+}
+
+
+std::uint64_t leg_seed(std::uint64_t seed, const std::string& from_id, const std::string& to_id, int layer_m) {
+  return mix64(seed ^ mix64(hash_name(to_id, hash_name(">", hash_name(from_id))) + static_cast<std::uint64_t>(layer_m)));
+}
+
+LegLibrary::LegLibrary(const std::vector<Hangar>& hangars, std::map<int, const LayerSpace*> layers, PlannerFactory factory,
+                       LegLibraryConfig config)
+    : hangars_(hangars), layers_(std::move(layers)), factory_(std::move(factory)), config_(std::move(config)) {
+  read_store();
+}
+
+void LegLibrary::read_store() {
+  std::string bytes;
+  if (config_.store_file.empty() || !read_file(config_.store_file, bytes)) return;
+  // A damaged store, or one of another key, is planned anew (and written over when saved).
+  if (auto legs = decode_legs(bytes, config_.store_key))
+    for (StoredLeg& s : *legs) stored_.insert_or_assign({s.layer_m, s.from_id, s.to_id}, std::move(s));
+}
+
+std::optional<LegResult> LegLibrary::from_store(int layer_m, int from, int to) const {
+  const Hangar& a = hangars_[static_cast<std::size_t>(from)];
+  const Hangar& b = hangars_[static_cast<std::size_t>(to)];
+  const auto s = stored_.find({layer_m, a.id, b.id});
+  if (s == stored_.end() || !(s->second.from_m == a.position_m) || !(s->second.to_m == b.position_m)) return std::nullopt;
+  LegResult out;
+  out.verdict = s->second.verdict;
+  if (out.verdict == LegVerdict::no_path) return out;
+  PlannedLeg leg = s->second.leg;
+  leg.from = from;
+  leg.to = to;
+  if (config_.check_leg) leg.check = config_.check_leg(leg.waypoints_m);
+  leg.within_range = leg.length_m <= config_.max_leg_m;
+  out.verdict = config_.check_leg && !leg.check.collision_free ? LegVerdict::fails_check
+                : !leg.within_range                          ? LegVerdict::over_range
+                                                             : LegVerdict::flown;
+  if (out.verdict != s->second.verdict) return std::nullopt;  // the world says otherwise now: plan it again
+  out.leg = std::move(leg);
+  return out;
+}
+
+void LegLibrary::save() {
+  if (config_.store_file.empty() || planned_ == 0) return;
+  std::map<std::tuple<int, std::string, std::string>, StoredLeg> all;
+  std::string bytes;
+  if (read_file(config_.store_file, bytes))
+    if (auto legs = decode_legs(bytes, config_.store_key))
+      for (StoredLeg& s : *legs) all.insert_or_assign({s.layer_m, s.from_id, s.to_id}, std::move(s));
+  for (const auto& [key, s] : stored_) all.insert_or_assign(key, s);
+  for (const auto& [key, entry] : entries_) {
+    if (!entry.ready) continue;
+    const auto [layer, from, to] = key;
+    const Hangar& a = hangars_[static_cast<std::size_t>(from)];
+    const Hangar& b = hangars_[static_cast<std::size_t>(to)];
+    StoredLeg s{layer, a.id, b.id, a.position_m, b.position_m, entry.result.verdict, entry.result.leg.value_or(PlannedLeg{})};
+    s.leg.check = {};
+    all.insert_or_assign({layer, a.id, b.id}, std::move(s));
+  }
+  std::vector<StoredLeg> legs;
+  for (auto& [key, s] : all) legs.push_back(std::move(s));
+  std::error_code ignored;  // a folder that cannot be made shows as the write's error
+  std::filesystem::create_directories(std::filesystem::path(config_.store_file).parent_path(), ignored);
+  write_file_atomically(config_.store_file, encode_legs(config_.store_key, legs));
+}
+
+LegResult LegLibrary::plan(int layer_m, int from, int to) const {
+  const LayerSpace& space = *layers_.at(layer_m);
+  const Hangar& a = hangars_[static_cast<std::size_t>(from)];
+  const Hangar& b = hangars_[static_cast<std::size_t>(to)];
+  const LegQuery query{a.xy(), b.xy(), leg_seed(config_.seed, a.id, b.id, layer_m)};
+  const Termination termination(config_.leg_iterations, config_.leg_time_s);
+  auto planner = factory_(space);
+  LegSolution solution = planner->solve(query, termination);
+  std::string name(planner->name());
+  if (!solution.solved && config_.exact_fallback && name != "optimal") {
+    OptimalPlanner exact(space);
+    solution = exact.solve(query, Termination(std::max(config_.leg_iterations, kExactIterations), config_.leg_time_s));
+    name = "optimal";
+  }
+  LegResult out;
+  if (!solution.solved) return out;
+  PlannedLeg leg;
+  leg.from = from;
+  leg.to = to;
+  leg.planner = name;
+  leg.waypoints_m = leg_waypoints(solution.path, a.position_m.z, b.position_m.z, space);
+  leg.length_m = polyline_length(leg.waypoints_m);
+  leg.iterations = solution.iterations;
+  leg.stopped_by = solution.stopped_by;
+  if (config_.check_leg) leg.check = config_.check_leg(leg.waypoints_m);
+  leg.within_range = leg.length_m <= config_.max_leg_m;
+  out.verdict = config_.check_leg && !leg.check.collision_free ? LegVerdict::fails_check
+                : !leg.within_range                          ? LegVerdict::over_range
+                                                             : LegVerdict::flown;
+  out.leg = std::move(leg);
+  return out;
+}
+
+const LegResult& LegLibrary::leg(int layer_m, int from, int to) {
+  const auto key = std::make_tuple(layer_m, from, to);
+  std::unique_lock lock(mutex_);
+  auto [it, inserted] = entries_.try_emplace(key);
+  Entry& entry = it->second;
+  if (!inserted) {
+    planned_one_.wait(lock, [&] { return entry.ready; });
+    ++reused_;
+    return entry.result;
+  }
+  lock.unlock();
+  std::optional<LegResult> stored = from_store(layer_m, from, to);
+  const bool planned_now = !stored;
+  LegResult result = stored ? std::move(*stored) : plan(layer_m, from, to);
+  lock.lock();
+  entry.result = std::move(result);
+  entry.ready = true;
+  ++(planned_now ? planned_ : from_store_);
+  planned_one_.notify_all();
+  return entry.result;
+}
+
+void LegLibrary::plan_all(const std::vector<std::tuple<int, int, int>>& legs, unsigned workers) {
+  std::vector<std::tuple<int, int, int>> todo;
+  {
+    std::lock_guard lock(mutex_);
+    for (const auto& key : legs)
+      if (!entries_.count(key)) todo.push_back(key);
+  }
+  std::sort(todo.begin(), todo.end());
+  todo.erase(std::unique(todo.begin(), todo.end()), todo.end());
+  parallel_for(todo.size(), workers, [&](std::size_t k) {
+    const auto [layer, from, to] = todo[k];
+    leg(layer, from, to);
+  });
+}
+
+}  // namespace hp

@@ -1,0 +1,185 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <functional>
+#include <limits>
+
+#include "hangarplan/charging/timeline.h"
+#include "hangarplan/geometry/grid_world.h"
+#include "hangarplan/geometry/rng.h"
+#include "hangarplan/planning/fleet_search.h"
+#include "hangarplan/planning/fleet_timeline.h"
+#include "hangarplan/planning/grid_layer_space.h"
+#include "hangarplan/planning/mission_planner.h"
+#include "hangarplan/planning/planner_registry.h"
+
+// The fleet search against brute force on small hand-made networks: every hangar sequence without a
+// repeat, and every wait on a pad in steps of a few seconds, checked stay by stay and segment by
+// segment against the reservations. The search must find a route whenever brute force does, never
+// a later one, and every route it finds must pass the same checks at its exact times.
+
+using namespace hp;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// An empty 3 x 3 km grid; five hangars: A B C along the south, D E along the middle row.
+struct Network {
+  Network()
+      : world(3, 3, 1000.0, std::vector<int>(9, 0)),
+        space(world, 30),
+        hangars{{"A", {500, 500, 0}, 1}, {"B", {1500, 500, 0}, 1}, {"C", {2500, 500, 0}, 2}, {"D", {1500, 1500, 0}, 1}, {"E", {2500, 1500, 0}, 1}},
+        graph(hangars, 1275.0),
+        legs(hangars, {{30, &space}}, [](const LayerSpace& s) { return make_planner(PlannerKind::optimal, s, {}); }, library_config()),
+        planner(graph, legs, {1500.0, 20}),
+        layer(planner.layer_graph(30, {}, -1)),
+        config{.rules = {30.0, 15.0, 60.0},
+               .goal_dwell_s = 30.0,
+               .speed_mps = 10.0,
+               .energy = {1500.0, 10.0, 0.0, 1.0},
+               .strategy = make_strategy(*parse_strategy("DMCC"), ChargingPreset::paper)} {}
+  static LegLibraryConfig library_config() {
+    LegLibraryConfig c;
+    c.max_leg_m = 1500.0;
+    return c;
+  }
+  GridWorld world;
+  GridLayerSpace space;
+  std::vector<Hangar> hangars;
+  HangarGraph graph;
+  LegLibrary legs;
+  MissionPlanner planner;
+  HangarGraph layer;
+  FleetSearchConfig config;
+};
+
+struct Reservations {
+  Reservations(const Network& n) : pads(n.hangars, n.config.rules.pad_turnaround_s), flights(n.config.rules) {}
+  PadReservations pads;
+  FlightIndex flights;
+};
+
+bool leg_clear(const PlannedLeg& leg, double depart_s, const Reservations& r, double speed) {
+  const std::vector<double> t = waypoint_times_s(leg.waypoints_m, depart_s, speed);
+  for (std::size_t i = 0; i + 1 < leg.waypoints_m.size(); ++i)
+    if (r.flights.first_conflict({leg.waypoints_m[i], leg.waypoints_m[i + 1], t[i], t[i + 1]})) return false;
+  return true;
+}
+
+// The earliest arrival over every sequence and every wait (multiples of step_s, at most max_wait_s a stay).
+double brute_force(Network& n, const Reservations& r, int start, int goal, double release_s, double step_s, double max_wait_s) {
+  double best = kInf;
+  std::vector<int> seq{start};
+  const double turn = n.config.rules.pad_turnaround_s;
+  // At hangar seq.back(), landed at t with soc (at the start: released at t with a full battery).
+  std::function<void(double, double)> go = [&](double t, double soc) {
+    const int here = seq.back();
+    const bool at_start = seq.size() == 1;
+    for (const HangarGraph::Edge& e : n.layer.edges(here)) {
+      if (e.removed || std::find(seq.begin(), seq.end(), e.to) != seq.end()) continue;
+      const LegResult& leg = n.legs.leg(30, here, e.to);
+      if (!leg.ok()) continue;
+      const double len = leg.leg->length_m;
+      const double depart_soc = at_start ? soc : std::max(soc, required_target_soc(n.config.strategy, n.config.energy, len));
+      if (depart_soc - len / n.config.energy.range_m < -1e-12) continue;
+      const double ready = t + (at_start ? 0.0 : n.config.strategy.profile.charge_time_s(soc, depart_soc));
+      for (double w = 0.0; w <= max_wait_s; w += step_s) {
+        const double d = ready + w;
+        if (d >= best) break;
+        if (!r.pads.free_pad(here, t, d, 0)) break;  // a longer stay does not fit either
+        if (!leg_clear(*leg.leg, d, r, n.config.speed_mps)) continue;
+        const double a = waypoint_times_s(leg.leg->waypoints_m, d, n.config.speed_mps).back();
+        if (e.to == goal) {
+          if (r.pads.free_pad(goal, a, a + *n.config.goal_dwell_s, 0)) best = std::min(best, a);
+          continue;
+        }
+        if (!r.pads.free_pad(e.to, a, a, 0)) continue;
+        seq.push_back(e.to);
+        go(a, depart_soc - len / n.config.energy.range_m);
+        seq.pop_back();
+      }
+    }
+    (void)turn;
+  };
+  go(release_s, 1.0);
+  return best;
+}
+
+// The route's stays and legs checked as brute force checks them, at its exact times.
+void check_route(Network& n, const Reservations& r, const TimedRoute& route, double release_s) {
+  REQUIRE(route.legs.size() + 1 == route.hangars.size());
+  double t = release_s;
+  for (std::size_t k = 0; k < route.legs.size(); ++k) {
+    CHECK(route.depart_s[k] >= t);
+    CHECK(r.pads.free_pad(route.hangars[k], t, route.depart_s[k], 0).has_value());
+    CHECK(leg_clear(*route.legs[k], route.depart_s[k], r, n.config.speed_mps));
+    t = route.arrive_s[k];
+  }
+  CHECK(r.pads.free_pad(route.hangars.back(), t, t + *n.config.goal_dwell_s, 0).has_value());
+}
+
+}  // namespace
+
+TEST_CASE("the fleet search finds the earliest arrival that brute force finds, on random reservations", "[fleet][search]") {
+  Network n;
+  Rng rng(2026);
+  int compared = 0, close = 0;
+  for (int round = 0; round < 40; ++round) {
+    Reservations r(n);
+    // Holds of other missions (owner 1) on the pads of B, C and D, and two flights at the layer.
+    for (int hangar : {1, 2, 3})
+      for (int p = 0; p < r.pads.pads(hangar); ++p) {
+        const double from = rng.uniform() * 1500.0;
+        const double length = 100.0 + rng.uniform() * 1200.0;
+        if (rng.uniform() < 0.7) r.pads.hold(hangar, p, from, from + length, 1);
+      }
+    for (int f = 0; f < 2; ++f) {
+      const Vec3 a{rng.uniform() * 3000.0, rng.uniform() * 3000.0, 30.0};
+      const Vec3 b{rng.uniform() * 3000.0, rng.uniform() * 3000.0, 30.0};
+      const double t0 = rng.uniform() * 1500.0;
+      r.flights.add({a, b, t0, t0 + distance(a, b) / 10.0});
+    }
+    const RouteQuery q{0, 0, 4, 30, 0.0, 1e9};
+    const SearchResult found = earliest_route(q, n.layer, n.legs, r.pads, r.flights, n.config);
+    const double brute = brute_force(n, r, 0, 4, 0.0, 4.0, 1600.0);
+    INFO("round " << round << ": brute force " << brute);
+    if (brute < kInf) {
+      REQUIRE(found.route);
+      ++compared;
+      CHECK(found.route->arrive_s.back() <= brute + 1e-6);
+      if (found.route->arrive_s.back() >= brute - 3 * 4.0) ++close;
+    }
+    if (found.route) check_route(n, r, *found.route, 0.0);
+  }
+  // The comparison meant something: most rounds had a route, and brute force on its grid of waits
+  // came within a step per stay of the search's exact answer.
+  CHECK(compared >= 30);
+  CHECK(close >= compared * 3 / 4);
+}
+
+TEST_CASE("the fleet search waits on a pad for a stop to free up, and names who holds a full start or goal", "[fleet][search]") {
+  Network n;
+  {
+    Reservations r(n);
+    const SearchResult alone = earliest_route({0, 0, 1, 30, 0.0, 1e9}, n.layer, n.legs, r.pads, r.flights, n.config);
+    REQUIRE(alone.route);
+    const double flight = alone.route->arrive_s.back();
+    // B held from just before the landing to 500 s: the drone waits at A and lands one turnaround after.
+    r.pads.hold(1, 0, flight - 10.0, 500.0, 1);
+    const SearchResult waited = earliest_route({0, 0, 1, 30, 0.0, 1e9}, n.layer, n.legs, r.pads, r.flights, n.config);
+    REQUIRE(waited.route);
+    CHECK(waited.route->arrive_s.back() == Approx(560.0));
+    CHECK(waited.route->depart_s.front() == Approx(560.0 - flight));
+  }
+  {
+    Reservations r(n);
+    r.pads.hold(0, 0, 0.0, std::nullopt, 7);  // A's one pad held to the end by mission 7
+    const SearchResult start = earliest_route({0, 0, 4, 30, 10.0, 1e9}, n.layer, n.legs, r.pads, r.flights, n.config);
+    CHECK(start.failure == SearchFailure::start_pads_held);
+    CHECK(start.holders == std::vector<std::size_t>{7});
+    const SearchResult goal = earliest_route({1, 4, 0, 30, 10.0, 1e9}, n.layer, n.legs, r.pads, r.flights, n.config);
+    CHECK(goal.failure == SearchFailure::goal_pads_held);
+    CHECK(goal.holders == std::vector<std::size_t>{7});
+  }
+}

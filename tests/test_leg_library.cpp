@@ -1,0 +1,175 @@
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include "hangarplan/geometry/grid_world.h"
+#include "hangarplan/planning/fleet_planner.h"
+#include "hangarplan/planning/grid_layer_space.h"
+#include "hangarplan/planning/grid_plan_world.h"
+#include "hangarplan/planning/leg_library.h"
+#include "hangarplan/planning/leg_store.h"
+#include "hangarplan/planning/planner_registry.h"
+#include "support/plan_check.h"
+
+// The leg library: a leg planned once and shared (counted), the exact planner behind a sampling
+// planner that misses, and the leg store that makes a warm run plan no leg and give the same plan.
+
+using namespace hp;
+
+namespace {
+
+// A wall across the middle of a 11 x 11 km grid with one gap at its east end: a leg from the
+// south-west to the north-west corner must go round it.
+GridWorld walled() {
+  std::vector<int> h(121, 0);
+  for (int c = 0; c < 10; ++c) h[static_cast<std::size_t>(5 * 11 + c)] = 120;
+  return GridWorld(11, 11, 1000.0, h);
+}
+
+LegLibraryConfig config(std::size_t iterations, bool fallback) {
+  LegLibraryConfig c;
+  c.max_leg_m = 100000.0;
+  c.leg_iterations = iterations;
+  c.exact_fallback = fallback;
+  return c;
+}
+
+Scenario fleet_scenario() {
+  Scenario s;
+  s.file = "legs.json";
+  GridSpec g;
+  g.rows = 8;
+  g.cols = 8;
+  g.cell_m = 2000.0;
+  g.building_counts = {{30, 6}, {60, 4}, {90, 2}};
+  s.world = g;
+  s.seed = 5;
+  s.hangars.spacing_m = 6000.0;
+  s.hangars.pads = 1;
+  s.fleet.goal_dwell_s = 300.0;
+  for (int k = 0; k < 6; ++k) {
+    MissionSpec m;
+    m.id = "m" + std::to_string(k);
+    m.path = "missions[" + std::to_string(k) + "]";
+    m.start.cell = Cell{k % 2, k};
+    m.start.path = m.path + ".start";
+    m.goal.cell = Cell{7 - k % 2, 7 - k};
+    m.goal.path = m.path + ".goal";
+    m.release_s = 60.0 * k;
+    s.missions.push_back(m);
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("a leg the sampling planner misses is flown by the exact planner, and the leg says so", "[legs]") {
+  const GridWorld w = walled();
+  const GridLayerSpace space(w, 30);
+  const std::vector<Hangar> hangars{{"SW", {500, 500, 0}, 1}, {"NW", {500, 10500, 0}, 1}};
+  auto irrt = [](const LayerSpace& s) { return make_planner(PlannerKind::irrt, s, {}); };
+  // Three iterations are not enough for IRRT to get round the wall.
+  LegLibrary without(hangars, {{30, &space}}, irrt, config(3, false));
+  CHECK(without.leg(30, 0, 1).verdict == LegVerdict::no_path);
+  LegLibrary with(hangars, {{30, &space}}, irrt, config(3, true));
+  const LegResult& leg = with.leg(30, 0, 1);
+  REQUIRE(leg.ok());
+  CHECK(leg.leg->planner == "optimal");
+  CHECK(leg.leg->waypoints_m.size() > 4);  // round the wall's end
+  CHECK_THAT(leg_problem(without.leg(30, 0, 1), "SW", "NW", 30, 1e5), Catch::Contains("no path exists at 30 m"));
+  // A leg IRRT flies keeps IRRT's name.
+  LegLibrary easy(hangars, {{30, &space}}, irrt, config(200000, true));
+  REQUIRE(easy.leg(30, 0, 1).ok());
+  CHECK(easy.leg(30, 0, 1).leg->planner == "irrt");
+}
+
+TEST_CASE("a leg is planned once and shared, and asked again it is the same leg", "[legs]") {
+  const GridWorld w = walled();
+  const GridLayerSpace space(w, 30);
+  const std::vector<Hangar> hangars{{"SW", {500, 500, 0}, 1}, {"NW", {500, 10500, 0}, 1}};
+  LegLibrary legs(hangars, {{30, &space}}, [](const LayerSpace& s) { return make_planner(PlannerKind::irrt, s, {}); }, config(200000, true));
+  const LegResult& first = legs.leg(30, 0, 1);
+  const LegResult& again = legs.leg(30, 0, 1);
+  CHECK(&first == &again);
+  CHECK(legs.planned() == 1);
+  CHECK(legs.reused() == 1);
+  // Planned on two threads, a batch gives the legs one thread gives.
+  LegLibrary parallel(hangars, {{30, &space}}, [](const LayerSpace& s) { return make_planner(PlannerKind::irrt, s, {}); }, config(200000, true));
+  parallel.plan_all({{30, 0, 1}, {30, 1, 0}}, 2);
+  CHECK(parallel.planned() == 2);
+  CHECK(parallel.leg(30, 0, 1).leg->waypoints_m == first.leg->waypoints_m);
+}
+
+TEST_CASE("the leg store: a warm run plans no leg and gives the same fleet plan, a damaged store is planned anew", "[legs][store]") {
+  const Scenario s = fleet_scenario();
+  const std::string dir = test::temp_path("leg-store");
+  std::filesystem::remove_all(dir);
+  const GridBuild built = build_grid_world(s, *s.grid());
+  REQUIRE(built.world->content_key());
+  FleetPlanOptions options;
+  options.legs.cache_dir = dir;
+  const FleetPlan cold = plan_fleet(s, *built.world, built.mission_ends, options);
+  REQUIRE(cold.plan.all_planned());
+  CHECK(cold.stats.legs_planned > 0);
+  CHECK(cold.stats.legs_from_store == 0);
+  CHECK(cold.stats.legs_reused > 0);
+  const FleetPlan warm = plan_fleet(s, *built.world, built.mission_ends, options);
+  CHECK(warm.stats.legs_planned == 0);
+  CHECK(warm.stats.legs_from_store == cold.stats.legs_planned);
+  auto same = [](const FleetPlan& a, const FleetPlan& b) {
+    REQUIRE(a.plan.missions.size() == b.plan.missions.size());
+    for (std::size_t k = 0; k < a.plan.missions.size(); ++k) {
+      const MissionPlan& x = *a.plan.missions[k].outcome.plan;
+      const MissionPlan& y = *b.plan.missions[k].outcome.plan;
+      CHECK(x.hangar_sequence == y.hangar_sequence);
+      for (std::size_t l = 0; l < x.legs.size(); ++l) CHECK(x.legs[l].waypoints_m == y.legs[l].waypoints_m);
+      CHECK(a.timeline.missions[k]->leg_times_s == b.timeline.missions[k]->leg_times_s);
+    }
+  };
+  same(cold, warm);
+  // Cut the store short: it is read as none, the legs planned again, to the same plan.
+  std::string file;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) file = e.path().string();
+  REQUIRE_FALSE(file.empty());
+  std::filesystem::resize_file(file, std::filesystem::file_size(file) / 2);
+  const FleetPlan again = plan_fleet(s, *built.world, built.mission_ends, options);
+  CHECK(again.stats.legs_planned == cold.stats.legs_planned);
+  same(cold, again);
+  // Another seed is another store.
+  Scenario other = s;
+  other.seed = 6;
+  const FleetPlan reseeded = plan_fleet(other, *built.world, built.mission_ends, options);
+  CHECK(reseeded.stats.legs_from_store == 0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("the leg store's bytes round-trip, and anything but a whole store of its key is refused", "[legs][store]") {
+  StoredLeg a;
+  a.layer_m = 60;
+  a.from_id = "H1";
+  a.to_id = "H 2";
+  a.from_m = {1.5, -2.25, 0.0};
+  a.to_m = {1000.0 / 3.0, 7.0, 12.5};
+  a.verdict = LegVerdict::flown;
+  a.leg.planner = "irrt";
+  a.leg.iterations = 1234;
+  a.leg.stopped_by = StopReason::clock;
+  a.leg.length_m = 1234.0 / 7.0;
+  a.leg.waypoints_m = {{1.5, -2.25, 0.0}, {1.5, -2.25, 60.0}, {1000.0 / 3.0, 7.0, 60.0}, {1000.0 / 3.0, 7.0, 12.5}};
+  StoredLeg b;
+  b.from_id = "H3";
+  b.to_id = "H4";
+  const std::string bytes = encode_legs(42, {a, b});
+  const auto back = decode_legs(bytes, 42);
+  REQUIRE(back);
+  REQUIRE(back->size() == 2);
+  CHECK((*back)[0].leg.waypoints_m == a.leg.waypoints_m);
+  CHECK((*back)[0].leg.length_m == a.leg.length_m);
+  CHECK((*back)[0].to_id == "H 2");
+  CHECK((*back)[0].leg.stopped_by == StopReason::clock);
+  CHECK((*back)[1].verdict == LegVerdict::no_path);
+  CHECK(encode_legs(42, *back) == bytes);
+  CHECK_FALSE(decode_legs(bytes, 43));
+  for (std::size_t cut = 0; cut < bytes.size(); cut += 7) CHECK_FALSE(decode_legs(bytes.substr(0, cut), 42));
+  CHECK_FALSE(decode_legs(bytes + "x", 42));
+}
