@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   plan->add_flag("--compare-strategies", plan_options.compare_strategies, "print Table 6 (all four strategies) per mission");
   plan->add_flag("--isolated", plan_options.isolated, "plan every mission as if alone (the paper's tables), not as a fleet");
   plan->add_flag("--strict", plan_options.strict, "write no plan when a mission cannot be planned");
-  plan->add_option("--cache-dir", plan_options.cache_dir, "voxel cache folder for mesh worlds (default ~/.cache/hangarplan)");
+  plan->add_option("--cache-dir", plan_options.cache_dir, "cache folder: mesh worlds' voxel tiles, and the legs of every world (default ~/.cache/hangarplan)");
   plan->add_option("--max-memory", plan_options.max_memory_gib, "GiB: mesh worlds keep their resident voxel tiles under this (the least recently used are evicted)")->capture_default_str();
 
   hp::ChargeCommandOptions charge_options;

@@ -37,12 +37,7 @@ LegLibraryConfig config(std::size_t iterations, bool fallback) {
 Scenario fleet_scenario() {
   Scenario s;
   s.file = "legs.json";
-  GridSpec g;
-  g.rows = 8;
-  g.cols = 8;
-  g.cell_m = 2000.0;
-  g.building_counts = {{30, 6}, {60, 4}, {90, 2}};
-  s.world = g;
+  s.world = GridSpec{.rows = 8, .cols = 8, .cell_m = 2000.0, .building_counts = {{30, 6}, {60, 4}, {90, 2}}, .heights_m = {}};
   s.seed = 5;
   s.hangars.spacing_m = 6000.0;
   s.hangars.pads = 1;

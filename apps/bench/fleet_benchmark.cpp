@@ -22,6 +22,7 @@ struct Outcome {
   MissionsPlan plan;
   FleetTimeline timeline;
   std::vector<double> delay_s;
+  FleetStats stats;  // the fleet planner's (none for the isolated plan)
 };
 
 struct MethodFigures {
@@ -32,12 +33,14 @@ struct MethodFigures {
   double makespan_s = 0.0;  // first release to last landing at a goal
   double common_delay_s = 0.0;  // total delay of the missions every method planned
   std::vector<double> times_s;
+  FleetStats stats;
 };
 
 MethodFigures figures(const std::string& method, const Scenario& s, const World& world, const Outcome& o, std::vector<double> times_s) {
   MethodFigures f;
   f.method = method;
   f.times_s = std::move(times_s);
+  f.stats = o.stats;
   for (const FleetViolation& v : check_fleet(fleet_input(s, world.hangars(), o.plan, o.timeline)))
     (v.kind == FleetViolation::Kind::separation ? f.separation_conflicts : f.pad_conflicts)++;
   double first_release = 0.0, last_landing = 0.0;
@@ -73,18 +76,18 @@ int run_fleet_benchmark(const std::string& file, int repeats, const std::string&
        [&] {
          MissionsPlan plan = plan_missions(scenario, world, built.mission_ends);
          FleetTimeline timeline = isolated_timeline(scenario, world, plan);
-         return Outcome{std::move(plan), std::move(timeline), std::vector<double>(scenario.missions.size(), 0.0)};
+         return Outcome{std::move(plan), std::move(timeline), std::vector<double>(scenario.missions.size(), 0.0), {}};
        }},
       {"ground-delay",
        [&] {
          FleetPlanOptions options;
          options.ground_delay = true;
          FleetPlan p = plan_fleet(scenario, world, built.mission_ends, options);
-         return Outcome{std::move(p.plan), std::move(p.timeline), std::move(p.delay_s)};
+         return Outcome{std::move(p.plan), std::move(p.timeline), std::move(p.delay_s), p.stats};
        }},
       {"fleet", [&] {
          FleetPlan p = plan_fleet(scenario, world, built.mission_ends);
-         return Outcome{std::move(p.plan), std::move(p.timeline), std::move(p.delay_s)};
+         return Outcome{std::move(p.plan), std::move(p.timeline), std::move(p.delay_s), p.stats};
        }}};
 
   std::vector<MethodFigures> results;
@@ -109,13 +112,15 @@ int run_fleet_benchmark(const std::string& file, int repeats, const std::string&
   const double isolated_s = median(results[0].times_s);
   Table table({"method", "planned", "pad conflicts", "separation conflicts", "mean delay min", "max delay min", "total delay min",
                "total delay min, missions all planned",
-               "makespan h", "planning s (median)", "time / isolated"});
+               "makespan h", "planning s (median)", "time / isolated", "legs planned / reused", "passes"});
   nlohmann::ordered_json methods_json = nlohmann::ordered_json::array();
   for (const MethodFigures& f : results) {
     const double t = median(f.times_s);
     table.add_row({f.method, std::to_string(f.planned) + "/" + std::to_string(scenario.missions.size()), std::to_string(f.pad_conflicts),
                    std::to_string(f.separation_conflicts), fixed(f.mean_delay_s / 60.0, 1), fixed(f.max_delay_s / 60.0, 1),
-                   fixed(f.total_delay_s / 60.0, 1), fixed(f.common_delay_s / 60.0, 1), fixed(f.makespan_s / 3600.0, 2), fixed(t, 3), fixed(t / isolated_s, 2)});
+                   fixed(f.total_delay_s / 60.0, 1), fixed(f.common_delay_s / 60.0, 1), fixed(f.makespan_s / 3600.0, 2), fixed(t, 3), fixed(t / isolated_s, 2),
+                   f.stats.passes ? std::to_string(f.stats.legs_planned) + " / " + std::to_string(f.stats.legs_reused) : "",
+                   f.stats.passes ? std::to_string(f.stats.passes) : ""});
     methods_json.push_back({{"method", f.method},
                             {"missions_planned", f.planned},
                             {"pad_conflicts", f.pad_conflicts},
@@ -127,7 +132,11 @@ int run_fleet_benchmark(const std::string& file, int repeats, const std::string&
                             {"makespan_s", f.makespan_s},
                             {"planning_time_median_s", t},
                             {"planning_times_s", f.times_s},
-                            {"time_over_isolated", t / isolated_s}});
+                            {"time_over_isolated", t / isolated_s},
+                            {"legs_planned", f.stats.legs_planned},
+                            {"legs_reused", f.stats.legs_reused},
+                            {"passes", f.stats.passes},
+                            {"search_expansions", f.stats.expansions}});
   }
   out << "Fleet of " << scenario.missions.size() << " missions in " << file << " (" << world.hangars().size() << " hangars, world built in "
       << fixed(world_s, 2) << " s), " << repeats << " run(s) each; delays against each mission planned alone\n\n"

@@ -185,7 +185,16 @@ MissionsPlan ScenarioPlanner::plan_isolated() {
     if (scenario.missions[k].layer_m) layer_of[k] = *scenario.missions[k].layer_m;
   for (std::size_t i = 0; i < free_missions.size(); ++i) layer_of[free_missions[i]] = assigned[i];
 
-  // Fine plans (each leg checked by the world as it is planned), range re-check, schedules.
+  // Fine plans (each leg checked by the world as it is planned), range re-check, schedules. The legs
+  // of the coarse sequences are planned first, on every core where the world allows it: a leg is the
+  // same whoever plans it, so this changes the time, never the plan.
+  if (w.concurrent_queries()) {
+    std::vector<std::tuple<int, int, int>> wanted;
+    for (std::size_t k = 0; k < n; ++k)
+      if (coarse[k])
+        for (std::size_t i = 0; i + 1 < coarse[k]->size(); ++i) wanted.emplace_back(layer_of[k], (*coarse[k])[i], (*coarse[k])[i + 1]);
+    legs_.plan_all(wanted);
+  }
   for (std::size_t k = 0; k < n; ++k) {
     const bool pinned = scenario.missions[k].layer_m.has_value();
     for (int layer : layers_to_try(scenario.layers_m, layer_of[k], pinned || !coarse[k])) {

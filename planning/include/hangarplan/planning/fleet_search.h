@@ -35,7 +35,7 @@ struct FleetSearchConfig {
   double speed_mps = 10.0;
   EnergyModel energy;
   ChargingStrategy strategy;
-  std::size_t max_expansions = 200000;  // queue entries taken out, per search: the effort bound
+  std::size_t max_expansions = 500000;  // queue entries taken out, per search: the effort bound (the longest of the 1 000 missions of grid200_fleet1000.json takes 200 000)
 };
 
 struct RouteQuery {

@@ -18,7 +18,7 @@ namespace hp {
 
 class FlightIndex {
  public:
-  explicit FlightIndex(const FleetRules& rules, double bin_s = 60.0, double cell_m = 1000.0);
+  explicit FlightIndex(const FleetRules& rules, double bin_s = 300.0, double cell_m = 3000.0);
 
   void add(const SegmentMotion& m);
   // The first reserved segment (in the order added) the motion conflicts with, and the conflict.

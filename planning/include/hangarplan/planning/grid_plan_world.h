@@ -26,6 +26,7 @@ class GridPlanWorld final : public World {
   const LayerSpace& footprint() const override { return *spaces_.front(); }
   LegCheck check_leg(const std::vector<Vec3>& waypoints_m) const override;
   std::optional<std::uint64_t> content_key() const override;  // the cells, their heights and the layers
+  bool concurrent_queries() const override { return true; }   // immutable once built
 
   const GridWorld& grid() const { return grid_; }
 

@@ -30,6 +30,9 @@ class World {
   // A key of everything the layer spaces and check_leg answer from (obstacles, layers, clearance),
   // so that legs planned in it can be kept (leg_store.h); nothing: legs are not kept.
   virtual std::optional<std::uint64_t> content_key() const { return std::nullopt; }
+  // Whether its layer spaces and check_leg may be called from several threads at once (legs are then
+  // planned on every core).
+  virtual bool concurrent_queries() const { return false; }
 };
 
 // A mission's start and goal as hangar indices of its world.
