@@ -33,7 +33,7 @@ struct Network {
         graph(hangars, 1275.0),
         legs(hangars, {{30, &space}}, [](const LayerSpace& s) { return make_planner(PlannerKind::optimal, s, {}); }, library_config()),
         planner(graph, legs, {1500.0, 20}),
-        layer(planner.layer_graph(30, {}, -1)),
+        layer(planner.layer_graph(30)),
         config{.rules = {30.0, 15.0, 60.0},
                .goal_dwell_s = 30.0,
                .speed_mps = 10.0,

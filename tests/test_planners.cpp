@@ -193,7 +193,7 @@ TEST_CASE("the mission planner never returns a leg over the range", "[mission][p
       config.leg_iterations = 20000;
       LegLibrary legs(hangars, {{30, &space}}, [&](const LayerSpace& s) { return make_planner(*parse_planner(name), s, {}); }, config);
       MissionPlanner planner(graph, legs, {range, 20});
-      const MissionOutcome o = planner.plan({"m", 0, static_cast<int>(hangars.size()) - 1, 30, {}});
+      const MissionOutcome o = planner.plan({"m", 0, static_cast<int>(hangars.size()) - 1, 30});
       if (!o.plan) {
         CHECK_THAT(o.failure, Catch::Contains("mission m"));
         continue;
@@ -217,7 +217,7 @@ TEST_CASE("a leg over the range makes the mission planner take another chain", "
   config.max_leg_m = 8300.0;
   LegLibrary legs(hangars, {{30, &space}}, optimal_planners, config);
   MissionPlanner planner(graph, legs, {8300.0, 20});
-  const MissionOutcome o = planner.plan({"m", 0, 1, 30, {}});
+  const MissionOutcome o = planner.plan({"m", 0, 1, 30});
   REQUIRE(o.plan);
   CHECK(o.plan->hangar_sequence == std::vector<int>{0, 2, 1});
   CHECK(o.plan->replans == 1);
@@ -227,7 +227,7 @@ TEST_CASE("a leg over the range makes the mission planner take another chain", "
   const HangarGraph two(two_hangars, 8500.0);
   LegLibrary two_legs(two_hangars, {{30, &space}}, optimal_planners, config);
   MissionPlanner alone(two, two_legs, {8300.0, 20});
-  const MissionOutcome f = alone.plan({"m", 0, 1, 30, {}});
+  const MissionOutcome f = alone.plan({"m", 0, 1, 30});
   REQUIRE_FALSE(f.plan);
   CHECK_THAT(f.failure, Catch::Contains("mission m") && Catch::Contains("A->B") && Catch::Contains("> range 8300 m"));
 }
@@ -241,7 +241,7 @@ TEST_CASE("legs whose climbs alone exceed the range are dropped before fine plan
   config.max_leg_m = 8100.0;  // 8 km + 240 m of climbs does not fit; 4.1 km + 240 m does
   LegLibrary legs(hangars, {{120, &space}}, optimal_planners, config);
   MissionPlanner planner(graph, legs, {8100.0, 20});
-  const MissionOutcome o = planner.plan({"m", 0, 1, 120, {}});
+  const MissionOutcome o = planner.plan({"m", 0, 1, 120});
   REQUIRE(o.plan);
   CHECK(o.plan->hangar_sequence == std::vector<int>{0, 2, 1});
   CHECK(o.plan->replans == 0);

@@ -168,6 +168,14 @@ TEST_CASE("the fleet's keys: epoch, separation, pads, each checked under its key
   bad = doc;
   bad["fleet"]["pad_turnaround_s"] = -1.0;
   CHECK_THAT(error_of(bad), Catch::Contains("fleet.pad_turnaround_s"));
+  // The order missions are inserted in: priority by default, or release.
+  CHECK(s.fleet.order == FleetOrder::priority);
+  nlohmann::json by_release = doc;
+  by_release["fleet"]["order"] = "release";
+  CHECK(load_scenario(write_scenario("fleet-release.json", by_release)).fleet.order == FleetOrder::release);
+  bad = doc;
+  bad["fleet"]["order"] = "random";
+  CHECK_THAT(error_of(bad), Catch::Contains("fleet.order") && Catch::Contains("\"priority\" or \"release\""));
 }
 
 TEST_CASE("random missions: drawn from the seed over the grid, at least min_distance_m apart, errors at their key", "[scenario][fleet]") {

@@ -175,7 +175,7 @@ PassResult fleet_pass(const Scenario& scenario, const FleetConfig& fleet, const 
         continue;
       }
       auto graph = layer_graphs.find(layer);
-      if (graph == layer_graphs.end()) graph = layer_graphs.emplace(layer, planner.mission_planner().layer_graph(layer, {}, -1)).first;
+      if (graph == layer_graphs.end()) graph = layer_graphs.emplace(layer, planner.mission_planner().layer_graph(layer)).first;
       const SearchResult found =
           earliest_route({k, ends[k].start, ends[k].goal, layer, spec.release_s, deadline}, graph->second, planner.legs(), reserved.pads, reserved.flights, search);
       out.plan.stats.expansions += found.expansions;

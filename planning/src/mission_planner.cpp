@@ -20,14 +20,10 @@ std::optional<std::vector<int>> MissionPlanner::coarse_sequence(int start, int g
   return hangar_astar(graph_, start, goal);
 }
 
-HangarGraph MissionPlanner::layer_graph(int layer_m, const std::vector<int>& avoid, int goal) const {
+HangarGraph MissionPlanner::layer_graph(int layer_m) const {
   HangarGraph graph = graph_;
   for (int a = 0; a < graph.size(); ++a)
     for (const HangarGraph::Edge& e : graph.edges(a)) {
-      if (e.to != goal && std::find(avoid.begin(), avoid.end(), e.to) != avoid.end()) {
-        graph.remove_edge(a, e.to);
-        continue;
-      }
       // Every leg climbs from its pad to the layer and descends onto the next: that vertical part is
       // known before any fine planning, so it goes into the edge costs (still a lower bound of the
       // leg), and an edge that cannot be flown even straight is dropped at once.
@@ -58,7 +54,7 @@ MissionOutcome MissionPlanner::plan(const MissionRequest& request) {
     outcome.failure = who + "no layer at " + std::to_string(request.layer_m) + " m";
     return outcome;
   }
-  HangarGraph graph = layer_graph(request.layer_m, request.avoid, request.goal);  // this mission's measured costs stay its own
+  HangarGraph graph = layer_graph(request.layer_m);  // this mission's measured costs stay its own
   std::vector<std::string> dropped;
   for (int attempt = 0; attempt <= config_.max_replans; ++attempt) {
     const auto sequence = hangar_astar(graph, request.start, request.goal);

@@ -124,11 +124,11 @@ void ScenarioPlanner::save_legs() {
   }
 }
 
-MissionResult ScenarioPlanner::route(std::size_t k, int layer_m, const std::vector<int>& avoid) {
+MissionResult ScenarioPlanner::route(std::size_t k, int layer_m) {
   const MissionSpec& m = scenario_.missions[k];
   MissionResult r;
   r.layer_pinned = m.layer_m.has_value();
-  r.outcome = planner_.plan({m.id, ends_[k].start, ends_[k].goal, layer_m, avoid});
+  r.outcome = planner_.plan({m.id, ends_[k].start, ends_[k].goal, layer_m});
   if (!r.outcome.plan) return r;
   // Every leg re-checked: collision-free by the world's own check, and within range.
   for (PlannedLeg& leg : r.outcome.plan->legs) {

@@ -25,7 +25,6 @@ struct MissionRequest {
   int start = 0;  // hangar index
   int goal = 0;
   int layer_m = 30;
-  std::vector<int> avoid;  // hangars that may not be stops (the fleet planner's: no pad free there)
 };
 
 // The world's own verdict on a flown leg (grid: the exact cell rule; mesh: FCL and the triangles).
@@ -85,10 +84,10 @@ class MissionPlanner {
   MissionOutcome plan(const MissionRequest& request);
 
   const HangarGraph& graph() const { return graph_; }
-  // The mission's hangar graph at a layer, before any fine planning: the avoided hangars' edges gone,
-  // every edge costed at its lower bound (straight plus the climbs to the layer and descents from it),
-  // and edges whose lower bound alone is over the range dropped.
-  HangarGraph layer_graph(int layer_m, const std::vector<int>& avoid, int goal) const;
+  // The hangar graph at a layer, before any fine planning: every edge costed at its lower bound
+  // (straight plus the climbs to the layer and descents from it), and edges whose lower bound alone
+  // is over the range dropped.
+  HangarGraph layer_graph(int layer_m) const;
   // Why no chain of hangars joins start to goal in the graph.
   std::string unreachable_reason(const HangarGraph& graph, int start, int goal) const;
 

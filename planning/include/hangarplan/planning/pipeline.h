@@ -75,9 +75,9 @@ class ScenarioPlanner {
   // mission that cannot be flown at its assigned layer (and is not pinned to it) flies at the nearest
   // other layer that it can (lower on a tie).
   MissionsPlan plan_isolated();
-  // Mission k at a given layer, not stopping at the hangars in avoid: its route, every leg
+  // Mission k at a given layer: its route, every leg
   // re-checked, and its schedule (or why not).
-  MissionResult route(std::size_t k, int layer_m, const std::vector<int>& avoid = {});
+  MissionResult route(std::size_t k, int layer_m);
 
   LegLibrary& legs() { return legs_; }
   // The legs planned into the store; a store that cannot be written is a warning.
