@@ -33,12 +33,13 @@ struct Network {
         graph(hangars, 1275.0),
         legs(hangars, {{30, &space}}, [](const LayerSpace& s) { return make_planner(PlannerKind::optimal, s, {}); }, library_config()),
         planner(graph, legs, {1500.0, 20}),
-        layer(planner.layer_graph(30)),
         config{.rules = {30.0, 15.0, 60.0},
                .goal_dwell_s = 30.0,
                .speed_mps = 10.0,
                .energy = {1500.0, 10.0, 0.0, 1.0},
-               .strategy = make_strategy(*parse_strategy("DMCC"), ChargingPreset::paper)} {}
+               .strategy = make_strategy(*parse_strategy("DMCC"), ChargingPreset::paper)},
+        net(planner.layer_graph(30), config),
+        layer(net.graph) {}
   static LegLibraryConfig library_config() {
     LegLibraryConfig c;
     c.max_leg_m = 1500.0;
@@ -50,8 +51,9 @@ struct Network {
   HangarGraph graph;
   LegLibrary legs;
   MissionPlanner planner;
-  HangarGraph layer;
   FleetSearchConfig config;
+  LayerNetwork net;
+  const HangarGraph& layer;
 };
 
 struct Reservations {
@@ -141,7 +143,7 @@ TEST_CASE("the fleet search finds the earliest arrival that brute force finds, o
       r.flights.add({a, b, t0, t0 + distance(a, b) / 10.0});
     }
     const RouteQuery q{0, 0, 4, 30, 0.0, 1e9};
-    const SearchResult found = earliest_route(q, n.layer, n.legs, r.pads, r.flights, n.config);
+    const SearchResult found = earliest_route(q, n.net, n.legs, r.pads, r.flights, n.config);
     const double brute = brute_force(n, r, 0, 4, 0.0, 4.0, 1600.0);
     INFO("round " << round << ": brute force " << brute);
     if (brute < kInf) {
@@ -162,12 +164,12 @@ TEST_CASE("the fleet search waits on a pad for a stop to free up, and names who 
   Network n;
   {
     Reservations r(n);
-    const SearchResult alone = earliest_route({0, 0, 1, 30, 0.0, 1e9}, n.layer, n.legs, r.pads, r.flights, n.config);
+    const SearchResult alone = earliest_route({0, 0, 1, 30, 0.0, 1e9}, n.net, n.legs, r.pads, r.flights, n.config);
     REQUIRE(alone.route);
     const double flight = alone.route->arrive_s.back();
     // B held from just before the landing to 500 s: the drone waits at A and lands one turnaround after.
     r.pads.hold(1, 0, flight - 10.0, 500.0, 1);
-    const SearchResult waited = earliest_route({0, 0, 1, 30, 0.0, 1e9}, n.layer, n.legs, r.pads, r.flights, n.config);
+    const SearchResult waited = earliest_route({0, 0, 1, 30, 0.0, 1e9}, n.net, n.legs, r.pads, r.flights, n.config);
     REQUIRE(waited.route);
     CHECK(waited.route->arrive_s.back() == Approx(560.0));
     CHECK(waited.route->depart_s.front() == Approx(560.0 - flight));
@@ -175,10 +177,10 @@ TEST_CASE("the fleet search waits on a pad for a stop to free up, and names who 
   {
     Reservations r(n);
     r.pads.hold(0, 0, 0.0, std::nullopt, 7);  // A's one pad held to the end by mission 7
-    const SearchResult start = earliest_route({0, 0, 4, 30, 10.0, 1e9}, n.layer, n.legs, r.pads, r.flights, n.config);
+    const SearchResult start = earliest_route({0, 0, 4, 30, 10.0, 1e9}, n.net, n.legs, r.pads, r.flights, n.config);
     CHECK(start.failure == SearchFailure::start_pads_held);
     CHECK(start.holders == std::vector<std::size_t>{7});
-    const SearchResult goal = earliest_route({1, 4, 0, 30, 10.0, 1e9}, n.layer, n.legs, r.pads, r.flights, n.config);
+    const SearchResult goal = earliest_route({1, 4, 0, 30, 10.0, 1e9}, n.net, n.legs, r.pads, r.flights, n.config);
     CHECK(goal.failure == SearchFailure::goal_pads_held);
     CHECK(goal.holders == std::vector<std::size_t>{7});
   }

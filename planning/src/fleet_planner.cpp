@@ -148,7 +148,7 @@ PassResult fleet_pass(const Scenario& scenario, const FleetConfig& fleet, const 
     const double release = scenario.missions[k].release_s;
     if (const auto pad = reserved.pads.free_pad(ends[k].start, release, release, k)) reserved.pads.hold(ends[k].start, *pad, release, release, k);
   }
-  std::map<int, HangarGraph> layer_graphs;
+  std::map<int, LayerNetwork> networks;
   for (std::size_t k : order) {
     const MissionResult& alone = isolated.missions[k];
     MissionResult& result = out.plan.plan.missions[k];
@@ -174,10 +174,10 @@ PassResult fleet_pass(const Scenario& scenario, const FleetConfig& fleet, const 
         first_failure = first_failure.value_or(alone.outcome.plan ? FleetFailure::too_late : FleetFailure::no_route);
         continue;
       }
-      auto graph = layer_graphs.find(layer);
-      if (graph == layer_graphs.end()) graph = layer_graphs.emplace(layer, planner.mission_planner().layer_graph(layer)).first;
-      const SearchResult found =
-          earliest_route({k, ends[k].start, ends[k].goal, layer, spec.release_s, deadline}, graph->second, planner.legs(), reserved.pads, reserved.flights, search);
+      auto network = networks.find(layer);
+      if (network == networks.end()) network = networks.emplace(layer, LayerNetwork(planner.mission_planner().layer_graph(layer), search)).first;
+      const SearchResult found = earliest_route({k, ends[k].start, ends[k].goal, layer, spec.release_s, deadline}, network->second,
+                                                planner.legs(), reserved.pads, reserved.flights, search);
       out.plan.stats.expansions += found.expansions;
       if (found.route) {
         placed = insert_route(*found.route, spec, layer, hangars, search);

@@ -50,54 +50,88 @@ struct Entry {
   bool operator>(const Entry& o) const { return f != o.f ? f > o.f : order > o.order; }
 };
 
-// A lower bound of the time from standing at a hangar (charged as it is) to landing at the goal, by
-// a backward Dijkstra from the goal resumed on demand (as Silver's reverse resumable A*). An edge
-// costs its lower-bound flight (straight, climbs included, at cruise speed) and, where it lands short
-// of the goal, the least charge there: a drone that flew at least that far from a full battery
-// arrives at most that full, and every stop charges to at least the strategy's lowest target.
+// A lower bound of the time from a take-off on a leg to landing at the goal, by a backward Dijkstra
+// over the legs (a state is a directed edge) from the goal, resumed on demand (as Silver's reverse
+// resumable A*). A leg costs its lower-bound flight; between two legs the drone charges at least from
+// the fullest it can land after the first (from a full battery, the straight hop drained) to the
+// least target the second sets.
 class TimeToGoal {
  public:
-  TimeToGoal(const HangarGraph& graph, int goal, const FleetSearchConfig& config)
-      : graph_(graph), goal_(goal), config_(config), settled_(static_cast<std::size_t>(graph.size()), kInf),
-        best_(static_cast<std::size_t>(graph.size()), kInf), min_target_(required_target_soc(config.strategy, config.energy, 0.0)) {
-    best_[static_cast<std::size_t>(goal)] = 0.0;
-    open_.push({0.0, goal});
-  }
-  // The least charge before taking off with `soc` from a stop.
-  double charge_s(double soc) const { return config_.strategy.profile.charge_time_s(soc, min_target_); }
-  // The edge's lower bound: its flight, and the charge on landing short of the goal.
-  double edge_s(int to, double cost_m) const {
-    return cost_m / config_.speed_mps + (to == goal_ ? 0.0 : charge_s(std::max(0.0, 1.0 - cost_m / config_.energy.range_m)));
-  }
-  double operator()(int v) {
-    while (settled_[static_cast<std::size_t>(v)] == kInf && !open_.empty()) {
-      const auto [d, w] = open_.top();
-      open_.pop();
-      if (d > best_[static_cast<std::size_t>(w)] || settled_[static_cast<std::size_t>(w)] != kInf) continue;
-      settled_[static_cast<std::size_t>(w)] = d;
-      // The graph's edges are symmetric: w's neighbours are the hangars with an edge into w.
-      for (const HangarGraph::Edge& e : graph_.edges(w)) {
-        if (e.removed) continue;
-        const double via = d + edge_s(w, e.cost_m);
-        if (via < best_[static_cast<std::size_t>(e.to)]) {
-          best_[static_cast<std::size_t>(e.to)] = via;
-          open_.push({via, e.to});
-        }
+  TimeToGoal(const LayerNetwork& net, int goal)
+      : net_(net), goal_(goal), settled_(net.to.size(), kInf), best_(net.to.size(), kInf), node_(static_cast<std::size_t>(net.graph.size()), kInf) {
+    node_[static_cast<std::size_t>(goal)] = 0.0;
+    for (std::size_t e = 0; e < net.to.size(); ++e)
+      if (net.usable[e] && net.to[e] == goal && net.from[e] != goal) {
+        best_[e] = net.flight_s[e];
+        open_.push({best_[e], e});
       }
+  }
+  // From the take-off on edge e.
+  double edge(std::size_t e) {
+    while (settled_[e] == kInf && step()) {
     }
-    return settled_[static_cast<std::size_t>(v)];
+    return settled_[e];
+  }
+  // From standing at the hangar, charged as it needs (0 at the goal).
+  double node(int v) {
+    while (node_[static_cast<std::size_t>(v)] == kInf && step()) {
+    }
+    return node_[static_cast<std::size_t>(v)];
   }
 
  private:
-  const HangarGraph& graph_;
+  bool step() {
+    while (!open_.empty()) {
+      const auto [d, e] = open_.top();
+      open_.pop();
+      if (settled_[e] != kInf || d > best_[e]) continue;
+      settled_[e] = d;
+      const int v = net_.from[e];
+      node_[static_cast<std::size_t>(v)] = std::min(node_[static_cast<std::size_t>(v)], d);
+      // The legs that land on v: the edges back of v's own.
+      for (std::size_t j = net_.first[static_cast<std::size_t>(v)]; j < net_.first[static_cast<std::size_t>(v) + 1]; ++j) {
+        const std::size_t in = net_.back[j];
+        if (in == LayerNetwork::kNone || !net_.usable[in] || net_.from[in] == goal_) continue;
+        // A bound below the exact charge time by a hair, for the rounding of the potentials' difference.
+        const double charge = std::max(0.0, (net_.target_potential[e] - net_.arrive_potential[in]) * (1.0 - 1e-9) - 1e-6);
+        const double via = d + charge + net_.flight_s[in];
+        if (via < best_[in]) {
+          best_[in] = via;
+          open_.push({via, in});
+        }
+      }
+      return true;
+    }
+    return false;
+  }
+
+  const LayerNetwork& net_;
   int goal_;
-  const FleetSearchConfig& config_;
-  std::vector<double> settled_, best_;
-  double min_target_;
-  std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>, std::greater<>> open_;
+  std::vector<double> settled_, best_, node_;
+  std::priority_queue<std::pair<double, std::size_t>, std::vector<std::pair<double, std::size_t>>, std::greater<>> open_;
 };
 
 }  // namespace
+
+LayerNetwork::LayerNetwork(HangarGraph g, const FleetSearchConfig& config) : graph(std::move(g)) {
+  const ChargeProfile& profile = config.strategy.profile;
+  for (int v = 0; v < graph.size(); ++v) {
+    first.push_back(to.size());
+    for (const HangarGraph::Edge& e : graph.edges(v)) {
+      from.push_back(v);
+      to.push_back(e.to);
+      usable.push_back(!e.removed);
+      flight_s.push_back(e.cost_m / config.speed_mps);
+      arrive_potential.push_back(profile.charge_time_s(0.0, std::max(0.0, 1.0 - e.cost_m / config.energy.range_m)));
+      target_potential.push_back(profile.charge_time_s(0.0, required_target_soc(config.strategy, config.energy, e.cost_m)));
+    }
+  }
+  first.push_back(to.size());
+  back.assign(to.size(), kNone);
+  for (std::size_t e = 0; e < to.size(); ++e)
+    for (std::size_t j = first[static_cast<std::size_t>(to[e])]; j < first[static_cast<std::size_t>(to[e]) + 1]; ++j)
+      if (to[j] == from[e]) back[e] = j;
+}
 
 std::optional<double> clear_departure(const PlannedLeg& leg, double depart_s, double latest_s, const FlightIndex& flights,
                                       const FleetSearchConfig& config) {
@@ -116,16 +150,15 @@ std::optional<double> clear_departure(const PlannedLeg& leg, double depart_s, do
   return std::nullopt;
 }
 
-SearchResult earliest_route(const RouteQuery& q, const HangarGraph& graph, LegLibrary& legs, const PadReservations& pads,
+SearchResult earliest_route(const RouteQuery& q, const LayerNetwork& net, LegLibrary& legs, const PadReservations& pads,
                             const FlightIndex& flights, const FleetSearchConfig& config) {
+  const HangarGraph& graph = net.graph;
   SearchResult result;
   const double turnaround = pads.turnaround_s();
   const double speed = config.speed_mps;
-  TimeToGoal to_goal(graph, q.goal, config);
-  // The bound on the arrival of a drone standing at a hangar with that SOC (no charge at the start).
-  auto bound = [&](int hangar, double t, double soc, bool at_start) {
-    return t + (hangar == q.goal || at_start ? 0.0 : to_goal.charge_s(soc)) + to_goal(hangar);
-  };
+  TimeToGoal to_goal(net, q.goal);
+  // The bound on the arrival of a drone standing at a hangar.
+  auto bound = [&](int hangar, double t) { return t + to_goal.node(hangar); };
 
   std::vector<Label> labels;
   std::vector<Takeoff> takeoffs;
@@ -139,7 +172,7 @@ SearchResult earliest_route(const RouteQuery& q, const HangarGraph& graph, LegLi
       if (t <= l.arrive_s && soc >= l.soc) return;
     here.emplace_back(l.arrive_s, l.soc);
     labels.push_back(l);
-    open.push({Entry::Kind::expand, bound(l.hangar, l.arrive_s, l.soc, l.parent < 0), labels.size() - 1, 0, 0, order++});
+    open.push({Entry::Kind::expand, bound(l.hangar, l.arrive_s), labels.size() - 1, 0, 0, order++});
   };
   // The landing in gap g of the take-off's pad (or the first gap that can still hold it) into the queue,
   // with the earliest arrival the gap allows as its bound.
@@ -149,7 +182,7 @@ SearchResult earliest_route(const RouteQuery& q, const HangarGraph& graph, LegLi
     for (; g < gaps.size(); ++g) {
       if (gaps[g].until_s <= off.earliest_s + off.flight_s + turnaround) continue;
       if (gaps[g].from_s > off.latest_s + off.flight_s) return;
-      const double f = bound(off.to, std::max(off.earliest_s + off.flight_s, gaps[g].from_s), off.soc_land, false);
+      const double f = bound(off.to, std::max(off.earliest_s + off.flight_s, gaps[g].from_s));
       if (f > q.deadline_s) return;
       open.push({Entry::Kind::landing, f, t, pad, g, order++});
       return;
@@ -199,7 +232,7 @@ SearchResult earliest_route(const RouteQuery& q, const HangarGraph& graph, LegLi
       if (arrive < g.from_s) continue;  // rounding: the next gap's turn
       const double stay_end =
           off.to == q.goal ? (config.goal_dwell_s ? arrive + *config.goal_dwell_s + turnaround : kInf) : arrive + turnaround;
-      if (stay_end > g.until_s || bound(off.to, arrive, off.soc_land, false) > q.deadline_s) continue;
+      if (stay_end > g.until_s || bound(off.to, arrive) > q.deadline_s) continue;
       add({off.to, e.to, g.until_s, arrive, off.soc_land, static_cast<std::ptrdiff_t>(off.label), off.leg, *depart}, g.from_s);
       continue;
     }
@@ -224,11 +257,15 @@ SearchResult earliest_route(const RouteQuery& q, const HangarGraph& graph, LegLi
         result.route = std::move(route);
         return result;
       }
-      const double ready = here.arrive_s + (here.parent < 0 ? 0.0 : to_goal.charge_s(here.soc));
-      for (const HangarGraph::Edge& edge : graph.edges(here.hangar)) {
-        if (edge.removed) continue;
-        const double f = ready + to_goal.edge_s(edge.to, edge.cost_m) + to_goal(edge.to);
-        if (f <= q.deadline_s) open.push({Entry::Kind::edge, f, e.label, edge.to, 0, order++});
+      const std::size_t first = net.first[static_cast<std::size_t>(here.hangar)];
+      for (std::size_t id = first; id < net.first[static_cast<std::size_t>(here.hangar) + 1]; ++id) {
+        if (!net.usable[id]) continue;
+        // The least charge before this leg (none at the start), then the bound from its take-off.
+        const double charge = here.parent < 0 ? 0.0
+                                              : config.strategy.profile.charge_time_s(
+                                                    here.soc, required_target_soc(config.strategy, config.energy, graph.edges(here.hangar)[id - first].cost_m));
+        const double f = here.arrive_s + charge + to_goal.edge(id);
+        if (f <= q.deadline_s) open.push({Entry::Kind::edge, f, e.label, net.to[id], 0, order++});
       }
       continue;
     }

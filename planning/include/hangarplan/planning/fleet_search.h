@@ -10,8 +10,9 @@
 // goal_dwell_s (or to the end), each with the turnaround after it.
 //
 // The states carry the SOC too: two arrivals at one (hangar, pad, gap) are both kept unless one is no
-// later and no emptier. The heuristic (straight distance to the goal at cruise speed) never
-// overestimates, so the first arrival at the goal taken from the queue is the earliest. Legs are
+// later and no emptier. The bound on the time still to go (LayerNetwork: the legs' lower-bound flights
+// and, between two legs, the least charge the pair needs) never overestimates, so the first arrival
+// at the goal taken from the queue is the earliest. Legs are
 // evaluated lazily: an edge is put into the queue with its lower bound (straight, climbs included)
 // and its leg planned only when that entry comes out.
 
@@ -36,6 +37,21 @@ struct FleetSearchConfig {
   EnergyModel energy;
   ChargingStrategy strategy;
   std::size_t max_expansions = 500000;  // queue entries taken out, per search: the effort bound (the longest of the 1 000 missions of grid200_fleet1000.json takes 200 000)
+};
+
+// A layer's hangar graph as the search reads it: the graph (MissionPlanner::layer_graph: lower-bound
+// costs) and, per directed edge in the order of graph.edges, what the bound needs. Built once per layer.
+struct LayerNetwork {
+  LayerNetwork(HangarGraph graph, const FleetSearchConfig& config);
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  HangarGraph graph;
+  std::vector<std::size_t> first;          // per hangar (and one past the last): its first edge's id
+  std::vector<int> from, to;               // per edge
+  std::vector<bool> usable;                // not removed
+  std::vector<std::size_t> back;           // the edge the other way, or kNone
+  std::vector<double> flight_s;            // the lower-bound flight
+  std::vector<double> arrive_potential;    // the charge time from empty to the fullest a drone lands after it
+  std::vector<double> target_potential;    // the charge time from empty to the least target before it
 };
 
 struct RouteQuery {
@@ -66,8 +82,7 @@ struct SearchResult {
   std::size_t expansions = 0;
 };
 
-// graph: the mission's hangar graph at the layer (MissionPlanner::layer_graph: lower-bound costs).
-SearchResult earliest_route(const RouteQuery& query, const HangarGraph& graph, LegLibrary& legs, const PadReservations& pads,
+SearchResult earliest_route(const RouteQuery& query, const LayerNetwork& network, LegLibrary& legs, const PadReservations& pads,
                             const FlightIndex& flights, const FleetSearchConfig& config);
 
 // The earliest take-off at or after depart_s, and no later than latest_s, at which the leg flown
