@@ -87,7 +87,7 @@ LegLibraryConfig leg_library_config(const Scenario& scenario, const World& w, do
   config.check_leg = [&w](const std::vector<Vec3>& waypoints) { return w.check_leg(waypoints); };
   if (const auto world_key = w.content_key(); world_key && !store.cache_dir.empty()) {
     KeyHash key;
-    key.add("legs").add(static_cast<std::int64_t>(*world_key)).add(static_cast<std::int64_t>(planner_settings_key(scenario.planner.kind, scenario.planner.params)));
+    key.add("legs").add(kLegPlanningVersion).add(static_cast<std::int64_t>(*world_key)).add(static_cast<std::int64_t>(planner_settings_key(scenario.planner.kind, scenario.planner.params)));
     key.add(static_cast<std::int64_t>(config.leg_iterations)).add(config.leg_time_s).add(static_cast<std::int64_t>(config.seed)).add(max_leg_m);
     key.add(config.exact_fallback ? 1 : 0);
     config.store_key = key.value();
