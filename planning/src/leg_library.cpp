@@ -153,16 +153,16 @@ const LegResult& LegLibrary::leg(int layer_m, int from, int to) {
 }
 
 void LegLibrary::plan_all(const std::vector<std::tuple<int, int, int>>& legs, unsigned workers) {
-  std::vector<std::tuple<int, int, int>> todo;
+  std::vector<std::tuple<int, int, int>> missing;
   {
     std::lock_guard lock(mutex_);
     for (const auto& key : legs)
-      if (!entries_.count(key)) todo.push_back(key);
+      if (!entries_.count(key)) missing.push_back(key);
   }
-  std::sort(todo.begin(), todo.end());
-  todo.erase(std::unique(todo.begin(), todo.end()), todo.end());
-  parallel_for(todo.size(), workers, [&](std::size_t k) {
-    const auto [layer, from, to] = todo[k];
+  std::sort(missing.begin(), missing.end());
+  missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
+  parallel_for(missing.size(), workers, [&](std::size_t k) {
+    const auto [layer, from, to] = missing[k];
     leg(layer, from, to);
   });
 }
