@@ -20,6 +20,10 @@ std::optional<std::vector<int>> MissionPlanner::coarse_sequence(int start, int g
   return hangar_astar(graph_, start, goal);
 }
 
+double MissionPlanner::leg_lower_bound_m(int layer_m, int from, int to) const {
+  return graph_.straight_m(from, to) + std::fabs(layer_m - graph_.hangar(from).position_m.z) + std::fabs(layer_m - graph_.hangar(to).position_m.z);
+}
+
 HangarGraph MissionPlanner::layer_graph(int layer_m) const {
   HangarGraph graph = graph_;
   for (int a = 0; a < graph.size(); ++a)
@@ -27,8 +31,7 @@ HangarGraph MissionPlanner::layer_graph(int layer_m) const {
       // Every leg climbs from its pad to the layer and descends onto the next: that vertical part is
       // known before any fine planning, so it goes into the edge costs (still a lower bound of the
       // leg), and an edge that cannot be flown even straight is dropped at once.
-      const double vertical = std::fabs(layer_m - graph.hangar(a).position_m.z) + std::fabs(layer_m - graph.hangar(e.to).position_m.z);
-      const double lower_bound = graph.straight_m(a, e.to) + vertical;
+      const double lower_bound = leg_lower_bound_m(layer_m, a, e.to);
       if (lower_bound > config_.max_leg_m) graph.remove_edge(a, e.to);
       else graph.set_cost(a, e.to, lower_bound);
     }

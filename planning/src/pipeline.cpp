@@ -192,7 +192,11 @@ MissionsPlan ScenarioPlanner::plan_isolated() {
     std::vector<std::tuple<int, int, int>> wanted;
     for (std::size_t k = 0; k < n; ++k)
       if (coarse[k])
-        for (std::size_t i = 0; i + 1 < coarse[k]->size(); ++i) wanted.emplace_back(layer_of[k], (*coarse[k])[i], (*coarse[k])[i + 1]);
+        for (std::size_t i = 0; i + 1 < coarse[k]->size(); ++i) {
+          const int from = (*coarse[k])[i], to = (*coarse[k])[i + 1];
+          // Legs whose climbs alone put them over the range are never asked for: not planned either.
+          if (planner_.leg_lower_bound_m(layer_of[k], from, to) <= planner_.max_leg_m()) wanted.emplace_back(layer_of[k], from, to);
+        }
     legs_.plan_all(wanted);
   }
   for (std::size_t k = 0; k < n; ++k) {

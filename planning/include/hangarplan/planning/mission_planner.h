@@ -88,6 +88,9 @@ class MissionPlanner {
   // (straight plus the climbs to the layer and descents from it), and edges whose lower bound alone
   // is over the range dropped.
   HangarGraph layer_graph(int layer_m) const;
+  // A leg's lower bound at a layer: straight, with the climb to the layer and the descent from it.
+  double leg_lower_bound_m(int layer_m, int from, int to) const;
+  double max_leg_m() const { return config_.max_leg_m; }
   // Why no chain of hangars joins start to goal in the graph.
   std::string unreachable_reason(const HangarGraph& graph, int start, int goal) const;
 
