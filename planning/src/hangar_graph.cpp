@@ -28,6 +28,13 @@ void HangarGraph::remove_edge(int from, int to) {
   if (Edge* e = find(from, to)) e->removed = true;
 }
 
+void HangarGraph::set_cost_at(int from, std::size_t k, double cost_m) {
+  Edge& e = adjacency_[from][k];
+  e.cost_m = std::max(cost_m, straight_m(from, e.to));
+}
+
+void HangarGraph::remove_edge_at(int from, std::size_t k) { adjacency_[from][k].removed = true; }
+
 std::vector<bool> HangarGraph::reachable_from(int from) const {
   std::vector<bool> seen(hangars_.size(), false);
   std::vector<int> stack{from};

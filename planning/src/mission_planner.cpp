@@ -24,18 +24,20 @@ double MissionPlanner::leg_lower_bound_m(int layer_m, int from, int to) const {
   return graph_.straight_m(from, to) + std::fabs(layer_m - graph_.hangar(from).position_m.z) + std::fabs(layer_m - graph_.hangar(to).position_m.z);
 }
 
-HangarGraph MissionPlanner::layer_graph(int layer_m) const {
+const HangarGraph& MissionPlanner::layer_graph(int layer_m) const {
+  std::lock_guard lock(layer_graphs_mutex_);
+  if (const auto it = layer_graphs_.find(layer_m); it != layer_graphs_.end()) return it->second;
   HangarGraph graph = graph_;
   for (int a = 0; a < graph.size(); ++a)
-    for (const HangarGraph::Edge& e : graph.edges(a)) {
+    for (std::size_t k = 0; k < graph.edges(a).size(); ++k) {
       // Every leg climbs from its pad to the layer and descends onto the next: that vertical part is
       // known before any fine planning, so it goes into the edge costs (still a lower bound of the
       // leg), and an edge that cannot be flown even straight is dropped at once.
-      const double lower_bound = leg_lower_bound_m(layer_m, a, e.to);
-      if (lower_bound > config_.max_leg_m) graph.remove_edge(a, e.to);
-      else graph.set_cost(a, e.to, lower_bound);
+      const double lower_bound = leg_lower_bound_m(layer_m, a, graph.edges(a)[k].to);
+      if (lower_bound > config_.max_leg_m) graph.remove_edge_at(a, k);
+      else graph.set_cost_at(a, k, lower_bound);
     }
-  return graph;
+  return layer_graphs_.emplace(layer_m, std::move(graph)).first->second;
 }
 
 std::string MissionPlanner::unreachable_reason(const HangarGraph& graph, int start, int goal) const {

@@ -36,6 +36,9 @@ class HangarGraph {
 
   void set_cost(int from, int to, double cost_m);
   void remove_edge(int from, int to);
+  // The same for the k-th edge of `from` (in the order of edges(from)), without looking for it.
+  void set_cost_at(int from, std::size_t k, double cost_m);
+  void remove_edge_at(int from, std::size_t k);
   // Hangars reachable from `from` over present edges.
   std::vector<bool> reachable_from(int from) const;
 

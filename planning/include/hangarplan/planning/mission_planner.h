@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -86,8 +87,8 @@ class MissionPlanner {
   const HangarGraph& graph() const { return graph_; }
   // The hangar graph at a layer, before any fine planning: every edge costed at its lower bound
   // (straight plus the climbs to the layer and descents from it), and edges whose lower bound alone
-  // is over the range dropped.
-  HangarGraph layer_graph(int layer_m) const;
+  // is over the range dropped. Built once per layer; safe to call from several threads.
+  const HangarGraph& layer_graph(int layer_m) const;
   // A leg's lower bound at a layer: straight, with the climb to the layer and the descent from it.
   double leg_lower_bound_m(int layer_m, int from, int to) const;
   double max_leg_m() const { return config_.max_leg_m; }
@@ -98,6 +99,8 @@ class MissionPlanner {
   const HangarGraph& graph_;
   LegLibrary& legs_;
   MissionPlannerConfig config_;
+  mutable std::mutex layer_graphs_mutex_;
+  mutable std::map<int, HangarGraph> layer_graphs_;  // node-based: references stay valid
 };
 
 }  // namespace hp
