@@ -125,10 +125,12 @@ std::vector<FleetViolation> check_fleet(const FleetInput& in) {
   }
 
   // Every time a drone stands on a hangar is inside a booking of its own there.
+  std::map<std::pair<std::string, std::string>, std::vector<const PadBooking*>> by_mission;  // by (mission, hangar)
+  for (const PadBooking& b : in.bookings) by_mission[{b.mission, b.hangar}].push_back(&b);
   for (const PadStay& s : in.stays) {
-    const bool covered = std::any_of(in.bookings.begin(), in.bookings.end(), [&](const PadBooking& b) {
-      return b.mission == s.mission && b.hangar == s.hangar && b.from_s <= s.from_s &&
-             (!b.to_s || (s.to_s && *s.to_s <= *b.to_s));
+    const auto own = by_mission.find({s.mission, s.hangar});
+    const bool covered = own != by_mission.end() && std::any_of(own->second.begin(), own->second.end(), [&](const PadBooking* b) {
+      return b->from_s <= s.from_s && (!b->to_s || (s.to_s && *s.to_s <= *b->to_s));
     });
     if (!covered)
       out.push_back({FleetViolation::Kind::stay_outside_booking, {s.mission}, s.from_s, 0, 0,
