@@ -13,6 +13,7 @@ add_library(hp_planning
   src/flight_surface.cpp
   src/fleet_planner.cpp
   src/fleet_search.cpp
+  src/layer_network.cpp
   src/fleet_timeline.cpp
   src/flight_index.cpp
   src/hangar_placement.cpp

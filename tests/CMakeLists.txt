@@ -49,6 +49,7 @@ hangarplan_tests(planning_tests LIBS hp_planning SOURCES
   test_fleet_check.cpp
   test_fleet_planner.cpp
   test_fleet_search.cpp
+  test_layer_network.cpp
   test_flight_surface.cpp
   test_flight_index.cpp
   test_hangar_graph.cpp

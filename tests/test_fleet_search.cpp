@@ -24,25 +24,26 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// An empty 3 x 3 km grid; five hangars: A B C along the south, D E along the middle row.
+// An empty 3 x 3 km grid; five hangars: A B C along the south, D E along the middle row. Hops of
+// 1 km (and 1.4 km diagonals when the charging range reaches them).
 struct Network {
-  Network()
+  explicit Network(EnergyModel energy = {1500.0, 10.0, 0.0, 1.0}, double charge_range_m = 1275.0)
       : world(3, 3, 1000.0, std::vector<int>(9, 0)),
         space(world, 30),
         hangars{{"A", {500, 500, 0}, 1}, {"B", {1500, 500, 0}, 1}, {"C", {2500, 500, 0}, 2}, {"D", {1500, 1500, 0}, 1}, {"E", {2500, 1500, 0}, 1}},
-        graph(hangars, 1275.0),
-        legs(hangars, {{30, &space}}, [](const LayerSpace& s) { return make_planner(PlannerKind::optimal, s, {}); }, library_config()),
-        planner(graph, legs, {1500.0, 20}),
+        graph(hangars, charge_range_m),
+        legs(hangars, {{30, &space}}, [](const LayerSpace& s) { return make_planner(PlannerKind::optimal, s, {}); }, library_config(energy)),
+        planner(graph, legs, {energy.max_leg_m(), 20}),
         config{.rules = {30.0, 15.0, 60.0},
                .goal_dwell_s = 30.0,
                .speed_mps = 10.0,
-               .energy = {1500.0, 10.0, 0.0, 1.0},
+               .energy = energy,
                .strategy = make_strategy(*parse_strategy("DMCC"), ChargingPreset::paper)},
         net(planner.layer_graph(30), config),
         layer(net.graph) {}
-  static LegLibraryConfig library_config() {
+  static LegLibraryConfig library_config(const EnergyModel& energy) {
     LegLibraryConfig c;
-    c.max_leg_m = 1500.0;
+    c.max_leg_m = energy.max_leg_m();
     return c;
   }
   GridWorld world;
@@ -84,7 +85,7 @@ double brute_force(Network& n, const Reservations& r, int start, int goal, doubl
       if (!leg.ok()) continue;
       const double len = leg.leg->length_m;
       const double depart_soc = at_start ? soc : std::max(soc, required_target_soc(n.config.strategy, n.config.energy, len));
-      if (depart_soc - len / n.config.energy.range_m < -1e-12) continue;
+      if (depart_soc - len / n.config.energy.range_m < n.config.energy.reserve_soc - 1e-12) continue;
       const double ready = t + (at_start ? 0.0 : n.config.strategy.profile.charge_time_s(soc, depart_soc));
       for (double w = 0.0; w <= max_wait_s; w += step_s) {
         const double d = ready + w;
@@ -104,7 +105,7 @@ double brute_force(Network& n, const Reservations& r, int start, int goal, doubl
     }
     (void)turn;
   };
-  go(release_s, 1.0);
+  go(release_s, n.config.energy.start_soc);
   return best;
 }
 
@@ -124,7 +125,11 @@ void check_route(Network& n, const Reservations& r, const TimedRoute& route, dou
 }  // namespace
 
 TEST_CASE("the fleet search finds the earliest arrival that brute force finds, on random reservations", "[fleet][search]") {
-  Network n;
+  // Full batteries and no reserve on hops of 1 km; and drones starting at 75 % with a 10 % reserve,
+  // on a range of 2 km with the diagonals in reach (legs on both sides of the policy's 70 % step, a
+  // start that cannot fly far on what it has: every term of the search's bound in play).
+  const bool reserve = GENERATE(false, true);
+  Network n = reserve ? Network({2000.0, 10.0, 0.1, 0.75}, 1500.0) : Network();
   Rng rng(2026);
   int compared = 0, close = 0;
   for (int round = 0; round < 40; ++round) {
@@ -145,7 +150,7 @@ TEST_CASE("the fleet search finds the earliest arrival that brute force finds, o
     const RouteQuery q{0, 0, 4, 30, 0.0, 1e9};
     const SearchResult found = earliest_route(q, n.net, n.legs, r.pads, r.flights, n.config);
     const double brute = brute_force(n, r, 0, 4, 0.0, 4.0, 1600.0);
-    INFO("round " << round << ": brute force " << brute);
+    INFO((reserve ? "with a reserve, " : "") << "round " << round << ": brute force " << brute);
     if (brute < kInf) {
       REQUIRE(found.route);
       ++compared;

@@ -12,6 +12,12 @@ std::vector<double> waypoint_times_s(const std::vector<Vec3>& w, double depart_s
   return t;
 }
 
+double landing_time_s(const std::vector<Vec3>& w, double depart_s, double speed_mps) {
+  double t = depart_s;
+  for (std::size_t k = 1; k < w.size(); ++k) t += distance(w[k - 1], w[k]) / speed_mps;
+  return t;
+}
+
 RouteTiming time_route(const MissionPlan& m, const Schedule& s, const std::vector<double>& waits, const std::vector<Hangar>& hangars,
                        double speed_mps, const std::optional<double>& goal_dwell_s) {
   RouteTiming t;

@@ -9,50 +9,27 @@
 // held from the release to the take-off, every stop from landing to take-off, the goal from landing for
 // goal_dwell_s (or to the end), each with the turnaround after it.
 //
-// The states carry the SOC too: two arrivals at one (hangar, pad, gap) are both kept unless one is no
-// later and no emptier. The bound on the time still to go (LayerNetwork: the legs' lower-bound flights
-// and, between two legs, the least charge the pair needs) never overestimates, so the first arrival
-// at the goal taken from the queue is the earliest. Legs are
+// The states carry the SOC too. Which pad of a hangar a drone stands on does not change what it can
+// do next, only until when that pad stays free: an arrival is dropped when another at the same hangar
+// is no later, no emptier and free no shorter. The bound on the time still to go (layer_network.h:
+// the legs' lower-bound flights and, between two legs, the least charge the pair needs) never
+// overestimates, so the first arrival at the goal taken from the queue is the earliest. Legs are
 // evaluated lazily: an edge is put into the queue with its lower bound (straight, climbs included)
-// and its leg planned only when that entry comes out.
+// and its leg planned only when that entry comes out; a landing in a later gap of a pad is only looked
+// at once the earlier gap is out of the queue. Ties are taken first in, first out, so the route does
+// not depend on the heap, nor on which legs were planned before.
 
 #include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "hangarplan/charging/strategy.h"
-#include "hangarplan/charging/timeline.h"
 #include "hangarplan/planning/flight_index.h"
-#include "hangarplan/planning/hangar_graph.h"
+#include "hangarplan/planning/layer_network.h"
 #include "hangarplan/planning/leg_library.h"
 #include "hangarplan/planning/pad_reservations.h"
 
 namespace hp {
-
-struct FleetSearchConfig {
-  FleetRules rules;                    // separation and turnaround
-  std::optional<double> goal_dwell_s;  // how long a drone holds its goal's pad; none: to the end
-  double speed_mps = 10.0;
-  EnergyModel energy;
-  ChargingStrategy strategy;
-  std::size_t max_expansions = 500000;  // queue entries taken out, per search: the effort bound (the longest of the 1 000 missions of grid200_fleet1000.json takes 200 000)
-};
-
-// A layer's hangar graph as the search reads it: the graph (MissionPlanner::layer_graph: lower-bound
-// costs) and, per directed edge in the order of graph.edges, what the bound needs. Built once per layer.
-struct LayerNetwork {
-  LayerNetwork(HangarGraph graph, const FleetSearchConfig& config);
-  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
-  HangarGraph graph;
-  std::vector<std::size_t> first;          // per hangar (and one past the last): its first edge's id
-  std::vector<int> from, to;               // per edge
-  std::vector<bool> usable;                // not removed
-  std::vector<std::size_t> back;           // the edge the other way, or kNone
-  std::vector<double> flight_s;            // the lower-bound flight
-  std::vector<double> arrive_potential;    // the charge time from empty to the fullest a drone lands after it
-  std::vector<double> target_potential;    // the charge time from empty to the least target before it
-};
 
 struct RouteQuery {
   std::size_t owner = 0;  // the mission's index: its own holds do not count against it

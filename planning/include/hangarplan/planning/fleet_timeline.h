@@ -27,5 +27,7 @@ FleetInput fleet_input(const Scenario& scenario, const std::vector<Hangar>& hang
 
 // Times along a polyline flown at constant speed from depart_s.
 std::vector<double> waypoint_times_s(const std::vector<Vec3>& waypoints_m, double depart_s, double speed_mps);
+// The last of those times, by the same sums.
+double landing_time_s(const std::vector<Vec3>& waypoints_m, double depart_s, double speed_mps);
 
 }  // namespace hp

@@ -1,0 +1,73 @@
+#pragma once
+// A layer's hangar network as the fleet search reads it, and the search's bound on the time still to
+// go. LayerNetwork is built once per layer and read only (safe to share between threads); TimeToGoal
+// is one search's own (not for concurrent use).
+
+#include <cstddef>
+#include <queue>
+#include <utility>
+#include <vector>
+
+#include "hangarplan/charging/strategy.h"
+#include "hangarplan/charging/timeline.h"
+#include "hangarplan/planning/fleet_check.h"
+#include "hangarplan/planning/hangar_graph.h"
+
+namespace hp {
+
+struct FleetSearchConfig {
+  FleetRules rules;                    // separation and turnaround
+  std::optional<double> goal_dwell_s;  // how long a drone holds its goal's pad; none: to the end
+  double speed_mps = 10.0;
+  EnergyModel energy;
+  ChargingStrategy strategy;
+  std::size_t max_expansions = 500000;  // queue entries taken out, per search: the effort bound
+};
+
+// A layer's hangar graph (MissionPlanner::layer_graph: lower-bound costs) and, per directed edge in
+// the order of graph.edges, what the bound needs.
+struct LayerNetwork {
+  LayerNetwork(HangarGraph graph, const FleetSearchConfig& config);
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  HangarGraph graph;
+  std::vector<std::size_t> first;        // per hangar (and one past the last): its first edge's id
+  std::vector<int> from, to;             // per edge
+  std::vector<bool> usable;              // not removed
+  std::vector<std::size_t> back;         // the edge the other way, or kNone
+  std::vector<double> flight_s;          // the lower-bound flight
+  std::vector<double> arrive_potential;  // the charge time from empty to the fullest a drone lands after it, but for what it started with
+  std::vector<double> target_potential;  // the charge time from empty to the least target before it
+};
+
+// A lower bound of the time from a take-off on a leg (or from standing at a hangar) to landing at the
+// goal, by a backward search over the legs (a state is a directed edge) from the goal, resumed on
+// demand (Silver's reverse resumable A*). A leg costs its lower-bound flight; between two legs the
+// drone charges at least from the fullest it can land after the first to the least target the
+// second sets. The fullest landing: the first leg's own target less its drain (at most where the
+// policy's target steps up), or, carried from before, the fullest landing after any leg less this
+// drain, or what the drone started with less the straight flight from its start.
+//
+// The backward search is directed at the start by the straight flight from it, so that it settles
+// the legs the forward search asks about first, not every leg nearer the goal than the start. That
+// heuristic is consistent (a hop is never shorter than straight), so each leg is settled at its exact
+// distance, the same as a plain Dijkstra's: the bound does not depend on the order of the questions.
+class TimeToGoal {
+ public:
+  TimeToGoal(const LayerNetwork& net, int start, int goal, const FleetSearchConfig& config);
+  // From the take-off on edge e (an index into net's edges).
+  double edge(std::size_t e);
+  // From standing at the hangar, charged as it needs (0 at the goal; infinity: the goal is out of reach).
+  double node(int hangar);
+
+ private:
+  void push(std::size_t e, double d);
+  bool step();
+
+  const LayerNetwork& net_;
+  int goal_;
+  std::vector<double> settled_, best_;                          // per edge
+  std::vector<double> node_, toward_start_, carried_potential_, least_target_;  // per hangar
+  std::priority_queue<std::pair<double, std::size_t>, std::vector<std::pair<double, std::size_t>>, std::greater<>> open_;
+};
+
+}  // namespace hp
