@@ -148,6 +148,30 @@ TEST_CASE("a stop that stays full sends the mission round it through another han
   CHECK_THAT(none.plan.plan.missions[1].outcome.failure, Catch::Contains("S held by m0"));
 }
 
+TEST_CASE("a drone that parks at its goal to the end finds it free: no mission before it stops there once it could land", "[fleet][planner]") {
+  // m3 goes first (release order) and would stop on S at 112 s; m0, parked at S to the end once it
+  // lands, could land there from 101 s (1 km straight from its release at 1 s). S is held for m0 from
+  // then, so m3 goes round by S2 and m0 lands as if alone. Without that hold m3 would stop on S and
+  // m0 wait for it to leave.
+  Scenario s = crossroads("S2", 2200);
+  s.fleet.order = FleetOrder::release;
+  s.fleet.goal_dwell_s.reset();
+  add_mission(s, "m3", "C", "D", 0.0, 60);
+  add_mission(s, "m0", "A", "S", 1.0, 30);
+  const Run r = run(s);
+  REQUIRE(r.plan.plan.all_planned());
+  CHECK(sequence(r, 0) == std::vector<std::string>{"C", "S2", "D"});
+  CHECK(r.plan.delay_s[1] == 0.0);
+  CHECK(violations(s, r).empty());
+  // With a dwell, S is m3's to stop on first, and m0 waits for it.
+  s.fleet.goal_dwell_s = 600.0;
+  const Run dwell = run(s);
+  REQUIRE(dwell.plan.plan.all_planned());
+  CHECK(sequence(dwell, 0) == std::vector<std::string>{"C", "S", "D"});
+  CHECK(dwell.plan.delay_s[1] > 0.0);
+  CHECK(violations(s, dwell).empty());
+}
+
 TEST_CASE("a mission that cannot be flown at its assigned layer is planned at another", "[fleet][planner]") {
   // 1300 m between the hangars: with the climb and descent, 1540 m at 120 m (over the 1500 m range),
   // 1480 m at 90 m.

@@ -131,7 +131,7 @@ std::optional<Inserted> ground_delay_fit(std::size_t owner, const MissionResult&
 
 struct PassResult {
   FleetPlan plan;
-  std::vector<bool> repairable;  // unplanned for want of room (not for want of a route)
+  std::vector<bool> repairable;  // unplanned for want of room (not for want of a route, nor for a goal another drone parks on)
 };
 
 // One pass: every mission inserted in `order` against those before it.
@@ -143,12 +143,23 @@ PassResult fleet_pass(const Scenario& scenario, const FleetConfig& fleet, const 
                  std::vector<bool>(n, false)};
   Reserved reserved(hangars, fleet.rules);
   // Every start pad held at the release, in the order, so that no mission plans a stop onto a pad
-  // another drone starts from.
-  for (std::size_t k : order) {
-    if (!isolated.missions[k].coarse_sequence) continue;
+  // another drone starts from. Drones that park at their goal to the end hold its pad from the
+  // earliest they could land there (the straight flight from the release), so that no mission before
+  // them in the order plans a stop onto a pad a drone will come to rest on.
+  auto hold_start = [&](std::size_t k) {
     const double release = scenario.missions[k].release_s;
     if (const auto pad = reserved.pads.free_pad(ends[k].start, release, release, k)) reserved.pads.hold(ends[k].start, *pad, release, release, k);
-  }
+  };
+  auto hold_goal = [&](std::size_t k) {
+    const double straight = distance(hangars[static_cast<std::size_t>(ends[k].start)].xy(), hangars[static_cast<std::size_t>(ends[k].goal)].xy());
+    const double from = scenario.missions[k].release_s + straight / search.speed_mps;
+    if (const auto pad = reserved.pads.free_pad(ends[k].goal, from, std::nullopt, k)) reserved.pads.hold(ends[k].goal, *pad, from, std::nullopt, k);
+  };
+  for (std::size_t k : order)
+    if (isolated.missions[k].coarse_sequence) hold_start(k);
+  if (!fleet.goal_dwell_s)
+    for (std::size_t k : order)
+      if (isolated.missions[k].coarse_sequence) hold_goal(k);
   std::map<int, LayerNetwork> networks;
   for (std::size_t k : order) {
     const MissionResult& alone = isolated.missions[k];
@@ -164,6 +175,7 @@ PassResult fleet_pass(const Scenario& scenario, const FleetConfig& fleet, const 
     std::vector<std::string> tried;
     std::optional<FleetFailure> first_failure;
     std::optional<Inserted> placed;
+    bool shared_goal = false;
     const std::vector<int> layers =
         options.ground_delay ? std::vector<int>{alone.outcome.plan ? alone.outcome.plan->layer_m : alone.assigned_layer_m} : layers_to_try(fleet.layers_m, alone.assigned_layer_m, alone.layer_pinned);
     for (int layer : layers) {
@@ -196,6 +208,9 @@ PassResult fleet_pass(const Scenario& scenario, const FleetConfig& fleet, const 
           break;
         case SearchFailure::goal_pads_held:
           kind = FleetFailure::goal_pads_held;
+          // Another drone parks to the end on the goal it shares: no order lands both.
+          if (!search.goal_dwell_s)
+            shared_goal = shared_goal || std::any_of(found.holders.begin(), found.holders.end(), [&](std::size_t h) { return ends[h].goal == ends[k].goal; });
           why = "every pad of its goal " + hangars[static_cast<std::size_t>(ends[k].goal)].id + " is held to the end by " + names_of(found.holders, scenario) +
                 (search.goal_dwell_s ? "" : " (drones park at their goal: fleet.goal_dwell_s is not set)");
           break;
@@ -244,7 +259,10 @@ PassResult fleet_pass(const Scenario& scenario, const FleetConfig& fleet, const 
       continue;
     }
     out.plan.failure[k] = first_failure.value_or(FleetFailure::too_late);
-    out.repairable[k] = out.plan.failure[k] != FleetFailure::no_route;
+    // Its drone stays at its start; no pad waits for it at its goal.
+    reserved.pads.release(k);
+    hold_start(k);
+    out.repairable[k] = out.plan.failure[k] != FleetFailure::no_route && !shared_goal;
     result.outcome.plan.reset();
     result.schedule.reset();
     result.outcome.failure = "mission " + spec.id + " fits at no layer:";

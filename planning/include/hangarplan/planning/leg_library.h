@@ -22,6 +22,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "hangarplan/planning/hangar_graph.h"
@@ -103,7 +104,14 @@ class LegLibrary {
   LegLibraryConfig config_;
   std::mutex mutex_;
   std::condition_variable planned_one_;
-  std::map<std::tuple<int, int, int>, Entry> entries_;  // node-based: references stay valid
+  struct KeyHash {
+    std::size_t operator()(const std::tuple<int, int, int>& k) const {
+      const auto [layer, from, to] = k;
+      return std::hash<std::uint64_t>()((static_cast<std::uint64_t>(static_cast<std::uint32_t>(layer)) << 40) ^
+                                        (static_cast<std::uint64_t>(static_cast<std::uint32_t>(from)) << 20) ^ static_cast<std::uint32_t>(to));
+    }
+  };
+  std::unordered_map<std::tuple<int, int, int>, Entry, KeyHash> entries_;  // node-based: references stay valid
   std::map<std::tuple<int, std::string, std::string>, StoredLeg> stored_;  // by layer and ids
   std::atomic<std::size_t> planned_{0}, from_store_{0}, reused_{0};
 };
