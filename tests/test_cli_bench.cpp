@@ -63,7 +63,7 @@ TEST_CASE("hangarbench counts a leg longer than the range as a failed leg", "[be
   }
 }
 
-TEST_CASE("hangarbench --fleet: isolated plans conflict, the baseline and the fleet planner do not, and the fleet waits less",
+TEST_CASE("hangarbench --fleet: isolated plans conflict, the baseline and the fleet planner do not, the fleet waits less, and plans no leg warm",
           "[bench][cli][fleet]") {
   const std::string json = hp::test::temp_path("fleet-bench.json");
   int code = -1;
@@ -71,14 +71,20 @@ TEST_CASE("hangarbench --fleet: isolated plans conflict, the baseline and the fl
       hp::test::run_command(kBench + " --fleet " + kSource + "/data/scenarios/paper_fleet40.json --runs 2 --json " + json, &code);
   INFO(log);
   REQUIRE(code == 0);
-  CHECK(log.find("| ground-delay |") != std::string::npos);
+  CHECK(log.find("| ground-delay ") != std::string::npos);
   const auto doc = nlohmann::json::parse(hp::test::read_text(json));
   CHECK(doc.at("experiment").at("missions") == 40);
   const auto& methods = doc.at("methods");
-  REQUIRE(methods.size() == 3);
+  REQUIRE(methods.size() == 4);
   const auto& isolated = methods[0];
   const auto& baseline = methods[1];
   const auto& fleet = methods[2];
+  const auto& warm = methods[3];
+  CHECK(warm.at("method") == "fleet, legs stored");
+  // The same plan from the leg store, and no leg planned for it.
+  CHECK(warm.at("legs_planned") == 0);
+  CHECK(warm.at("total_delay_s") == fleet.at("total_delay_s"));
+  CHECK(warm.at("missions_planned") == fleet.at("missions_planned"));
   CHECK(isolated.at("method") == "isolated");
   CHECK(isolated.at("pad_conflicts").get<int>() + isolated.at("separation_conflicts").get<int>() > 0);
   CHECK(isolated.at("total_delay_s") == 0.0);

@@ -95,6 +95,42 @@ TEST_CASE("a leg is planned once and shared, and asked again it is the same leg"
   CHECK(parallel.leg(30, 0, 1).leg->waypoints_m == first.leg->waypoints_m);
 }
 
+TEST_CASE("legs planned on four threads at once are the legs one thread plans, checked by one shared world", "[legs][threads]") {
+  // Every leg between 12 hangars round the wall, both ways, at two layers: 264 legs, the world's check
+  // (GridPlanWorld::check_leg, shared) and the layer spaces queried from every thread. The exact
+  // planner behind IRRT and a budget tight enough to make it step in now and then.
+  std::vector<Hangar> hangars;
+  for (int k = 0; k < 12; ++k) hangars.push_back({"H" + std::to_string(k), {500.0 + 3000.0 * (k % 4), 500.0 + 4500.0 * (k / 4), 0.0}, 1});
+  const GridPlanWorld world(walled(), hangars, {30, 90});
+  auto library = [&] {
+    LegLibraryConfig c = config(3000, true);
+    c.seed = 17;
+    c.check_leg = [&](const std::vector<Vec3>& w) { return world.check_leg(w); };
+    return std::make_unique<LegLibrary>(world.hangars(), world.layers(), [](const LayerSpace& s) { return make_planner(PlannerKind::irrt, s, {}); }, c);
+  };
+  std::vector<std::tuple<int, int, int>> all;
+  for (int layer : {30, 90})
+    for (int a = 0; a < 12; ++a)
+      for (int b = 0; b < 12; ++b)
+        if (a != b) all.emplace_back(layer, a, b);
+  const auto one = library();
+  for (const auto& [layer, a, b] : all) one->leg(layer, a, b);
+  const auto four = library();
+  four->plan_all(all, 4);
+  CHECK(four->planned() == all.size());
+  std::size_t flown = 0;
+  for (const auto& [layer, a, b] : all) {
+    const LegResult& x = one->leg(layer, a, b);
+    const LegResult& y = four->leg(layer, a, b);
+    REQUIRE(x.verdict == y.verdict);
+    if (!x.leg) continue;
+    CHECK(x.leg->waypoints_m == y.leg->waypoints_m);
+    CHECK(x.leg->planner == y.leg->planner);
+    flown += x.ok();
+  }
+  CHECK(flown > all.size() / 2);
+}
+
 TEST_CASE("the leg store: a warm run plans no leg and gives the same fleet plan, a damaged store is planned anew", "[legs][store]") {
   const Scenario s = fleet_scenario();
   const std::string dir = test::temp_path("leg-store");

@@ -147,7 +147,7 @@ TEST_CASE("the tiles answer capsule, distance and height queries as the whole sc
   CHECK(tiles.resident_bytes() > 0);
 }
 
-TEST_CASE("tiles built by several workers, or one by one into the cache, are the bytes one worker builds", "[tiles][cache]") {
+TEST_CASE("tiles built by several workers, or one by one into the cache, are the bytes one worker builds", "[tiles][cache][threads]") {
   const TriangleMesh m = border_scene();
   const std::string root = (std::filesystem::temp_directory_path() / "hangarplan-tiles-test").string();
   std::filesystem::remove_all(root);

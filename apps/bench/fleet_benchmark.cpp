@@ -1,7 +1,10 @@
 #include "fleet_benchmark.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <functional>
 
 #include <nlohmann/json.hpp>
@@ -60,6 +63,22 @@ MethodFigures figures(const std::string& method, const Scenario& s, const World&
   return f;
 }
 
+// A fresh folder for one benchmark's leg store, removed after.
+class LegStoreFolder {
+ public:
+  LegStoreFolder() : path_(std::filesystem::temp_directory_path() / ("hangarbench-legs-" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path_);
+  }
+  ~LegStoreFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
 }  // namespace
 
 int run_fleet_benchmark(const std::string& file, int repeats, const std::string& json_file, std::ostream& out) {
@@ -70,6 +89,7 @@ int run_fleet_benchmark(const std::string& file, int repeats, const std::string&
   const BuiltWorld built = build_world(scenario, build, silent_diagnostics());
   const double world_s = now_s() - t0;
   const World& world = *built.world;
+  const LegStoreFolder leg_store;
 
   const std::vector<std::pair<std::string, std::function<Outcome()>>> methods{
       {"isolated",
@@ -88,6 +108,12 @@ int run_fleet_benchmark(const std::string& file, int repeats, const std::string&
       {"fleet", [&] {
          FleetPlan p = plan_fleet(scenario, world, built.mission_ends);
          return Outcome{std::move(p.plan), std::move(p.timeline), std::move(p.delay_s), p.stats};
+       }},
+      {"fleet, legs stored", [&] {
+         FleetPlanOptions options;
+         options.legs.cache_dir = leg_store.path().string();
+         FleetPlan p = plan_fleet(scenario, world, built.mission_ends, options);
+         return Outcome{std::move(p.plan), std::move(p.timeline), std::move(p.delay_s), p.stats};
        }}};
 
   std::vector<MethodFigures> results;
@@ -95,6 +121,9 @@ int run_fleet_benchmark(const std::string& file, int repeats, const std::string&
   for (const auto& [name, plan] : methods) {
     std::vector<double> times;
     std::optional<Outcome> last;
+    // Warm: the leg store filled by a run before the timed ones (a world without a content key, as a
+    // mesh world without a voxel cache, has no store: those runs are cold too).
+    if (name == "fleet, legs stored") plan();
     for (int r = 0; r < repeats; ++r) {
       const double start = now_s();
       last = plan();

@@ -15,6 +15,13 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// A mission as the passes see it: who, between which hangars (indices), from when.
+struct FleetMission {
+  std::string id;
+  int start = 0, goal = 0;
+  double release_s = 0.0;
+};
+
 // What a pass holds: the pads and the flights of the missions inserted so far.
 struct Reserved {
   Reserved(const std::vector<Hangar>& hangars, const FleetRules& rules) : pads(hangars, rules.pad_turnaround_s), flights(rules) {}
@@ -31,7 +38,7 @@ struct Inserted {
 };
 
 // The route the search found as the plan's types: legs, the schedule with its waits, the pads held.
-std::optional<Inserted> insert_route(const TimedRoute& route, const MissionSpec& m, int layer_m, const std::vector<Hangar>& hangars,
+std::optional<Inserted> insert_route(const TimedRoute& route, const FleetMission& m, int layer_m, const std::vector<Hangar>& hangars,
                                      const FleetSearchConfig& config) {
   Inserted in;
   MissionPlan plan{m.id, layer_m, route.hangars, 0.0, {}, 0};
@@ -77,16 +84,16 @@ void reserve(Reserved& reserved, std::size_t owner, const Inserted& in) {
       reserved.flights.add({m.legs[leg].waypoints_m[i], m.legs[leg].waypoints_m[i + 1], in.timed.leg_times_s[leg][i], in.timed.leg_times_s[leg][i + 1]});
 }
 
-std::string names_of(const std::vector<std::size_t>& owners, const Scenario& s) {
+std::string names_of(const std::vector<std::size_t>& owners, const std::vector<FleetMission>& missions) {
   std::string out;
-  for (std::size_t k = 0; k < owners.size() && k < 5; ++k) out += (k ? ", " : "") + s.missions[owners[k]].id;
+  for (std::size_t k = 0; k < owners.size() && k < 5; ++k) out += (k ? ", " : "") + missions[owners[k]].id;
   if (owners.size() > 5) out += " and " + std::to_string(owners.size() - 5) + " more";
   return out;
 }
 
 // The ground-delay baseline: the route alone, its whole wait at the start, until every stay has a
 // free pad and every leg a clear sky.
-std::optional<Inserted> ground_delay_fit(std::size_t owner, const MissionResult& alone, const MissionSpec& spec, const Reserved& reserved,
+std::optional<Inserted> ground_delay_fit(std::size_t owner, const MissionResult& alone, const FleetMission& spec, const Reserved& reserved,
                                          const std::vector<Hangar>& hangars, const FleetSearchConfig& config, double deadline_s) {
   const MissionPlan& m = *alone.outcome.plan;
   const Schedule& s = *alone.schedule;
@@ -134,33 +141,154 @@ struct PassResult {
   std::vector<bool> repairable;  // unplanned for want of room (not for want of a route, nor for a goal another drone parks on)
 };
 
-// One pass: every mission inserted in `order` against those before it.
-PassResult fleet_pass(const Scenario& scenario, const FleetConfig& fleet, const std::vector<Hangar>& hangars,
-                      const std::vector<MissionEnds>& ends, ScenarioPlanner& planner, const MissionsPlan& isolated,
-                      const std::vector<std::size_t>& order, const FleetSearchConfig& search, const FleetPlanOptions& options) {
-  const std::size_t n = scenario.missions.size();
+// What the passes read, and nothing else of the scenario: the fleet's rules and layers, the missions,
+// the hangars, the isolated plan (each mission's baseline and layer), the search's configuration.
+struct FleetInputs {
+  const FleetConfig& fleet;
+  const std::vector<Hangar>& hangars;
+  std::vector<FleetMission> missions;
+  const MissionsPlan& isolated;
+  FleetSearchConfig search;
+  const FleetPlanOptions& options;
+};
+
+// One pass: every mission inserted in an order against those before it.
+class FleetPass {
+ public:
+  FleetPass(const FleetInputs& in, ScenarioPlanner& planner) : in_(in), planner_(planner), reserved_(in.hangars, in.fleet.rules) {}
+  PassResult run(const std::vector<std::size_t>& order);
+
+ private:
+  struct Attempt {
+    std::optional<Inserted> placed;
+    std::vector<std::string> tried;  // per layer tried: why not
+    std::optional<FleetFailure> failure;
+    bool shared_goal = false;  // its goal is one another drone parks on to the end
+  };
+  void hold_start(std::size_t k);
+  void hold_goal(std::size_t k);
+  Attempt insert(std::size_t k);
+  // Why the search found no route at the layer, typed and for people.
+  std::pair<FleetFailure, std::string> why_not(std::size_t k, int layer, const SearchResult& found, Attempt& attempt);
+  const LayerNetwork& network(int layer);
+  double straight_m(std::size_t k) const {
+    return distance(in_.hangars[static_cast<std::size_t>(in_.missions[k].start)].xy(), in_.hangars[static_cast<std::size_t>(in_.missions[k].goal)].xy());
+  }
+
+  const FleetInputs& in_;
+  ScenarioPlanner& planner_;
+  Reserved reserved_;
+  std::map<int, LayerNetwork> networks_;
+  std::size_t expansions_ = 0;  // the searches' steps
+};
+
+const LayerNetwork& FleetPass::network(int layer) {
+  auto it = networks_.find(layer);
+  if (it == networks_.end()) it = networks_.emplace(layer, LayerNetwork(planner_.mission_planner().layer_graph(layer), in_.search)).first;
+  return it->second;
+}
+
+// Every start pad held at the release, in the order, so that no mission plans a stop onto a pad
+// another drone starts from.
+void FleetPass::hold_start(std::size_t k) {
+  const FleetMission& m = in_.missions[k];
+  if (const auto pad = reserved_.pads.free_pad(m.start, m.release_s, m.release_s, k)) reserved_.pads.hold(m.start, *pad, m.release_s, m.release_s, k);
+}
+
+// A drone that parks at its goal to the end holds its pad from the earliest it could land there (the
+// straight flight from the release), so that no mission before it in the order plans a stop onto a
+// pad a drone will come to rest on.
+void FleetPass::hold_goal(std::size_t k) {
+  const FleetMission& m = in_.missions[k];
+  const double from = m.release_s + straight_m(k) / in_.search.speed_mps;
+  if (const auto pad = reserved_.pads.free_pad(m.goal, from, std::nullopt, k)) reserved_.pads.hold(m.goal, *pad, from, std::nullopt, k);
+}
+
+std::pair<FleetFailure, std::string> FleetPass::why_not(std::size_t k, int layer, const SearchResult& found, Attempt& attempt) {
+  const FleetMission& m = in_.missions[k];
+  const std::string& start = in_.hangars[static_cast<std::size_t>(m.start)].id;
+  const std::string& goal = in_.hangars[static_cast<std::size_t>(m.goal)].id;
+  switch (found.failure) {
+    case SearchFailure::start_pads_held:
+      return {FleetFailure::start_pads_held, "every pad of its start hangar " + start + " is held at its release (" + minutes_text(m.release_s) +
+                                                 ") by " + names_of(found.holders, in_.missions)};
+    case SearchFailure::goal_pads_held:
+      // Another drone parks to the end on the goal it shares: no order lands both.
+      if (!in_.search.goal_dwell_s)
+        attempt.shared_goal = attempt.shared_goal ||
+                              std::any_of(found.holders.begin(), found.holders.end(), [&](std::size_t h) { return in_.missions[h].goal == m.goal; });
+      return {FleetFailure::goal_pads_held, "every pad of its goal " + goal + " is held to the end by " + names_of(found.holders, in_.missions) +
+                                                (in_.search.goal_dwell_s ? "" : " (drones park at their goal: fleet.goal_dwell_s is not set)")};
+    case SearchFailure::effort:
+      return {FleetFailure::effort, "the search gave up after " + std::to_string(found.expansions) + " steps"};
+    default: break;
+  }
+  // Is there a route at this layer at all? The route alone says (and why not: the leg with no path).
+  const MissionResult& alone = in_.isolated.missions[k];
+  const MissionResult static_route = alone.outcome.plan && layer == alone.outcome.plan->layer_m ? alone : planner_.route(k, layer);
+  if (!static_route.outcome.plan) return {FleetFailure::no_route, static_route.outcome.failure};
+  // The stays of the route alone and who holds their pads then.
+  const MissionPlan& route = *static_route.outcome.plan;
+  const RouteTiming timing = time_route(route, *static_route.schedule, std::vector<double>(route.legs.size(), 0.0), in_.hangars,
+                                        in_.search.speed_mps, in_.search.goal_dwell_s);
+  std::string why = "no arrival within " + minutes_text(in_.options.max_delay_s) + " of its arrival alone";
+  std::string held;
+  for (std::size_t s = 1; s < timing.stays.size(); ++s) {
+    const PadStay& stay = timing.stays[s];
+    const int hangar = route.hangar_sequence[s];
+    const auto by = reserved_.pads.holders(hangar, stay.from_s, stay.to_s ? *stay.to_s + in_.fleet.rules.pad_turnaround_s : kInf, k);
+    if (by.size() >= static_cast<std::size_t>(reserved_.pads.pads(hangar)))
+      held += (held.empty() ? "" : "; ") + in_.hangars[static_cast<std::size_t>(hangar)].id + " held by " + names_of(by, in_.missions);
+  }
+  why += held.empty() ? ": its route alone meets reserved flights" : ": on its route alone, " + held;
+  return {FleetFailure::too_late, why};
+}
+
+FleetPass::Attempt FleetPass::insert(std::size_t k) {
+  const MissionResult& alone = in_.isolated.missions[k];
+  const FleetMission& m = in_.missions[k];
+  const FleetPlanOptions& options = in_.options;
+  // The latest arrival: max_delay_s after its arrival alone (or, unplanned alone, after a generous bound).
+  const double deadline =
+      (alone.schedule ? alone.schedule->arrive_goal_s : m.release_s + 3.0 * straight_m(k) / in_.search.speed_mps + 3600.0) + options.max_delay_s;
+  Attempt attempt;
+  const std::vector<int> layers = options.ground_delay ? std::vector<int>{alone.outcome.plan ? alone.outcome.plan->layer_m : alone.assigned_layer_m}
+                                                       : layers_to_try(in_.fleet.layers_m, alone.assigned_layer_m, alone.layer_pinned);
+  for (int layer : layers) {
+    const std::string at = std::to_string(layer) + " m: ";
+    if (options.ground_delay) {
+      if (alone.outcome.plan) attempt.placed = ground_delay_fit(k, alone, m, reserved_, in_.hangars, in_.search, deadline);
+      if (attempt.placed) return attempt;
+      attempt.tried.push_back(at + (alone.outcome.plan ? "no start within a delay of " + minutes_text(options.max_delay_s) : alone.outcome.failure));
+      attempt.failure = attempt.failure.value_or(alone.outcome.plan ? FleetFailure::too_late : FleetFailure::no_route);
+      continue;
+    }
+    const SearchResult found =
+        earliest_route({k, m.start, m.goal, layer, m.release_s, deadline}, network(layer), planner_.legs(), reserved_.pads, reserved_.flights, in_.search);
+    expansions_ += found.expansions;
+    if (found.route) {
+      attempt.placed = insert_route(*found.route, m, layer, in_.hangars, in_.search);
+      if (attempt.placed) return attempt;
+      attempt.tried.push_back(at + "internal error: the route found fails its schedule");
+      continue;
+    }
+    const auto [kind, why] = why_not(k, layer, found, attempt);
+    if (!attempt.failure || *attempt.failure == FleetFailure::no_route) attempt.failure = kind;
+    attempt.tried.push_back(at + why);
+  }
+  return attempt;
+}
+
+PassResult FleetPass::run(const std::vector<std::size_t>& order) {
+  const std::size_t n = in_.missions.size();
+  const MissionsPlan& isolated = in_.isolated;
   PassResult out{{isolated, {std::vector<std::optional<TimedMission>>(n), {}}, std::vector<double>(n, 0.0), std::vector<FleetFailure>(n, FleetFailure::none), {}},
                  std::vector<bool>(n, false)};
-  Reserved reserved(hangars, fleet.rules);
-  // Every start pad held at the release, in the order, so that no mission plans a stop onto a pad
-  // another drone starts from. Drones that park at their goal to the end hold its pad from the
-  // earliest they could land there (the straight flight from the release), so that no mission before
-  // them in the order plans a stop onto a pad a drone will come to rest on.
-  auto hold_start = [&](std::size_t k) {
-    const double release = scenario.missions[k].release_s;
-    if (const auto pad = reserved.pads.free_pad(ends[k].start, release, release, k)) reserved.pads.hold(ends[k].start, *pad, release, release, k);
-  };
-  auto hold_goal = [&](std::size_t k) {
-    const double straight = distance(hangars[static_cast<std::size_t>(ends[k].start)].xy(), hangars[static_cast<std::size_t>(ends[k].goal)].xy());
-    const double from = scenario.missions[k].release_s + straight / search.speed_mps;
-    if (const auto pad = reserved.pads.free_pad(ends[k].goal, from, std::nullopt, k)) reserved.pads.hold(ends[k].goal, *pad, from, std::nullopt, k);
-  };
   for (std::size_t k : order)
     if (isolated.missions[k].coarse_sequence) hold_start(k);
-  if (!fleet.goal_dwell_s)
+  if (!in_.fleet.goal_dwell_s)
     for (std::size_t k : order)
       if (isolated.missions[k].coarse_sequence) hold_goal(k);
-  std::map<int, LayerNetwork> networks;
   for (std::size_t k : order) {
     const MissionResult& alone = isolated.missions[k];
     MissionResult& result = out.plan.plan.missions[k];
@@ -168,107 +296,33 @@ PassResult fleet_pass(const Scenario& scenario, const FleetConfig& fleet, const 
       out.plan.failure[k] = FleetFailure::no_route;
       continue;  // unreachable: its failure stands
     }
-    const MissionSpec& spec = scenario.missions[k];
-    const double straight = distance(hangars[static_cast<std::size_t>(ends[k].start)].xy(), hangars[static_cast<std::size_t>(ends[k].goal)].xy());
-    // The latest arrival: max_delay_s after its arrival alone (or, unplanned alone, after a generous bound).
-    const double deadline = (alone.schedule ? alone.schedule->arrive_goal_s : spec.release_s + 3.0 * straight / search.speed_mps + 3600.0) + options.max_delay_s;
-    std::vector<std::string> tried;
-    std::optional<FleetFailure> first_failure;
-    std::optional<Inserted> placed;
-    bool shared_goal = false;
-    const std::vector<int> layers =
-        options.ground_delay ? std::vector<int>{alone.outcome.plan ? alone.outcome.plan->layer_m : alone.assigned_layer_m} : layers_to_try(fleet.layers_m, alone.assigned_layer_m, alone.layer_pinned);
-    for (int layer : layers) {
-      const std::string at = std::to_string(layer) + " m: ";
-      if (options.ground_delay) {
-        if (alone.outcome.plan) placed = ground_delay_fit(k, alone, spec, reserved, hangars, search, deadline);
-        if (placed) break;
-        tried.push_back(at + (alone.outcome.plan ? "no start within a delay of " + minutes_text(options.max_delay_s) : alone.outcome.failure));
-        first_failure = first_failure.value_or(alone.outcome.plan ? FleetFailure::too_late : FleetFailure::no_route);
-        continue;
-      }
-      auto network = networks.find(layer);
-      if (network == networks.end()) network = networks.emplace(layer, LayerNetwork(planner.mission_planner().layer_graph(layer), search)).first;
-      const SearchResult found = earliest_route({k, ends[k].start, ends[k].goal, layer, spec.release_s, deadline}, network->second,
-                                                planner.legs(), reserved.pads, reserved.flights, search);
-      out.plan.stats.expansions += found.expansions;
-      if (found.route) {
-        placed = insert_route(*found.route, spec, layer, hangars, search);
-        if (placed) break;
-        tried.push_back(at + "internal error: the route found fails its schedule");
-        continue;
-      }
-      FleetFailure kind = FleetFailure::too_late;
-      std::string why;
-      switch (found.failure) {
-        case SearchFailure::start_pads_held:
-          kind = FleetFailure::start_pads_held;
-          why = "every pad of its start hangar " + hangars[static_cast<std::size_t>(ends[k].start)].id + " is held at its release (" +
-                minutes_text(spec.release_s) + ") by " + names_of(found.holders, scenario);
-          break;
-        case SearchFailure::goal_pads_held:
-          kind = FleetFailure::goal_pads_held;
-          // Another drone parks to the end on the goal it shares: no order lands both.
-          if (!search.goal_dwell_s)
-            shared_goal = shared_goal || std::any_of(found.holders.begin(), found.holders.end(), [&](std::size_t h) { return ends[h].goal == ends[k].goal; });
-          why = "every pad of its goal " + hangars[static_cast<std::size_t>(ends[k].goal)].id + " is held to the end by " + names_of(found.holders, scenario) +
-                (search.goal_dwell_s ? "" : " (drones park at their goal: fleet.goal_dwell_s is not set)");
-          break;
-        case SearchFailure::effort:
-          kind = FleetFailure::effort;
-          why = "the search gave up after " + std::to_string(found.expansions) + " steps";
-          break;
-        default: {
-          // Is there a route at this layer at all? The route alone says (and why not: the leg with no path).
-          const MissionResult static_route = alone.outcome.plan && layer == alone.outcome.plan->layer_m ? alone : planner.route(k, layer);
-          if (!static_route.outcome.plan) {
-            kind = FleetFailure::no_route;
-            why = static_route.outcome.failure;
-            break;
-          }
-          // The stays of the route alone and who holds their pads then.
-          const MissionPlan& route = *static_route.outcome.plan;
-          const RouteTiming timing = time_route(route, *static_route.schedule, std::vector<double>(route.legs.size(), 0.0), hangars,
-                                                search.speed_mps, search.goal_dwell_s);
-          why = "no arrival within " + minutes_text(options.max_delay_s) + " of its arrival alone";
-          std::string held;
-          for (std::size_t s = 1; s < timing.stays.size(); ++s) {
-            const PadStay& stay = timing.stays[s];
-            const int hangar = route.hangar_sequence[s];
-            const auto by = reserved.pads.holders(hangar, stay.from_s, stay.to_s ? *stay.to_s + fleet.rules.pad_turnaround_s : kInf, k);
-            if (by.size() >= static_cast<std::size_t>(reserved.pads.pads(hangar)))
-              held += (held.empty() ? "" : "; ") + hangars[static_cast<std::size_t>(hangar)].id + " held by " + names_of(by, scenario);
-          }
-          why += held.empty() ? ": its route alone meets reserved flights" : ": on its route alone, " + held;
-        }
-      }
-      if (!first_failure || *first_failure == FleetFailure::no_route) first_failure = kind;
-      tried.push_back(at + why);
-    }
-    if (placed) {
-      placed->result.coarse_sequence = alone.coarse_sequence;
-      placed->result.priority = alone.priority;
-      placed->result.layer_pinned = alone.layer_pinned;
-      placed->result.assigned_layer_m = alone.assigned_layer_m;
-      reserve(reserved, k, *placed);
-      const double delay = alone.schedule ? placed->result.schedule->arrive_goal_s - alone.schedule->arrive_goal_s : 0.0;
+    Attempt attempt = insert(k);
+    if (attempt.placed) {
+      Inserted& placed = *attempt.placed;
+      placed.result.coarse_sequence = alone.coarse_sequence;
+      placed.result.priority = alone.priority;
+      placed.result.layer_pinned = alone.layer_pinned;
+      placed.result.assigned_layer_m = alone.assigned_layer_m;
+      reserve(reserved_, k, placed);
+      const double delay = alone.schedule ? placed.result.schedule->arrive_goal_s - alone.schedule->arrive_goal_s : 0.0;
       out.plan.delay_s[k] = std::fabs(delay) < 1e-6 ? 0.0 : delay;  // the same arrival summed in another order
-      out.plan.timeline.missions[k] = std::move(placed->timed);
-      for (PadBooking& b : placed->bookings) out.plan.timeline.bookings.push_back(std::move(b));
-      result = std::move(placed->result);
+      out.plan.timeline.missions[k] = std::move(placed.timed);
+      for (PadBooking& b : placed.bookings) out.plan.timeline.bookings.push_back(std::move(b));
+      result = std::move(placed.result);
       continue;
     }
-    out.plan.failure[k] = first_failure.value_or(FleetFailure::too_late);
+    out.plan.failure[k] = attempt.failure.value_or(FleetFailure::too_late);
     // Its drone stays at its start; no pad waits for it at its goal.
-    reserved.pads.release(k);
+    reserved_.pads.release(k);
     hold_start(k);
-    out.repairable[k] = out.plan.failure[k] != FleetFailure::no_route && !shared_goal;
+    out.repairable[k] = out.plan.failure[k] != FleetFailure::no_route && !attempt.shared_goal;
     result.outcome.plan.reset();
     result.schedule.reset();
-    result.outcome.failure = "mission " + spec.id + " fits at no layer:";
-    for (const std::string& t : tried) result.outcome.failure += " " + t + ";";
+    result.outcome.failure = "mission " + in_.missions[k].id + " fits at no layer:";
+    for (const std::string& t : attempt.tried) result.outcome.failure += " " + t + ";";
     result.outcome.failure.pop_back();
   }
+  out.plan.stats.expansions = expansions_;
   std::stable_sort(out.plan.timeline.bookings.begin(), out.plan.timeline.bookings.end(),
                    [](const PadBooking& a, const PadBooking& b) { return a.from_s < b.from_s; });
   return out;
@@ -295,13 +349,15 @@ FleetPlan plan_fleet(const Scenario& scenario, const World& world, const std::ve
                                  .energy = planner.energy(),
                                  .strategy = planner.strategy()};
   const std::size_t n = scenario.missions.size();
+  FleetInputs in{fleet, world.hangars(), {}, isolated, search, options};
+  for (std::size_t k = 0; k < n; ++k) in.missions.push_back({scenario.missions[k].id, ends[k].start, ends[k].goal, scenario.missions[k].release_s});
 
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t{0});
   auto p_of = [&](std::size_t k) { return isolated.missions[k].priority ? isolated.missions[k].priority->P : -1.0; };
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    const auto& ma = scenario.missions[a];
-    const auto& mb = scenario.missions[b];
+    const FleetMission& ma = in.missions[a];
+    const FleetMission& mb = in.missions[b];
     if (fleet.order == FleetOrder::priority && p_of(a) != p_of(b)) return p_of(a) > p_of(b);
     if (ma.release_s != mb.release_s) return ma.release_s < mb.release_s;
     return ma.id < mb.id;
@@ -309,14 +365,14 @@ FleetPlan plan_fleet(const Scenario& scenario, const World& world, const std::ve
 
   // Repair: the missions that found no room go first in another pass; a pass is kept only if it plans
   // more missions than the best before it.
-  PassResult best = fleet_pass(scenario, fleet, world.hangars(), ends, planner, isolated, order, search, options);
+  PassResult best = FleetPass(in, planner).run(order);
   std::size_t passes = 1, expansions = best.plan.stats.expansions;
   for (std::size_t round = 0; round < options.repair_passes && !options.ground_delay; ++round) {
     std::vector<std::size_t> first, rest;
     for (std::size_t k : order) (best.repairable[k] ? first : rest).push_back(k);
     if (first.empty()) break;
     first.insert(first.end(), rest.begin(), rest.end());
-    PassResult again = fleet_pass(scenario, fleet, world.hangars(), ends, planner, isolated, first, search, options);
+    PassResult again = FleetPass(in, planner).run(first);
     ++passes;
     expansions += again.plan.stats.expansions;
     if (planned_count(again.plan) <= planned_count(best.plan)) break;
