@@ -1,9 +1,11 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <sstream>
 
 #include "hangarplan/planning/fleet_planner.h"
 #include "hangarplan/planning/fleet_timeline.h"
+#include "hangarplan/geometry/rng.h"
 #include "hangarplan/planning/grid_plan_world.h"
 
 // The fleet planner on hand-made grids where the answer is known: a pad shared in turn, a stop that
@@ -235,4 +237,67 @@ TEST_CASE("a mission whose start pad is taken before it can leave is inserted fi
   REQUIRE_FALSE(first.plan.plan.missions[1].outcome.plan);
   CHECK(first.plan.failure[1] != FleetFailure::no_route);
   CHECK(violations(s, r).empty());
+}
+
+namespace {
+
+// A plan as text, every number to the bit: routes, legs, times, waits and bookings.
+std::string plan_text(const FleetPlan& p) {
+  std::ostringstream out;
+  out << std::hexfloat;
+  for (std::size_t k = 0; k < p.plan.missions.size(); ++k) {
+    const MissionResult& m = p.plan.missions[k];
+    out << k << ": " << (m.outcome.plan ? "" : m.outcome.failure) << "\n";
+    if (!m.outcome.plan) continue;
+    for (int h : m.outcome.plan->hangar_sequence) out << h << " ";
+    for (const PlannedLeg& leg : m.outcome.plan->legs)
+      for (const Vec3& w : leg.waypoints_m) out << w.x << "," << w.y << "," << w.z << " ";
+    const TimedMission& t = *p.timeline.missions[k];
+    out << "\n" << t.start_wait_s << " ";
+    for (const auto& times : t.leg_times_s)
+      for (double x : times) out << x << " ";
+    for (double w : t.wait_s) out << w << " ";
+    out << p.delay_s[k] << "\n";
+  }
+  for (const PadBooking& b : p.timeline.bookings) out << b.hangar << " " << b.pad << " " << b.mission << " " << b.from_s << " " << b.to_s.value_or(-1.0) << "\n";
+  return out.str();
+}
+
+}  // namespace
+
+TEST_CASE("the fleet plan is the same bytes with its searches on one thread or on four", "[fleet][planner][threads]") {
+  // 40 missions over 20 minutes on a 12 x 12 grid of 2 km with buildings, one pad per hangar, 5 min at
+  // the goal: routes that meet at stops and in the air, searched eight at a time.
+  Scenario s;
+  s.file = "threads.json";
+  s.world = GridSpec{.rows = 12, .cols = 12, .cell_m = 2000.0, .building_counts = {{30, 14}, {60, 8}, {90, 4}}, .heights_m = {}};
+  s.seed = 9;
+  s.hangars.spacing_m = 5000.0;
+  s.hangars.pads = 1;
+  s.fleet.goal_dwell_s = 300.0;
+  s.fleet.separation_m = 300.0;
+  Rng rng(41);
+  for (int k = 0; k < 40; ++k) {
+    MissionSpec m;
+    m.id = "m" + std::to_string(k);
+    m.path = "missions[" + std::to_string(k) + "]";
+    m.start.cell = Cell{static_cast<int>(rng.uniform() * 3), static_cast<int>(rng.uniform() * 12)};
+    m.start.path = m.path + ".start";
+    m.goal.cell = Cell{9 + static_cast<int>(rng.uniform() * 3), static_cast<int>(rng.uniform() * 12)};
+    m.goal.path = m.path + ".goal";
+    m.release_s = 30.0 * k;
+    s.missions.push_back(m);
+  }
+  FleetPlanOptions one, four;
+  one.workers = 1;
+  four.workers = 4;
+  const Run a = run(s, one);
+  const Run b = run(s, four);
+  const std::size_t planned = static_cast<std::size_t>(
+      std::count_if(a.plan.plan.missions.begin(), a.plan.plan.missions.end(), [](const MissionResult& m) { return m.outcome.plan.has_value(); }));
+  CHECK(planned >= 30);
+  CHECK(plan_text(a.plan) == plan_text(b.plan));
+  CHECK(violations(s, a).empty());
+  // Missions waited for others: the searches ahead had something to get wrong.
+  CHECK(std::count_if(a.plan.delay_s.begin(), a.plan.delay_s.end(), [](double d) { return d > 1.0; }) >= 5);
 }

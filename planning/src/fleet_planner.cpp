@@ -6,6 +6,7 @@
 #include <map>
 #include <numeric>
 
+#include "hangarplan/geometry/parallel.h"
 #include "hangarplan/planning/fleet_search.h"
 #include "hangarplan/planning/flight_index.h"
 #include "hangarplan/planning/pad_reservations.h"
@@ -150,7 +151,14 @@ struct FleetInputs {
   const MissionsPlan& isolated;
   FleetSearchConfig search;
   const FleetPlanOptions& options;
+  unsigned workers = 0;  // threads for the searches ahead (0: one per core; 1 where the world takes one query at a time)
 };
+
+// Missions are searched kSearchAhead at a time, on every core, against the reservations before the
+// first of them; then, in order, each route found is kept if it still fits the reservations of those
+// kept before it in the window (it is then the earliest against them too: they only took room away),
+// else searched again. The window is fixed, so the plan does not depend on the number of cores.
+constexpr std::size_t kSearchAhead = 8;
 
 // One pass: every mission inserted in an order against those before it.
 class FleetPass {
@@ -160,6 +168,7 @@ class FleetPass {
 
  private:
   struct Attempt {
+    std::size_t expansions = 0;  // the searches' steps
     std::optional<Inserted> placed;
     std::vector<std::string> tried;  // per layer tried: why not
     std::optional<FleetFailure> failure;
@@ -167,7 +176,12 @@ class FleetPass {
   };
   void hold_start(std::size_t k);
   void hold_goal(std::size_t k);
-  Attempt insert(std::size_t k);
+  // The mission's route at the first layer that has one. ahead: searched beside others (on another
+  // thread), its failures not explained (insert is called again for those).
+  Attempt insert(std::size_t k, bool ahead = false);
+  // Whether the route still fits what is reserved now.
+  bool fits(const Inserted& placed, std::size_t k) const;
+  void keep(std::size_t k, Inserted& placed, PassResult& out);
   // Why the search found no route at the layer, typed and for people.
   std::pair<FleetFailure, std::string> why_not(std::size_t k, int layer, const SearchResult& found, Attempt& attempt);
   const LayerNetwork& network(int layer);
@@ -178,8 +192,7 @@ class FleetPass {
   const FleetInputs& in_;
   ScenarioPlanner& planner_;
   Reserved reserved_;
-  std::map<int, LayerNetwork> networks_;
-  std::size_t expansions_ = 0;  // the searches' steps
+  std::map<int, LayerNetwork> networks_;  // every layer's, built before the searches ahead
 };
 
 const LayerNetwork& FleetPass::network(int layer) {
@@ -244,7 +257,7 @@ std::pair<FleetFailure, std::string> FleetPass::why_not(std::size_t k, int layer
   return {FleetFailure::too_late, why};
 }
 
-FleetPass::Attempt FleetPass::insert(std::size_t k) {
+FleetPass::Attempt FleetPass::insert(std::size_t k, bool ahead) {
   const MissionResult& alone = in_.isolated.missions[k];
   const FleetMission& m = in_.missions[k];
   const FleetPlanOptions& options = in_.options;
@@ -265,18 +278,47 @@ FleetPass::Attempt FleetPass::insert(std::size_t k) {
     }
     const SearchResult found =
         earliest_route({k, m.start, m.goal, layer, m.release_s, deadline}, network(layer), planner_.legs(), reserved_.pads, reserved_.flights, in_.search);
-    expansions_ += found.expansions;
+    attempt.expansions += found.expansions;
     if (found.route) {
       attempt.placed = insert_route(*found.route, m, layer, in_.hangars, in_.search);
       if (attempt.placed) return attempt;
       attempt.tried.push_back(at + "internal error: the route found fails its schedule");
       continue;
     }
+    if (ahead) continue;
     const auto [kind, why] = why_not(k, layer, found, attempt);
     if (!attempt.failure || *attempt.failure == FleetFailure::no_route) attempt.failure = kind;
     attempt.tried.push_back(at + why);
   }
   return attempt;
+}
+
+bool FleetPass::fits(const Inserted& placed, std::size_t k) const {
+  for (std::size_t b = 0; b < placed.bookings.size(); ++b)
+    if (!reserved_.pads.pad_free(placed.booking_hangars[b], placed.bookings[b].pad, placed.bookings[b].from_s, placed.bookings[b].to_s, k))
+      return false;
+  const MissionPlan& m = *placed.result.outcome.plan;
+  for (std::size_t leg = 0; leg < m.legs.size(); ++leg) {
+    const auto& w = m.legs[leg].waypoints_m;
+    const auto& t = placed.timed.leg_times_s[leg];
+    for (std::size_t i = 0; i + 1 < w.size(); ++i)
+      if (reserved_.flights.first_conflict({w[i], w[i + 1], t[i], t[i + 1]})) return false;
+  }
+  return true;
+}
+
+void FleetPass::keep(std::size_t k, Inserted& placed, PassResult& out) {
+  const MissionResult& alone = in_.isolated.missions[k];
+  placed.result.coarse_sequence = alone.coarse_sequence;
+  placed.result.priority = alone.priority;
+  placed.result.layer_pinned = alone.layer_pinned;
+  placed.result.assigned_layer_m = alone.assigned_layer_m;
+  reserve(reserved_, k, placed);
+  const double delay = alone.schedule ? placed.result.schedule->arrive_goal_s - alone.schedule->arrive_goal_s : 0.0;
+  out.plan.delay_s[k] = std::fabs(delay) < 1e-6 ? 0.0 : delay;  // the same arrival summed in another order
+  out.plan.timeline.missions[k] = std::move(placed.timed);
+  for (PadBooking& b : placed.bookings) out.plan.timeline.bookings.push_back(std::move(b));
+  out.plan.plan.missions[k] = std::move(placed.result);
 }
 
 PassResult FleetPass::run(const std::vector<std::size_t>& order) {
@@ -289,40 +331,42 @@ PassResult FleetPass::run(const std::vector<std::size_t>& order) {
   if (!in_.fleet.goal_dwell_s)
     for (std::size_t k : order)
       if (isolated.missions[k].coarse_sequence) hold_goal(k);
-  for (std::size_t k : order) {
-    const MissionResult& alone = isolated.missions[k];
-    MissionResult& result = out.plan.plan.missions[k];
-    if (!alone.coarse_sequence) {
-      out.plan.failure[k] = FleetFailure::no_route;
-      continue;  // unreachable: its failure stands
+  for (int layer : in_.fleet.layers_m) network(layer);
+  for (std::size_t first = 0; first < order.size(); first += kSearchAhead) {
+    const std::size_t count = std::min(kSearchAhead, order.size() - first);
+    std::vector<Attempt> ahead(count);
+    if (!in_.options.ground_delay)
+      parallel_for(count, in_.workers, [&](std::size_t j) {
+        // The first of the window is searched against what is reserved now: its result is final.
+        if (isolated.missions[order[first + j]].coarse_sequence) ahead[j] = insert(order[first + j], j > 0);
+      });
+    for (std::size_t j = 0; j < count; ++j) {
+      const std::size_t k = order[first + j];
+      if (!isolated.missions[k].coarse_sequence) {
+        out.plan.failure[k] = FleetFailure::no_route;
+        continue;  // unreachable: its failure stands
+      }
+      out.plan.stats.expansions += ahead[j].expansions;
+      const bool final = !in_.options.ground_delay && (j == 0 || (ahead[j].placed && fits(*ahead[j].placed, k)));
+      Attempt attempt = final ? std::move(ahead[j]) : insert(k);
+      if (!final) out.plan.stats.expansions += attempt.expansions;
+      if (attempt.placed) {
+        keep(k, *attempt.placed, out);
+        continue;
+      }
+      out.plan.failure[k] = attempt.failure.value_or(FleetFailure::too_late);
+      // Its drone stays at its start; no pad waits for it at its goal.
+      reserved_.pads.release(k);
+      hold_start(k);
+      out.repairable[k] = out.plan.failure[k] != FleetFailure::no_route && !attempt.shared_goal;
+      MissionResult& result = out.plan.plan.missions[k];
+      result.outcome.plan.reset();
+      result.schedule.reset();
+      result.outcome.failure = "mission " + in_.missions[k].id + " fits at no layer:";
+      for (const std::string& t : attempt.tried) result.outcome.failure += " " + t + ";";
+      result.outcome.failure.pop_back();
     }
-    Attempt attempt = insert(k);
-    if (attempt.placed) {
-      Inserted& placed = *attempt.placed;
-      placed.result.coarse_sequence = alone.coarse_sequence;
-      placed.result.priority = alone.priority;
-      placed.result.layer_pinned = alone.layer_pinned;
-      placed.result.assigned_layer_m = alone.assigned_layer_m;
-      reserve(reserved_, k, placed);
-      const double delay = alone.schedule ? placed.result.schedule->arrive_goal_s - alone.schedule->arrive_goal_s : 0.0;
-      out.plan.delay_s[k] = std::fabs(delay) < 1e-6 ? 0.0 : delay;  // the same arrival summed in another order
-      out.plan.timeline.missions[k] = std::move(placed.timed);
-      for (PadBooking& b : placed.bookings) out.plan.timeline.bookings.push_back(std::move(b));
-      result = std::move(placed.result);
-      continue;
-    }
-    out.plan.failure[k] = attempt.failure.value_or(FleetFailure::too_late);
-    // Its drone stays at its start; no pad waits for it at its goal.
-    reserved_.pads.release(k);
-    hold_start(k);
-    out.repairable[k] = out.plan.failure[k] != FleetFailure::no_route && !attempt.shared_goal;
-    result.outcome.plan.reset();
-    result.schedule.reset();
-    result.outcome.failure = "mission " + in_.missions[k].id + " fits at no layer:";
-    for (const std::string& t : attempt.tried) result.outcome.failure += " " + t + ";";
-    result.outcome.failure.pop_back();
   }
-  out.plan.stats.expansions = expansions_;
   std::stable_sort(out.plan.timeline.bookings.begin(), out.plan.timeline.bookings.end(),
                    [](const PadBooking& a, const PadBooking& b) { return a.from_s < b.from_s; });
   return out;
@@ -349,7 +393,7 @@ FleetPlan plan_fleet(const Scenario& scenario, const World& world, const std::ve
                                  .energy = planner.energy(),
                                  .strategy = planner.strategy()};
   const std::size_t n = scenario.missions.size();
-  FleetInputs in{fleet, world.hangars(), {}, isolated, search, options};
+  FleetInputs in{fleet, world.hangars(), {}, isolated, search, options, world.concurrent_queries() ? options.workers : 1u};
   for (std::size_t k = 0; k < n; ++k) in.missions.push_back({scenario.missions[k].id, ends[k].start, ends[k].goal, scenario.missions[k].release_s});
 
   std::vector<std::size_t> order(n);

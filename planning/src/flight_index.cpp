@@ -43,7 +43,6 @@ void FlightIndex::for_each_key(const SegmentMotion& m, double grow_m, F f) const
 void FlightIndex::add(const SegmentMotion& m) {
   const auto id = static_cast<std::uint32_t>(segments_.size());
   segments_.push_back(m);
-  seen_.push_back(0);
   // The grown box is a hair wider than the separation, so that rounding never drops a neighbour.
   for_each_key(m, rules_.separation_m * (1.0 + 1e-9) + 1e-6, [&](std::uint64_t key) {
     auto& list = buckets_[key];
@@ -52,27 +51,22 @@ void FlightIndex::add(const SegmentMotion& m) {
 }
 
 std::optional<FlightIndex::Conflict> FlightIndex::first_conflict(const SegmentMotion& m) const {
-  if (++query_ == 0) {  // the stamps wrapped: forget them
-    std::fill(seen_.begin(), seen_.end(), 0);
-    query_ = 1;
-  }
-  std::optional<std::uint32_t> best;
-  std::optional<Conflict> found;
+  // The candidates of every key, each once, tested in the order added: the first that conflicts is
+  // the answer. The list is this thread's own, so that queries may run on several threads at once.
+  thread_local std::vector<std::uint32_t> candidates;
+  candidates.clear();
   for_each_key(m, 0.0, [&](std::uint64_t key) {
     const auto b = buckets_.find(key);
-    if (b == buckets_.end()) return;
-    for (std::uint32_t id : b->second) {
-      if (seen_[id] == query_ || (best && id > *best)) continue;
-      seen_[id] = query_;
-      const SegmentMotion& r = segments_[id];
-      if (r.t0 <= m.t1 && m.t0 <= r.t1)
-        if (auto e = segment_conflict(m, r, rules_)) {
-          best = id;
-          found = Conflict{r, *e};
-        }
-    }
+    if (b != buckets_.end()) candidates.insert(candidates.end(), b->second.begin(), b->second.end());
   });
-  return found;
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  for (std::uint32_t id : candidates) {
+    const SegmentMotion& r = segments_[id];
+    if (r.t0 <= m.t1 && m.t0 <= r.t1)
+      if (auto e = segment_conflict(m, r, rules_)) return Conflict{r, *e};
+  }
+  return std::nullopt;
 }
 
 }  // namespace hp

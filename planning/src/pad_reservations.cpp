@@ -31,13 +31,15 @@ std::optional<PadReservations::Gap> PadReservations::gap_at(int hangar, int pad,
   return std::nullopt;
 }
 
-std::optional<int> PadReservations::free_pad(int hangar, double from_s, std::optional<double> to_s, std::size_t owner) const {
+bool PadReservations::pad_free(int hangar, int pad, double from_s, std::optional<double> to_s, std::size_t owner) const {
   const double end = to_s ? *to_s + turnaround_s_ : kInf;
-  for (int p = 0; p < pads(hangar); ++p) {
-    const auto& holds = pads_[static_cast<std::size_t>(hangar)][static_cast<std::size_t>(p)];
-    if (std::none_of(holds.begin(), holds.end(), [&](const Hold& h) { return h.owner != owner && h.from_s < end && from_s < h.until_s; }))
-      return p;
-  }
+  const auto& holds = pads_[static_cast<std::size_t>(hangar)][static_cast<std::size_t>(pad)];
+  return std::none_of(holds.begin(), holds.end(), [&](const Hold& h) { return h.owner != owner && h.from_s < end && from_s < h.until_s; });
+}
+
+std::optional<int> PadReservations::free_pad(int hangar, double from_s, std::optional<double> to_s, std::size_t owner) const {
+  for (int p = 0; p < pads(hangar); ++p)
+    if (pad_free(hangar, p, from_s, to_s, owner)) return p;
   return std::nullopt;
 }
 

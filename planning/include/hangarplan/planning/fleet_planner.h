@@ -27,6 +27,9 @@ struct FleetPlanOptions {
   // free; no waits at stops, no other hangars, no other layer.
   bool ground_delay = false;
   LegStoreOptions legs;  // where legs are kept between runs
+  // Threads for the missions searched ahead (0: one per core; a world that takes one query at a time,
+  // World::concurrent_queries, gets one). The plan is the same bytes on any number.
+  unsigned workers = 0;
 };
 
 // Why a mission fits at no layer (the kind at its own layer, or the first layer's that names a cause).

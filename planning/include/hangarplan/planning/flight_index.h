@@ -5,7 +5,7 @@
 // bin it spans, in every cell that the part of it flown in that bin comes within separation_m of.
 // A segment that conflicts with the query therefore shares a (bin, cell) with it: the index only
 // narrows the candidates, and segment_conflict (exact) decides. bin_s and cell_m change speed, never
-// the answer.
+// the answer. first_conflict may be called from several threads at once (not while add is).
 
 #include <cstdint>
 #include <optional>
@@ -38,8 +38,6 @@ class FlightIndex {
   double bin_s_, cell_m_;
   std::vector<SegmentMotion> segments_;
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> buckets_;
-  mutable std::vector<std::uint32_t> seen_;  // per segment: the query that last looked at it
-  mutable std::uint32_t query_ = 0;
 };
 
 }  // namespace hp

@@ -2,7 +2,8 @@
 // What the missions planned so far hold of the hangars' pads: per hangar and pad, the times it is held,
 // [from, to + turnaround) (to = infinity for a drone parked at its goal), with whose mission. A pad's
 // free gaps between those holds are the safe intervals the fleet search (fleet_search.h) lands in.
-// Hangars are indices into the world's hangars. Not for concurrent use.
+// Hangars are indices into the world's hangars. The const queries may run on several threads at once
+// (not while hold or release does).
 
 #include <cstddef>
 #include <limits>
@@ -34,6 +35,8 @@ class PadReservations {
   std::vector<Gap> gaps(int hangar, int pad, std::size_t owner) const;
   // The gap of the pad that holds the instant t (a stay may start there), if any.
   std::optional<Gap> gap_at(int hangar, int pad, double t, std::size_t owner) const;
+  // Whether the pad is free over the stay [from, to) (to none: to the end), its turnaround included.
+  bool pad_free(int hangar, int pad, double from_s, std::optional<double> to_s, std::size_t owner) const;
   // The first pad of the hangar free over the stay [from, to) (to none: to the end), if any.
   std::optional<int> free_pad(int hangar, double from_s, std::optional<double> to_s, std::size_t owner) const;
   // When the earliest of the hangar's pads is free again after `from_s` for a stay that long (infinity: never).
