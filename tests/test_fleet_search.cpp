@@ -12,6 +12,7 @@
 #include "hangarplan/planning/grid_layer_space.h"
 #include "hangarplan/planning/mission_planner.h"
 #include "hangarplan/planning/planner_registry.h"
+#include "support/search_network.h"
 
 // The fleet search against brute force on small hand-made networks: every hangar sequence without a
 // repeat, and every wait on a pad in steps of a few seconds, checked stay by stay and segment by
@@ -26,34 +27,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // An empty 3 x 3 km grid; five hangars: A B C along the south, D E along the middle row. Hops of
 // 1 km (and 1.4 km diagonals when the charging range reaches them).
-struct Network {
+struct Network : test::SearchNetwork {
   explicit Network(EnergyModel energy = {1500.0, 10.0, 0.0, 1.0}, double charge_range_m = 1275.0)
-      : world(3, 3, 1000.0, std::vector<int>(9, 0)),
-        space(world, 30),
-        hangars{{"A", {500, 500, 0}, 1}, {"B", {1500, 500, 0}, 1}, {"C", {2500, 500, 0}, 2}, {"D", {1500, 1500, 0}, 1}, {"E", {2500, 1500, 0}, 1}},
-        graph(hangars, charge_range_m),
-        legs(hangars, {{30, &space}}, [](const LayerSpace& s) { return make_planner(PlannerKind::optimal, s, {}); }, library_config(energy)),
-        planner(graph, legs, {energy.max_leg_m(), 20}),
-        config{.rules = {30.0, 15.0, 60.0},
-               .goal_dwell_s = 30.0,
-               .speed_mps = 10.0,
-               .energy = energy,
-               .strategy = make_strategy(*parse_strategy("DMCC"), ChargingPreset::paper)},
-        net(planner.layer_graph(30), config),
+      : SearchNetwork(GridWorld(3, 3, 1000.0, std::vector<int>(9, 0)),
+                      {{"A", {500, 500, 0}, 1}, {"B", {1500, 500, 0}, 1}, {"C", {2500, 500, 0}, 2}, {"D", {1500, 1500, 0}, 1}, {"E", {2500, 1500, 0}, 1}},
+                      charge_range_m, energy),
         layer(net.graph) {}
-  static LegLibraryConfig library_config(const EnergyModel& energy) {
-    LegLibraryConfig c;
-    c.max_leg_m = energy.max_leg_m();
-    return c;
-  }
-  GridWorld world;
-  GridLayerSpace space;
-  std::vector<Hangar> hangars;
-  HangarGraph graph;
-  LegLibrary legs;
-  MissionPlanner planner;
-  FleetSearchConfig config;
-  LayerNetwork net;
   const HangarGraph& layer;
 };
 

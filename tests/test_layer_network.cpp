@@ -4,16 +4,10 @@
 #include <functional>
 #include <limits>
 
-#include "hangarplan/charging/timeline.h"
-#include "hangarplan/geometry/grid_world.h"
-#include "hangarplan/planning/grid_layer_space.h"
-#include "hangarplan/planning/layer_network.h"
-#include "hangarplan/planning/leg_library.h"
-#include "hangarplan/planning/mission_planner.h"
-#include "hangarplan/planning/planner_registry.h"
+#include "support/search_network.h"
 
 // The fleet search's bound (TimeToGoal) against every flight a drone can make: on a 3 x 4 network of
-// hangars 1 km apart, every simple route from a start, flown with the exact charging rules, must take
+// hangars 2 km apart, every simple route from a start, flown with the exact charging rules, must take
 // at least the bound from each of its take-offs (and from each hangar it stands at) to the goal. A
 // block between two hangars makes one leg 20 % longer than its bound, past a step of the SOC policy.
 
@@ -23,48 +17,21 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-struct Grid12 {
-  explicit Grid12(EnergyModel e)
-      : energy(e),
-        world(6, 8, 1000.0, block()),
-        space(world, 30),
-        hangars(make_hangars()),
-        graph(hangars, 3000.0),
-        legs(hangars, {{30, &space}}, [](const LayerSpace& s) { return make_planner(PlannerKind::optimal, s, {}); }, library_config(e)),
-        planner(graph, legs, {e.max_leg_m(), 20}),
-        config{.rules = {30.0, 15.0, 60.0},
-               .goal_dwell_s = 30.0,
-               .speed_mps = 10.0,
-               .energy = e,
-               .strategy = make_strategy(*parse_strategy("DMCC"), ChargingPreset::paper)},
-        net(planner.layer_graph(30), config) {}
-  // 1 km cells, a 60 m building in x 3..4 km, y 0..1 km: between H1 and H2.
-  static std::vector<int> block() {
-    std::vector<int> h(6 * 8, 0);
-    h[3] = 60;
-    return h;
-  }
-  static std::vector<Hangar> make_hangars() {
-    std::vector<Hangar> out;
-    for (int y = 0; y < 3; ++y)
-      for (int x = 0; x < 4; ++x) out.push_back({"H" + std::to_string(out.size()), {500.0 + 2000.0 * x, 500.0 + 2000.0 * y, 0.0}, 1});
-    return out;
-  }
-  static LegLibraryConfig library_config(const EnergyModel& e) {
-    LegLibraryConfig c;
-    c.max_leg_m = e.max_leg_m();
-    return c;
-  }
-  EnergyModel energy;
-  GridWorld world;
-  GridLayerSpace space;
-  std::vector<Hangar> hangars;
-  HangarGraph graph;
-  LegLibrary legs;
-  MissionPlanner planner;
-  FleetSearchConfig config;
-  LayerNetwork net;
-};
+// 1 km cells, a 60 m building in x 3..4 km, y 0..1 km: between H1 and H2.
+GridWorld with_block() {
+  std::vector<int> h(6 * 8, 0);
+  h[3] = 60;
+  return GridWorld(6, 8, 1000.0, h);
+}
+
+std::vector<Hangar> grid12() {
+  std::vector<Hangar> out;
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 4; ++x) out.push_back({"H" + std::to_string(out.size()), {500.0 + 2000.0 * x, 500.0 + 2000.0 * y, 0.0}, 1});
+  return out;
+}
+
+using Grid12 = test::SearchNetwork;
 
 // Every simple route from start to goal, flown without waits: per route, the take-offs (edge, time)
 // and the landings (hangar, time), and the arrival.
@@ -118,7 +85,7 @@ TEST_CASE("the fleet search's bound never exceeds the time any route takes to th
   // A full battery without reserve; a part-charged start with a reserve (legs on both sides of the
   // policy's 70 % step, so landings fuller than a target matter).
   const EnergyModel energy = GENERATE(EnergyModel{4000.0, 10.0, 0.0, 1.0}, EnergyModel{4000.0, 10.0, 0.1, 0.75}, EnergyModel{3200.0, 10.0, 0.0, 1.0});
-  Grid12 g(energy);
+  Grid12 g(with_block(), grid12(), 3000.0, energy);
   std::size_t flights = 0, tight = 0;
   for (const auto& [start, goal] : {std::pair{0, 11}, std::pair{3, 8}, std::pair{4, 7}, std::pair{9, 2}, std::pair{1, 3}}) {
     TimeToGoal bound(g.net, start, goal, g.config);
