@@ -4,6 +4,8 @@
 #include "hangarplan/geometry/rng.h"
 #include "hangarplan/planning/grid_layer_space.h"
 #include "hangarplan/planning/irrt.h"
+#include "hangarplan/planning/optimal_planner.h"
+#include "support/box_layer.h"
 #include "support/brute_force_grid.h"
 
 using namespace hp;
@@ -143,4 +145,28 @@ TEST_CASE("the blocked ratio counts the cells whose centres are in the rectangle
   CHECK(space.blocked_ratio(bounding_rect(centre(0, 0), centre(1, 2))) == Approx(2.0 / 6.0));
   CHECK(space.blocked_ratio(bounding_rect(centre(2, 2), centre(2, 2))) == 0.0);
   CHECK(space.blocked_ratio(bounding_rect(centre(3, 3), centre(3, 3))) == 1.0);
+}
+
+TEST_CASE("IRRT widens its sampling box when the way on leaves it, where it used to answer no path", "[irrt]") {
+  // A wall 100 m thick across x 950..1050 m from below the map to y 700 m: from (0, 0) to (2000, 0) the
+  // only way is over its end, 700 m north, far outside the start-goal box padded by two steps (300 m).
+  const test::BoxLayer wall(30.0, {{950.0, -5000.0}, {1050.0, 700.0}});
+  const Vec2 a{0.0, 0.0}, b{2000.0, 0.0};
+  OptimalPlanner exact(wall);
+  const LegSolution best = exact.solve({a, b, 1}, Termination(1000000));
+  REQUIRE(best.solved);
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    Irrt irrt(wall);
+    const LegSolution s = irrt.solve({a, b, seed}, Termination(200000));
+    INFO("seed " << seed);
+    REQUIRE(s.solved);
+    for (std::size_t k = 1; k < s.path.size(); ++k) CHECK(wall.segment_free(s.path[k - 1], s.path[k]));
+    CHECK(s.length_m >= best.length_m - 1e-6);
+    CHECK(s.length_m <= 1.2 * best.length_m);
+  }
+  // Never widened, it cannot get round.
+  IrrtParams boxed;
+  boxed.widen_after_steps = 1000000;
+  Irrt irrt(wall, boxed);
+  CHECK_FALSE(irrt.solve({a, b, 1}, Termination(200000)).solved);
 }

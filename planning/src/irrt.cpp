@@ -37,7 +37,8 @@ LegSolution Irrt::solve(const LegQuery& query, const Termination& termination) {
   const double step = lattice.step_m;
   const double threshold_m = params_.goal_threshold_steps * step;
   const int radius = params_.neighbourhood_steps;
-  const Corridor corridor = make_corridor(space_, query.start, query.goal, params_.padding_steps);
+  int padding = params_.padding_steps;
+  Corridor corridor = make_corridor(space_, query.start, query.goal, padding);
   const double p_goal = goal_probability(corridor.rho);
   Rng rng(query.seed);
   LegSolution best;
@@ -64,9 +65,15 @@ LegSolution Irrt::solve(const LegQuery& query, const Termination& termination) {
 
   std::vector<std::pair<double, int>> candidates;
   std::vector<LatticeIndex> node_index{LatticeIndex{}};  // per node; unused for an off-lattice root
-  std::size_t it = 0;
-  for (; best.paths_found < params_.paths; ++it) {
+  std::size_t it = 0, stalled = 0;
+  for (; best.paths_found < params_.paths; ++it, ++stalled) {
     if (termination.should_stop(it, best.stopped_by)) break;
+    if (stalled >= params_.widen_after_steps &&
+        (corridor.lo.i > 0 || corridor.lo.j > 0 || corridor.hi.i < lattice.nx || corridor.hi.j < lattice.ny)) {
+      padding = std::max(1, 2 * padding);
+      corridor = make_corridor(space_, query.start, query.goal, padding);
+      stalled = 0;
+    }
     const Vec2 q_rand = rng.uniform() < p_goal
                             ? query.goal
                             : lattice.point({static_cast<int>(rng.between(corridor.lo.i, corridor.hi.i)),
@@ -129,6 +136,7 @@ LegSolution Irrt::solve(const LegQuery& query, const Termination& termination) {
     if (static_cast<int>(node_index.size()) <= added) node_index.resize(added + 1);
     node_index[added] = new_index;
     by_key[lattice.key(new_index)] = added;
+    stalled = 0;
 
     for (auto [alt, k] : candidates) {
       if (k == parent || k == kRoot) continue;

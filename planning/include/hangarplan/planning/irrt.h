@@ -9,7 +9,12 @@
 //   (5x5 minus centre = 24 cells), then rewiring of those neighbours with the cost change propagated
 //   to their descendants; a q_new already in the tree is skipped;
 // - within goal_threshold_steps of the goal a direct connection is tried; on success the path is
-//   stored and the tree restarts; the answer is the shortest stored path.
+//   stored and the tree restarts; the answer is the shortest stored path;
+// - not in the paper: when the tree has not grown for `widen_after_steps` iterations in a row (it fills
+//   what it can reach of the sampling rectangle, and the way on leaves it: a wall across the box, a
+//   building on a slope), the padding doubles, up to the whole map. Without it IRRT answered "no path"
+//   where the exact planner flew one; a search that keeps growing never widens, so the paper's
+//   results stay as they were.
 
 #include "hangarplan/planning/local_planner.h"
 
@@ -21,6 +26,7 @@ struct IrrtParams {
   double goal_threshold_steps = 1.0;   // d_threshold in lattice steps (paper: 2 km = 1 cell)
   int neighbourhood_steps = 2;         // Chebyshev radius of parent search and rewiring
   int padding_steps = 2;               // sampling rectangle padding
+  std::size_t widen_after_steps = 2000;  // iterations without a new node before the padding doubles
   double goal_probability_low = 0.1;   // rho < rho_mid
   double goal_probability_mid = 0.2;   // rho_mid <= rho < rho_high
   double goal_probability_high = 0.3;  // rho >= rho_high
