@@ -504,6 +504,38 @@ TEST_CASE("layers above the ground: a 30 m route over a hill stays 30 m above it
   CHECK(bends);
 }
 
+TEST_CASE("IRRT flies round a wide building on the hill's flank, where it used to leave the leg to the exact planner", "[cli][mesh][ground][irrt]") {
+  // A block 70 m across the route on the flank, 45 m above the ground there: at the 30 m layer the way
+  // round leaves the start-goal box padded by two lattice steps (10 m). IRRT used to fill that box and
+  // stall, and the exact planner flew the leg; it widens its box now and flies it itself.
+  TriangleMesh city = HillTerrain::mesh();
+  test::add_classed_box(city, {60, 10}, {8, 35}, HillTerrain::height({60, 10}) + 45.0, "Building");
+  const std::string obj = test::write_mesh(city, "flank", "obj");
+  const nlohmann::json scenario = {
+      {"format", "hangarplan.scenario/1"},
+      {"world", {{"kind", "mesh"}, {"sources", {obj}}, {"resolution_m", 1.0}, {"lattice_m", 5.0}, {"origin", {{"lat", 47.0}, {"lon", 8.0}}}}},
+      {"drone", {{"preset", "city-tile"}, {"radius_m", 0.5}}},
+      {"hangars", {{{"id", "W"}, {"x_m", -140.0}, {"y_m", 10.0}}, {{"id", "E"}, {"x_m", 140.0}, {"y_m", 10.0}}}},
+      {"missions", {{{"id", "round"}, {"start", {{"hangar", "W"}}}, {"goal", {{"hangar", "E"}}}, {"layer_m", 30}}}}};
+  const std::string path = test::temp_path("flank.json");
+  std::ofstream(path) << scenario.dump();
+  const std::string out = test::temp_path("flank-plan.json");
+  int code = -1;
+  const std::string log = test::run_command(kCli + " plan " + path + " -o " + out + " --cache-dir " + test::temp_path("flank-cache"), &code);
+  INFO(log);
+  REQUIRE(code == 0);
+  const auto plan = nlohmann::json::parse(test::read_text(out));
+  const auto& leg = plan.at("missions")[0].at("legs")[0];
+  CHECK(leg.at("planner") == "irrt");
+  std::vector<test::Tri> tris;
+  for (std::size_t k = 0; k < city.triangles.size(); ++k) tris.push_back(city.triangle(k));
+  recheck_mesh_plan(plan, tris);
+  // Round the block's end, not through it.
+  double furthest = 0.0;
+  for (const auto& w : leg.at("waypoints_m")) furthest = std::max(furthest, std::fabs(w[1].get<double>() - 10.0));
+  CHECK(furthest > 25.0);
+}
+
 TEST_CASE("the committed Den Haag scenario: its terrain as ground, every leg clear of the triangles, check clean", "[cli][mesh][city][ground]") {
   const auto folder = test::city_or_skip("den_haag");
   if (!folder) return;
