@@ -45,6 +45,7 @@ struct Entry {
   std::size_t where = 0;  // edge: the edge's id; landing: the pad
   std::size_t gap = 0;    // landing: the gap's index
   std::size_t order = 0;  // ties: first in, first out, so that results do not depend on the heap
+  bool exact = true;      // edge: f is TimeToGoal's bound (else the cheap one expand puts it in with)
   bool operator>(const Entry& o) const { return f != o.f ? f > o.f : order > o.order; }
 };
 
@@ -89,7 +90,12 @@ class RouteSearch {
         to_goal_(net, q.start, q.goal, config),
         kept_(static_cast<std::size_t>(net.graph.size())),
         gaps_(static_cast<std::size_t>(net.graph.size())),
-        leg_of_(net.to.size(), nullptr) {}
+        leg_of_(net.to.size(), nullptr),
+        straight_to_goal_s_(static_cast<std::size_t>(net.graph.size())) {
+    const Vec2 goal = net.graph.hangar(q.goal).xy();
+    for (int v = 0; v < net.graph.size(); ++v)
+      straight_to_goal_s_[static_cast<std::size_t>(v)] = distance(net.graph.hangar(v).xy(), goal) / config.speed_mps * (1.0 - 1e-9);
+  }
 
   SearchResult run();
 
@@ -102,6 +108,7 @@ class RouteSearch {
   void push_landing(std::size_t takeoff, std::size_t pad, std::size_t gap);
   void land(const Entry& e);
   void expand(const Entry& e);
+  double charge_before(const Label& here, std::size_t edge) const;
   void take_off(const Entry& e);
   TimedRoute route_to(std::size_t label) const;
 
@@ -118,6 +125,7 @@ class RouteSearch {
   std::vector<KeptAt> kept_;                              // per hangar
   std::vector<std::vector<std::vector<Gap>>> gaps_;       // per hangar, per pad (empty: not read yet)
   std::vector<const LegResult*> leg_of_;                  // per edge, once asked
+  std::vector<double> straight_to_goal_s_;                // per hangar: the straight flight on (a hair below, for rounding)
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_;
   std::size_t order_ = 0;
 };
@@ -172,18 +180,26 @@ void RouteSearch::land(const Entry& e) {
   add({off.to, static_cast<int>(e.where), g.until_s, arrive, off.soc_land, static_cast<std::ptrdiff_t>(off.label), off.leg, *depart});
 }
 
+double RouteSearch::charge_before(const Label& here, std::size_t id) const {
+  if (here.parent < 0) return 0.0;  // no charging at the start
+  const double lb_m = net_.graph.edges(here.hangar)[id - net_.first[static_cast<std::size_t>(here.hangar)]].cost_m;
+  return config_.strategy.profile.charge_time_s(here.soc, required_target_soc(config_.strategy, config_.energy, lb_m));
+}
+
+// The edges out of a label go into the queue with TimeToGoal's bound if it is settled already, else
+// with a cheap one: the least charge before the leg, its lower-bound flight, and the straight flight
+// on from where it lands. The full bound (the charging still to come) is asked only when such an
+// entry comes out: where hops need no charging (a city within one battery) most edges never do, and
+// the backward search stays small.
 void RouteSearch::expand(const Entry& e) {
   const Label& here = labels_[e.item];
   const auto hangar = static_cast<std::size_t>(here.hangar);
   for (std::size_t id = net_.first[hangar]; id < net_.first[hangar + 1]; ++id) {
     if (!net_.usable[id]) continue;
-    // The least charge before this leg (none at the start), then the bound from its take-off.
-    const double charge =
-        here.parent < 0 ? 0.0
-                        : config_.strategy.profile.charge_time_s(
-                              here.soc, required_target_soc(config_.strategy, config_.energy, net_.graph.edges(here.hangar)[id - net_.first[hangar]].cost_m));
-    const double f = here.arrive_s + charge + to_goal_.edge(id);
-    if (f <= q_.deadline_s) open_.push({Entry::Kind::edge, f, e.item, id, 0, order_++});
+    const double charge = charge_before(here, id);
+    const std::optional<double> known = to_goal_.settled(id);
+    const double f = here.arrive_s + charge + (known ? *known : net_.flight_s[id] + straight_to_goal_s_[static_cast<std::size_t>(net_.to[id])]);
+    if (f <= q_.deadline_s) open_.push({Entry::Kind::edge, f, e.item, id, 0, order_++, known.has_value()});
   }
 }
 
@@ -256,7 +272,19 @@ SearchResult RouteSearch::run() {
     open_.pop();
     switch (e.kind) {
       case Entry::Kind::landing: land(e); break;
-      case Entry::Kind::edge: take_off(e); break;
+      case Entry::Kind::edge:
+        if (!e.exact) {
+          // Its exact bound now; back into the queue if that is later than what comes out next.
+          const Label& from = labels_[e.item];
+          const double f = from.arrive_s + charge_before(from, e.where) + to_goal_.edge(e.where);
+          if (f > q_.deadline_s) break;
+          if (f > e.f) {
+            open_.push({Entry::Kind::edge, f, e.item, e.where, 0, order_++, true});
+            break;
+          }
+        }
+        take_off(e);
+        break;
       case Entry::Kind::expand:
         if (labels_[e.item].hangar == q_.goal) {
           result.route = route_to(e.item);

@@ -4,6 +4,8 @@
 // is one search's own (not for concurrent use).
 
 #include <cstddef>
+#include <limits>
+#include <optional>
 #include <queue>
 #include <utility>
 #include <vector>
@@ -58,6 +60,10 @@ class TimeToGoal {
   double edge(std::size_t e);
   // From standing at the hangar, charged as it needs (0 at the goal; infinity: the goal is out of reach).
   double node(int hangar);
+  // edge(e) if the backward search has settled it already (asking costs nothing then), else nothing.
+  std::optional<double> settled(std::size_t e) const {
+    return settled_[e] < std::numeric_limits<double>::infinity() ? std::optional<double>(settled_[e]) : std::nullopt;
+  }
 
  private:
   void push(std::size_t e, double d);
