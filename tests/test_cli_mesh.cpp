@@ -457,26 +457,32 @@ struct HillTerrain {
 
 }  // namespace
 
-TEST_CASE("layers above the ground: a 30 m route over a hill stays 30 m above it, FCL and the triangles agree", "[cli][mesh][ground]") {
-  TriangleMesh city = HillTerrain::mesh();
-  // A tower beside the hill's top, 50 m above the ground there: at the 30 m layer it is in the way.
-  test::add_classed_box(city, {0, 12}, {6, 6}, HillTerrain::height({0, 12}) + 50.0, "Building");
-  const std::string obj = test::write_mesh(city, "hill", "obj");
+// The hill (and what stands on it) as a mesh scenario: hangars W and E, one mission W -> E at 30 m,
+// planned; the plan.
+nlohmann::json plan_over_hill(const TriangleMesh& city, const std::string& name, Vec2 w, Vec2 e, const std::string& expect_in_log = "") {
+  const std::string obj = test::write_mesh(city, name, "obj");
   const nlohmann::json scenario = {
       {"format", "hangarplan.scenario/1"},
       {"world", {{"kind", "mesh"}, {"sources", {obj}}, {"resolution_m", 1.0}, {"lattice_m", 5.0}, {"origin", {{"lat", 47.0}, {"lon", 8.0}}}}},
       {"drone", {{"preset", "city-tile"}, {"radius_m", 0.5}}},
-      {"hangars", {{{"id", "W"}, {"x_m", -140.0}, {"y_m", 8.0}}, {{"id", "E"}, {"x_m", 140.0}, {"y_m", 14.0}}}},
+      {"hangars", {{{"id", "W"}, {"x_m", w.x}, {"y_m", w.y}}, {{"id", "E"}, {"x_m", e.x}, {"y_m", e.y}}}},
       {"missions", {{{"id", "over"}, {"start", {{"hangar", "W"}}}, {"goal", {{"hangar", "E"}}}, {"layer_m", 30}}}}};
-  const std::string path = test::temp_path("hill.json");
+  const std::string path = test::temp_path(name + ".json");
   std::ofstream(path) << scenario.dump();
-  const std::string out = test::temp_path("hill-plan.json");
+  const std::string out = test::temp_path(name + "-plan.json");
   int code = -1;
-  const std::string log = test::run_command(kCli + " plan " + path + " -o " + out, &code);
+  const std::string log = test::run_command(kCli + " plan " + path + " -o " + out + " --cache-dir " + test::temp_path(name + "-cache"), &code);
   INFO(log);
   REQUIRE(code == 0);
-  CHECK_THAT(log, Catch::Contains("ground: 2880 triangles of ground classes"));
-  const auto plan = nlohmann::json::parse(test::read_text(out));
+  if (!expect_in_log.empty()) CHECK_THAT(log, Catch::Contains(expect_in_log));
+  return nlohmann::json::parse(test::read_text(out));
+}
+
+TEST_CASE("layers above the ground: a 30 m route over a hill stays 30 m above it, FCL and the triangles agree", "[cli][mesh][ground]") {
+  TriangleMesh city = HillTerrain::mesh();
+  // A tower beside the hill's top, 50 m above the ground there: at the 30 m layer it is in the way.
+  test::add_classed_box(city, {0, 12}, {6, 6}, HillTerrain::height({0, 12}) + 50.0, "Building");
+  const auto plan = plan_over_hill(city, "hill", {-140.0, 8.0}, {140.0, 14.0}, "ground: 2880 triangles of ground classes");
   CHECK(plan.at("world").at("layers_reference") == "ground");
   std::vector<test::Tri> tris;
   for (std::size_t k = 0; k < city.triangles.size(); ++k) tris.push_back(city.triangle(k));
@@ -510,21 +516,7 @@ TEST_CASE("IRRT flies round a wide building on the hill's flank, where it used t
   // stall, and the exact planner flew the leg; it widens its box now and flies it itself.
   TriangleMesh city = HillTerrain::mesh();
   test::add_classed_box(city, {60, 10}, {8, 35}, HillTerrain::height({60, 10}) + 45.0, "Building");
-  const std::string obj = test::write_mesh(city, "flank", "obj");
-  const nlohmann::json scenario = {
-      {"format", "hangarplan.scenario/1"},
-      {"world", {{"kind", "mesh"}, {"sources", {obj}}, {"resolution_m", 1.0}, {"lattice_m", 5.0}, {"origin", {{"lat", 47.0}, {"lon", 8.0}}}}},
-      {"drone", {{"preset", "city-tile"}, {"radius_m", 0.5}}},
-      {"hangars", {{{"id", "W"}, {"x_m", -140.0}, {"y_m", 10.0}}, {{"id", "E"}, {"x_m", 140.0}, {"y_m", 10.0}}}},
-      {"missions", {{{"id", "round"}, {"start", {{"hangar", "W"}}}, {"goal", {{"hangar", "E"}}}, {"layer_m", 30}}}}};
-  const std::string path = test::temp_path("flank.json");
-  std::ofstream(path) << scenario.dump();
-  const std::string out = test::temp_path("flank-plan.json");
-  int code = -1;
-  const std::string log = test::run_command(kCli + " plan " + path + " -o " + out + " --cache-dir " + test::temp_path("flank-cache"), &code);
-  INFO(log);
-  REQUIRE(code == 0);
-  const auto plan = nlohmann::json::parse(test::read_text(out));
+  const auto plan = plan_over_hill(city, "flank", {-140.0, 10.0}, {140.0, 10.0});
   const auto& leg = plan.at("missions")[0].at("legs")[0];
   CHECK(leg.at("planner") == "irrt");
   std::vector<test::Tri> tris;

@@ -7,6 +7,7 @@
 #include "hangarplan/planning/fleet_timeline.h"
 #include "hangarplan/geometry/rng.h"
 #include "hangarplan/planning/grid_plan_world.h"
+#include "support/grid_fleet.h"
 
 // The fleet planner on hand-made grids where the answer is known: a pad shared in turn, a stop that
 // is full and a hangar round it, a layer that cannot be flown and one that can; every result clean
@@ -268,25 +269,13 @@ std::string plan_text(const FleetPlan& p) {
 TEST_CASE("the fleet plan is the same bytes with its searches on one thread or on four", "[fleet][planner][threads]") {
   // 40 missions over 20 minutes on a 12 x 12 grid of 2 km with buildings, one pad per hangar, 5 min at
   // the goal: routes that meet at stops and in the air, searched eight at a time.
-  Scenario s;
-  s.file = "threads.json";
-  s.world = GridSpec{.rows = 12, .cols = 12, .cell_m = 2000.0, .building_counts = {{30, 14}, {60, 8}, {90, 4}}, .heights_m = {}};
-  s.seed = 9;
-  s.hangars.spacing_m = 5000.0;
-  s.hangars.pads = 1;
-  s.fleet.goal_dwell_s = 300.0;
+  Scenario s = test::grid_fleet("threads.json", 12, {{30, 14}, {60, 8}, {90, 4}}, 9, 5000.0);
   s.fleet.separation_m = 300.0;
   Rng rng(41);
   for (int k = 0; k < 40; ++k) {
-    MissionSpec m;
-    m.id = "m" + std::to_string(k);
-    m.path = "missions[" + std::to_string(k) + "]";
-    m.start.cell = Cell{static_cast<int>(rng.uniform() * 3), static_cast<int>(rng.uniform() * 12)};
-    m.start.path = m.path + ".start";
-    m.goal.cell = Cell{9 + static_cast<int>(rng.uniform() * 3), static_cast<int>(rng.uniform() * 12)};
-    m.goal.path = m.path + ".goal";
-    m.release_s = 30.0 * k;
-    s.missions.push_back(m);
+    const Cell start{static_cast<int>(rng.uniform() * 3), static_cast<int>(rng.uniform() * 12)};
+    const Cell goal{9 + static_cast<int>(rng.uniform() * 3), static_cast<int>(rng.uniform() * 12)};
+    test::add_cell_mission(s, start, goal, 30.0 * k);
   }
   FleetPlanOptions one, four;
   one.workers = 1;

@@ -9,6 +9,7 @@
 #include "hangarplan/planning/leg_library.h"
 #include "hangarplan/planning/leg_store.h"
 #include "hangarplan/planning/planner_registry.h"
+#include "support/grid_fleet.h"
 #include "support/plan_check.h"
 
 // The leg library: a leg planned once and shared (counted), the exact planner behind a sampling
@@ -35,24 +36,8 @@ LegLibraryConfig config(std::size_t iterations, bool fallback) {
 }
 
 Scenario fleet_scenario() {
-  Scenario s;
-  s.file = "legs.json";
-  s.world = GridSpec{.rows = 8, .cols = 8, .cell_m = 2000.0, .building_counts = {{30, 6}, {60, 4}, {90, 2}}, .heights_m = {}};
-  s.seed = 5;
-  s.hangars.spacing_m = 6000.0;
-  s.hangars.pads = 1;
-  s.fleet.goal_dwell_s = 300.0;
-  for (int k = 0; k < 6; ++k) {
-    MissionSpec m;
-    m.id = "m" + std::to_string(k);
-    m.path = "missions[" + std::to_string(k) + "]";
-    m.start.cell = Cell{k % 2, k};
-    m.start.path = m.path + ".start";
-    m.goal.cell = Cell{7 - k % 2, 7 - k};
-    m.goal.path = m.path + ".goal";
-    m.release_s = 60.0 * k;
-    s.missions.push_back(m);
-  }
+  Scenario s = test::grid_fleet("legs.json", 8, {{30, 6}, {60, 4}, {90, 2}}, 5, 6000.0);
+  for (int k = 0; k < 6; ++k) test::add_cell_mission(s, Cell{k % 2, k}, Cell{7 - k % 2, 7 - k}, 60.0 * k);
   return s;
 }
 
