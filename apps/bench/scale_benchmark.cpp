@@ -1,5 +1,7 @@
 #include "scale_benchmark.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -21,7 +23,9 @@
 namespace hp {
 
 int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, std::ostream& out) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("hangarplan-scale-" + std::to_string(size_km));
+  // This process's own folder (two benchmarks at once must not share one), removed after.
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("hangarplan-scale-" + std::to_string(size_km) + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   MosaicOptions mosaic;
   mosaic.size_m = size_km * 1000.0;
