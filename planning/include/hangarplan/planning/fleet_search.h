@@ -14,8 +14,9 @@
 // is no later, no emptier and free no shorter. The bound on the time still to go (layer_network.h:
 // the legs' lower-bound flights and, between two legs, the least charge the pair needs) never
 // overestimates, so the first arrival at the goal taken from the queue is the earliest. Legs are
-// evaluated lazily: an edge is put into the queue with its lower bound (straight, climbs included)
-// and its leg planned only when that entry comes out; a landing in a later gap of a pad is only looked
+// evaluated lazily: an edge is put into the queue with a lower bound (TimeToGoal's if settled, else
+// the straight flight on, with no charging still to come) and its leg planned only when that entry
+// comes out with its full bound; a landing in a later gap of a pad is only looked
 // at once the earlier gap is out of the queue. Ties are taken first in, first out, so the route does
 // not depend on the heap, nor on which legs were planned before.
 
@@ -59,6 +60,8 @@ struct SearchResult {
   std::size_t expansions = 0;
 };
 
+// May run on several threads at once for different missions, while nothing is added to `pads` and
+// `flights` (the fleet pass searches missions ahead so).
 SearchResult earliest_route(const RouteQuery& query, const LayerNetwork& network, LegLibrary& legs, const PadReservations& pads,
                             const FlightIndex& flights, const FleetSearchConfig& config);
 
