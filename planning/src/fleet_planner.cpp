@@ -75,14 +75,27 @@ std::optional<Inserted> insert_route(const TimedRoute& route, const FleetMission
   return in;
 }
 
+// The mission's flight, segment by segment, at its times.
+template <class F>
+bool any_segment(const Inserted& in, F f) {
+  const MissionPlan& m = *in.result.outcome.plan;
+  for (std::size_t leg = 0; leg < m.legs.size(); ++leg) {
+    const auto& w = m.legs[leg].waypoints_m;
+    const auto& t = in.timed.leg_times_s[leg];
+    for (std::size_t i = 0; i + 1 < w.size(); ++i)
+      if (f(SegmentMotion{w[i], w[i + 1], t[i], t[i + 1]})) return true;
+  }
+  return false;
+}
+
 void reserve(Reserved& reserved, std::size_t owner, const Inserted& in) {
   reserved.pads.release(owner);
   for (std::size_t b = 0; b < in.bookings.size(); ++b)
     reserved.pads.hold(in.booking_hangars[b], in.bookings[b].pad, in.bookings[b].from_s, in.bookings[b].to_s, owner);
-  const MissionPlan& m = *in.result.outcome.plan;
-  for (std::size_t leg = 0; leg < m.legs.size(); ++leg)
-    for (std::size_t i = 0; i + 1 < m.legs[leg].waypoints_m.size(); ++i)
-      reserved.flights.add({m.legs[leg].waypoints_m[i], m.legs[leg].waypoints_m[i + 1], in.timed.leg_times_s[leg][i], in.timed.leg_times_s[leg][i + 1]});
+  any_segment(in, [&](const SegmentMotion& m) {
+    reserved.flights.add(m);
+    return false;
+  });
 }
 
 std::string names_of(const std::vector<std::size_t>& owners, const std::vector<FleetMission>& missions) {
@@ -297,14 +310,7 @@ bool FleetPass::fits(const Inserted& placed, std::size_t k) const {
   for (std::size_t b = 0; b < placed.bookings.size(); ++b)
     if (!reserved_.pads.pad_free(placed.booking_hangars[b], placed.bookings[b].pad, placed.bookings[b].from_s, placed.bookings[b].to_s, k))
       return false;
-  const MissionPlan& m = *placed.result.outcome.plan;
-  for (std::size_t leg = 0; leg < m.legs.size(); ++leg) {
-    const auto& w = m.legs[leg].waypoints_m;
-    const auto& t = placed.timed.leg_times_s[leg];
-    for (std::size_t i = 0; i + 1 < w.size(); ++i)
-      if (reserved_.flights.first_conflict({w[i], w[i + 1], t[i], t[i + 1]})) return false;
-  }
-  return true;
+  return !any_segment(placed, [&](const SegmentMotion& m) { return reserved_.flights.first_conflict(m).has_value(); });
 }
 
 void FleetPass::keep(std::size_t k, Inserted& placed, PassResult& out) {
