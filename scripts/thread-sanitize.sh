@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The thread-safety check: a clang build under ThreadSanitizer (build-tsan/) of the test programs that
 # call the libraries from several threads, and the tests tagged [threads] run in it: legs planned on
-# several threads at once against one grid world, tiles built by several workers. Any data race
+# several threads at once against one grid world, grid and mesh fleets searched on four threads, a
+# scene's tiles queried (loaded, evicted) by four threads at once, tiles built by several workers. Any data race
 # reported fails it. (What may be called from several threads: docs/ARCHITECTURE.md, "Threads".)
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -58,6 +58,7 @@ hangarplan_tests(planning_tests LIBS hp_planning SOURCES
   test_irrt.cpp
   test_leg_library.cpp
   test_leg_path.cpp
+  test_mesh_fleet.cpp
   test_mesh_layer_space.cpp
   test_planners.cpp
   test_search_tree.cpp

@@ -1,13 +1,13 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <sstream>
 
 #include "hangarplan/planning/fleet_planner.h"
 #include "hangarplan/planning/fleet_timeline.h"
 #include "hangarplan/geometry/rng.h"
 #include "hangarplan/planning/grid_plan_world.h"
 #include "support/grid_fleet.h"
+#include "support/plan_text.h"
 
 // The fleet planner on hand-made grids where the answer is known: a pad shared in turn, a stop that
 // is full and a hangar round it, a layer that cannot be flown and one that can; every result clean
@@ -240,31 +240,6 @@ TEST_CASE("a mission whose start pad is taken before it can leave is inserted fi
   CHECK(violations(s, r).empty());
 }
 
-namespace {
-
-// A plan as text, every number to the bit: routes, legs, times, waits and bookings.
-std::string plan_text(const FleetPlan& p) {
-  std::ostringstream out;
-  out << std::hexfloat;
-  for (std::size_t k = 0; k < p.plan.missions.size(); ++k) {
-    const MissionResult& m = p.plan.missions[k];
-    out << k << ": " << (m.outcome.plan ? "" : m.outcome.failure) << "\n";
-    if (!m.outcome.plan) continue;
-    for (int h : m.outcome.plan->hangar_sequence) out << h << " ";
-    for (const PlannedLeg& leg : m.outcome.plan->legs)
-      for (const Vec3& w : leg.waypoints_m) out << w.x << "," << w.y << "," << w.z << " ";
-    const TimedMission& t = *p.timeline.missions[k];
-    out << "\n" << t.start_wait_s << " ";
-    for (const auto& times : t.leg_times_s)
-      for (double x : times) out << x << " ";
-    for (double w : t.wait_s) out << w << " ";
-    out << p.delay_s[k] << "\n";
-  }
-  for (const PadBooking& b : p.timeline.bookings) out << b.hangar << " " << b.pad << " " << b.mission << " " << b.from_s << " " << b.to_s.value_or(-1.0) << "\n";
-  return out.str();
-}
-
-}  // namespace
 
 TEST_CASE("the fleet plan is the same bytes with its searches on one thread or on four", "[fleet][planner][threads]") {
   // 40 missions over 20 minutes on a 12 x 12 grid of 2 km with buildings, one pad per hangar, 5 min at
@@ -285,7 +260,7 @@ TEST_CASE("the fleet plan is the same bytes with its searches on one thread or o
   const std::size_t planned = static_cast<std::size_t>(
       std::count_if(a.plan.plan.missions.begin(), a.plan.plan.missions.end(), [](const MissionResult& m) { return m.outcome.plan.has_value(); }));
   CHECK(planned >= 30);
-  CHECK(plan_text(a.plan) == plan_text(b.plan));
+  CHECK(test::plan_text(a.plan) == test::plan_text(b.plan));
   CHECK(violations(s, a).empty());
   // Missions waited for others: the searches ahead had something to get wrong.
   CHECK(std::count_if(a.plan.delay_s.begin(), a.plan.delay_s.end(), [](double d) { return d > 1.0; }) >= 5);

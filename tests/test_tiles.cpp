@@ -9,7 +9,9 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
+#include <thread>
 
 #include "hangarplan/geometry/city_generator.h"
 #include "hangarplan/geometry/mesh_distance.h"
@@ -108,6 +110,42 @@ TEST_CASE("voxelized tile by tile, a scene has exactly the voxels of its whole-s
     }
 }
 
+namespace {
+
+// Random capsules over border_scene(): short and long, climbing and level, thin and thick.
+struct CapsuleQuery {
+  Vec3 a, b;
+  double radius_m = 0.0;
+};
+
+std::vector<CapsuleQuery> random_capsules(int n, std::uint64_t seed) {
+  Rng rng(seed);
+  std::vector<CapsuleQuery> out;
+  for (int k = 0; k < n; ++k) {
+    const Vec3 a{-5.0 + 100.0 * rng.uniform(), -5.0 + 100.0 * rng.uniform(), 40.0 * rng.uniform()};
+    const double length = k % 3 == 0 ? 5.0 : 40.0 * rng.uniform();
+    const double angle = 2 * M_PI * rng.uniform(), climb = rng.uniform() - 0.5;
+    const Vec3 b{a.x + length * std::cos(angle), a.y + length * std::sin(angle), a.z + length * climb};
+    out.push_back({a, b, 0.25 + 2.0 * rng.uniform()});
+  }
+  return out;
+}
+
+// What the tiles answer of a query: FCL alone, through the index, the distance, the height at a.
+struct TileAnswers {
+  bool fcl = false, indexed = false;
+  double distance_m = 0.0;
+  std::optional<double> top_m;
+  bool operator==(const TileAnswers&) const = default;
+};
+
+TileAnswers ask(const SceneTiles& tiles, const CapsuleQuery& q) {
+  return {tiles.fcl_capsule_hits(q.a, q.b, q.radius_m), tiles.capsule_hits(q.a, q.b, q.radius_m), tiles.segment_distance(q.a, q.b, 30.0),
+          tiles.top_at({q.a.x, q.a.y})};
+}
+
+}  // namespace
+
 TEST_CASE("the tiles answer capsule, distance and height queries as the whole scene does, evicting under a tight budget", "[tiles][fcl][cgal]") {
   const TriangleMesh m = border_scene();
   // The whole scene as one octree (its frame the planning frame) and one CGAL tree.
@@ -121,30 +159,64 @@ TEST_CASE("the tiles answer capsule, distance and height queries as the whole sc
   config.tile_m = 16.0;
   config.max_resident_bytes = 1;  // one tile at a time
   SceneTiles tiles(m, config);
-  Rng rng(11);
   std::size_t hits = 0, near = 0;
-  for (int k = 0; k < 3000; ++k) {
-    const Vec3 a{-5.0 + 100.0 * rng.uniform(), -5.0 + 100.0 * rng.uniform(), 40.0 * rng.uniform()};
-    const double length = k % 3 == 0 ? 5.0 : 40.0 * rng.uniform();
-    const double angle = 2 * M_PI * rng.uniform(), climb = rng.uniform() - 0.5;
-    const Vec3 b{a.x + length * std::cos(angle), a.y + length * std::sin(angle), a.z + length * climb};
-    const double radius = 0.25 + 2.0 * rng.uniform();
-    CAPTURE(a.x, a.y, a.z, b.x, b.y, b.z, radius);
-    const bool hit = whole.fcl_capsule_hits(a, b, radius);
-    REQUIRE(tiles.fcl_capsule_hits(a, b, radius) == hit);
-    REQUIRE(tiles.capsule_hits(a, b, radius) == hit);
-    const double d = whole_distance.segment_distance(a, b, 30.0);
-    REQUIRE(tiles.segment_distance(a, b, 30.0) == d);
+  for (const CapsuleQuery& q : random_capsules(3000, 11)) {
+    CAPTURE(q.a.x, q.a.y, q.a.z, q.b.x, q.b.y, q.b.z, q.radius_m);
+    const bool hit = whole.fcl_capsule_hits(q.a, q.b, q.radius_m);
+    const double d = whole_distance.segment_distance(q.a, q.b, 30.0);
+    REQUIRE(ask(tiles, q) == TileAnswers{hit, hit, d, whole_distance.top_at(q.a.x, q.a.y)});
     hits += hit;
     near += d < 30.0;
-    const Vec2 xy{a.x, a.y};
-    REQUIRE(tiles.top_at(xy) == whole_distance.top_at(xy.x, xy.y));
   }
   CHECK(hits > 300);
   CHECK(hits < 2700);
   CHECK(near > 1000);
   CHECK(tiles.stats().evicted > 1000);
   CHECK(tiles.resident_bytes() > 0);
+}
+
+TEST_CASE("the tiles asked from four threads at once, loading and evicting under a tight budget, answer as one thread does", "[tiles][fcl][cgal][threads]") {
+  // Each thread goes through the same queries from its own quarter on, so that they ask for the same
+  // tiles at different times and for different tiles at once; with room for one tile the others are
+  // evicted while a thread may still query them, and loaded by one thread while another waits.
+  const TriangleMesh m = border_scene();
+  const std::vector<CapsuleQuery> queries = random_capsules(800, 12);
+  SceneTilesConfig config;
+  config.tile_m = 16.0;
+  config.max_resident_bytes = 1;
+  std::vector<TileAnswers> expected;
+  {
+    const SceneTiles alone(m, config);
+    for (const CapsuleQuery& q : queries) expected.push_back(ask(alone, q));
+  }
+  for (const bool cached : {false, true}) {
+    CAPTURE(cached);
+    SceneTilesConfig shared_config = config;
+    const std::string root = (std::filesystem::temp_directory_path() / "hangarplan-tiles-threads").string();
+    std::filesystem::remove_all(root);
+    if (cached) {
+      shared_config.cache_dir = root;
+      shared_config.cache_key = "scene";
+    }
+    SceneTiles shared(m, shared_config);
+    if (cached) shared.prepare([](TileId, const VoxelColumns&, Vec3) {}, silent_diagnostics());
+    constexpr std::size_t kThreads = 4;
+    std::vector<std::vector<TileAnswers>> answers(kThreads, std::vector<TileAnswers>(queries.size()));
+    std::vector<std::thread> threads;
+    for (std::size_t t = 0; t < kThreads; ++t)
+      threads.emplace_back([&, t] {
+        for (std::size_t k = 0; k < queries.size(); ++k) {
+          const std::size_t q = (k + t * queries.size() / kThreads) % queries.size();
+          answers[t][q] = ask(shared, queries[q]);
+        }
+      });
+    for (std::thread& th : threads) th.join();
+    for (std::size_t t = 0; t < kThreads; ++t) CHECK(answers[t] == expected);
+    const SceneTilesStats stats = shared.stats();
+    CHECK(stats.evicted > 500);
+    CHECK(shared.fcl_queries() > 0);
+    std::filesystem::remove_all(root);
+  }
 }
 
 TEST_CASE("tiles built by several workers, or one by one into the cache, are the bytes one worker builds", "[tiles][cache][threads]") {

@@ -68,12 +68,11 @@ class SerialDiagnostics final : public Diagnostics {
 
 }  // namespace
 
-struct SceneTiles::Tile {
-  std::shared_ptr<octomap::OcTree> tree;       // once FCL asks (or prepare() made the index from it)
-  std::unique_ptr<OctreeCollision> collision;  // FCL's object (the index is kept apart, in indexes_)
-  std::unique_ptr<MeshDistance> distance;      // once a CGAL query asks
-  std::uint64_t bytes = 0;                     // of both
-  std::uint64_t last_use = 0;
+struct SceneTiles::TileOctree {
+  TileOctree(std::shared_ptr<octomap::OcTree> t, Vec3 offset, std::uint64_t b) : tree(std::move(t)), collision(tree, offset, false), bytes(b) {}
+  std::shared_ptr<octomap::OcTree> tree;
+  OctreeCollision collision;  // FCL's object (the index is kept apart, in indexes_)
+  std::uint64_t bytes = 0;    // of the heap
 };
 
 SceneTiles::SceneTiles(const TriangleMesh& solid, const SceneTilesConfig& config)
@@ -98,22 +97,21 @@ Vec3 SceneTiles::tree_offset(TileId id) const {
   return {f.min.x, f.min.y, 0.0};
 }
 
-std::unique_ptr<SceneTiles::Tile> SceneTiles::make_tile(TileId id, bool* from_cache, std::uint64_t known_bytes, Diagnostics& diagnostics) const {
+std::shared_ptr<const SceneTiles::TileOctree> SceneTiles::make_octree(TileId id, bool* from_cache, std::uint64_t known_bytes,
+                                                                       Diagnostics& diagnostics) const {
   const VoxelCache cache = tile_cache(config_, id);
-  auto tile = std::make_unique<Tile>();
-  tile->tree = cache.load_octree(config_.resolution_m);
-  *from_cache = tile->tree != nullptr;
-  if (!tile->tree) {
-    tile->tree = voxelize_tile(triangles(id), grid_, id, config_.fill_interior);
-    cache.store_octree(*tile->tree, diagnostics);
+  std::shared_ptr<octomap::OcTree> tree = cache.load_octree(config_.resolution_m);
+  *from_cache = tree != nullptr;
+  if (!tree) {
+    tree = voxelize_tile(triangles(id), grid_, id, config_.fill_interior);
+    cache.store_octree(*tree, diagnostics);
   }
-  tile->collision = std::make_unique<OctreeCollision>(tile->tree, tree_offset(id), false);
   // OctoMap counts its memory by walking the whole tree; the index entry has the count already.
-  tile->bytes = known_bytes ? known_bytes : octree_heap_bytes(*tile->tree);
-  return tile;
+  const std::uint64_t bytes = known_bytes ? known_bytes : octree_heap_bytes(*tree);
+  return std::make_shared<const TileOctree>(std::move(tree), tree_offset(id), bytes);
 }
 
-VoxelIndexEntry SceneTiles::index_of(const Tile& tile) { return {VoxelColumns(*tile.tree), tile.tree->size(), tile.bytes}; }
+VoxelIndexEntry SceneTiles::index_of(const TileOctree& octree) { return {VoxelColumns(*octree.tree), octree.tree->size(), octree.bytes}; }
 
 VoxelCache tile_cache(const SceneTilesConfig& config, TileId id) {
   return VoxelCache(config.cache_dir, config.cache_key + tile_size_name(config.tile_m) + "." + tile_name(id));
@@ -157,48 +155,77 @@ void SceneTiles::evict_beyond(std::uint64_t budget, TileId keep) const {
   while (resident_bytes_ > budget && resident_.size() > 1) {
     auto oldest = resident_.end();
     for (auto it = resident_.begin(); it != resident_.end(); ++it)
-      if (!(it->first == keep) && (oldest == resident_.end() || it->second->last_use < oldest->second->last_use)) oldest = it;
+      if (!(it->first == keep) && (oldest == resident_.end() || it->second.last_use < oldest->second.last_use)) oldest = it;
     if (oldest == resident_.end()) return;
-    resident_bytes_ -= oldest->second->bytes;
-    if (oldest->second->collision) fcl_queries_of_evicted_ += oldest->second->collision->fcl_queries();
+    resident_bytes_ -= oldest->second.bytes;
     resident_.erase(oldest);
     ++stats_.evicted;
   }
 }
 
-SceneTiles::Tile& SceneTiles::slot(TileId id) const {
-  auto& tile = resident_[id];
-  if (!tile) tile = std::make_unique<Tile>();
-  tile->last_use = ++clock_;
-  return *tile;
-}
-
-void SceneTiles::take_bytes(TileId id, Tile& tile, std::uint64_t bytes) const {
+template <class T>
+void SceneTiles::install(TileId id, std::shared_ptr<const T> Tile::*part, std::shared_ptr<const T> made, std::uint64_t bytes) const {
+  Tile& tile = resident_[id];
+  tile.*part = std::move(made);
+  tile.last_use = ++clock_;
   tile.bytes += bytes;
   resident_bytes_ += bytes;
   evict_beyond(config_.max_resident_bytes, id);
   stats_.peak_resident_bytes = std::max(stats_.peak_resident_bytes, resident_bytes_);
 }
 
-void SceneTiles::admit(TileId id, std::unique_ptr<Tile> loaded) const {
-  Tile& tile = slot(id);
-  tile.tree = std::move(loaded->tree);
-  tile.collision = std::move(loaded->collision);
-  take_bytes(id, tile, loaded->bytes);
+template <class T, class Make>
+std::shared_ptr<const T> SceneTiles::resident(TileId id, std::shared_ptr<const T> Tile::*part, Part kind, Make&& make) const {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    if (const auto it = resident_.find(id); it != resident_.end() && it->second.*part) {
+      it->second.last_use = ++clock_;
+      return it->second.*part;
+    }
+    if (!loading_.count({id, kind})) break;
+    loaded_.wait(lock);
+  }
+  // Loaded outside the lock (a read or a voxelization takes long); the others that need it wait.
+  loading_.insert({id, kind});
+  lock.unlock();
+  std::shared_ptr<const T> made;
+  std::uint64_t bytes = 0;
+  try {
+    std::tie(made, bytes) = make();
+  } catch (...) {
+    lock.lock();
+    loading_.erase({id, kind});
+    loaded_.notify_all();
+    throw;
+  }
+  lock.lock();
+  loading_.erase({id, kind});
+  install(id, part, made, bytes);
+  loaded_.notify_all();
+  return made;
 }
 
-SceneTiles::Tile& SceneTiles::with_octree(TileId id) const {
-  if (const auto it = resident_.find(id); it != resident_.end() && it->second->tree) {
-    it->second->last_use = ++clock_;
-    return *it->second;
-  }
-  bool from_cache = false;
-  const auto indexed = indexes_.find(id);
-  // Written to the cache already, unless that failed when prepare() said so.
-  auto tile = make_tile(id, &from_cache, indexed != indexes_.end() ? indexed->second->octree_bytes : 0, silent_diagnostics());
-  ++(from_cache ? stats_.loaded : stats_.built);
-  admit(id, std::move(tile));
-  return *resident_.at(id);
+std::shared_ptr<const SceneTiles::TileOctree> SceneTiles::octree(TileId id) const {
+  return resident(id, &Tile::octree, Part::octree, [&] {
+    bool from_cache = false;
+    std::uint64_t known_bytes = 0;
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (const auto indexed = indexes_.find(id); indexed != indexes_.end()) known_bytes = indexed->second->octree_bytes;
+    }
+    // Written to the cache already, unless that failed when prepare() said so.
+    auto made = make_octree(id, &from_cache, known_bytes, silent_diagnostics());
+    const std::lock_guard<std::mutex> lock(mutex_);
+    ++(from_cache ? stats_.loaded : stats_.built);
+    return std::pair{made, made->bytes};
+  });
+}
+
+std::shared_ptr<const MeshDistance> SceneTiles::distance(TileId id) const {
+  return resident(id, &Tile::distance, Part::distance, [&] {
+    auto made = std::make_shared<const MeshDistance>(submesh(solid_, bins_.at(id)), ray_z_);
+    return std::pair{made, bins_.at(id).size() * kDistanceBytesPerTriangle};
+  });
 }
 
 void SceneTiles::prepare(const TileVisitor& visit, Diagnostics& diagnostics) {
@@ -211,10 +238,10 @@ void SceneTiles::prepare(const TileVisitor& visit, Diagnostics& diagnostics) {
     const TileId id = ids[k];
     const VoxelCache cache = tile_cache(config_, id);
     bool from_cache = true;
-    std::unique_ptr<Tile> tile;
+    std::shared_ptr<const TileOctree> tile;
     std::optional<VoxelIndexEntry> entry = cache.load_index(config_.resolution_m);
     if (!entry) {
-      tile = make_tile(id, &from_cache, 0, warnings);
+      tile = make_octree(id, &from_cache, 0, warnings);
       entry = index_of(*tile);
       cache.store_index(*entry, warnings);
     }
@@ -224,7 +251,7 @@ void SceneTiles::prepare(const TileVisitor& visit, Diagnostics& diagnostics) {
     stats_.octree_nodes += entry->octree_nodes;
     ++(from_cache ? stats_.loaded : stats_.built);
     indexes_[id] = std::make_unique<VoxelIndexEntry>(std::move(*entry));
-    if (tile) admit(id, std::move(tile));
+    if (tile) install(id, &Tile::octree, tile, tile->bytes);
     diagnostics.progress("tiles", static_cast<double>(++done) / ids.size());
   });
 }
@@ -249,39 +276,44 @@ bool SceneTiles::any_tile_meeting(Vec3 a, Vec3 b, double grow, F&& f) const {
 }
 
 const VoxelColumns& SceneTiles::index(TileId id) const {
-  if (const auto it = indexes_.find(id); it != indexes_.end()) return it->second->columns;
-  auto entry = std::make_unique<VoxelIndexEntry>(index_of(with_octree(id)));
-  index_bytes_ += entry->columns.bytes();
-  return (indexes_[id] = std::move(entry))->columns;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (const auto it = indexes_.find(id); it != indexes_.end()) return it->second->columns;
+  }
+  auto entry = std::make_unique<VoxelIndexEntry>(index_of(*octree(id)));
+  const std::lock_guard<std::mutex> lock(mutex_);
+  auto& kept = indexes_[id];
+  if (!kept) {  // else another thread made it meanwhile: the same index
+    index_bytes_ += entry->columns.bytes();
+    kept = std::move(entry);
+  }
+  return kept->columns;
 }
 
-const MeshDistance& SceneTiles::distance(TileId id) const {
-  Tile& tile = slot(id);
-  if (!tile.distance) {
-    tile.distance = std::make_unique<MeshDistance>(submesh(solid_, bins_.at(id)), ray_z_);
-    take_bytes(id, tile, bins_.at(id).size() * kDistanceBytesPerTriangle);
-  }
-  return *tile.distance;
+bool SceneTiles::fcl_hits(TileId id, Vec3 a, Vec3 b, double radius) const {
+  fcl_queries_.fetch_add(1, std::memory_order_relaxed);
+  return octree(id)->collision.fcl_capsule_hits(a, b, radius);
 }
 
 // The index of every tile stays in memory; a tile's octree is loaded only when FCL must decide.
 bool SceneTiles::capsule_hits(Vec3 a, Vec3 b, double radius) const {
+  thread_local std::vector<std::pair<int, int>> undecided;  // indexed_capsule_hits' scratch
   return any_tile_meeting(a, b, radius + config_.resolution_m, [&](TileId id) {
     const Vec3 offset = tree_offset(id);
     return indexed_capsule_hits(index(id), config_.resolution_m, a - offset, b - offset, radius,
-                                [&](Vec3 p, Vec3 q) { return with_octree(id).collision->fcl_capsule_hits(p + offset, q + offset, radius); },
-                                undecided_);
+                                [&](Vec3 p, Vec3 q) { return fcl_hits(id, p + offset, q + offset, radius); },
+                                undecided);
   });
 }
 
 bool SceneTiles::fcl_capsule_hits(Vec3 a, Vec3 b, double radius) const {
-  return any_tile_meeting(a, b, radius + config_.resolution_m, [&](TileId id) { return with_octree(id).collision->fcl_capsule_hits(a, b, radius); });
+  return any_tile_meeting(a, b, radius + config_.resolution_m, [&](TileId id) { return fcl_hits(id, a, b, radius); });
 }
 
 double SceneTiles::segment_distance(Vec3 a, Vec3 b, double cutoff) const {
   double nearest = cutoff;
   any_tile_meeting(a, b, cutoff, [&](TileId id) {
-    nearest = std::min(nearest, distance(id).segment_distance(a, b, cutoff));
+    nearest = std::min(nearest, distance(id)->segment_distance(a, b, cutoff));
     return false;
   });
   return nearest;
@@ -291,17 +323,26 @@ std::optional<double> SceneTiles::top_at(Vec2 xy) const {
   const TileId id = grid_.tile_of_voxel(static_cast<long long>(std::floor(xy.x / config_.resolution_m)),
                                         static_cast<long long>(std::floor(xy.y / config_.resolution_m)));
   if (!bins_.count(id)) return std::nullopt;
-  return distance(id).top_at(xy.x, xy.y);
+  return distance(id)->top_at(xy.x, xy.y);
 }
 
 void SceneTiles::for_each_octree(const std::function<void(const octomap::OcTree&, Vec3)>& f) const {
-  for (TileId id : tiles()) f(*with_octree(id).tree, tree_offset(id));
+  for (TileId id : tiles()) f(*octree(id)->tree, tree_offset(id));
 }
 
-std::uint64_t SceneTiles::fcl_queries() const {
-  std::uint64_t n = fcl_queries_of_evicted_;
-  for (const auto& [id, tile] : resident_) n += tile->collision->fcl_queries();
-  return n;
+SceneTilesStats SceneTiles::stats() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return stats_;
+}
+
+std::uint64_t SceneTiles::resident_bytes() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return resident_bytes_;
+}
+
+std::uint64_t SceneTiles::index_bytes() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return index_bytes_;
 }
 
 }  // namespace hp

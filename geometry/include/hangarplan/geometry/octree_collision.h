@@ -7,6 +7,9 @@
 // capsule_hits gives FCL's answer faster, through an index of the voxels FCL can report
 // (indexed_capsule.h).
 // fcl_capsule_hits asks FCL alone, for the independent re-check of output legs.
+//
+// Threads: once constructed, every query may be called from several threads at once (each thread
+// has its own capsule; FCL and OctoMap only read the tree).
 
 #include <cstdint>
 #include <memory>
@@ -30,7 +33,7 @@ class OctreeCollision {
   OctreeCollision(const OctreeCollision&) = delete;
   OctreeCollision& operator=(const OctreeCollision&) = delete;
 
-  // Segment a-b in the planning frame; radius > 0. Not for concurrent use (one capsule is reused).
+  // Segment a-b in the planning frame; radius > 0.
   bool capsule_hits(Vec3 a, Vec3 b, double radius) const;
   bool fcl_capsule_hits(Vec3 a, Vec3 b, double radius) const;
 

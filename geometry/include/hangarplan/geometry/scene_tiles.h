@@ -11,15 +11,26 @@
 //
 // The queries span tiles: a segment is asked of every tile its capsule can reach (in xy). Each
 // tile's octree holds exactly the scene's voxels within its footprint, so the union of the tiles'
-// answers is the whole scene's. Not for concurrent use (like OctreeCollision).
+// answers is the whole scene's.
+//
+// Threads: once constructed (and prepared), the queries (capsule_hits, fcl_capsule_hits,
+// segment_distance, top_at, for_each_octree, index) and the counters may be called from several
+// threads at once; their answers do not depend on which tiles are resident. A tile is loaded by one
+// thread while those that need it too wait for it; a tile evicted while another thread still
+// queries it stays alive until that query ends (so the budget may be exceeded by what the threads
+// hold at that moment). prepare() and build_into_cache() are not for use beside the queries.
 
 #include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
+#include <atomic>
+#include <condition_variable>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hangarplan/geometry/diagnostics.h"
@@ -101,45 +112,60 @@ class SceneTiles {
   // f(tree, tree offset) for every tile, loading each in turn.
   void for_each_octree(const std::function<void(const octomap::OcTree&, Vec3)>& f) const;
 
-  const SceneTilesStats& stats() const { return stats_; }
-  std::uint64_t fcl_queries() const;  // FCL collision queries so far, by both checks
+  SceneTilesStats stats() const;
+  std::uint64_t fcl_queries() const { return fcl_queries_.load(std::memory_order_relaxed); }  // FCL collision queries so far, by both checks
   // The resident tiles (octrees, CGAL trees): what --max-memory bounds; and the voxel indexes of
   // every tile, which stay.
-  std::uint64_t resident_bytes() const { return resident_bytes_; }
-  std::uint64_t index_bytes() const { return index_bytes_; }
+  std::uint64_t resident_bytes() const;
+  std::uint64_t index_bytes() const;
 
  private:
-  struct Tile;
+  struct TileOctree;
+  // A tile's octree (with FCL's object) and its CGAL tree are held apart (a height or distance query
+  // needs no octree), evicted together.
+  struct Tile {
+    std::shared_ptr<const TileOctree> octree;
+    std::shared_ptr<const MeshDistance> distance;
+    std::uint64_t bytes = 0;  // of both
+    std::uint64_t last_use = 0;
+  };
+  enum class Part { octree, distance };
   // From the cache, else voxelized and stored (a store that fails is a warning to diagnostics).
   // known_bytes: the octree's heap, if an index entry has it (else counted).
-  std::unique_ptr<Tile> make_tile(TileId id, bool* from_cache, std::uint64_t known_bytes, Diagnostics& diagnostics) const;
-  static VoxelIndexEntry index_of(const Tile& tile);
-  // A tile's octree and its CGAL tree are held apart (a height or distance query needs no octree),
-  // evicted together.
-  Tile& slot(TileId id) const;        // its entry among the resident tiles (made empty), marked as used
-  Tile& with_octree(TileId id) const;  // loaded if need be, the least recently used evicted to make room
-  void take_bytes(TileId id, Tile& tile, std::uint64_t bytes) const;  // the tile grows by bytes of the budget, others evicted
+  std::shared_ptr<const TileOctree> make_octree(TileId id, bool* from_cache, std::uint64_t known_bytes, Diagnostics& diagnostics) const;
+  static VoxelIndexEntry index_of(const TileOctree& octree);
+  // The tile's part, resident or loaded (by this thread, or waited for while another loads it); the
+  // least recently used tiles are evicted to make room. Locks mutex_ itself.
+  template <class T, class Make>
+  std::shared_ptr<const T> resident(TileId id, std::shared_ptr<const T> Tile::*part, Part kind, Make&& make) const;
+  std::shared_ptr<const TileOctree> octree(TileId id) const;
+  std::shared_ptr<const MeshDistance> distance(TileId id) const;
+  // With mutex_ held: the part into the tile's entry, its bytes taken from the budget.
+  template <class T>
+  void install(TileId id, std::shared_ptr<const T> Tile::*part, std::shared_ptr<const T> made, std::uint64_t bytes) const;
+  void evict_beyond(std::uint64_t budget, TileId keep) const;  // with mutex_ held
   const VoxelColumns& index(TileId id) const;  // kept from prepare(), else made from the tile's octree
-  void admit(TileId id, std::unique_ptr<Tile> loaded) const;  // its octree into the tile's entry
-  void evict_beyond(std::uint64_t budget, TileId keep) const;
-  const MeshDistance& distance(TileId id) const;  // built on first use
   template <class F>
   bool any_tile_meeting(Vec3 a, Vec3 b, double grow, F&& f) const;
+  bool fcl_hits(TileId id, Vec3 a, Vec3 b, double radius) const;  // FCL against the tile's octree, counted
 
   const TriangleMesh& solid_;
   SceneTilesConfig config_;
   TileGrid grid_;
   std::map<TileId, std::vector<std::uint32_t>> bins_;
-  mutable std::map<TileId, std::unique_ptr<Tile>> resident_;
+  std::pair<double, double> ray_z_;  // MeshDistance::vertical_extent of the whole scene
+  // Guarded by mutex_: the resident tiles, what is being loaded, the indexes (every tile's, never
+  // evicted: a reference to one stays valid), the counters.
+  mutable std::mutex mutex_;
+  mutable std::condition_variable loaded_;  // a part that was being loaded is in (or failed)
+  mutable std::map<TileId, Tile> resident_;
+  mutable std::set<std::pair<TileId, Part>> loading_;
   mutable std::uint64_t resident_bytes_ = 0;
   mutable std::uint64_t clock_ = 0;
-  mutable std::map<TileId, std::unique_ptr<VoxelIndexEntry>> indexes_;  // every tile's, never evicted
+  mutable std::map<TileId, std::unique_ptr<VoxelIndexEntry>> indexes_;
   mutable std::uint64_t index_bytes_ = 0;
-  mutable std::vector<std::pair<int, int>> undecided_;  // capsule_hits' scratch
   mutable SceneTilesStats stats_;
-  mutable std::uint64_t fcl_queries_of_evicted_ = 0;
-  std::pair<double, double> ray_z_;  // MeshDistance::vertical_extent of the whole scene
-  mutable std::mutex mutex_;  // prepare()'s workers
+  mutable std::atomic<std::uint64_t> fcl_queries_{0};
 };
 
 // A tile's entry in the voxel cache: its octree (.bt), index (.idx) and triangles (.mesh).

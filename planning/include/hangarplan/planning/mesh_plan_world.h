@@ -47,6 +47,10 @@ class MeshPlanWorld final : public World, private PadSites {
   LegCheck check_leg(const std::vector<Vec3>& waypoints_m) const override;
   // With a voxel cache: the scene's cache key and what the layer spaces are made with.
   std::optional<std::uint64_t> content_key() const override { return content_key_; }
+  // Once built, every const member may be called from several threads at once: the layer spaces and
+  // the ground are immutable, the tiles behind check_leg and the pad queries lock what they share
+  // (scene_tiles.h).
+  bool concurrent_queries() const override { return true; }
 
   const MeshWorldConfig& config() const { return config_; }
   const ImportedMesh& imported() const { return imported_; }
