@@ -59,6 +59,8 @@ int main(int argc, char** argv) {
   mosaic->add_option("--data", mosaic_options.data, "city data folder (default $HANGARPLAN_CITY_DATA, else ../shared/data/cities)");
   mosaic->add_option("--seed", mosaic_options.seed, "seed of the layout and the missions")->capture_default_str();
   mosaic->add_option("--missions", mosaic_options.missions, "missions between street crossings")->capture_default_str();
+  mosaic->add_option("--release-over-s", mosaic_options.release_over_s, "the missions' releases spread evenly over this many seconds (0: all at 0)")
+      ->capture_default_str();
 
   hp::ValidateOptions validate_options;
   CLI::App* validate = app.add_subcommand("validate", "Check the paper's grid abstraction of a mesh scenario against the real geometry");

@@ -40,7 +40,8 @@ void write_stl(const TriangleMesh& mesh, const std::string& path) {
 }
 
 // Missions between points on the streets (the cell borders, 2 m inside the city's edge), each
-// endpoint its own, start and goal at least half the city's side apart, seeded.
+// endpoint its own, start and goal at least half the city's side apart, seeded; released evenly over
+// release_over_s (mission k of n at k * release_over_s / n, whole seconds rounded down).
 nlohmann::ordered_json missions(int cells, double cell_m, const MosaicOptions& options) {
   Rng rng(options.seed ^ 0x6d6f73616963ULL);
   const double side = cells * cell_m;
@@ -53,7 +54,9 @@ nlohmann::ordered_json missions(int cells, double cell_m, const MosaicOptions& o
   while (static_cast<int>(out.size()) < options.missions) {
     const Vec2 a = on_street(), b = on_street();
     if (distance(a, b) < 0.5 * side) continue;
-    out.push_back({{"id", std::to_string(out.size() + 1)}, {"start", {{"xy_m", {a.x, a.y}}}}, {"goal", {{"xy_m", {b.x, b.y}}}}});
+    nlohmann::ordered_json m = {{"id", std::to_string(out.size() + 1)}, {"start", {{"xy_m", {a.x, a.y}}}}, {"goal", {{"xy_m", {b.x, b.y}}}}};
+    if (options.release_over_s > 0.0) m["release_s"] = std::floor(options.release_over_s * static_cast<double>(out.size()) / options.missions);
+    out.push_back(std::move(m));
   }
   return out;
 }
@@ -63,6 +66,8 @@ nlohmann::ordered_json missions(int cells, double cell_m, const MosaicOptions& o
 MosaicFiles write_mosaic(const MosaicOptions& options, Diagnostics& diagnostics) {
   if (!(options.size_m >= 1000.0) || options.size_m > 100000.0) throw InputError("--size-m", "", "expected a side of 1000 to 100000 m");
   if (options.missions < 1 || options.missions > 10000) throw InputError("--missions", "", "expected 1 to 10000 missions");
+  if (!(options.release_over_s >= 0.0) || options.release_over_s > 7.0 * 86400.0)
+    throw InputError("--release-over-s", "", "expected 0 (every mission released at 0) to 604800 s (a week)");
   const std::string data = city_data_folder(options);
   const std::vector<TriangleMesh> blocks = {
       read_block({data + "/nyc_midtown_east/surroundings.stl", data + "/nyc_midtown_east/citicorp_tower.stl",

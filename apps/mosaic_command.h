@@ -18,6 +18,7 @@ struct MosaicOptions {
   std::string data;            // the city data folder; empty: $HANGARPLAN_CITY_DATA, else ../shared/data/cities
   std::uint64_t seed = 7;
   int missions = 20;
+  double release_over_s = 0.0;  // the missions' releases spread evenly over this; 0: all at 0
 };
 
 struct MosaicFiles {

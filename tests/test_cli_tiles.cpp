@@ -336,4 +336,18 @@ TEST_CASE("mosaic lays the real NYC tiles over 2 km x 2 km, and its 20 missions 
   test::run_command(kCli + " mosaic --size-m 2000 --dir " + again + " --data " + *data + "/..", &code);
   CHECK(test::read_text(again + "/buildings.stl") == test::read_text(dir + "/buildings.stl"));
   CHECK(test::read_text(again + "/mosaic.json") == test::read_text(dir + "/mosaic.json"));
+  // Released over an hour: the same missions, one every 180 s.
+  const std::string hour = test::temp_path("mosaic-hour");
+  test::run_command(kCli + " mosaic --size-m 2000 --missions 20 --release-over-s 3600 --dir " + hour + " --data " + *data + "/..", &code);
+  REQUIRE(code == 0);
+  const auto spread = nlohmann::json::parse(test::read_text(hour + "/mosaic.json")).at("missions");
+  const auto at_once = nlohmann::json::parse(test::read_text(dir + "/mosaic.json")).at("missions");
+  REQUIRE(spread.size() == 20);
+  for (std::size_t k = 0; k < spread.size(); ++k) {
+    CHECK(spread[k].at("release_s") == 180.0 * static_cast<double>(k));
+    CHECK(spread[k].at("start") == at_once[k].at("start"));
+    CHECK_FALSE(at_once[k].contains("release_s"));
+  }
+  test::run_command(kCli + " mosaic --release-over-s -1 --dir " + hour, &code);
+  CHECK(code == 2);
 }
