@@ -6,14 +6,18 @@
 #include <chrono>
 #include <filesystem>
 #include <functional>
+#include <map>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
 #include "hangarplan/data/scenario_reader.h"
 #include "hangarplan/geometry/atomic_file.h"
+#include "hangarplan/geometry/parallel.h"
 #include "hangarplan/geometry/voxel_cache.h"
 #include "hangarplan/planning/fleet_planner.h"
 #include "hangarplan/planning/fleet_timeline.h"
+#include "hangarplan/planning/planner_registry.h"
 #include "bench_support.h"
 #include "planner_benchmark.h"
 #include "table.h"
@@ -61,6 +65,52 @@ MethodFigures figures(const std::string& method, const Scenario& s, const World&
   f.mean_delay_s = f.planned ? f.total_delay_s / static_cast<double>(f.planned) : 0.0;
   f.makespan_s = last_landing - first_release;
   return f;
+}
+
+// The fleet's routes against the exact optimum, leg by leg: each distinct leg (layer, hangars) the
+// plan flies, its horizontal path against the optimal planner's between the same hangars at the same
+// layer (legs on every core; the optimum of a leg depends on nothing else).
+struct AgainstOptimum {
+  std::size_t legs = 0;
+  double median_ratio = 0.0, max_ratio = 0.0;
+  std::string worst;  // "H3->H9 at 30 m: 812.4 m against 801.0 m"
+};
+
+AgainstOptimum against_optimum(const World& world, const MissionsPlan& plan) {
+  std::map<std::tuple<int, int, int>, std::vector<Vec2>> flown;
+  for (const MissionResult& m : plan.missions)
+    if (m.outcome.plan)
+      for (const PlannedLeg& leg : m.outcome.plan->legs) {
+        std::vector<Vec2> xy;
+        for (const Vec3& w : leg.waypoints_m)
+          if (xy.empty() || !(xy.back() == Vec2{w.x, w.y})) xy.push_back({w.x, w.y});  // the climbs and descents are vertical
+        flown.emplace(std::tuple{m.outcome.plan->layer_m, leg.from, leg.to}, std::move(xy));
+      }
+  const std::vector<std::pair<std::tuple<int, int, int>, std::vector<Vec2>>> legs(flown.begin(), flown.end());
+  std::vector<double> optimum_m(legs.size(), 0.0);
+  const auto layers = world.layers();
+  parallel_for(legs.size(), 0, [&](std::size_t k) {
+    const auto& [key, path] = legs[k];
+    const auto planner = make_planner(PlannerKind::optimal, *layers.at(std::get<0>(key)), {});
+    const LegSolution best = planner->solve({path.front(), path.back(), 0}, Termination(std::size_t{1} << 40, 3600.0));
+    optimum_m[k] = best.solved ? best.length_m : 0.0;
+  });
+  AgainstOptimum out;
+  std::vector<double> ratios;
+  for (std::size_t k = 0; k < legs.size(); ++k) {
+    if (optimum_m[k] <= 0.0) continue;  // a hop of no length, or one the exact planner cannot fly (not flown then either)
+    const double length = polyline_length(legs[k].second), ratio = length / optimum_m[k];
+    ratios.push_back(ratio);
+    if (ratio > out.max_ratio) {
+      out.max_ratio = ratio;
+      const auto& [layer, from, to] = legs[k].first;
+      out.worst = world.hangars()[from].id + "->" + world.hangars()[to].id + " at " + std::to_string(layer) + " m: " + fixed(length, 1) +
+                  " m against " + fixed(optimum_m[k], 1) + " m";
+    }
+  }
+  out.legs = ratios.size();
+  out.median_ratio = ratios.empty() ? 0.0 : median(ratios);
+  return out;
 }
 
 // A fresh folder for one benchmark's leg store, removed after.
@@ -170,12 +220,19 @@ int run_fleet_benchmark(const std::string& file, int repeats, const std::string&
   out << "Fleet of " << scenario.missions.size() << " missions in " << file << " (" << world.hangars().size() << " hangars, world built in "
       << fixed(world_s, 2) << " s), " << repeats << " run(s) each; delays against each mission planned alone\n\n"
       << table.markdown();
+  // The fleet's routes (planned by the scenario's planner) against the exact optimum.
+  const auto fleet = std::find_if(results.begin(), results.end(), [](const MethodFigures& f) { return f.method == "fleet"; });
+  const AgainstOptimum optimum = against_optimum(world, outcomes[static_cast<std::size_t>(fleet - results.begin())].plan);
+  out << "\nfleet legs against the exact optimum (horizontal length): " << optimum.legs << " legs, median " << fixed(optimum.median_ratio, 4)
+      << ", max " << fixed(optimum.max_ratio, 4) << (optimum.worst.empty() ? "" : " (" + optimum.worst + ")") << "\n";
   if (!json_file.empty()) {
     nlohmann::ordered_json doc;
     doc["experiment"] = {{"scenario", file},           {"missions", scenario.missions.size()}, {"hangars", world.hangars().size()},
                          {"runs", repeats},            {"world_build_s", world_s},
                          {"separation_m", scenario.fleet.separation_m}, {"vertical_separation_m", scenario.fleet.vertical_separation_m}};
     doc["methods"] = methods_json;
+    doc["fleet_legs_against_optimum"] = {{"legs", optimum.legs}, {"median_ratio", optimum.median_ratio}, {"max_ratio", optimum.max_ratio},
+                                         {"worst", optimum.worst}};
     write_file_atomically(json_file, doc.dump(1) + "\n");
     out << "wrote " << json_file << "\n";
   }
