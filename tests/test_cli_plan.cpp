@@ -172,14 +172,14 @@ TEST_CASE("an output that cannot be written has its own exit code, not bad input
   CHECK(code == 4);
 }
 
-TEST_CASE("check finds the pads the paper's isolated plans share, and none with two pads a hangar", "[cli][fleet][check]") {
+TEST_CASE("check finds the pads the paper's isolated plans share, and no pad with two pads a hangar", "[cli][fleet][check]") {
   const std::string out = test::temp_path("check-paper.json");
   int code = -1;
   std::string log = test::run_command(kCli + " plan " + kPaper + " --isolated -o " + out, &code);
   REQUIRE(code == 0);
-  CHECK_THAT(log, Catch::Contains("warning: the missions were planned each as if alone") && Catch::Contains("4 violation"));
+  CHECK_THAT(log, Catch::Contains("warning: the missions were planned each as if alone") && Catch::Contains("5 violation"));
   const auto plan = nlohmann::json::parse(test::read_text(out));
-  CHECK(plan.at("fleet").at("violations") == 4);
+  CHECK(plan.at("fleet").at("violations") == 5);
   CHECK(plan.at("fleet").at("planner") == "isolated");
   CHECK(plan.at("epoch_utc") == "2026-01-01T00:00:00Z");
   // Every leg has a time per waypoint; every stop's charge and wait fill the time between legs.
@@ -196,10 +196,13 @@ TEST_CASE("check finds the pads the paper's isolated plans share, and none with 
   log = test::run_command(kCli + " check " + out, &code);
   CHECK(code == 1);
   // The double booking the isolated plans make at H22 (missions 4 and 1), listed with its times.
-  CHECK_THAT(log, Catch::Contains("pad 0 of H22 is held by missions 4 (90.1 min to 104.3 min") && Catch::Contains("1 (95.4 min to 108.7 min)"));
-  CHECK_THAT(log, Catch::Contains("4 violations: 4 of pad bookings, 0 stops outside a booking, 0 of separation"));
+  CHECK_THAT(log, Catch::Contains("pad 0 of H22 is held by missions 4 (89.6 min to 103.7 min") && Catch::Contains("1 (95.4 min to 108.7 min)"));
+  // And missions 2 and 4 meet over H27, one landing as the other takes off.
+  CHECK_THAT(log, Catch::Contains("separation: missions 2 (H27->H32) and 4 (H22->H27) at 132.5 min: 0.0 m apart horizontally"));
+  CHECK_THAT(log, Catch::Contains("5 violations: 4 of pad bookings, 0 stops outside a booking, 1 of separation"));
 
-  // Two pads at every hangar: the same routes, and nothing to report.
+  // Two pads at every hangar: the same routes, and no pad to report; the two drones over H27 still meet
+  // (pads do not part them in the air).
   auto scenario = nlohmann::json::parse(test::read_text(kPaper));
   scenario["hangars"]["pads"] = 2;
   const std::string two = test::temp_path("two-pads.json");
@@ -207,11 +210,11 @@ TEST_CASE("check finds the pads the paper's isolated plans share, and none with 
   const std::string out2 = test::temp_path("check-two-pads.json");
   log = test::run_command(kCli + " plan " + two + " --isolated -o " + out2, &code);
   REQUIRE(code == 0);
-  CHECK(log.find("warning") == std::string::npos);
+  CHECK_THAT(log, Catch::Contains("the fleet check finds 1 violation"));
   log = test::run_command(kCli + " check " + out2, &code);
   INFO(log);
-  CHECK(code == 0);
-  CHECK_THAT(log, Catch::Contains("0 violations"));
+  CHECK(code == 1);
+  CHECK_THAT(log, Catch::Contains("1 violations: 0 of pad bookings, 0 stops outside a booking, 1 of separation"));
   const auto plan2 = nlohmann::json::parse(test::read_text(out2));
   CHECK(plan2.at("missions") == plan.at("missions"));
   for (const auto& h : plan2.at("hangars")) CHECK(h.at("pads") == 2);

@@ -1,10 +1,13 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "hangarplan/geometry/grid_world.h"
 #include "hangarplan/geometry/rng.h"
 #include "hangarplan/planning/grid_layer_space.h"
 #include "hangarplan/planning/irrt.h"
 #include "hangarplan/planning/optimal_planner.h"
+#include "hangarplan/planning/path_shortcut.h"
 #include "support/box_layer.h"
 #include "support/brute_force_grid.h"
 
@@ -155,18 +158,43 @@ TEST_CASE("IRRT widens its sampling box when the way on leaves it, where it used
   OptimalPlanner exact(wall);
   const LegSolution best = exact.solve({a, b, 1}, Termination(1000000));
   REQUIRE(best.solved);
+  const double over_the_wall_m = 2.0 * std::hypot(950.0, 700.0) + 100.0;
+  CHECK(best.length_m >= over_the_wall_m);
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     Irrt irrt(wall);
     const LegSolution s = irrt.solve({a, b, seed}, Termination(200000));
     INFO("seed " << seed);
     REQUIRE(s.solved);
     for (std::size_t k = 1; k < s.path.size(); ++k) CHECK(wall.segment_free(s.path[k - 1], s.path[k]));
-    CHECK(s.length_m >= best.length_m - 1e-6);
-    CHECK(s.length_m <= 1.2 * best.length_m);
+    // The shortest way is over the wall's two corners; the exact planner bends at lattice corners
+    // (an upper bound off the lattice), IRRT's path pulled tight comes within a metre of the corners.
+    CHECK(s.length_m >= over_the_wall_m - 1e-6);
+    CHECK(s.length_m <= over_the_wall_m + 1.0);
+    CHECK(s.length_m <= best.length_m);
   }
   // Never widened, it cannot get round.
   IrrtParams boxed;
   boxed.widen_after_steps = 1000000;
   Irrt irrt(wall, boxed);
   CHECK_FALSE(irrt.solve({a, b, 1}, Termination(200000)).solved);
+}
+
+TEST_CASE("a path pulled tight comes to the taut path round a box's corners, never longer, every segment free", "[irrt][shortcut]") {
+  // Over the box x 500..1500, y -200..200 from (0, 0) to (2000, 0): the taut path bends at (500, 200)
+  // and (1500, 200). A detour far north keeps its corners under shortcutting alone (neither jump
+  // clears the box).
+  const test::BoxLayer box(30.0, {{500.0, -200.0}, {1500.0, 200.0}});
+  const std::vector<Vec2> detour{{0, 0}, {0, 600}, {2000, 600}, {2000, 0}};
+  const double taut_m = 2.0 * std::hypot(500.0, 200.0) + 1000.0;
+  CHECK(polyline_length(shortcut_path(box, detour)) == Approx(3200.0));
+  const std::vector<Vec2> tight = tighten_path(box, detour);
+  CHECK(tight.front() == detour.front());
+  CHECK(tight.back() == detour.back());
+  for (std::size_t k = 1; k < tight.size(); ++k) CHECK(box.segment_free(tight[k - 1], tight[k]));
+  CHECK(polyline_length(tight) >= taut_m - 1e-9);
+  CHECK(polyline_length(tight) <= taut_m + 1.0);
+  // A path that is taut already stays as it is; one of a single segment too.
+  CHECK(tighten_path(box, {{0, 0}, {0, 600}}) == std::vector<Vec2>{{0, 0}, {0, 600}});
+  const std::vector<Vec2> taut{{0, 0}, {500, 200}, {1500, 200}, {2000, 0}};
+  CHECK(polyline_length(tighten_path(box, taut)) == Approx(taut_m));
 }

@@ -148,7 +148,7 @@ LegSolution Irrt::solve(const LegQuery& query, const Termination& termination) {
     if (try_goal(added)) restart();
   }
   best.iterations = it;
-  if (best.solved && params_.shortcut) best.path = shortcut_path(space_, best.path);
+  if (best.solved && params_.shortcut) best.path = tighten_path(space_, best.path);
   if (best.solved) best.length_m = polyline_length(best.path);
   return best;
 }

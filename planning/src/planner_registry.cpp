@@ -56,7 +56,7 @@ std::uint64_t planner_settings_key(PlannerKind kind, const PlannerParams& p) {
   KeyHash key;
   key.add(planner_name(kind));
   const IrrtParams& i = p.irrt;
-  key.add(i.paths).add(i.shortcut ? 1 : 0).add(i.goal_threshold_steps).add(i.neighbourhood_steps).add(i.padding_steps);
+  key.add(i.paths).add(i.shortcut ? 1 : 0).add(i.goal_threshold_steps).add(i.neighbourhood_steps).add(i.padding_steps).add(static_cast<std::int64_t>(i.widen_after_steps));
   key.add(i.goal_probability_low).add(i.goal_probability_mid).add(i.goal_probability_high).add(i.rho_mid).add(i.rho_high);
   const RrtParams& r = p.rrt;
   key.add(r.paths).add(r.step_steps).add(r.goal_bias).add(r.goal_threshold_steps).add(r.padding_steps).add(r.gamma_factor).add(r.rewire_max_steps);
