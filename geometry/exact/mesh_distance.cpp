@@ -61,8 +61,9 @@ MeshDistance::MeshDistance(const TriangleMesh& mesh, std::optional<std::pair<dou
     if (!t.is_degenerate()) impl_->triangles.push_back(t);
   }
   impl_->tree.insert(impl_->triangles.begin(), impl_->triangles.end());
+  // Built now, not on the first query, so that threads may share it. The queries are box and ray
+  // intersections: CGAL's distance accelerator (a KD-tree) would serve none of them.
   impl_->tree.build();
-  if (!impl_->triangles.empty()) impl_->tree.accelerate_distance_queries();
 }
 
 MeshDistance::~MeshDistance() = default;

@@ -255,7 +255,11 @@ LegCheck MeshPlanWorld::check_leg(const std::vector<Vec3>& waypoints_m) const {
   const double clearance_m = config_.clearance_m;
   double clearance = 1e9;
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-    if (tiles_->fcl_capsule_hits(path[k], path[k + 1], clearance_m)) {  // FCL alone: the authority, independent of the index
+    // FCL's verdict on the octree, with the voxel index settling the pieces far from every voxel or
+    // inside one (the same answer, tested against FCL alone): FCL loads a tile's octree only where
+    // the leg passes near a wall. What is independent of our voxels is the second check, CGAL
+    // against the original triangles.
+    if (tiles_->capsule_hits(path[k], path[k + 1], clearance_m)) {
       char buffer[200];
       std::snprintf(buffer, sizeof buffer, "segment %zu from (%.1f, %.1f, %.1f) to (%.1f, %.1f, %.1f) touches the octree", k, path[k].x,
                     path[k].y, path[k].z, path[k + 1].x, path[k + 1].y, path[k + 1].z);

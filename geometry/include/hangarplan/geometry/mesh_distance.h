@@ -2,6 +2,9 @@
 // Distances to the original triangles (CGAL AABB tree), the exact re-check of mesh-mode legs: a leg is
 // clear iff every segment stays at least the drone's radius from every triangle. Lives in its own
 // library target (hp_exact): CGAL is slow to compile and needs -frounding-math.
+//
+// Threads: once constructed, its queries may be called from several threads at once (the tree is
+// built in the constructor; the queries only read it).
 
 #include <memory>
 #include <optional>

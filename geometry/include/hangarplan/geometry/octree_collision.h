@@ -6,7 +6,7 @@
 //
 // capsule_hits gives FCL's answer faster, through an index of the voxels FCL can report
 // (indexed_capsule.h).
-// fcl_capsule_hits asks FCL alone, for the independent re-check of output legs.
+// fcl_capsule_hits asks FCL alone (what capsule_hits is tested against).
 //
 // Threads: once constructed, every query may be called from several threads at once (each thread
 // has its own capsule; FCL and OctoMap only read the tree).
