@@ -61,6 +61,10 @@ int main(int argc, char** argv) {
   mosaic->add_option("--missions", mosaic_options.missions, "missions between street crossings")->capture_default_str();
   mosaic->add_option("--release-over-s", mosaic_options.release_over_s, "the missions' releases spread evenly over this many seconds (0: all at 0)")
       ->capture_default_str();
+  mosaic->add_option("--docks", mosaic_options.docks, "a dock network: this many hangars on the streets, the missions between them (0: each mission's ends its own)")
+      ->capture_default_str();
+  mosaic->add_option("--pads", mosaic_options.pads, "pads of every hangar")->capture_default_str();
+  mosaic->add_option("--goal-dwell-s", mosaic_options.goal_dwell_s, "with --docks: how long a drone holds its goal dock's pad")->capture_default_str();
 
   hp::ValidateOptions validate_options;
   CLI::App* validate = app.add_subcommand("validate", "Check the paper's grid abstraction of a mesh scenario against the real geometry");

@@ -2,7 +2,8 @@
 // hangarplan mosaic: the city-scale scenario without outside data. The real NYC tiles of
 // ../shared/data/cities (Midtown East, Turtle Bay) laid on a street grid (geometry/mosaic.h) over
 // size x size metres, written as two binary STL files (buildings.stl; ground.stl, one flat quad) and
-// a scenario with the docked drone and seeded missions between street crossings.
+// a scenario with the docked drone and seeded missions between street points (each its own, or a
+// dock network's).
 
 #include <cstdint>
 #include <ostream>
@@ -19,6 +20,9 @@ struct MosaicOptions {
   std::uint64_t seed = 7;
   int missions = 20;
   double release_over_s = 0.0;  // the missions' releases spread evenly over this; 0: all at 0
+  int docks = 0;                // a dock network of this many hangars the missions fly between; 0: each mission's ends are its own
+  int pads = 2;                 // of every hangar
+  double goal_dwell_s = 600.0;  // with docks: how long a drone holds its goal dock's pad
 };
 
 struct MosaicFiles {

@@ -350,4 +350,31 @@ TEST_CASE("mosaic lays the real NYC tiles over 2 km x 2 km, and its 20 missions 
   }
   test::run_command(kCli + " mosaic --release-over-s -1 --dir " + hour, &code);
   CHECK(code == 2);
+
+  // A dock network: 12 docks with 3 pads, the missions between them, and it plans clean.
+  const std::string docks = test::temp_path("mosaic-docks");
+  test::run_command(kCli + " mosaic --size-m 2000 --missions 10 --docks 12 --pads 3 --release-over-s 600 --dir " + docks + " --data " + *data + "/..",
+                    &code);
+  REQUIRE(code == 0);
+  const auto network = nlohmann::json::parse(test::read_text(docks + "/mosaic.json"));
+  REQUIRE(network.at("hangars").size() == 12);
+  std::map<std::string, Vec2> at;
+  for (const auto& h : network.at("hangars")) {
+    CHECK(h.at("pads") == 3);
+    at[h.at("id")] = {h.at("x_m"), h.at("y_m")};
+  }
+  CHECK(at.count("D1") == 1);
+  CHECK(network.at("fleet").at("goal_dwell_s") == 600.0);
+  for (const auto& m : network.at("missions")) {
+    const std::string from = m.at("start").at("hangar"), to = m.at("goal").at("hangar");
+    CHECK(distance(at.at(from), at.at(to)) >= 1000.0);
+  }
+  const std::string planned = test::run_command(kCli + " plan " + docks + "/mosaic.json --cache-dir " + dir + "/cache -o " + docks + "/plan.json", &code);
+  INFO(planned);
+  CHECK(code == 0);
+  CHECK_THAT(planned, Catch::Contains("10 of 10 missions planned"));
+  for (const char* bad : {"--docks 1", "--docks -3", "--pads 0", "--goal-dwell-s -1"}) {
+    test::run_command(kCli + " mosaic " + bad + " --dir " + docks + "-bad", &code);
+    CHECK(code == 2);
+  }
 }
