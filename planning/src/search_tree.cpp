@@ -6,32 +6,34 @@
 
 namespace hp {
 
-std::int64_t SearchTree::bucket_of(double v) const { return static_cast<std::int64_t>(std::floor(v / bucket_m_)); }
+std::int64_t SearchTree::Buckets::of(double v) const { return static_cast<std::int64_t>(std::floor(v / side_m)); }
 
 void SearchTree::reset(Vec2 root, double bucket_m) {
   nodes_.clear();
-  buckets_.clear();
-  bucket_m_ = bucket_m > 0.0 ? bucket_m : 1.0;
+  fine_.nodes.clear();
+  coarse_.nodes.clear();
+  fine_.side_m = bucket_m > 0.0 ? bucket_m : 1.0;
+  coarse_.side_m = kCoarseFactor * fine_.side_m;
   nodes_.push_back({root, kNone, 0.0, {}});
-  buckets_[bucket_key(bucket_of(root.x), bucket_of(root.y))].push_back(kRoot);
+  fine_.file(root, kRoot);
+  coarse_.file(root, kRoot);
 }
 
 int SearchTree::add(Vec2 p, int parent, double cost) {
   const int k = size();
   nodes_.push_back({p, parent, cost, {}});
   nodes_[parent].children.push_back(k);
-  buckets_[bucket_key(bucket_of(p.x), bucket_of(p.y))].push_back(k);
+  fine_.file(p, k);
+  coarse_.file(p, k);
   return k;
 }
 
-int SearchTree::nearest(Vec2 q) const {
-  int best = kRoot;
-  double best_d2 = std::numeric_limits<double>::infinity();
-  const std::int64_t bx = bucket_of(q.x), by = bucket_of(q.y);
-  std::size_t seen = 0;
+bool SearchTree::ring_search(const Buckets& g, Vec2 q, std::size_t max_lookups, int& best, double& best_d2) const {
+  const std::int64_t bx = g.of(q.x), by = g.of(q.y);
+  std::size_t seen = 0, lookups = 0;
   auto visit = [&](std::int64_t x, std::int64_t y) {
-    auto f = buckets_.find(bucket_key(x, y));
-    if (f == buckets_.end()) return;
+    auto f = g.nodes.find(Buckets::key(x, y));
+    if (f == g.nodes.end()) return;
     seen += f->second.size();
     for (int k : f->second) {
       const Vec2 d = nodes_[k].p - q;
@@ -42,26 +44,10 @@ int SearchTree::nearest(Vec2 q) const {
       }
     }
   };
-  // Rings of buckets around q's own; a node in ring r + 1 is at least r buckets away. Far from a
-  // small tree (a sample kilometres down a long leg's corridor) the rings would pass many empty
-  // buckets: once they have cost more than a look at every node (a bucket's hash lookup costs
-  // about kLookupCost distances), all nodes are scanned instead, with the same answer (the lowest
-  // index on ties).
-  constexpr std::size_t kLookupCost = 8;
-  std::size_t lookups = 0;
+  // A node in ring r + 1 is at least r buckets away.
   for (std::int64_t r = 0;; ++r) {
     lookups += r == 0 ? 1 : static_cast<std::size_t>(8 * r);
-    if (kLookupCost * lookups > nodes_.size() + 64) {
-      best_d2 = std::numeric_limits<double>::infinity();
-      for (int k = 0; k < size(); ++k) {
-        const Vec2 d = nodes_[k].p - q;
-        if (const double d2 = dot(d, d); d2 < best_d2) {
-          best_d2 = d2;
-          best = k;
-        }
-      }
-      return best;
-    }
+    if (lookups > max_lookups) return false;
     if (r == 0) {
       visit(bx, by);
     } else {
@@ -74,8 +60,29 @@ int SearchTree::nearest(Vec2 q) const {
         visit(bx + r, by + j);
       }
     }
-    const double reach = static_cast<double>(r) * bucket_m_;
-    if (seen == nodes_.size() || (best_d2 < std::numeric_limits<double>::infinity() && best_d2 < reach * reach)) break;
+    const double reach = static_cast<double>(r) * g.side_m;
+    if (seen == nodes_.size() || (best_d2 < std::numeric_limits<double>::infinity() && best_d2 < reach * reach)) return true;
+  }
+}
+
+int SearchTree::nearest(Vec2 q) const {
+  // The fine rings first, then the coarse ones (what the fine ones found stays a candidate); once
+  // the rings would cost more than a look at every node (a bucket's hash lookup costs about
+  // kLookupCost distances), every node is scanned instead, with the same answer.
+  constexpr std::size_t kLookupCost = 8, kFineLookups = 49;  // rings 0 to 3
+  const std::size_t budget = (nodes_.size() + 64) / kLookupCost;
+  int best = kRoot;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  if (ring_search(fine_, q, std::min(kFineLookups, budget), best, best_d2)) return best;
+  if (ring_search(coarse_, q, budget, best, best_d2)) return best;
+  best = kRoot;
+  best_d2 = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < size(); ++k) {
+    const Vec2 d = nodes_[k].p - q;
+    if (const double d2 = dot(d, d); d2 < best_d2) {
+      best_d2 = d2;
+      best = k;
+    }
   }
   return best;
 }
@@ -83,10 +90,10 @@ int SearchTree::nearest(Vec2 q) const {
 std::vector<int> SearchTree::within(Vec2 q, double radius) const {
   std::vector<int> out;
   const double r2 = radius * radius;
-  for (std::int64_t y = bucket_of(q.y - radius); y <= bucket_of(q.y + radius); ++y)
-    for (std::int64_t x = bucket_of(q.x - radius); x <= bucket_of(q.x + radius); ++x) {
-      auto f = buckets_.find(bucket_key(x, y));
-      if (f == buckets_.end()) continue;
+  for (std::int64_t y = fine_.of(q.y - radius); y <= fine_.of(q.y + radius); ++y)
+    for (std::int64_t x = fine_.of(q.x - radius); x <= fine_.of(q.x + radius); ++x) {
+      auto f = fine_.nodes.find(Buckets::key(x, y));
+      if (f == fine_.nodes.end()) continue;
       for (int k : f->second) {
         const Vec2 d = nodes_[k].p - q;
         if (dot(d, d) <= r2) out.push_back(k);

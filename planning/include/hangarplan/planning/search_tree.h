@@ -2,7 +2,10 @@
 // The tree that the RRT family grows: nodes with parent, cost-to-come and children, so that a
 // rewire can carry a cost change down to every descendant. Nodes are also filed in square buckets,
 // so that nearest-neighbour and radius queries look at the buckets around the query, not at every
-// node (the answers are those of a linear scan: the lowest index among equally near nodes).
+// node (the answers are those of a linear scan: the lowest index among equally near nodes). A
+// nearest query that finds nothing in the first rings of fine buckets goes on in buckets
+// kCoarseFactor times as wide: a sample kilometres down a long leg's corridor from a small tree
+// passes few of those before it meets the tree.
 
 #include <cstdint>
 #include <unordered_map>
@@ -37,12 +40,22 @@ class SearchTree {
   void reparent(int child, int new_parent, double new_cost);
   std::vector<Vec2> path_to(int k) const;
 
+  static constexpr int kCoarseFactor = 16;
+
  private:
-  std::int64_t bucket_key(std::int64_t bx, std::int64_t by) const { return (bx << 32) ^ (by & 0xffffffff); }
-  std::int64_t bucket_of(double v) const;
+  struct Buckets {
+    double side_m = 1.0;
+    std::unordered_map<std::int64_t, std::vector<int>> nodes;
+    std::int64_t of(double v) const;
+    static std::int64_t key(std::int64_t bx, std::int64_t by) { return (bx << 32) ^ (by & 0xffffffff); }
+    void file(Vec2 p, int k) { nodes[key(of(p.x), of(p.y))].push_back(k); }
+  };
+  // Rings of g's buckets round q, best and best_d2 updated; true once they are the answer, false when
+  // more than max_lookups buckets would be looked up.
+  bool ring_search(const Buckets& g, Vec2 q, std::size_t max_lookups, int& best, double& best_d2) const;
+
   std::vector<Node> nodes_;
-  double bucket_m_ = 1.0;
-  std::unordered_map<std::int64_t, std::vector<int>> buckets_;
+  Buckets fine_, coarse_;
 };
 
 }  // namespace hp
