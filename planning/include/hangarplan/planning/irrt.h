@@ -22,7 +22,7 @@ namespace hp {
 
 struct IrrtParams {
   int paths = 6;                       // stored paths (tree restarts) before the planner stops
-  bool shortcut = true;                // extra step, not in the paper: shortcut the best path (path_shortcut.h)
+  bool shortcut = true;                // extra step, not in the paper: shortcut the best path, then pull it tight (path_shortcut.h)
   double goal_threshold_steps = 1.0;   // d_threshold in lattice steps (paper: 2 km = 1 cell)
   int neighbourhood_steps = 2;         // Chebyshev radius of parent search and rewiring
   int padding_steps = 2;               // sampling rectangle padding
@@ -41,7 +41,7 @@ class Irrt final : public LocalPlanner {
   Irrt(const LayerSpace& space, IrrtParams params = {});
   ~Irrt() override;
 
-  // "irrt" with the shortcut step, "irrt-paper" without: the paper's algorithm as published.
+  // "irrt" with the shortcut and tightening step, "irrt-paper" without: the paper's algorithm as published.
   std::string_view name() const override { return params_.shortcut ? "irrt" : "irrt-paper"; }
   LegSolution solve(const LegQuery& query, const Termination& termination) override;
   void clear() override;
