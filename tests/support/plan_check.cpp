@@ -1,6 +1,7 @@
 #include "support/plan_check.h"
 
 #include <array>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -115,10 +116,26 @@ std::string read_text(const std::string& path) {
   return s.str();
 }
 
+namespace {
+
+// The test process's folder, removed when that process ends (not by a child forked from it; set
+// HANGARPLAN_KEEP_TEST_FILES to keep it for a look).
+struct TestFolder {
+  pid_t owner = ::getpid();
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / ("hangarplan-test-" + std::to_string(owner));
+  ~TestFolder() {
+    if (::getpid() != owner || std::getenv("HANGARPLAN_KEEP_TEST_FILES")) return;
+    std::error_code ignored;
+    std::filesystem::remove_all(dir, ignored);
+  }
+};
+
+}  // namespace
+
 std::string temp_path(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("hangarplan-test-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
+  static const TestFolder folder;
+  std::filesystem::create_directories(folder.dir);
+  return (folder.dir / name).string();
 }
 
 }  // namespace hp::test
