@@ -42,21 +42,17 @@ std::vector<Vec2> tighten_path(const LayerSpace& space, const std::vector<Vec2>&
     for (std::size_t i = 1; i + 1 < tight.size(); ++i) {
       const Vec2 back = cut.back(), corner = tight[i], ahead = tight[i + 1];
       const double largest = std::min(distance(back, corner), 0.5 * distance(corner, ahead));
-      double s = largest, free_s = 0.0;
-      for (int k = 0; k < kChordHalvings && s > 0.0; ++k) {
+      bool chord = false;
+      double s = largest;
+      for (int k = 0; k < kChordHalvings && s > 0.0 && !chord; ++k, s *= 0.5) {
         const Vec2 p = towards(corner, back, s), q = towards(corner, ahead, s);
         if (space.segment_free(p, q) && space.segment_free(back, p) && space.segment_free(q, ahead)) {
-          free_s = s;
-          break;
+          cut.push_back(p);
+          cut.push_back(q);
+          chord = true;
         }
-        s *= 0.5;
       }
-      if (free_s > 0.0) {
-        cut.push_back(towards(corner, back, free_s));
-        cut.push_back(towards(corner, ahead, free_s));
-      } else {
-        cut.push_back(corner);
-      }
+      if (!chord) cut.push_back(corner);
     }
     cut.push_back(tight.back());
     std::vector<Vec2> next = shortcut_path(space, cut);
