@@ -137,7 +137,8 @@ int run_plan_command(const PlanCommandOptions& options, TerminalDiagnostics& dia
   const PlanDoc doc = plan_document(scenario, result);
   if (result.mode == FleetMode::fleet)
     out << "fleet: " << plan.missions.size() - unplanned << " of " << plan.missions.size() << " missions planned, delay against each alone "
-        << fixed(doc.fleet.total_delay_s / 60.0, 1) << " min in all\n";
+        << fixed(doc.fleet.total_delay_s / 60.0, 1) << " min in all; legs: " << result.stats.legs_planned << " planned, "
+        << result.stats.legs_from_store << " read from the leg store\n";
   if (doc.fleet.violations > 0)
     err << (result.mode == FleetMode::isolated ? "warning: the missions were planned each as if alone: " : "internal error: ")
         << "the fleet check finds " << doc.fleet.violations << " violation(s) of pad capacity or separation"

@@ -70,12 +70,12 @@ ScenarioPlan plan_scenario(const Scenario& s, const WorldBuildOptions& options, 
   if (mode == FleetMode::isolated) {
     MissionsPlan plan = plan_missions(s, *built.world, built.mission_ends, {options.cache_dir, &diagnostics});
     FleetTimeline timeline = isolated_timeline(s, *built.world, plan);
-    return {std::move(built), std::move(plan), mode, std::move(timeline), std::vector<double>(s.missions.size(), 0.0)};
+    return {std::move(built), std::move(plan), mode, std::move(timeline), std::vector<double>(s.missions.size(), 0.0), {}};
   }
   FleetPlanOptions fleet_options;
   fleet_options.legs = {options.cache_dir, &diagnostics};
   FleetPlan fleet = plan_fleet(s, *built.world, built.mission_ends, fleet_options);
-  return {std::move(built), std::move(fleet.plan), mode, std::move(fleet.timeline), std::move(fleet.delay_s)};
+  return {std::move(built), std::move(fleet.plan), mode, std::move(fleet.timeline), std::move(fleet.delay_s), fleet.stats};
 }
 
 LegLibraryConfig leg_library_config(const Scenario& scenario, const World& w, double max_leg_m, const LegStoreOptions& store) {

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "hangarplan/planning/fleet_stats.h"
 #include "hangarplan/planning/fleet_timeline.h"
 #include "hangarplan/planning/pipeline.h"
 
@@ -34,14 +35,6 @@ struct FleetPlanOptions {
 
 // Why a mission fits at no layer (the kind at its own layer, or the first layer's that names a cause).
 enum class FleetFailure { none, no_route, start_pads_held, goal_pads_held, too_late, effort };
-
-struct FleetStats {
-  std::size_t passes = 0;
-  std::size_t legs_planned = 0;     // legs the planner planned, isolated plan included
-  std::size_t legs_from_store = 0;  // legs read from the leg store (planned by an earlier run)
-  std::size_t legs_reused = 0;      // requests for a leg answered from one planned (or read) before
-  std::size_t expansions = 0;    // search entries taken out, over all passes
-};
 
 struct FleetPlan {
   MissionsPlan plan;        // routes and schedules, the waits in the schedules' times

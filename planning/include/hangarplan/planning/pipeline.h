@@ -13,6 +13,7 @@
 #include "hangarplan/charging/timeline.h"
 #include "hangarplan/geometry/diagnostics.h"
 #include "hangarplan/planning/altitude_assignment.h"
+#include "hangarplan/planning/fleet_stats.h"
 #include "hangarplan/planning/leg_library.h"
 #include "hangarplan/planning/mesh_scene.h"
 #include "hangarplan/planning/mission_planner.h"
@@ -110,6 +111,7 @@ struct ScenarioPlan {
   FleetMode mode = FleetMode::fleet;
   FleetTimeline timeline;
   std::vector<double> delay_s;  // per mission: arrival at the goal against the mission planned alone
+  FleetStats stats;             // the fleet planner's counts (all zero for isolated plans)
   const World& world() const { return *built.world; }
 };
 
