@@ -44,11 +44,12 @@ endif()
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 
-# Dependencies point one way: apps -> data -> planning -> geometry, charging beside geometry.
+# Dependencies point one way: apps -> store -> data -> planning -> geometry, charging beside geometry.
 add_subdirectory(geometry)
 add_subdirectory(charging)
 add_subdirectory(planning)
 add_subdirectory(data)
+add_subdirectory(store)
 add_subdirectory(apps)
 
 if(HANGARPLAN_BUILD_TESTS)

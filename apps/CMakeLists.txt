@@ -7,12 +7,13 @@ add_library(hp_commands STATIC
   huge_page_heap.cpp
   mosaic_command.cpp
   plan_command.cpp
+  store_command.cpp
   table.cpp
   tiles_command.cpp
   validate_command.cpp
 )
 target_include_directories(hp_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hp_commands PUBLIC hp_data)
+target_link_libraries(hp_commands PUBLIC hp_store)
 
 add_executable(hangarplan main.cpp)
 target_link_libraries(hangarplan PRIVATE hp_commands CLI11::CLI11)

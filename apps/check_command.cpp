@@ -1,13 +1,14 @@
 #include "check_command.h"
 
 #include "hangarplan/data/plan_reader.h"
+#include "store_command.h"
 #include "hangarplan/planning/fleet_check.h"
 #include "table.h"
 
 namespace hp {
 
 int run_check_command(const std::string& plan_file, std::ostream& out) {
-  const PlanDoc plan = read_plan(plan_file);
+  const PlanDoc plan = read_plan_or_store(plan_file);
   const FleetInput input = fleet_input(plan);
   const std::vector<FleetViolation> violations = check_fleet(input);
   std::size_t segments = 0;

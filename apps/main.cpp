@@ -16,6 +16,7 @@
 #include "huge_page_heap.h"
 #include "mosaic_command.h"
 #include "plan_command.h"
+#include "store_command.h"
 #include "terminal_diagnostics.h"
 #include "tiles_command.h"
 #include "validate_command.h"
@@ -75,8 +76,8 @@ int main(int argc, char** argv) {
 
   hp::ExportOptions export_options;
   CLI::App* exporter = app.add_subcommand("export", "Write a plan as GeoJSON, KML, QGC plans, MAVLink WPL, CSV, SVG or glTF");
-  exporter->add_option("plan", export_options.plan, "plan.json")->required();
-  exporter->add_option("--format", export_options.format, "geojson, kml, qgc, wpl, csv, svg, gltf, glb, f3548 (ASTM F3548-21 volumes) or html (the fleet in time, in a browser)")->required();
+  exporter->add_option("plan", export_options.plan, "plan.json, or a store")->required();
+  exporter->add_option("--format", export_options.format, "plan (plan.json: a store's bookings as one plan), geojson, kml, qgc, wpl, csv, svg, gltf, glb, f3548 (ASTM F3548-21 volumes) or html (the fleet in time, in a browser)")->required();
   exporter->add_option("-o,--output", export_options.output, "output file (a folder for qgc and wpl)")->required();
 
   hp::TilesOptions tiles_options;
@@ -90,9 +91,38 @@ int main(int argc, char** argv) {
   tiles_build->add_option("--tile", tiles_options.tile, "the tile, as `tiles list` names it")->required();
   tiles_build->add_option("--cache-dir", tiles_options.cache_dir, "voxel cache folder shared by the jobs (default ~/.cache/hangarplan)");
 
+  std::string store_path, store_scenario, orders_file;
+  std::vector<std::string> cancel_ids;
+  hp::StoreWorldOptions store_world;
+  hp::OutageOptions outage_options;
+  auto world_options = [&](CLI::App* c) {
+    c->add_option("--cache-dir", store_world.cache_dir, "voxel and leg cache folder (default ~/.cache/hangarplan)");
+    c->add_option("--max-memory", store_world.max_memory_gib, "GiB for the resident voxel tiles of mesh worlds")->capture_default_str();
+  };
+  CLI::App* store = app.add_subcommand("store", "A reservation store for running a network through the day (README: \"Orders through the day\")");
+  store->require_subcommand(1);
+  CLI::App* store_init = store->add_subcommand("init", "Make a store from a scenario's network (its missions are not booked)");
+  store_init->add_option("store", store_path, "the store: a SQLite file to create")->required();
+  store_init->add_option("--scenario", store_scenario, "scenario.json: world, layers, drone, charging, hangars, fleet rules, epoch")->required();
+  world_options(store_init);
+  CLI::App* book = app.add_subcommand("book", "Book orders into a store, each planned against everything it holds and committed on its own");
+  book->add_option("store", store_path, "the store")->required();
+  book->add_option("orders", orders_file, "ORDERS.json: {\"missions\": [...]} in the scenario's mission form")->required();
+  world_options(book);
+  CLI::App* cancel = app.add_subcommand("cancel", "Cancel booked missions: their pads and airspace are free again");
+  cancel->add_option("store", store_path, "the store")->required();
+  cancel->add_option("ids", cancel_ids, "mission ids")->required();
+  CLI::App* outage = app.add_subcommand("outage", "Take a hangar out of service for a time; the missions through it that have not taken off are re-planned");
+  outage->add_option("store", store_path, "the store")->required();
+  outage->add_option("--hangar", outage_options.hangar, "hangar id")->required();
+  outage->add_option("--from-s", outage_options.from_s, "start of the outage, seconds from the epoch")->required();
+  outage->add_option("--to-s", outage_options.to_s, "end of the outage")->required();
+  outage->add_option("--now-s", outage_options.now_s, "the time now: missions that took off by then are reported, not moved");
+  world_options(outage);
+
   std::string check_plan;
   CLI::App* check = app.add_subcommand("check", "Check a plan's fleet: pad bookings and the separation of every pair of flights");
-  check->add_option("plan", check_plan, "plan.json")->required();
+  check->add_option("plan", check_plan, "plan.json, or a store")->required();
 
   try {
     app.parse(argc, argv);
@@ -108,6 +138,10 @@ int main(int argc, char** argv) {
     if (*exporter) return hp::run_export_command(export_options, std::cout);
     if (*mosaic) return hp::run_mosaic_command(mosaic_options, diagnostics, std::cout);
     if (*check) return hp::run_check_command(check_plan, std::cout);
+    if (*store_init) return hp::run_store_init(store_path, store_scenario, store_world, diagnostics, std::cout);
+    if (*book) return hp::run_book(store_path, orders_file, store_world, diagnostics, std::cout);
+    if (*cancel) return hp::run_cancel(store_path, cancel_ids, std::cout);
+    if (*outage) return hp::run_outage(store_path, outage_options, store_world, diagnostics, std::cout);
     if (*tiles_list) return hp::run_tiles_list(tiles_options, diagnostics, std::cout);
     if (*tiles_build) return hp::run_tiles_build(tiles_options, diagnostics, std::cout);
     if (*validate) return hp::run_validate_command(validate_options, diagnostics, std::cout, std::cerr);

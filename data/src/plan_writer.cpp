@@ -135,6 +135,30 @@ Json mission_json(const PlanMissionDoc& m) {
 
 }  // namespace
 
+PlanMissionDoc mission_document(const MissionResult& r, const TimedMission& timed, double release_s, double delay_s, const std::vector<Hangar>& hangars) {
+  const MissionPlan& m = *r.outcome.plan;
+  PlanMissionDoc md;
+  md.id = m.id;
+  md.start = hangars[m.hangar_sequence.front()].id;
+  md.goal = hangars[m.hangar_sequence.back()].id;
+  md.release_s = release_s;
+  md.layer_m = m.layer_m;
+  md.layer_pinned = r.layer_pinned;
+  md.priority = *r.priority;
+  for (int h : m.hangar_sequence) md.hangar_sequence.push_back(hangars[h].id);
+  md.coarse_length_m = m.coarse_length_m;
+  for (std::size_t leg = 0; leg < m.legs.size(); ++leg) {
+    md.legs.push_back(leg_document(m.legs[leg], hangars, timed.leg_times_s[leg]));
+    md.length_m += m.legs[leg].length_m;
+  }
+  md.replans = m.replans;
+  md.delay_s = delay_s;
+  md.schedule = schedule_document(*r.schedule, m, hangars, timed.start_wait_s, timed.wait_s);
+  return md;
+}
+
+std::string mission_json_text(const PlanMissionDoc& m) { return mission_json(m).dump(); }
+
 PlanDoc plan_document(const Scenario& s, const ScenarioPlan& result) {
   const World& world = result.world();
   const MissionsPlan& plan = result.plan;
@@ -158,26 +182,8 @@ PlanDoc plan_document(const Scenario& s, const ScenarioPlan& result) {
       doc.unplanned.push_back({s.missions[k].id, r.outcome.failure});
       continue;
     }
-    const MissionPlan& m = *r.outcome.plan;
-    const TimedMission& timed = *timeline.missions[k];
-    PlanMissionDoc md;
-    md.id = m.id;
-    md.start = hangars[m.hangar_sequence.front()].id;
-    md.goal = hangars[m.hangar_sequence.back()].id;
-    md.release_s = s.missions[k].release_s;
-    md.layer_m = m.layer_m;
-    md.layer_pinned = r.layer_pinned;
-    md.priority = *r.priority;
-    for (int h : m.hangar_sequence) md.hangar_sequence.push_back(hangars[h].id);
-    md.coarse_length_m = m.coarse_length_m;
-    for (std::size_t leg = 0; leg < m.legs.size(); ++leg) {
-      md.legs.push_back(leg_document(m.legs[leg], hangars, timed.leg_times_s[leg]));
-      md.length_m += m.legs[leg].length_m;
-    }
-    md.replans = m.replans;
-    md.delay_s = result.delay_s[k];
+    PlanMissionDoc md = mission_document(r, *timeline.missions[k], s.missions[k].release_s, result.delay_s[k], hangars);
     doc.fleet.total_delay_s += md.delay_s;
-    md.schedule = schedule_document(*r.schedule, m, hangars, timed.start_wait_s, timed.wait_s);
     doc.missions.push_back(std::move(md));
   }
   doc.pad_bookings = timeline.bookings;

@@ -98,13 +98,6 @@ void reserve(Reserved& reserved, std::size_t owner, const Inserted& in) {
   });
 }
 
-std::string names_of(const std::vector<std::size_t>& owners, const std::vector<FleetMission>& missions) {
-  std::string out;
-  for (std::size_t k = 0; k < owners.size() && k < 5; ++k) out += (k ? ", " : "") + missions[owners[k]].id;
-  if (owners.size() > 5) out += " and " + std::to_string(owners.size() - 5) + " more";
-  return out;
-}
-
 // The ground-delay baseline: the route alone, its whole wait at the start, until every stay has a
 // free pad and every leg a clear sky.
 std::optional<Inserted> ground_delay_fit(std::size_t owner, const MissionResult& alone, const FleetMission& spec, const Reserved& reserved,
@@ -176,7 +169,9 @@ constexpr std::size_t kSearchAhead = 8;
 // One pass: every mission inserted in an order against those before it.
 class FleetPass {
  public:
-  FleetPass(const FleetInputs& in, ScenarioPlanner& planner) : in_(in), planner_(planner), reserved_(in.hangars, in.fleet.rules) {}
+  FleetPass(const FleetInputs& in, ScenarioPlanner& planner) : in_(in), planner_(planner), reserved_(in.hangars, in.fleet.rules) {
+    for (const BookedMission& b : in.options.booked) add_booked(b);
+  }
   PassResult run(const std::vector<std::size_t>& order);
 
  private:
@@ -189,6 +184,11 @@ class FleetPass {
   };
   void hold_start(std::size_t k);
   void hold_goal(std::size_t k);
+  // What a store holds (owners after the scenario's missions); whether there was any.
+  bool add_booked(const BookedMission& b);
+  bool add_booked(const std::vector<BookedMission>& booked);
+  // Up to five owners' ids, for reasons.
+  std::string names_of(const std::vector<std::size_t>& owners) const;
   // The mission's route at the first layer that has one. ahead: searched beside others (on another
   // thread), its failures not explained (insert is called again for those).
   Attempt insert(std::size_t k, bool ahead = false);
@@ -206,7 +206,31 @@ class FleetPass {
   ScenarioPlanner& planner_;
   Reserved reserved_;
   std::map<int, LayerNetwork> networks_;  // every layer's, built before the searches ahead
+  std::vector<std::string> booked_ids_;   // per booked owner (in_.missions.size() + j)
 };
+
+bool FleetPass::add_booked(const BookedMission& b) {
+  const std::size_t owner = in_.missions.size() + booked_ids_.size();
+  booked_ids_.push_back(b.id);
+  for (const BookedHold& h : b.holds) reserved_.pads.hold(h.hangar, h.pad, h.from_s, h.to_s, owner);
+  for (const SegmentMotion& m : b.flights) reserved_.flights.add(m);
+  return true;
+}
+
+bool FleetPass::add_booked(const std::vector<BookedMission>& booked) {
+  for (const BookedMission& b : booked) add_booked(b);
+  return !booked.empty();
+}
+
+std::string FleetPass::names_of(const std::vector<std::size_t>& owners) const {
+  auto name = [&](std::size_t owner) -> const std::string& {
+    return owner < in_.missions.size() ? in_.missions[owner].id : booked_ids_[owner - in_.missions.size()];
+  };
+  std::string out;
+  for (std::size_t k = 0; k < owners.size() && k < 5; ++k) out += (k ? ", " : "") + name(owners[k]);
+  if (owners.size() > 5) out += " and " + std::to_string(owners.size() - 5) + " more";
+  return out;
+}
 
 const LayerNetwork& FleetPass::network(int layer) {
   auto it = networks_.find(layer);
@@ -237,13 +261,13 @@ std::pair<FleetFailure, std::string> FleetPass::why_not(std::size_t k, int layer
   switch (found.failure) {
     case SearchFailure::start_pads_held:
       return {FleetFailure::start_pads_held, "every pad of its start hangar " + start + " is held at its release (" + minutes_text(m.release_s) +
-                                                 ") by " + names_of(found.holders, in_.missions)};
+                                                 ") by " + names_of(found.holders)};
     case SearchFailure::goal_pads_held:
       // Another drone parks to the end on the goal it shares: no order lands both.
       if (!in_.search.goal_dwell_s)
         attempt.shared_goal = attempt.shared_goal ||
                               std::any_of(found.holders.begin(), found.holders.end(), [&](std::size_t h) { return in_.missions[h].goal == m.goal; });
-      return {FleetFailure::goal_pads_held, "every pad of its goal " + goal + " is held to the end by " + names_of(found.holders, in_.missions) +
+      return {FleetFailure::goal_pads_held, "every pad of its goal " + goal + " is held to the end by " + names_of(found.holders) +
                                                 (in_.search.goal_dwell_s ? "" : " (drones park at their goal: fleet.goal_dwell_s is not set)")};
     case SearchFailure::effort:
       return {FleetFailure::effort, "the search gave up after " + std::to_string(found.expansions) + " steps"};
@@ -264,7 +288,7 @@ std::pair<FleetFailure, std::string> FleetPass::why_not(std::size_t k, int layer
     const int hangar = route.hangar_sequence[s];
     const auto by = reserved_.pads.holders(hangar, stay.from_s, stay.to_s ? *stay.to_s + in_.fleet.rules.pad_turnaround_s : kInf, k);
     if (by.size() >= static_cast<std::size_t>(reserved_.pads.pads(hangar)))
-      held += (held.empty() ? "" : "; ") + in_.hangars[static_cast<std::size_t>(hangar)].id + " held by " + names_of(by, in_.missions);
+      held += (held.empty() ? "" : "; ") + in_.hangars[static_cast<std::size_t>(hangar)].id + " held by " + names_of(by);
   }
   why += held.empty() ? ": its route alone meets reserved flights" : ": on its route alone, " + held;
   return {FleetFailure::too_late, why};
@@ -322,6 +346,7 @@ void FleetPass::keep(std::size_t k, Inserted& placed, PassResult& out) {
   reserve(reserved_, k, placed);
   const double delay = alone.schedule ? placed.result.schedule->arrive_goal_s - alone.schedule->arrive_goal_s : 0.0;
   out.plan.delay_s[k] = std::fabs(delay) < 1e-6 ? 0.0 : delay;  // the same arrival summed in another order
+  if (FleetLedger* ledger = in_.options.ledger) ledger->commit({k, placed.result, placed.timed, placed.bookings, out.plan.delay_s[k]});
   out.plan.timeline.missions[k] = std::move(placed.timed);
   for (PadBooking& b : placed.bookings) out.plan.timeline.bookings.push_back(std::move(b));
   out.plan.plan.missions[k] = std::move(placed.result);
@@ -329,6 +354,7 @@ void FleetPass::keep(std::size_t k, Inserted& placed, PassResult& out) {
 
 PassResult FleetPass::run(const std::vector<std::size_t>& order) {
   const std::size_t n = in_.missions.size();
+  FleetLedger* const ledger = in_.options.ledger;
   const MissionsPlan& isolated = in_.isolated;
   PassResult out{{isolated, {std::vector<std::optional<TimedMission>>(n), {}}, std::vector<double>(n, 0.0), std::vector<FleetFailure>(n, FleetFailure::none), {}},
                  std::vector<bool>(n, false)};
@@ -353,22 +379,33 @@ PassResult FleetPass::run(const std::vector<std::size_t>& order) {
         continue;  // unreachable: its failure stands
       }
       out.plan.stats.expansions += ahead[j].expansions;
-      const bool final = !in_.options.ground_delay && (j == 0 || (ahead[j].placed && fits(*ahead[j].placed, k)));
-      Attempt attempt = final ? std::move(ahead[j]) : insert(k);
-      if (!final) out.plan.stats.expansions += attempt.expansions;
+      // What others booked since: it only takes room away, as the missions kept before in the window do.
+      LedgerLock lock;
+      if (ledger) lock = ledger->lock(k);
+      const bool changed = add_booked(lock.booked);
+      const bool final = !in_.options.ground_delay && ((j == 0 && !changed) || (ahead[j].placed && fits(*ahead[j].placed, k)));
+      Attempt attempt;
+      if (lock.refusal) {
+        attempt.failure = FleetFailure::refused;
+        attempt.tried = {*lock.refusal};
+      } else {
+        attempt = final ? std::move(ahead[j]) : insert(k);
+        if (!final) out.plan.stats.expansions += attempt.expansions;
+      }
       if (attempt.placed) {
         keep(k, *attempt.placed, out);
         continue;
       }
+      if (ledger) ledger->refuse(k);
       out.plan.failure[k] = attempt.failure.value_or(FleetFailure::too_late);
       // Its drone stays at its start; no pad waits for it at its goal.
       reserved_.pads.release(k);
       hold_start(k);
-      out.repairable[k] = out.plan.failure[k] != FleetFailure::no_route && !attempt.shared_goal;
+      out.repairable[k] = out.plan.failure[k] != FleetFailure::no_route && out.plan.failure[k] != FleetFailure::refused && !attempt.shared_goal;
       MissionResult& result = out.plan.plan.missions[k];
       result.outcome.plan.reset();
       result.schedule.reset();
-      result.outcome.failure = "mission " + in_.missions[k].id + " fits at no layer:";
+      result.outcome.failure = "mission " + in_.missions[k].id + (lock.refusal ? ":" : " fits at no layer:");
       for (const std::string& t : attempt.tried) result.outcome.failure += " " + t + ";";
       result.outcome.failure.pop_back();
     }
@@ -417,7 +454,7 @@ FleetPlan plan_fleet(const Scenario& scenario, const World& world, const std::ve
   // more missions than the best before it.
   PassResult best = FleetPass(in, planner).run(order);
   std::size_t passes = 1, expansions = best.plan.stats.expansions;
-  for (std::size_t round = 0; round < options.repair_passes && !options.ground_delay; ++round) {
+  for (std::size_t round = 0; round < options.repair_passes && !options.ground_delay && !options.ledger; ++round) {
     std::vector<std::size_t> first, rest;
     for (std::size_t k : order) (best.repairable[k] ? first : rest).push_back(k);
     if (first.empty()) break;

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "hangarplan/planning/fleet_ledger.h"
 #include "hangarplan/planning/fleet_stats.h"
 #include "hangarplan/planning/fleet_timeline.h"
 #include "hangarplan/planning/pipeline.h"
@@ -31,10 +32,15 @@ struct FleetPlanOptions {
   // Threads for the missions searched ahead (0: one per core; a world that takes one query at a time,
   // World::concurrent_queries, gets one). The plan is the same bytes on any number.
   unsigned workers = 0;
+  // Booking into a store: what it holds already, and the ledger each mission kept is committed to
+  // (one pass, no repair: what is committed stays; a mission that fits nowhere is refused).
+  std::vector<BookedMission> booked;
+  FleetLedger* ledger = nullptr;
 };
 
 // Why a mission fits at no layer (the kind at its own layer, or the first layer's that names a cause).
-enum class FleetFailure { none, no_route, start_pads_held, goal_pads_held, too_late, effort };
+// refused: the ledger refused it (its id was booked meanwhile).
+enum class FleetFailure { none, no_route, start_pads_held, goal_pads_held, too_late, effort, refused };
 
 struct FleetPlan {
   MissionsPlan plan;        // routes and schedules, the waits in the schedules' times

@@ -1,0 +1,38 @@
+#pragma once
+// The network through the day on a reservation store (store_booking.h): hangarplan store init,
+// book, cancel and outage. Exit 0 when everything asked was done, 1 when an order was refused (or an
+// id to cancel was not there), 2 on bad input with the store unchanged.
+
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "hangarplan/data/plan_document.h"
+#include "hangarplan/geometry/diagnostics.h"
+#include "hangarplan/planning/pipeline.h"
+
+namespace hp {
+
+// Where the world's voxel cache is and how much of it may be resident (as for plan).
+struct StoreWorldOptions {
+  std::optional<std::string> cache_dir;
+  double max_memory_gib = static_cast<double>(kDefaultResidentTileBytes) / (1 << 30);
+  WorldBuildOptions build() const;
+};
+
+int run_store_init(const std::string& store, const std::string& scenario, const StoreWorldOptions& world, Diagnostics& diagnostics, std::ostream& out);
+int run_book(const std::string& store, const std::string& orders, const StoreWorldOptions& world, Diagnostics& diagnostics, std::ostream& out);
+int run_cancel(const std::string& store, const std::vector<std::string>& ids, std::ostream& out);
+
+struct OutageOptions {
+  std::string hangar;
+  double from_s = 0.0, to_s = 0.0;
+  std::optional<double> now_s;
+};
+int run_outage(const std::string& store, const OutageOptions& outage, const StoreWorldOptions& world, Diagnostics& diagnostics, std::ostream& out);
+
+// A plan.json file, or a store read as one (for check and export).
+PlanDoc read_plan_or_store(const std::string& where);
+
+}  // namespace hp
