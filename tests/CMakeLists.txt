@@ -79,6 +79,12 @@ hangarplan_tests(cli_tests LIBS hp_data SOURCES
   test_same_plans.cpp
   test_viewer.cpp
 )
+hangarplan_tests(store_tests LIBS hp_store SOURCES
+  test_store.cpp
+)
+find_package(SQLite3 REQUIRED)
+target_link_libraries(store_tests PRIVATE SQLite::SQLite3)
+add_dependencies(store_tests hangarplan)
 # The exports are checked against GeographicLib's own conversions.
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)

@@ -1,0 +1,325 @@
+// The reservation store end to end: the hangarplan commands on a SQLite store, as a network runs
+// through the day (init, book, cancel, outage), racing bookers, a booker killed mid-way, and the
+// store's own index read in process.
+#include <catch2/catch.hpp>
+#include <fcntl.h>
+#include <signal.h>
+#include <sqlite3.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <thread>
+
+#include "hangarplan/geometry/errors.h"
+#include "hangarplan/store/reservation_store.h"
+#include "support/plan_check.h"
+
+using namespace hp;
+using Json = nlohmann::json;
+
+namespace {
+
+const std::string kCli = HANGARPLAN_CLI;
+const std::string kFleet40 = std::string(HANGARPLAN_SOURCE_DIR) + "/data/scenarios/paper_fleet40.json";
+
+std::string run(const std::string& args, int expected) {
+  int code = -1;
+  const std::string log = test::run_command(kCli + " " + args, &code);
+  INFO(args << "\n" << log);
+  CHECK(code == expected);
+  return log;
+}
+
+// The scenario's missions as an orders file, those for which keep(k) holds.
+template <class Keep>
+std::string orders_file(const std::string& name, Keep keep) {
+  const Json scenario = Json::parse(test::read_text(kFleet40));
+  Json orders = Json::array();
+  for (std::size_t k = 0; k < scenario.at("missions").size(); ++k)
+    if (keep(k)) orders.push_back(scenario.at("missions")[k]);
+  const std::string path = test::temp_path(name);
+  std::ofstream(path) << Json{{"missions", orders}}.dump();
+  return path;
+}
+std::string all_orders() {
+  return orders_file("orders-all.json", [](std::size_t) { return true; });
+}
+
+// A store of the fleet-40 network (its legs cached in the test's own folder).
+std::string new_store(const std::string& name) {
+  const std::string store = test::temp_path(name);
+  run("store init " + store + " --scenario " + kFleet40 + " --cache-dir " + test::temp_path("cache"), 0);
+  return store;
+}
+
+Json store_plan(const std::string& store) {
+  const std::string out = test::temp_path("store-plan.json");
+  std::filesystem::remove(out);
+  run("export " + store + " --format plan -o " + out, 0);
+  return Json::parse(test::read_text(out));
+}
+
+std::map<std::string, Json> by_id(const Json& plan) {
+  std::map<std::string, Json> out;
+  for (const Json& m : plan.at("missions")) out[m.at("id")] = m;
+  return out;
+}
+
+std::string book_args(const std::string& store, const std::string& orders) { return "book " + store + " " + orders + " --cache-dir " + test::temp_path("cache"); }
+
+}  // namespace
+
+TEST_CASE("Booking a scenario's missions into an empty store gives the plan that plan gives", "[store][cli][e2e]") {
+  const std::string store = new_store("same.db");
+  const std::string log = run(book_args(store, all_orders()), 0);
+  CHECK(log.find("40 of 40 orders booked") != std::string::npos);
+  const std::string plan_file = test::temp_path("same-plan.json");
+  run("plan " + kFleet40 + " -o " + plan_file + " --cache-dir " + test::temp_path("cache"), 0);
+  const Json plan = Json::parse(test::read_text(plan_file));
+  const Json stored = store_plan(store);
+  const auto a = by_id(plan), b = by_id(stored);
+  REQUIRE(a.size() == 40);
+  REQUIRE(b.size() == 40);
+  for (const auto& [id, m] : a) {
+    INFO("mission " << id);
+    CHECK(b.at(id).dump() == m.dump());
+  }
+  CHECK(stored.at("pad_bookings") == plan.at("pad_bookings"));
+  CHECK(stored.at("hangars") == plan.at("hangars"));
+  CHECK(stored.at("fleet") == plan.at("fleet"));
+  run("check " + store, 0);
+}
+
+TEST_CASE("A store refuses an id it holds, frees what a cancelled mission held, and says when an id is not there", "[store][cli][e2e]") {
+  const std::string store = new_store("cancel.db");
+  run(book_args(store, all_orders()), 0);
+  // Everything again: every order is a duplicate, named, and nothing changes.
+  const std::string again = run(book_args(store, all_orders()), 1);
+  CHECK(again.find("refused f1: the id \"f1\" is in the store already") != std::string::npos);
+  CHECK(again.find("0 of 40 orders booked") != std::string::npos);
+  CHECK(store_plan(store).at("missions").size() == 40);
+
+  const Json before = by_id(store_plan(store)).at("f1");
+  const std::string cancelled = run("cancel " + store + " f1 f2 nosuch", 1);
+  CHECK(cancelled.find("cancelled f1") != std::string::npos);
+  CHECK(cancelled.find("not in the store: nosuch") != std::string::npos);
+  const Json after = store_plan(store);
+  CHECK(after.at("missions").size() == 38);
+  for (const Json& b : after.at("pad_bookings")) CHECK(b.at("mission") != "f1");
+  run("check " + store, 0);
+  // Booked again into the room it left, the same mission gets a route again.
+  const std::string f1 = orders_file("orders-f1.json", [](std::size_t k) { return k == 1; });
+  const std::string rebook = run(book_args(store, f1), 0);
+  CHECK(rebook.find("booked f1: take-off") != std::string::npos);
+  CHECK(by_id(store_plan(store)).count("f1") == 1);
+  CHECK(before.at("hangar_sequence").front() == by_id(store_plan(store)).at("f1").at("hangar_sequence").front());
+  run("check " + store, 0);
+}
+
+TEST_CASE("Two bookers racing on one SQLite store never double-book a pad nor break separation", "[store][cli][e2e]") {
+  // Both halves of the fleet at once, three times: each booker commits mission by mission, re-reading
+  // what the other committed. (With that re-read left out, every round here found 14 to 27 violations.)
+  const std::string odd = orders_file("orders-odd.json", [](std::size_t k) { return k % 2 == 0; });
+  const std::string even = orders_file("orders-even.json", [](std::size_t k) { return k % 2 == 1; });
+  for (int round = 0; round < 3; ++round) {
+    const std::string store = new_store("race" + std::to_string(round) + ".db");
+    int code_a = -1, code_b = -1;
+    std::string log_a, log_b;
+    std::thread a([&] { log_a = test::run_command(kCli + " " + book_args(store, odd), &code_a); });
+    std::thread b([&] { log_b = test::run_command(kCli + " " + book_args(store, even), &code_b); });
+    a.join();
+    b.join();
+    INFO(log_a << "\n" << log_b);
+    CHECK((code_a == 0 || code_a == 1));
+    CHECK((code_b == 0 || code_b == 1));
+    const std::string check = run("check " + store, 0);
+    CHECK(check.find("0 violations") != std::string::npos);
+    // Every order is accounted for: booked (in the store) or refused with its reason.
+    const auto stored = by_id(store_plan(store));
+    for (const std::string* log : {&log_a, &log_b})
+      for (std::size_t at = log->find("refused "); at != std::string::npos; at = log->find("refused ", at + 1)) CHECK(log->find(": ", at) != std::string::npos);
+    CHECK(stored.size() <= 40);
+    CHECK(stored.size() >= 30);
+  }
+}
+
+// Missions committed to a SQLite store so far (read beside the writer: WAL lets it).
+std::int64_t committed(const std::string& store) {
+  sqlite3* db = nullptr;
+  std::int64_t n = -1;
+  if (sqlite3_open_v2(store.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+    sqlite3_busy_timeout(db, 1000);
+    sqlite3_stmt* s = nullptr;
+    if (sqlite3_prepare_v2(db, "SELECT count(*) FROM missions", -1, &s, nullptr) == SQLITE_OK && sqlite3_step(s) == SQLITE_ROW) n = sqlite3_column_int64(s, 0);
+    sqlite3_finalize(s);
+  }
+  sqlite3_close(db);
+  return n;
+}
+
+TEST_CASE("A booker killed at any moment leaves only whole missions, a clean check, and a store the next booker uses", "[store][cli][e2e]") {
+  const std::string orders = all_orders();
+  std::set<std::int64_t> counts;
+  // Killed early (while it builds the world), and as soon as 1, 5 and 20 missions are committed:
+  // the kill then falls inside a later mission's planning or its transaction.
+  for (int after : {0, 1, 5, 20}) {
+    const std::string store = new_store("kill" + std::to_string(after) + ".db");
+    const pid_t child = fork();
+    REQUIRE(child >= 0);
+    if (child == 0) {
+      const std::string cache = test::temp_path("cache");
+      const int null = ::open("/dev/null", O_WRONLY);
+      dup2(null, 1);
+      dup2(null, 2);
+      execl(kCli.c_str(), kCli.c_str(), "book", store.c_str(), orders.c_str(), "--cache-dir", cache.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    if (after > 0)
+      while (committed(store) < after && waitpid(child, nullptr, WNOHANG) == 0) std::this_thread::sleep_for(std::chrono::microseconds(200));
+    kill(child, SIGKILL);
+    waitpid(child, nullptr, 0);
+    const std::int64_t kept = committed(store);
+    INFO("killed after " << after << " commits: " << kept << " missions in the store");
+    counts.insert(kept);
+    run("check " + store, 0);
+    REQUIRE(store_plan(store).at("missions").size() == static_cast<std::size_t>(kept));
+    // The next booker: what is there is refused as booked, the rest is booked round it.
+    const std::string log = run(book_args(store, orders), kept == 0 ? 0 : 1);
+    CHECK(log.find(std::to_string(40 - kept) + " of 40 orders booked") != std::string::npos);
+    CHECK(store_plan(store).at("missions").size() == 40);
+    run("check " + store, 0);
+  }
+  // At least one kill fell between two commits.
+  CHECK(std::any_of(counts.begin(), counts.end(), [](std::int64_t n) { return n > 0 && n < 40; }));
+}
+
+TEST_CASE("An outage re-plans the missions through the hangar that have not taken off, and reports those in the air", "[store][cli][e2e]") {
+  const std::string store = new_store("outage.db");
+  run(book_args(store, all_orders()), 0);
+  // A relay stop of some mission: the hangar goes out of service over that stay.
+  const Json plan = store_plan(store);
+  std::string hangar, mission;
+  double from = 0, to = 0, takeoff = 0;
+  for (const Json& m : plan.at("missions")) {
+    const Json& stops = m.at("schedule").at("stops");
+    if (stops.empty()) continue;
+    hangar = stops[0].at("hangar");
+    from = stops[0].at("arrive_s");
+    to = stops[0].at("depart_s");
+    takeoff = m.at("legs")[0].at("times_s")[0];
+    mission = m.at("id");
+    break;
+  }
+  REQUIRE(!hangar.empty());
+  // Whole seconds, so that the window the command reads is the one checked here.
+  from = std::floor(from) - 30.0;
+  to = std::ceil(to) + 30.0;
+  // Taken off already by --now-s: reported, not moved.
+  const std::string store_late = new_store("outage-late.db");
+  run(book_args(store_late, all_orders()), 0);
+  const std::string late = run("outage " + store_late + " --hangar " + hangar + " --from-s " + std::to_string(from) + " --to-s " +
+                                   std::to_string(to) + " --now-s " + std::to_string(takeoff + 1) + " --cache-dir " + test::temp_path("cache"),
+                               0);
+  CHECK(late.find("not moved: " + mission) != std::string::npos);
+  CHECK(by_id(store_plan(store_late)).at(mission) == by_id(plan).at(mission));
+
+  const std::string log = run("outage " + store + " --hangar " + hangar + " --from-s " + std::to_string(from) + " --to-s " + std::to_string(to) +
+                                  " --cache-dir " + test::temp_path("cache"),
+                              0);
+  CHECK(log.find("re-planned " + mission + ": take-off") != std::string::npos);
+  const Json after = store_plan(store);
+  CHECK(after.at("missions").size() == 40);
+  // Nobody stands on the hangar in the window (nor within the turnaround of it).
+  const double turnaround = after.at("fleet").at("pad_turnaround_s");
+  for (const Json& b : after.at("pad_bookings")) {
+    if (b.at("hangar") != hangar) continue;
+    const double b_from = b.at("from_s");
+    const double b_to = b.at("to_s").is_null() ? std::numeric_limits<double>::infinity() : b.at("to_s").get<double>();
+    INFO("booking of " << b.at("mission") << " at " << hangar << ": " << b_from << " to " << b_to);
+    CHECK((b_to + turnaround <= from || b_from >= to + turnaround));
+  }
+  run("check " + store, 0);
+}
+
+TEST_CASE("A store is refused with a clear message when it is not one, not of this version, or not reachable", "[store][cli]") {
+  const std::string orders = all_orders();
+  // A made store whose format is another's.
+  const std::string store = new_store("old.db");
+  sqlite3* db = nullptr;
+  REQUIRE(sqlite3_open(store.c_str(), &db) == SQLITE_OK);
+  REQUIRE(sqlite3_exec(db, "UPDATE meta SET value = 'hangarplan.store/0' WHERE key = 'format'", nullptr, nullptr, nullptr) == SQLITE_OK);
+  sqlite3_close(db);
+  std::string log = run(book_args(store, orders), 2);
+  CHECK(log.find("a store of format \"hangarplan.store/0\"") != std::string::npos);
+  CHECK(log.find("reads hangarplan.store/1 only") != std::string::npos);
+
+  log = run(book_args(test::temp_path("nothing-here.db"), orders), 2);
+  CHECK(log.find("no store here") != std::string::npos);
+  log = run(book_args(kFleet40, orders), 2);
+  CHECK(log.find("not a hangarplan store") != std::string::npos);
+  log = run("store init " + new_store("twice.db") + " --scenario " + kFleet40, 2);
+  CHECK(log.find("a store is made once") != std::string::npos);
+
+  // Bad orders: nothing is booked, the store is unchanged.
+  const std::string fresh = new_store("bad-orders.db");
+  const std::string bad = test::temp_path("bad-orders.json");
+  std::ofstream(bad) << R"({"missions": [{"id": "x", "start": {"hangar": "H1"}, "goal": {"hangar": "NOPE"}}]})";
+  log = run(book_args(fresh, bad), 2);
+  CHECK(log.find("bad-orders.json") != std::string::npos);
+  CHECK(log.find("NOPE") != std::string::npos);
+  std::ofstream(bad) << R"({"orders": []})";
+  log = run(book_args(fresh, bad), 2);
+  CHECK(log.find("unknown key") != std::string::npos);
+  CHECK(store_plan(fresh).at("missions").empty());
+}
+
+TEST_CASE("The store's index finds the reservations in a time window, and only those", "[store]") {
+  const std::string path = test::temp_path("index.db");
+  create_store(path, StoreHeader{kStoreFormat, "{}", "{}", "2026-01-01T00:00:00Z", "test"});
+  auto store = open_store(path);
+  auto mission = [](const std::string& id, double t0, double t1, std::optional<double> hold_to) {
+    StoreMission m;
+    m.id = id;
+    m.order_json = "{}";
+    m.plan_json = "{}";
+    m.takeoff_s = t0;
+    m.holds = {{"H1", 0, t0 - 10.0, t0}, {"H2", 0, t1, hold_to}};
+    m.flights = {{{0, 0, 30}, {1000, 0, 30}, t0, (t0 + t1) / 2}, {{1000, 0, 30}, {1000, 1000, 30}, (t0 + t1) / 2, t1}};
+    return m;
+  };
+  store->begin_write();
+  store->insert(mission("early", 0.0, 100.0, 200.0));
+  store->insert(mission("late", 5000.0, 5100.0, 5200.0));
+  store->insert(mission("parked", 100.0, 150.0, std::nullopt));
+  store->insert(StoreOutage{0, "H3", 3000.0, 4000.0});
+  store->commit();
+  auto ids = [](const StoreContents& c) {
+    std::vector<std::string> out;
+    for (const StoreMission& m : c.missions) out.push_back(m.id);
+    for (const StoreOutage& o : c.outages) out.push_back("outage " + o.hangar);
+    return out;
+  };
+  CHECK(ids(store->read(1000.0, 2000.0)) == std::vector<std::string>{"parked"});  // held to the end
+  CHECK(ids(store->read(150.0, 160.0)) == std::vector<std::string>{"early", "parked"});
+  CHECK(ids(store->read(3500.0, 5050.0)) == std::vector<std::string>{"late", "parked", "outage H3"});
+  CHECK(ids(store->read(0.0, 1e9, 2)) == std::vector<std::string>{"parked", "outage H3"});  // seq above 2
+  // A booking read back is the booking written, to the bit.
+  const StoreMission late = store->read(5050.0, 5060.0).missions.at(0);
+  CHECK(late.flights.size() == 2);
+  CHECK(late.flights[1].t1 == 5100.0);
+  CHECK(late.holds[1].to_s == 5200.0);
+  CHECK(ids(store->read_all()).size() == 4);
+  store->begin_write();
+  CHECK(store->remove("late"));
+  CHECK_FALSE(store->remove("late"));
+  store->commit();
+  CHECK(ids(store->read(5050.0, 5060.0)) == std::vector<std::string>{"parked"});
+}
