@@ -158,12 +158,19 @@ class SqliteStore final : public ReservationStore {
 
   StoreContents read(double from_s, double to_s, std::int64_t after_mission_seq, std::int64_t after_outage_seq) override {
     StoreContents out;
+    // The first read of a booker goes through the index; later ones (what others committed since)
+    // look at the few missions after the last seen, each tested against the window.
     Statement which(db_,
-                    "SELECT seq FROM missions WHERE seq > ?3 AND (seq IN (SELECT f.mission_seq FROM flight_boxes b JOIN flights f ON f.id = b.id "
-                    "WHERE b.min_t <= ?2 AND b.max_t >= ?1) OR seq IN (SELECT mission_seq FROM pad_holds WHERE (to_s IS NULL OR to_s >= ?1) "
-                    "AND from_s <= ?2)) ORDER BY seq",
+                    after_mission_seq == 0
+                        ? "SELECT seq FROM missions WHERE seq IN (SELECT f.mission_seq FROM flight_boxes b JOIN flights f ON f.id = b.id "
+                          "WHERE b.min_t <= ?2 AND b.max_t >= ?1) OR seq IN (SELECT mission_seq FROM pad_holds WHERE (to_s IS NULL OR to_s >= ?1) "
+                          "AND from_s <= ?2) ORDER BY seq"
+                        : "SELECT seq FROM missions m WHERE seq > ?3 AND (EXISTS (SELECT 1 FROM pad_holds h WHERE h.mission_seq = m.seq AND "
+                          "(h.to_s IS NULL OR h.to_s >= ?1) AND h.from_s <= ?2) OR EXISTS (SELECT 1 FROM flights f JOIN flight_boxes b ON b.id = f.id "
+                          "WHERE f.mission_seq = m.seq AND b.min_t <= ?2 AND b.max_t >= ?1)) ORDER BY seq",
                     path_);
-    which.bind(1, from_s).bind(2, to_s).bind(3, after_mission_seq);
+    which.bind(1, from_s).bind(2, to_s);
+    if (after_mission_seq != 0) which.bind(3, after_mission_seq);
     std::vector<std::int64_t> seqs;
     while (which.step()) seqs.push_back(which.integer(0));
     for (std::int64_t seq : seqs) out.missions.push_back(mission(seq));

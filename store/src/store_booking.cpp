@@ -266,11 +266,8 @@ std::vector<OrderOutcome> book_orders(ReservationStore& store, const std::string
   const Scenario all = orders_scenario(header, file["missions"], orders_file);
   std::vector<OrderOutcome> out;
   Json fresh = Json::array();
-  const StoreContents booked = store.read_all();
-  std::set<std::string> ids;
-  for (const StoreMission& m : booked.missions) ids.insert(m.id);
   for (std::size_t k = 0; k < all.missions.size(); ++k) {
-    if (ids.count(all.missions[k].id)) out.push_back({all.missions[k].id, OrderResult::duplicate, 0, 0, 0, {}, {}, "the id \"" + all.missions[k].id + "\" is in the store already"});
+    if (store.contains(all.missions[k].id)) out.push_back({all.missions[k].id, OrderResult::duplicate, 0, 0, 0, {}, {}, "the id \"" + all.missions[k].id + "\" is in the store already"});
     else fresh.push_back(file["missions"][k]);
   }
   if (fresh.empty()) return out;

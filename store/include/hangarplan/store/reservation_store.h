@@ -74,8 +74,9 @@ class ReservationStore {
   virtual void begin_write() = 0;
   virtual void commit() = 0;
   virtual void rollback() = 0;
-  // Within a write transaction.
+  // Whether a mission of that id is booked (in a write transaction: as the transaction sees it).
   virtual bool contains(const std::string& id) = 0;
+  // Within a write transaction.
   virtual std::int64_t insert(const StoreMission& m) = 0;  // its seq
   virtual bool remove(const std::string& id) = 0;           // whether it was there
   virtual std::int64_t insert(const StoreOutage& o) = 0;
