@@ -265,3 +265,77 @@ TEST_CASE("the fleet plan is the same bytes with its searches on one thread or o
   // Missions waited for others: the searches ahead had something to get wrong.
   CHECK(std::count_if(a.plan.delay_s.begin(), a.plan.delay_s.end(), [](double d) { return d > 1.0; }) >= 5);
 }
+
+namespace {
+
+// A ledger that books into memory, with what "another booker" committed meanwhile handed over at the
+// first lock, and one id refused.
+struct RecordingLedger final : FleetLedger {
+  std::vector<BookedMission> meanwhile;
+  std::string refuse_id;
+  const Scenario* scenario = nullptr;
+  std::vector<std::string> committed, refused, order;
+  int locks = 0;
+  bool locked = false;
+  LedgerLock lock(std::size_t index) override {
+    CHECK_FALSE(locked);
+    locked = true;
+    ++locks;
+    order.push_back(scenario->missions[index].id);
+    LedgerLock out;
+    out.booked = std::move(meanwhile);
+    meanwhile.clear();
+    if (scenario->missions[index].id == refuse_id) out.refusal = "booked meanwhile";
+    return out;
+  }
+  void commit(const KeptMission& kept) override {
+    CHECK(locked);
+    locked = false;
+    committed.push_back(kept.result.outcome.plan->id);
+  }
+  void refuse(std::size_t index) override {
+    CHECK(locked);
+    locked = false;
+    refused.push_back(scenario->missions[index].id);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("a pass booking through a ledger respects what was booked before and meanwhile, and names it", "[fleet][planner][ledger]") {
+  // S's one pad is held by a booked mission "b0" from 50 s to the end; S2's by "b1" (committed by
+  // another booker while m1 was searched) for an hour. m1 (C to D needs a stop at S or S2) waits
+  // for S2; m2 is refused by the ledger; m3's goal is S, held to the end by b0.
+  Scenario s = crossroads("S2", 2200);
+  s.fleet.order = FleetOrder::release;
+  add_mission(s, "m1", "C", "D", 0.0, 60);
+  add_mission(s, "m2", "A", "S2", 10.0, 30);
+  add_mission(s, "m3", "A", "S", 100.0, 30);
+  const GridBuild built = build_grid_world(s, *s.grid());
+  const auto& hangars = built.world->hangars();
+  auto index = [&](const std::string& id) {
+    return static_cast<int>(std::find_if(hangars.begin(), hangars.end(), [&](const Hangar& h) { return h.id == id; }) - hangars.begin());
+  };
+  FleetPlanOptions options;
+  options.booked = {{"b0", {{index("S"), 0, 50.0, std::nullopt}}, {}}};
+  RecordingLedger ledger;
+  ledger.scenario = &s;
+  ledger.refuse_id = "m2";
+  ledger.meanwhile = {{"b1", {{index("S2"), 0, 0.0, 3600.0}}, {}}};
+  options.ledger = &ledger;
+  const FleetPlan plan = plan_fleet(s, *built.world, built.mission_ends, options);
+  CHECK(ledger.order == std::vector<std::string>{"m1", "m2", "m3"});
+  CHECK(ledger.committed == std::vector<std::string>{"m1"});
+  CHECK(ledger.refused == std::vector<std::string>{"m2", "m3"});
+  CHECK_FALSE(ledger.locked);
+  // m1 stops on S2 once b1 has left it (handed over at m1's lock, after m1 was searched).
+  REQUIRE(plan.plan.missions[0].outcome.plan);
+  std::vector<std::string> m1;
+  for (int h : plan.plan.missions[0].outcome.plan->hangar_sequence) m1.push_back(hangars[static_cast<std::size_t>(h)].id);
+  CHECK(m1 == std::vector<std::string>{"C", "S2", "D"});
+  CHECK(plan.plan.missions[0].schedule->stops.at(0).arrive_s >= 3600.0 + s.fleet.pad_turnaround_s);
+  // m2 refused by the ledger, with its reason; m3's goal S is held by b0: the reason names it.
+  CHECK(plan.failure[1] == FleetFailure::refused);
+  CHECK_THAT(plan.plan.missions[1].outcome.failure, Catch::Contains("booked meanwhile"));
+  CHECK_THAT(plan.plan.missions[2].outcome.failure, Catch::Contains("b0"));
+}

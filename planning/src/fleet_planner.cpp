@@ -185,7 +185,7 @@ class FleetPass {
   void hold_start(std::size_t k);
   void hold_goal(std::size_t k);
   // What a store holds (owners after the scenario's missions); whether there was any.
-  bool add_booked(const BookedMission& b);
+  void add_booked(const BookedMission& b);
   bool add_booked(const std::vector<BookedMission>& booked);
   // Up to five owners' ids, for reasons.
   std::string names_of(const std::vector<std::size_t>& owners) const;
@@ -209,12 +209,11 @@ class FleetPass {
   std::vector<std::string> booked_ids_;   // per booked owner (in_.missions.size() + j)
 };
 
-bool FleetPass::add_booked(const BookedMission& b) {
+void FleetPass::add_booked(const BookedMission& b) {
   const std::size_t owner = in_.missions.size() + booked_ids_.size();
   booked_ids_.push_back(b.id);
   for (const BookedHold& h : b.holds) reserved_.pads.hold(h.hangar, h.pad, h.from_s, h.to_s, owner);
   for (const SegmentMotion& m : b.flights) reserved_.flights.add(m);
-  return true;
 }
 
 bool FleetPass::add_booked(const std::vector<BookedMission>& booked) {
@@ -266,7 +265,8 @@ std::pair<FleetFailure, std::string> FleetPass::why_not(std::size_t k, int layer
       // Another drone parks to the end on the goal it shares: no order lands both.
       if (!in_.search.goal_dwell_s)
         attempt.shared_goal = attempt.shared_goal ||
-                              std::any_of(found.holders.begin(), found.holders.end(), [&](std::size_t h) { return in_.missions[h].goal == m.goal; });
+                              std::any_of(found.holders.begin(), found.holders.end(),
+                                          [&](std::size_t h) { return h < in_.missions.size() && in_.missions[h].goal == m.goal; });
       return {FleetFailure::goal_pads_held, "every pad of its goal " + goal + " is held to the end by " + names_of(found.holders) +
                                                 (in_.search.goal_dwell_s ? "" : " (drones park at their goal: fleet.goal_dwell_s is not set)")};
     case SearchFailure::effort:
