@@ -3,6 +3,9 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <thread>
+
+#include <sys/stat.h>
 
 #include "support/plan_check.h"
 
@@ -279,4 +282,25 @@ TEST_CASE("a mission that cannot be planned is listed under unplanned while the 
   test::run_command(kCli + " plan " + path + " --strict -o " + out, &code);
   CHECK(code == 1);
   CHECK_FALSE(std::filesystem::exists(out));
+}
+
+TEST_CASE("plan -o into a pipe writes into it and leaves the pipe, and -o onto a folder is refused", "[cli][e2e]") {
+  // A rename over the path (the atomic write) would have replaced a device such as /dev/null by a file.
+  const std::string fifo = test::temp_path("plan.fifo");
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  std::string received;
+  std::thread reader([&] { received = test::read_text(fifo); });
+  int code = -1;
+  const std::string log = test::run_command(kCli + " plan " + kPaper + " -o " + fifo, &code);
+  reader.join();
+  INFO(log);
+  CHECK(code == 0);
+  CHECK(std::filesystem::is_fifo(fifo));
+  CHECK(nlohmann::json::parse(received).at("missions").size() == 4);
+  const std::string folder = test::temp_path("a-folder");
+  std::filesystem::create_directories(folder);
+  const std::string refused = test::run_command(kCli + " plan " + kPaper + " -o " + folder, &code);
+  CHECK(code == 4);
+  CHECK_THAT(refused, Catch::Contains("is a folder"));
+  CHECK(std::filesystem::is_directory(folder));
 }

@@ -14,6 +14,18 @@
 namespace hp {
 
 void write_file_atomically(const std::string& path, const std::string& content) {
+  std::error_code status_error;
+  const std::filesystem::file_status status = std::filesystem::status(path, status_error);
+  if (!status_error && std::filesystem::is_directory(status)) throw OutputError(path, "is a folder: give a file name");
+  if (!status_error && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    // A device or a pipe (/dev/null, /dev/stdout): written into as it is; a rename would replace it
+    // by a file.
+    std::ofstream out(path, std::ios::binary);
+    out << content;
+    out.flush();
+    if (!out) throw OutputError(path, std::string("cannot write: ") + std::strerror(errno));
+    return;
+  }
   const std::string tmp = path + ".tmp" + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

@@ -7,6 +7,8 @@
 
 #include <sqlite3.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -123,11 +125,15 @@ class SqliteStore final : public ReservationStore {
   }
 
   void create(const StoreHeader& h) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.17g", h.pad_turnaround_s);
+    const std::string turnaround = buffer;
     exec("BEGIN IMMEDIATE");
     exec(kSchema);
     Statement put(db_, "INSERT INTO meta(key, value) VALUES (?1, ?2)", path_);
     for (const auto& [k, v] : {std::pair<const char*, const std::string&>{"format", h.format}, {"scenario_json", h.scenario_json},
-                               {"plan_json", h.plan_json}, {"epoch_utc", h.epoch_utc}, {"created_by", h.created_by}}) {
+                               {"plan_json", h.plan_json}, {"epoch_utc", h.epoch_utc}, {"created_by", h.created_by},
+                               {"pad_turnaround_s", turnaround}}) {
       put.bind(1, std::string(k)).bind(2, v).run();
       put.reset();
     }
@@ -152,6 +158,7 @@ class SqliteStore final : public ReservationStore {
       else if (k == "plan_json") h.plan_json = std::move(v);
       else if (k == "epoch_utc") h.epoch_utc = std::move(v);
       else if (k == "created_by") h.created_by = std::move(v);
+      else if (k == "pad_turnaround_s") h.pad_turnaround_s = std::strtod(v.c_str(), nullptr);
     }
     return h;
   }

@@ -250,6 +250,7 @@ StoreInit store_init(const std::string& scenario_file, const WorldBuildOptions& 
   doc.fleet.pads = scenario.hangars.pads;  // the scenario's rule for generated hangars, though the store lists them
   out.header.plan_json = plan_json(doc);
   out.header.epoch_utc = scenario.epoch_utc;
+  out.header.pad_turnaround_s = scenario.fleet.pad_turnaround_s;
   out.header.created_by = std::string("hangarplan ") + HANGARPLAN_VERSION;
   return out;
 }
@@ -297,7 +298,7 @@ OutageReport declare_outage(ReservationStore& store, const OutageRequest& reques
   for (const Json& h : network.at("hangars")) known = known || h.at("id") == request.hangar;
   if (!known) throw InputError("--hangar", request.hangar, "no such hangar in the store's network");
   if (!(request.to_s >= request.from_s)) throw InputError("--to-s", std::to_string(request.to_s), "the outage must end at or after its start (--from-s)");
-  const double turnaround_s = network.contains("fleet") && network["fleet"].contains("pad_turnaround_s") ? network["fleet"]["pad_turnaround_s"].get<double>() : 60.0;
+  const double turnaround_s = header.pad_turnaround_s;
   // The outage first, in a transaction of its own: from now on no booking lands there.
   store.begin_write();
   store.insert(StoreOutage{0, request.hangar, request.from_s, request.to_s});

@@ -7,7 +7,9 @@
 
 namespace hp {
 
-// Throws OutputError naming the path on failure.
+// Writes a temporary file beside the path and renames it over the path, so that a reader never sees
+// half a file. A device or pipe there (/dev/null) is written into as it is; a folder there is an
+// error. Throws OutputError naming the path on failure.
 void write_file_atomically(const std::string& path, const std::string& content);
 
 // The whole file as bytes; nothing if it cannot be opened.

@@ -28,6 +28,7 @@ struct StoreHeader {
   std::string plan_json;      // plan.json without missions: world, hangars, drone, fleet, charging
   std::string epoch_utc;
   std::string created_by;     // "hangarplan <version>"
+  double pad_turnaround_s = 60.0;  // fleet.pad_turnaround_s: a pad hold's span (PostgreSQL's exclusion constraint) ends that much after it
 };
 
 struct StoreHold {
@@ -85,7 +86,8 @@ class ReservationStore {
 // A new store at `where` (a file path, or a postgresql:// URI) with the header; refuses an
 // existing one. Throws InputError naming `where`.
 void create_store(const std::string& where, const StoreHeader& header);
-// An existing store; refuses one made by another format version, naming it.
+// An existing store; refuses one made by another format version, naming it. A URI that does not
+// connect is an InputError naming it.
 std::unique_ptr<ReservationStore> open_store(const std::string& where);
 // Whether `where` names a store rather than a plan.json: a postgresql:// URI or a SQLite file.
 bool is_store(const std::string& where);

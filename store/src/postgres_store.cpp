@@ -1,0 +1,258 @@
+// The PostgreSQL store (libpq). Writers are serialized by a transaction-scoped advisory lock taken
+// first in every write transaction (READ COMMITTED: each statement after it sees every commit before
+// it); pad holds are also guarded by an exclusion constraint (btree_gist: the same hangar and pad,
+// overlapping [from, to + turnaround) of two missions), so that even a writer that skipped the lock
+// could not double-book a pad. Times are float8 and ranges of float8 (floatrange, PostgreSQL's own
+// example of a range type), exact; flights are indexed by GiST over their extent (box) and time span.
+#include "postgres_store.h"
+
+#include <libpq-fe.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+
+#include "hangarplan/geometry/errors.h"
+
+namespace hp {
+namespace {
+
+// Any constant will do: every hangarplan writer on the database takes the same one.
+constexpr const char* kWriteLock = "SELECT pg_advisory_xact_lock(7215937046233019341)";
+
+const char* const kSchema = R"sql(
+CREATE EXTENSION IF NOT EXISTS btree_gist;
+CREATE TYPE floatrange AS RANGE (subtype = float8, subtype_diff = float8mi);
+CREATE TABLE meta(key text PRIMARY KEY, value text NOT NULL);
+CREATE TABLE missions(
+  seq bigserial PRIMARY KEY,
+  id text NOT NULL UNIQUE,
+  order_json text NOT NULL,
+  plan_json text NOT NULL,
+  takeoff_s float8 NOT NULL);
+CREATE TABLE pad_holds(
+  mission_seq bigint NOT NULL REFERENCES missions(seq) ON DELETE CASCADE,
+  k int NOT NULL,
+  hangar text NOT NULL,
+  pad int NOT NULL CHECK (pad >= 0),
+  from_s float8 NOT NULL,
+  to_s float8 CHECK (to_s IS NULL OR to_s >= from_s),
+  span floatrange NOT NULL,
+  PRIMARY KEY (mission_seq, k),
+  EXCLUDE USING gist (hangar WITH =, pad WITH =, span WITH &&, mission_seq WITH <>));
+CREATE INDEX pad_holds_span ON pad_holds USING gist (span);
+CREATE TABLE flights(
+  id bigserial PRIMARY KEY,
+  mission_seq bigint NOT NULL REFERENCES missions(seq) ON DELETE CASCADE,
+  ax float8 NOT NULL, ay float8 NOT NULL, az float8 NOT NULL, at float8 NOT NULL,
+  bx float8 NOT NULL, by float8 NOT NULL, bz float8 NOT NULL, bt float8 NOT NULL,
+  extent box NOT NULL,
+  span floatrange NOT NULL);
+CREATE INDEX flights_mission ON flights(mission_seq);
+CREATE INDEX flights_space_time ON flights USING gist (extent, span);
+CREATE TABLE outages(
+  seq bigserial PRIMARY KEY,
+  hangar text NOT NULL,
+  from_s float8 NOT NULL,
+  to_s float8 NOT NULL CHECK (to_s >= from_s));
+)sql";
+
+std::string number(double v) {
+  if (v == std::numeric_limits<double>::infinity()) return "Infinity";
+  if (v == -std::numeric_limits<double>::infinity()) return "-Infinity";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);  // read back to the same double
+  return buffer;
+}
+
+// Parameters as text; nullopt is SQL NULL.
+using Params = std::vector<std::optional<std::string>>;
+
+class Result {
+ public:
+  explicit Result(PGresult* r) : r_(r) {}
+  ~Result() { PQclear(r_); }
+  Result(const Result&) = delete;
+  Result& operator=(const Result&) = delete;
+  Result(Result&& o) noexcept : r_(o.r_) { o.r_ = nullptr; }
+  int rows() const { return PQntuples(r_); }
+  bool null(int row, int c) const { return PQgetisnull(r_, row, c); }
+  std::string text(int row, int c) const { return std::string(PQgetvalue(r_, row, c), static_cast<std::size_t>(PQgetlength(r_, row, c))); }
+  double real(int row, int c) const { return std::strtod(PQgetvalue(r_, row, c), nullptr); }
+  std::int64_t integer(int row, int c) const { return std::strtoll(PQgetvalue(r_, row, c), nullptr, 10); }
+
+ private:
+  PGresult* r_;
+};
+
+class PostgresStore final : public ReservationStore {
+ public:
+  explicit PostgresStore(const std::string& uri) : uri_(uri) {
+    conn_ = PQconnectdb(uri.c_str());
+    if (!conn_ || PQstatus(conn_) != CONNECTION_OK) {
+      const std::string why = conn_ ? PQerrorMessage(conn_) : "out of memory";
+      PQfinish(conn_);
+      throw InputError(uri, "", "cannot connect to the PostgreSQL server: " + trimmed(why));
+    }
+    run("SET client_min_messages = warning");
+  }
+  ~PostgresStore() override {
+    if (in_write_) PQclear(PQexec(conn_, "ROLLBACK"));
+    PQfinish(conn_);
+  }
+
+  void create(const StoreHeader& h) {
+    if (has_meta()) throw InputError(uri_, "", "a store is there already: a store is made once (open it with book, or drop its tables)");
+    run("BEGIN");
+    run(kWriteLock);
+    try {
+      run(kSchema);
+      for (const auto& [k, v] : {std::pair<const char*, std::string>{"format", h.format}, {"scenario_json", h.scenario_json},
+                                 {"plan_json", h.plan_json}, {"epoch_utc", h.epoch_utc}, {"created_by", h.created_by},
+                                 {"pad_turnaround_s", number(h.pad_turnaround_s)}})
+        run("INSERT INTO meta(key, value) VALUES ($1, $2)", {std::string(k), v});
+      run("COMMIT");
+    } catch (...) {
+      PQclear(PQexec(conn_, "ROLLBACK"));
+      throw;
+    }
+  }
+
+  StoreHeader header() override {
+    if (!has_meta()) throw InputError(uri_, "", "not a hangarplan store (a database without its meta table)");
+    StoreHeader h;
+    h.format.clear();
+    const Result r = run("SELECT key, value FROM meta");
+    for (int i = 0; i < r.rows(); ++i) {
+      const std::string k = r.text(i, 0);
+      std::string v = r.text(i, 1);
+      if (k == "format") h.format = std::move(v);
+      else if (k == "scenario_json") h.scenario_json = std::move(v);
+      else if (k == "plan_json") h.plan_json = std::move(v);
+      else if (k == "epoch_utc") h.epoch_utc = std::move(v);
+      else if (k == "created_by") h.created_by = std::move(v);
+      else if (k == "pad_turnaround_s") h.pad_turnaround_s = std::strtod(v.c_str(), nullptr);
+    }
+    turnaround_s_ = h.pad_turnaround_s;
+    return h;
+  }
+
+  StoreContents read(double from_s, double to_s, std::int64_t after_mission_seq, std::int64_t after_outage_seq) override {
+    StoreContents out;
+    const Params window{number(from_s), number(to_s), std::to_string(after_mission_seq)};
+    const Result which = run(
+        "SELECT seq FROM missions m WHERE seq > $3 AND (EXISTS (SELECT 1 FROM pad_holds h WHERE h.mission_seq = m.seq AND h.span && floatrange($1, $2, '[]')) "
+        "OR m.seq IN (SELECT f.mission_seq FROM flights f WHERE f.span && floatrange($1, $2, '[]'))) ORDER BY seq",
+        window);
+    for (int i = 0; i < which.rows(); ++i) out.missions.push_back(mission(which.integer(i, 0)));
+    const Result outages = run("SELECT seq, hangar, from_s, to_s FROM outages WHERE seq > $3 AND to_s >= $1 AND from_s <= $2 ORDER BY seq",
+                               {number(from_s), number(to_s), std::to_string(after_outage_seq)});
+    for (int i = 0; i < outages.rows(); ++i) out.outages.push_back({outages.integer(i, 0), outages.text(i, 1), outages.real(i, 2), outages.real(i, 3)});
+    return out;
+  }
+
+  StoreContents read_all() override {
+    const double inf = std::numeric_limits<double>::infinity();
+    return read(-inf, inf, 0, 0);
+  }
+
+  void begin_write() override {
+    run("BEGIN");
+    in_write_ = true;
+    run(kWriteLock);
+  }
+  void commit() override {
+    run("COMMIT");
+    in_write_ = false;
+  }
+  void rollback() override {
+    in_write_ = false;
+    run("ROLLBACK");
+  }
+
+  bool contains(const std::string& id) override { return run("SELECT 1 FROM missions WHERE id = $1", {id}).rows() > 0; }
+
+  std::int64_t insert(const StoreMission& m) override {
+    if (turnaround_s_ < 0.0) header();
+    const Result row = run("INSERT INTO missions(id, order_json, plan_json, takeoff_s) VALUES ($1, $2, $3, $4) RETURNING seq",
+                           {m.id, m.order_json, m.plan_json, number(m.takeoff_s)});
+    const std::string seq = row.text(0, 0);
+    for (std::size_t k = 0; k < m.holds.size(); ++k) {
+      const StoreHold& h = m.holds[k];
+      const std::string until = h.to_s ? number(*h.to_s + turnaround_s_) : "Infinity";
+      run("INSERT INTO pad_holds(mission_seq, k, hangar, pad, from_s, to_s, span) VALUES ($1, $2, $3, $4, $5, $6, floatrange($5::float8, $7::float8, '[)'))",
+          {seq, std::to_string(k), h.hangar, std::to_string(h.pad), number(h.from_s), h.to_s ? std::optional<std::string>(number(*h.to_s)) : std::nullopt, until});
+    }
+    for (const SegmentMotion& f : m.flights)
+      run("INSERT INTO flights(mission_seq, ax, ay, az, at, bx, by, bz, bt, extent, span) VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, "
+          "box(point($2, $3), point($6, $7)), floatrange(least($5::float8, $9::float8), greatest($5::float8, $9::float8), '[]'))",
+          {seq, number(f.a.x), number(f.a.y), number(f.a.z), number(f.t0), number(f.b.x), number(f.b.y), number(f.b.z), number(f.t1)});
+    return std::strtoll(seq.c_str(), nullptr, 10);
+  }
+
+  bool remove(const std::string& id) override { return run("DELETE FROM missions WHERE id = $1 RETURNING seq", {id}).rows() > 0; }
+
+  std::int64_t insert(const StoreOutage& o) override {
+    const Result r = run("INSERT INTO outages(hangar, from_s, to_s) VALUES ($1, $2, $3) RETURNING seq", {o.hangar, number(o.from_s), number(o.to_s)});
+    return r.integer(0, 0);
+  }
+
+ private:
+  static std::string trimmed(std::string s) {
+    while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+    return s;
+  }
+
+  bool has_meta() { return run("SELECT 1 FROM pg_catalog.pg_tables WHERE tablename = 'meta' AND schemaname = current_schema()").rows() > 0; }
+
+  Result run(const char* sql, const Params& params = {}) {
+    std::vector<const char*> values;
+    for (const auto& p : params) values.push_back(p ? p->c_str() : nullptr);
+    PGresult* r = params.empty() ? PQexec(conn_, sql)
+                                 : PQexecParams(conn_, sql, static_cast<int>(values.size()), nullptr, values.data(), nullptr, nullptr, 0);
+    const ExecStatusType status = PQresultStatus(r);
+    if (status != PGRES_COMMAND_OK && status != PGRES_TUPLES_OK) {
+      const char* state = PQresultErrorField(r, PG_DIAG_SQLSTATE);
+      const std::string why = trimmed(PQresultErrorMessage(r)) + (state ? " (SQLSTATE " + std::string(state) + ")" : "");
+      PQclear(r);
+      if (PQstatus(conn_) != CONNECTION_OK) throw InputError(uri_, "", "the PostgreSQL server went away: " + why);
+      throw std::runtime_error(uri_ + ": PostgreSQL: " + why);
+    }
+    return Result(r);
+  }
+
+  StoreMission mission(std::int64_t seq) {
+    StoreMission m;
+    m.seq = seq;
+    const std::string key = std::to_string(seq);
+    const Result row = run("SELECT id, order_json, plan_json, takeoff_s FROM missions WHERE seq = $1", {key});
+    if (row.rows() != 1) throw InputError(uri_, "", "mission " + key + " vanished while it was read");
+    m.id = row.text(0, 0);
+    m.order_json = row.text(0, 1);
+    m.plan_json = row.text(0, 2);
+    m.takeoff_s = row.real(0, 3);
+    const Result holds = run("SELECT hangar, pad, from_s, to_s FROM pad_holds WHERE mission_seq = $1 ORDER BY k", {key});
+    for (int i = 0; i < holds.rows(); ++i)
+      m.holds.push_back({holds.text(i, 0), static_cast<int>(holds.integer(i, 1)), holds.real(i, 2), holds.null(i, 3) ? std::nullopt : std::optional<double>(holds.real(i, 3))});
+    const Result flights = run("SELECT ax, ay, az, at, bx, by, bz, bt FROM flights WHERE mission_seq = $1 ORDER BY id", {key});
+    for (int i = 0; i < flights.rows(); ++i)
+      m.flights.push_back({{flights.real(i, 0), flights.real(i, 1), flights.real(i, 2)},
+                           {flights.real(i, 4), flights.real(i, 5), flights.real(i, 6)},
+                           flights.real(i, 3),
+                           flights.real(i, 7)});
+    return m;
+  }
+
+  std::string uri_;
+  PGconn* conn_ = nullptr;
+  bool in_write_ = false;
+  double turnaround_s_ = -1.0;  // read from meta with the header
+};
+
+}  // namespace
+
+void create_postgres_store(const std::string& uri, const StoreHeader& header) { PostgresStore(uri).create(header); }
+
+std::unique_ptr<ReservationStore> open_postgres_store(const std::string& uri) { return std::make_unique<PostgresStore>(uri); }
+
+}  // namespace hp
