@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ccache pkg-config
   libeigen3-dev liboctomap-dev libfcl-dev libcgal-dev libassimp-dev
   catch2 nlohmann-json3-dev libcli11-dev libompl-dev libboost-filesystem-dev
-  libgeographiclib-dev libproj-dev proj-data proj-bin libminizip-dev zlib1g-dev libsqlite3-dev
+  libgeographiclib-dev libproj-dev proj-data proj-bin libminizip-dev zlib1g-dev libsqlite3-dev libpq-dev postgresql
   chromium fonts-dejavu-core
 )
 # Node.js and npm (for the glTF validator the tests run): the machine's own if it has them.

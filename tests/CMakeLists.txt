@@ -83,7 +83,9 @@ hangarplan_tests(store_tests LIBS hp_store SOURCES
   test_store.cpp
 )
 find_package(SQLite3 REQUIRED)
-target_link_libraries(store_tests PRIVATE SQLite::SQLite3)
+find_package(PostgreSQL REQUIRED)
+target_sources(store_tests PRIVATE support/postgres_cluster.cpp)
+target_link_libraries(store_tests PRIVATE SQLite::SQLite3 PostgreSQL::PostgreSQL)
 add_dependencies(store_tests hangarplan)
 # The exports are checked against GeographicLib's own conversions.
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)

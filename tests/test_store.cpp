@@ -9,7 +9,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
+#include <iostream>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +23,7 @@
 #include "hangarplan/geometry/errors.h"
 #include "hangarplan/store/reservation_store.h"
 #include "support/plan_check.h"
+#include "support/postgres_cluster.h"
 
 using namespace hp;
 using Json = nlohmann::json;
@@ -53,17 +56,75 @@ std::string all_orders() {
   return orders_file("orders-all.json", [](std::size_t) { return true; });
 }
 
+// Where a test's stores live: SQLite files in the test's folder, or databases of a throwaway
+// PostgreSQL cluster (skipped visibly without the server binaries).
+struct Backend {
+  bool postgres = false;
+  test::PostgresCluster* cluster = nullptr;
+
+  explicit Backend(bool pg) : postgres(pg) {
+    if (!pg) return;
+    std::string why;
+    cluster = test::PostgresCluster::get(&why);
+    if (!cluster) std::cout << "HANGARPLAN-SKIP: " << why << std::endl;
+  }
+  bool available() const { return !postgres || cluster; }
+  // A place for a new store: a file path, or a fresh database's URI (quoted for the shell by q()).
+  std::string place(const std::string& name) {
+    if (!postgres) return test::temp_path(name);
+    std::string db = "hp_" + name;
+    for (char& c : db)
+      if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return cluster->create_database(db);
+  }
+  // Runs one statement on the store's own database.
+  void sql(const std::string& where, const std::string& statement) const {
+    if (postgres) {
+      test::PostgresCluster::query(where, statement);
+      return;
+    }
+    sqlite3* db = nullptr;
+    REQUIRE(sqlite3_open(where.c_str(), &db) == SQLITE_OK);
+    sqlite3_busy_timeout(db, 1000);
+    const int rc = sqlite3_exec(db, statement.c_str(), nullptr, nullptr, nullptr);
+    sqlite3_close(db);
+    REQUIRE(rc == SQLITE_OK);
+  }
+  // Missions committed so far, read beside a writer (WAL on SQLite; MVCC on PostgreSQL); -1 if unreadable.
+  std::int64_t committed(const std::string& where) const {
+    if (postgres) {
+      try {
+        return std::stoll(test::PostgresCluster::query(where, "SELECT count(*) FROM missions"));
+      } catch (const std::exception&) {
+        return -1;
+      }
+    }
+    sqlite3* db = nullptr;
+    std::int64_t n = -1;
+    if (sqlite3_open_v2(where.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+      sqlite3_busy_timeout(db, 1000);
+      sqlite3_stmt* st = nullptr;
+      if (sqlite3_prepare_v2(db, "SELECT count(*) FROM missions", -1, &st, nullptr) == SQLITE_OK && sqlite3_step(st) == SQLITE_ROW) n = sqlite3_column_int64(st, 0);
+      sqlite3_finalize(st);
+    }
+    sqlite3_close(db);
+    return n;
+  }
+};
+
+std::string q(const std::string& s) { return "'" + s + "'"; }
+
 // A store of the fleet-40 network (its legs cached in the test's own folder).
-std::string new_store(const std::string& name) {
-  const std::string store = test::temp_path(name);
-  run("store init " + store + " --scenario " + kFleet40 + " --cache-dir " + test::temp_path("cache"), 0);
+std::string new_store(Backend& b, const std::string& name) {
+  const std::string store = b.place(name);
+  run("store init " + q(store) + " --scenario " + kFleet40 + " --cache-dir " + test::temp_path("cache"), 0);
   return store;
 }
 
 Json store_plan(const std::string& store) {
   const std::string out = test::temp_path("store-plan.json");
   std::filesystem::remove(out);
-  run("export " + store + " --format plan -o " + out, 0);
+  run("export " + q(store) + " --format plan -o " + out, 0);
   return Json::parse(test::read_text(out));
 }
 
@@ -73,12 +134,12 @@ std::map<std::string, Json> by_id(const Json& plan) {
   return out;
 }
 
-std::string book_args(const std::string& store, const std::string& orders) { return "book " + store + " " + orders + " --cache-dir " + test::temp_path("cache"); }
+std::string book_args(const std::string& store, const std::string& orders) { return "book " + q(store) + " " + orders + " --cache-dir " + test::temp_path("cache"); }
 
 }  // namespace
 
-TEST_CASE("Booking a scenario's missions into an empty store gives the plan that plan gives", "[store][cli][e2e]") {
-  const std::string store = new_store("same.db");
+void same_answers(Backend& backend) {
+  const std::string store = new_store(backend, "same.db");
   const std::string log = run(book_args(store, all_orders()), 0);
   CHECK(log.find("40 of 40 orders booked") != std::string::npos);
   const std::string plan_file = test::temp_path("same-plan.json");
@@ -95,11 +156,11 @@ TEST_CASE("Booking a scenario's missions into an empty store gives the plan that
   CHECK(stored.at("pad_bookings") == plan.at("pad_bookings"));
   CHECK(stored.at("hangars") == plan.at("hangars"));
   CHECK(stored.at("fleet") == plan.at("fleet"));
-  run("check " + store, 0);
+  run("check " + q(store), 0);
 }
 
-TEST_CASE("A store refuses an id it holds, frees what a cancelled mission held, and says when an id is not there", "[store][cli][e2e]") {
-  const std::string store = new_store("cancel.db");
+void duplicates_and_cancel(Backend& backend) {
+  const std::string store = new_store(backend, "cancel.db");
   run(book_args(store, all_orders()), 0);
   // Everything again: every order is a duplicate, named, and nothing changes.
   const std::string again = run(book_args(store, all_orders()), 1);
@@ -108,29 +169,29 @@ TEST_CASE("A store refuses an id it holds, frees what a cancelled mission held, 
   CHECK(store_plan(store).at("missions").size() == 40);
 
   const Json before = by_id(store_plan(store)).at("f1");
-  const std::string cancelled = run("cancel " + store + " f1 f2 nosuch", 1);
+  const std::string cancelled = run("cancel " + q(store) + " f1 f2 nosuch", 1);
   CHECK(cancelled.find("cancelled f1") != std::string::npos);
   CHECK(cancelled.find("not in the store: nosuch") != std::string::npos);
   const Json after = store_plan(store);
   CHECK(after.at("missions").size() == 38);
   for (const Json& b : after.at("pad_bookings")) CHECK(b.at("mission") != "f1");
-  run("check " + store, 0);
+  run("check " + q(store), 0);
   // Booked again into the room it left, the same mission gets a route again.
   const std::string f1 = orders_file("orders-f1.json", [](std::size_t k) { return k == 1; });
   const std::string rebook = run(book_args(store, f1), 0);
   CHECK(rebook.find("booked f1: take-off") != std::string::npos);
   CHECK(by_id(store_plan(store)).count("f1") == 1);
   CHECK(before.at("hangar_sequence").front() == by_id(store_plan(store)).at("f1").at("hangar_sequence").front());
-  run("check " + store, 0);
+  run("check " + q(store), 0);
 }
 
-TEST_CASE("Two bookers racing on one SQLite store never double-book a pad nor break separation", "[store][cli][e2e]") {
+void racing_bookers(Backend& backend) {
   // Both halves of the fleet at once, three times: each booker commits mission by mission, re-reading
   // what the other committed. (With that re-read left out, every round here found 14 to 27 violations.)
   const std::string odd = orders_file("orders-odd.json", [](std::size_t k) { return k % 2 == 0; });
   const std::string even = orders_file("orders-even.json", [](std::size_t k) { return k % 2 == 1; });
   for (int round = 0; round < 3; ++round) {
-    const std::string store = new_store("race" + std::to_string(round) + ".db");
+    const std::string store = new_store(backend, "race" + std::to_string(round) + ".db");
     int code_a = -1, code_b = -1;
     std::string log_a, log_b;
     std::thread a([&] { log_a = test::run_command(kCli + " " + book_args(store, odd), &code_a); });
@@ -140,7 +201,7 @@ TEST_CASE("Two bookers racing on one SQLite store never double-book a pad nor br
     INFO(log_a << "\n" << log_b);
     CHECK((code_a == 0 || code_a == 1));
     CHECK((code_b == 0 || code_b == 1));
-    const std::string check = run("check " + store, 0);
+    const std::string check = run("check " + q(store), 0);
     CHECK(check.find("0 violations") != std::string::npos);
     // Every order is accounted for: booked (in the store) or refused with its reason.
     const auto stored = by_id(store_plan(store));
@@ -151,27 +212,13 @@ TEST_CASE("Two bookers racing on one SQLite store never double-book a pad nor br
   }
 }
 
-// Missions committed to a SQLite store so far (read beside the writer: WAL lets it).
-std::int64_t committed(const std::string& store) {
-  sqlite3* db = nullptr;
-  std::int64_t n = -1;
-  if (sqlite3_open_v2(store.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
-    sqlite3_busy_timeout(db, 1000);
-    sqlite3_stmt* s = nullptr;
-    if (sqlite3_prepare_v2(db, "SELECT count(*) FROM missions", -1, &s, nullptr) == SQLITE_OK && sqlite3_step(s) == SQLITE_ROW) n = sqlite3_column_int64(s, 0);
-    sqlite3_finalize(s);
-  }
-  sqlite3_close(db);
-  return n;
-}
-
-TEST_CASE("A booker killed at any moment leaves only whole missions, a clean check, and a store the next booker uses", "[store][cli][e2e]") {
+void killed_booker(Backend& backend) {
   const std::string orders = all_orders();
   std::set<std::int64_t> counts;
   // Killed early (while it builds the world), and as soon as 1, 5 and 20 missions are committed:
   // the kill then falls inside a later mission's planning or its transaction.
   for (int after : {0, 1, 5, 20}) {
-    const std::string store = new_store("kill" + std::to_string(after) + ".db");
+    const std::string store = new_store(backend, "kill" + std::to_string(after) + ".db");
     const pid_t child = fork();
     REQUIRE(child >= 0);
     if (child == 0) {
@@ -183,26 +230,26 @@ TEST_CASE("A booker killed at any moment leaves only whole missions, a clean che
       _exit(127);
     }
     if (after > 0)
-      while (committed(store) < after && waitpid(child, nullptr, WNOHANG) == 0) std::this_thread::sleep_for(std::chrono::microseconds(200));
+      while (backend.committed(store) < after && waitpid(child, nullptr, WNOHANG) == 0) std::this_thread::sleep_for(std::chrono::microseconds(200));
     kill(child, SIGKILL);
     waitpid(child, nullptr, 0);
-    const std::int64_t kept = committed(store);
+    const std::int64_t kept = backend.committed(store);
     INFO("killed after " << after << " commits: " << kept << " missions in the store");
     counts.insert(kept);
-    run("check " + store, 0);
+    run("check " + q(store), 0);
     REQUIRE(store_plan(store).at("missions").size() == static_cast<std::size_t>(kept));
     // The next booker: what is there is refused as booked, the rest is booked round it.
     const std::string log = run(book_args(store, orders), kept == 0 ? 0 : 1);
     CHECK(log.find(std::to_string(40 - kept) + " of 40 orders booked") != std::string::npos);
     CHECK(store_plan(store).at("missions").size() == 40);
-    run("check " + store, 0);
+    run("check " + q(store), 0);
   }
   // At least one kill fell between two commits.
   CHECK(std::any_of(counts.begin(), counts.end(), [](std::int64_t n) { return n > 0 && n < 40; }));
 }
 
-TEST_CASE("An outage re-plans the missions through the hangar that have not taken off, and reports those in the air", "[store][cli][e2e]") {
-  const std::string store = new_store("outage.db");
+void outage(Backend& backend) {
+  const std::string store = new_store(backend, "outage.db");
   run(book_args(store, all_orders()), 0);
   // A relay stop of some mission: the hangar goes out of service over that stay.
   const Json plan = store_plan(store);
@@ -223,15 +270,15 @@ TEST_CASE("An outage re-plans the missions through the hangar that have not take
   from = std::floor(from) - 30.0;
   to = std::ceil(to) + 30.0;
   // Taken off already by --now-s: reported, not moved.
-  const std::string store_late = new_store("outage-late.db");
+  const std::string store_late = new_store(backend, "outage-late.db");
   run(book_args(store_late, all_orders()), 0);
-  const std::string late = run("outage " + store_late + " --hangar " + hangar + " --from-s " + std::to_string(from) + " --to-s " +
+  const std::string late = run("outage " + q(store_late) + " --hangar " + hangar + " --from-s " + std::to_string(from) + " --to-s " +
                                    std::to_string(to) + " --now-s " + std::to_string(takeoff + 1) + " --cache-dir " + test::temp_path("cache"),
                                0);
   CHECK(late.find("not moved: " + mission) != std::string::npos);
   CHECK(by_id(store_plan(store_late)).at(mission) == by_id(plan).at(mission));
 
-  const std::string log = run("outage " + store + " --hangar " + hangar + " --from-s " + std::to_string(from) + " --to-s " + std::to_string(to) +
+  const std::string log = run("outage " + q(store) + " --hangar " + hangar + " --from-s " + std::to_string(from) + " --to-s " + std::to_string(to) +
                                   " --cache-dir " + test::temp_path("cache"),
                               0);
   CHECK(log.find("re-planned " + mission + ": take-off") != std::string::npos);
@@ -246,30 +293,35 @@ TEST_CASE("An outage re-plans the missions through the hangar that have not take
     INFO("booking of " << b.at("mission") << " at " << hangar << ": " << b_from << " to " << b_to);
     CHECK((b_to + turnaround <= from || b_from >= to + turnaround));
   }
-  run("check " + store, 0);
+  run("check " + q(store), 0);
 }
 
-TEST_CASE("A store is refused with a clear message when it is not one, not of this version, or not reachable", "[store][cli]") {
+void refusals(Backend& backend) {
   const std::string orders = all_orders();
   // A made store whose format is another's.
-  const std::string store = new_store("old.db");
-  sqlite3* db = nullptr;
-  REQUIRE(sqlite3_open(store.c_str(), &db) == SQLITE_OK);
-  REQUIRE(sqlite3_exec(db, "UPDATE meta SET value = 'hangarplan.store/0' WHERE key = 'format'", nullptr, nullptr, nullptr) == SQLITE_OK);
-  sqlite3_close(db);
+  const std::string store = new_store(backend, "old.db");
+  backend.sql(store, "UPDATE meta SET value = 'hangarplan.store/0' WHERE key = 'format'");
   std::string log = run(book_args(store, orders), 2);
   CHECK(log.find("a store of format \"hangarplan.store/0\"") != std::string::npos);
   CHECK(log.find("reads hangarplan.store/1 only") != std::string::npos);
 
-  log = run(book_args(test::temp_path("nothing-here.db"), orders), 2);
-  CHECK(log.find("no store here") != std::string::npos);
-  log = run(book_args(kFleet40, orders), 2);
-  CHECK(log.find("not a hangarplan store") != std::string::npos);
-  log = run("store init " + new_store("twice.db") + " --scenario " + kFleet40, 2);
+  if (backend.postgres) {
+    // A server that is not there, and a database that is not a store.
+    log = run(book_args("postgresql://postgres@/nowhere?host=/nonexistent-hangarplan&port=1", orders), 2);
+    CHECK(log.find("cannot connect to the PostgreSQL server") != std::string::npos);
+    log = run(book_args(backend.place("empty"), orders), 2);
+    CHECK(log.find("not a hangarplan store") != std::string::npos);
+  } else {
+    log = run(book_args(test::temp_path("nothing-here.db"), orders), 2);
+    CHECK(log.find("no store here") != std::string::npos);
+    log = run(book_args(kFleet40, orders), 2);
+    CHECK(log.find("not a hangarplan store") != std::string::npos);
+  }
+  log = run("store init " + q(new_store(backend, "twice.db")) + " --scenario " + kFleet40, 2);
   CHECK(log.find("a store is made once") != std::string::npos);
 
   // Bad orders: nothing is booked, the store is unchanged.
-  const std::string fresh = new_store("bad-orders.db");
+  const std::string fresh = new_store(backend, "bad-orders.db");
   const std::string bad = test::temp_path("bad-orders.json");
   std::ofstream(bad) << R"({"missions": [{"id": "x", "start": {"hangar": "H1"}, "goal": {"hangar": "NOPE"}}]})";
   log = run(book_args(fresh, bad), 2);
@@ -281,9 +333,9 @@ TEST_CASE("A store is refused with a clear message when it is not one, not of th
   CHECK(store_plan(fresh).at("missions").empty());
 }
 
-TEST_CASE("The store's index finds the reservations in a time window, and only those", "[store]") {
-  const std::string path = test::temp_path("index.db");
-  create_store(path, StoreHeader{kStoreFormat, "{}", "{}", "2026-01-01T00:00:00Z", "test"});
+void index_window(Backend& backend) {
+  const std::string path = backend.place("index.db");
+  create_store(path, StoreHeader{kStoreFormat, "{}", "{}", "2026-01-01T00:00:00Z", "test", 60.0});
   auto store = open_store(path);
   auto mission = [](const std::string& id, double t0, double t1, std::optional<double> hold_to) {
     StoreMission m;
@@ -291,7 +343,7 @@ TEST_CASE("The store's index finds the reservations in a time window, and only t
     m.order_json = "{}";
     m.plan_json = "{}";
     m.takeoff_s = t0;
-    m.holds = {{"H1", 0, t0 - 10.0, t0}, {"H2", 0, t1, hold_to}};
+    m.holds = {{"A-" + id, 0, t0 - 10.0, t0}, {"B-" + id, 0, t1, hold_to}};
     m.flights = {{{0, 0, 30}, {1000, 0, 30}, t0, (t0 + t1) / 2}, {{1000, 0, 30}, {1000, 1000, 30}, (t0 + t1) / 2, t1}};
     return m;
   };
@@ -322,4 +374,81 @@ TEST_CASE("The store's index finds the reservations in a time window, and only t
   CHECK_FALSE(store->remove("late"));
   store->commit();
   CHECK(ids(store->read(5050.0, 5060.0)) == std::vector<std::string>{"parked"});
+  if (backend.postgres) {
+    // The exclusion constraint: a second mission on a held pad, overlapping its hold (with the
+    // turnaround), is refused by the database itself; one a turnaround after it is not.
+    StoreMission second = mission("second", 160.0, 170.0, 180.0);
+    second.holds = {{"B-parked", 0, 1000.0, 1010.0}};
+    store->begin_write();
+    CHECK_THROWS_WITH(store->insert(second), Catch::Contains("exclusion constraint"));
+    store->rollback();
+    StoreMission after_early = mission("after-early", 300.0, 400.0, 410.0);
+    after_early.holds = {{"B-early", 0, 200.0 + 60.0, 270.0}};
+    store->begin_write();
+    CHECK_NOTHROW(store->insert(after_early));
+    store->commit();
+    after_early.id = "too-soon";
+    after_early.holds = {{"B-early", 0, 200.0 + 59.0, 270.0}};
+    store->begin_write();
+    CHECK_THROWS(store->insert(after_early));
+    store->rollback();
+  }
+}
+
+// Every case above on both back ends.
+TEST_CASE("Booking a scenario's missions into an empty store gives the plan that plan gives (SQLite)", "[store][cli][e2e]") {
+  Backend b(false);
+  same_answers(b);
+}
+TEST_CASE("Booking a scenario's missions into an empty store gives the plan that plan gives (PostgreSQL)", "[store][cli][e2e][postgres]") {
+  Backend b(true);
+  if (b.available()) same_answers(b);
+}
+TEST_CASE("A store refuses an id it holds, frees what a cancelled mission held, and says when an id is not there (SQLite)", "[store][cli][e2e]") {
+  Backend b(false);
+  duplicates_and_cancel(b);
+}
+TEST_CASE("A store refuses an id it holds, frees what a cancelled mission held, and says when an id is not there (PostgreSQL)", "[store][cli][e2e][postgres]") {
+  Backend b(true);
+  if (b.available()) duplicates_and_cancel(b);
+}
+TEST_CASE("Two bookers racing on one store never double-book a pad nor break separation (SQLite)", "[store][cli][e2e]") {
+  Backend b(false);
+  racing_bookers(b);
+}
+TEST_CASE("Two bookers racing on one store never double-book a pad nor break separation (PostgreSQL)", "[store][cli][e2e][postgres]") {
+  Backend b(true);
+  if (b.available()) racing_bookers(b);
+}
+TEST_CASE("A booker killed at any moment leaves only whole missions, a clean check, and a store the next booker uses (SQLite)", "[store][cli][e2e]") {
+  Backend b(false);
+  killed_booker(b);
+}
+TEST_CASE("A booker killed at any moment leaves only whole missions, a clean check, and a store the next booker uses (PostgreSQL)", "[store][cli][e2e][postgres]") {
+  Backend b(true);
+  if (b.available()) killed_booker(b);
+}
+TEST_CASE("An outage re-plans the missions through the hangar that have not taken off, and reports those in the air (SQLite)", "[store][cli][e2e]") {
+  Backend b(false);
+  outage(b);
+}
+TEST_CASE("An outage re-plans the missions through the hangar that have not taken off, and reports those in the air (PostgreSQL)", "[store][cli][e2e][postgres]") {
+  Backend b(true);
+  if (b.available()) outage(b);
+}
+TEST_CASE("A store is refused with a clear message when it is not one, not of this version, or not reachable (SQLite)", "[store][cli]") {
+  Backend b(false);
+  refusals(b);
+}
+TEST_CASE("A store is refused with a clear message when it is not one, not of this version, or not reachable (PostgreSQL)", "[store][cli][postgres]") {
+  Backend b(true);
+  if (b.available()) refusals(b);
+}
+TEST_CASE("The store's index finds the reservations in a time window, and only those (SQLite)", "[store]") {
+  Backend b(false);
+  index_window(b);
+}
+TEST_CASE("The store's index finds the reservations in a time window, and only those (PostgreSQL)", "[store][postgres]") {
+  Backend b(true);
+  if (b.available()) index_window(b);
 }
