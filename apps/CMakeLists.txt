@@ -20,6 +20,6 @@ target_link_libraries(hangarplan PRIVATE hp_commands CLI11::CLI11)
 
 # The benchmark: our planners against each other, OMPL's and the optimum. OMPL is used here only.
 find_package(ompl REQUIRED)
-add_executable(hangarbench bench/hangarbench_main.cpp bench/cityjson_benchmark.cpp bench/fleet_benchmark.cpp bench/mesh_benchmark.cpp bench/planner_benchmark.cpp bench/ompl_planner.cpp bench/scale_benchmark.cpp bench/viewer_benchmark.cpp)
+add_executable(hangarbench bench/hangarbench_main.cpp bench/cityjson_benchmark.cpp bench/fleet_benchmark.cpp bench/mesh_benchmark.cpp bench/planner_benchmark.cpp bench/ompl_planner.cpp bench/scale_benchmark.cpp bench/store_benchmark.cpp bench/viewer_benchmark.cpp)
 target_include_directories(hangarbench PRIVATE bench ${OMPL_INCLUDE_DIRS})
 target_link_libraries(hangarbench PRIVATE hp_commands CLI11::CLI11 ${OMPL_LIBRARIES})

@@ -155,3 +155,22 @@ TEST_CASE("hangarbench --mesh-scale measures the mosaic size by size, each in a 
   }
   CHECK(j.at("growth_per_km2_largest_over_smallest").contains("cold_build_s"));
 }
+
+TEST_CASE("hangarbench --store books the orders in one call, one at a time and by two bookers, and reports it in JSON", "[bench][cli][store]") {
+  const std::string json = hp::test::temp_path("store-bench.json");
+  int code = -1;
+  const std::string log = hp::test::run_command("HANGARPLAN_CACHE_DIR=" + hp::test::temp_path("cache") + " " + kBench + " --store " + kSource +
+                                                    "/data/scenarios/paper_fleet40.json --runs 1 --orders 3 --json " + json,
+                                                &code);
+  INFO(log);
+  REQUIRE(code == 0);
+  const auto doc = nlohmann::json::parse(hp::test::read_text(json));
+  CHECK(doc.at("orders") == 40);
+  REQUIRE(doc.at("results").size() == 1);
+  const auto& sqlite = doc.at("results")[0];
+  CHECK(sqlite.at("backend") == "SQLite");
+  CHECK(sqlite.at("orders_in_store") == 37);
+  CHECK(sqlite.at("one_order_in_process_s").size() == 3);
+  CHECK(sqlite.at("two_bookers_booked") == 40);
+  CHECK(sqlite.at("cli_orders_per_s_median").get<double>() > 0.0);
+}

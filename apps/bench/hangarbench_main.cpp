@@ -27,6 +27,7 @@
 #include "scale_benchmark.h"
 #include "viewer_benchmark.h"
 #include "fleet_benchmark.h"
+#include "store_benchmark.h"
 #include "huge_page_heap.h"
 #include "mesh_benchmark.h"
 #include "ompl_planner.h"
@@ -50,6 +51,7 @@ struct Options {
   std::size_t iterations = 200000;
   bool mesh_timings = false;
   std::string fleet;  // a scenario: the fleet comparison
+  StoreBenchmarkOptions store;  // --store SCENARIO: booking into a reservation store
   std::string cityjson;  // a CityJSON file: the import's timings
   std::string viewer;    // a plan.json: its HTML viewer's size and first frame in Chromium
   int tiles = 1;
@@ -194,6 +196,11 @@ int main(int argc, char** argv) {
   app.add_option("--fleet", o.fleet,
                  "SCENARIO: its missions planned alone, with the ground-delay baseline and as a fleet, side by side (--runs, at most 5, "
                  "repeats; --json writes the figures)");
+  app.add_option("--store", o.store.scenario,
+                 "SCENARIO: its missions as orders booked into a reservation store: in one call, one more at a time (in process and by the "
+                 "CLI), by one booker and by two at once (--runs, at most 5; --json writes the figures)");
+  app.add_option("--orders", o.store.orders, "with --store: orders booked one at a time")->capture_default_str()->check(CLI::Range(1, 1000));
+  app.add_option("--postgres", o.store.postgres, "with --store: also on PostgreSQL, making databases on this server (a URI to its postgres database)");
   app.add_option("--cityjson", o.cityjson, "FILE: time the CityJSON import of it (and of a copy tiled --tiles times) and print JSON");
   app.add_option("--viewer", o.viewer, "PLAN.json: export its HTML viewer and time its first frame in headless Chromium; prints JSON");
   app.add_flag("--mesh-scale", o.mesh_scale,
@@ -217,6 +224,12 @@ int main(int argc, char** argv) {
     if (!o.cityjson.empty()) return run_cityjson_benchmark(o.cityjson, o.tiles, std::min(o.runs, 5), std::cout);
     if (!o.viewer.empty()) return run_viewer_benchmark(o.viewer, std::min(o.runs, 10), std::cout);
     if (!o.fleet.empty()) return run_fleet_benchmark(o.fleet, std::min(o.runs, 5), o.json, std::cout);
+    if (!o.store.scenario.empty()) {
+      o.store.runs = std::min(o.runs, 5);
+      o.store.json = o.json;
+      const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe");
+      return run_store_benchmark(o.store, (self.parent_path() / "hangarplan").string(), std::cout);
+    }
     return run(o);
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

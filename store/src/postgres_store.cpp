@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <map>
 
 #include "hangarplan/geometry/errors.h"
 
@@ -144,7 +145,9 @@ class PostgresStore final : public ReservationStore {
         "SELECT seq FROM missions m WHERE seq > $3 AND (EXISTS (SELECT 1 FROM pad_holds h WHERE h.mission_seq = m.seq AND h.span && floatrange($1, $2, '[]')) "
         "OR m.seq IN (SELECT f.mission_seq FROM flights f WHERE f.span && floatrange($1, $2, '[]'))) ORDER BY seq",
         window);
-    for (int i = 0; i < which.rows(); ++i) out.missions.push_back(mission(which.integer(i, 0)));
+    std::vector<std::int64_t> seqs;
+    for (int i = 0; i < which.rows(); ++i) seqs.push_back(which.integer(i, 0));
+    out.missions = missions(seqs);
     const Result outages = run("SELECT seq, hangar, from_s, to_s FROM outages WHERE seq > $3 AND to_s >= $1 AND from_s <= $2 ORDER BY seq",
                                {number(from_s), number(to_s), std::to_string(after_outage_seq)});
     for (int i = 0; i < outages.rows(); ++i) out.outages.push_back({outages.integer(i, 0), outages.text(i, 1), outages.real(i, 2), outages.real(i, 3)});
@@ -177,16 +180,38 @@ class PostgresStore final : public ReservationStore {
     const Result row = run("INSERT INTO missions(id, order_json, plan_json, takeoff_s) VALUES ($1, $2, $3, $4) RETURNING seq",
                            {m.id, m.order_json, m.plan_json, number(m.takeoff_s)});
     const std::string seq = row.text(0, 0);
-    for (std::size_t k = 0; k < m.holds.size(); ++k) {
-      const StoreHold& h = m.holds[k];
-      const std::string until = h.to_s ? number(*h.to_s + turnaround_s_) : "Infinity";
-      run("INSERT INTO pad_holds(mission_seq, k, hangar, pad, from_s, to_s, span) VALUES ($1, $2, $3, $4, $5, $6, floatrange($5::float8, $7::float8, '[)'))",
-          {seq, std::to_string(k), h.hangar, std::to_string(h.pad), number(h.from_s), h.to_s ? std::optional<std::string>(number(*h.to_s)) : std::nullopt, until});
+    // One statement per table, however many rows: a round trip each.
+    if (!m.holds.empty()) {
+      std::string sql = "INSERT INTO pad_holds(mission_seq, k, hangar, pad, from_s, to_s, span) VALUES ";
+      Params p{seq};
+      for (std::size_t k = 0; k < m.holds.size(); ++k) {
+        const StoreHold& h = m.holds[k];
+        auto arg = [&](int i) { return "$" + std::to_string(p.size() + static_cast<std::size_t>(i)); };
+        sql += (k ? ", " : "") + std::string("($1, ") + arg(1) + ", " + arg(2) + ", " + arg(3) + ", " + arg(4) + "::float8, " + arg(5) + "::float8, floatrange(" +
+               arg(4) + "::float8, " + arg(6) + "::float8, '[)'))";
+        p.push_back(std::to_string(k));
+        p.push_back(h.hangar);
+        p.push_back(std::to_string(h.pad));
+        p.push_back(number(h.from_s));
+        p.push_back(h.to_s ? std::optional<std::string>(number(*h.to_s)) : std::nullopt);
+        p.push_back(h.to_s ? number(*h.to_s + turnaround_s_) : "Infinity");
+      }
+      run(sql.c_str(), p);
     }
-    for (const SegmentMotion& f : m.flights)
-      run("INSERT INTO flights(mission_seq, ax, ay, az, at, bx, by, bz, bt, extent, span) VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, "
-          "box(point($2, $3), point($6, $7)), floatrange(least($5::float8, $9::float8), greatest($5::float8, $9::float8), '[]'))",
-          {seq, number(f.a.x), number(f.a.y), number(f.a.z), number(f.t0), number(f.b.x), number(f.b.y), number(f.b.z), number(f.t1)});
+    if (!m.flights.empty()) {
+      std::string sql = "INSERT INTO flights(mission_seq, ax, ay, az, at, bx, by, bz, bt, extent, span) VALUES ";
+      Params p{seq};
+      for (std::size_t k = 0; k < m.flights.size(); ++k) {
+        const SegmentMotion& f = m.flights[k];
+        std::string a[8];
+        for (int i = 0; i < 8; ++i) a[i] = "$" + std::to_string(p.size() + 1 + static_cast<std::size_t>(i)) + "::float8";
+        sql += (k ? ", " : "") + std::string("($1, ") + a[0] + ", " + a[1] + ", " + a[2] + ", " + a[3] + ", " + a[4] + ", " + a[5] + ", " + a[6] + ", " + a[7] +
+               ", box(point(" + a[0] + ", " + a[1] + "), point(" + a[4] + ", " + a[5] + ")), floatrange(least(" + a[3] + ", " + a[7] + "), greatest(" + a[3] +
+               ", " + a[7] + "), '[]'))";
+        for (double v : {f.a.x, f.a.y, f.a.z, f.t0, f.b.x, f.b.y, f.b.z, f.t1}) p.push_back(number(v));
+      }
+      run(sql.c_str(), p);
+    }
     return std::strtoll(seq.c_str(), nullptr, 10);
   }
 
@@ -221,26 +246,31 @@ class PostgresStore final : public ReservationStore {
     return Result(r);
   }
 
-  StoreMission mission(std::int64_t seq) {
-    StoreMission m;
-    m.seq = seq;
-    const std::string key = std::to_string(seq);
-    const Result row = run("SELECT id, order_json, plan_json, takeoff_s FROM missions WHERE seq = $1", {key});
-    if (row.rows() != 1) throw InputError(uri_, "", "mission " + key + " vanished while it was read");
-    m.id = row.text(0, 0);
-    m.order_json = row.text(0, 1);
-    m.plan_json = row.text(0, 2);
-    m.takeoff_s = row.real(0, 3);
-    const Result holds = run("SELECT hangar, pad, from_s, to_s FROM pad_holds WHERE mission_seq = $1 ORDER BY k", {key});
+  // The missions of the given seqs (ascending), three statements in all.
+  std::vector<StoreMission> missions(const std::vector<std::int64_t>& seqs) {
+    std::vector<StoreMission> out;
+    if (seqs.empty()) return out;
+    std::string list;
+    for (std::int64_t seq : seqs) list += (list.empty() ? "" : ",") + std::to_string(seq);
+    std::map<std::int64_t, std::size_t> at;
+    const Result rows = run(("SELECT seq, id, order_json, plan_json, takeoff_s FROM missions WHERE seq IN (" + list + ") ORDER BY seq").c_str());
+    for (int i = 0; i < rows.rows(); ++i) {
+      at[rows.integer(i, 0)] = out.size();
+      out.push_back({rows.integer(i, 0), rows.text(i, 1), rows.text(i, 2), rows.text(i, 3), rows.real(i, 4), {}, {}});
+    }
+    const Result holds = run(("SELECT mission_seq, hangar, pad, from_s, to_s FROM pad_holds WHERE mission_seq IN (" + list + ") ORDER BY mission_seq, k").c_str());
     for (int i = 0; i < holds.rows(); ++i)
-      m.holds.push_back({holds.text(i, 0), static_cast<int>(holds.integer(i, 1)), holds.real(i, 2), holds.null(i, 3) ? std::nullopt : std::optional<double>(holds.real(i, 3))});
-    const Result flights = run("SELECT ax, ay, az, at, bx, by, bz, bt FROM flights WHERE mission_seq = $1 ORDER BY id", {key});
+      out[at.at(holds.integer(i, 0))].holds.push_back({holds.text(i, 1), static_cast<int>(holds.integer(i, 2)), holds.real(i, 3),
+                                                       holds.null(i, 4) ? std::nullopt : std::optional<double>(holds.real(i, 4))});
+    const Result flights =
+        run(("SELECT mission_seq, ax, ay, az, at, bx, by, bz, bt FROM flights WHERE mission_seq IN (" + list + ") ORDER BY mission_seq, id").c_str());
     for (int i = 0; i < flights.rows(); ++i)
-      m.flights.push_back({{flights.real(i, 0), flights.real(i, 1), flights.real(i, 2)},
-                           {flights.real(i, 4), flights.real(i, 5), flights.real(i, 6)},
-                           flights.real(i, 3),
-                           flights.real(i, 7)});
-    return m;
+      out[at.at(flights.integer(i, 0))].flights.push_back({{flights.real(i, 1), flights.real(i, 2), flights.real(i, 3)},
+                                                           {flights.real(i, 5), flights.real(i, 6), flights.real(i, 7)},
+                                                           flights.real(i, 4),
+                                                           flights.real(i, 8)});
+    if (out.size() != seqs.size()) throw InputError(uri_, "", "a mission vanished while it was read");
+    return out;
   }
 
   std::string uri_;

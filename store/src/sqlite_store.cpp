@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <utility>
 
 #include "hangarplan/geometry/errors.h"
@@ -180,7 +181,7 @@ class SqliteStore final : public ReservationStore {
     if (after_mission_seq != 0) which.bind(3, after_mission_seq);
     std::vector<std::int64_t> seqs;
     while (which.step()) seqs.push_back(which.integer(0));
-    for (std::int64_t seq : seqs) out.missions.push_back(mission(seq));
+    out.missions = missions(seqs);
     Statement outages(db_, "SELECT seq, hangar, from_s, to_s FROM outages WHERE seq > ?3 AND to_s >= ?1 AND from_s <= ?2 ORDER BY seq", path_);
     outages.bind(1, from_s).bind(2, to_s).bind(3, after_outage_seq);
     while (outages.step()) out.outages.push_back({outages.integer(0), outages.text(1), outages.real(2), outages.real(3)});
@@ -253,25 +254,28 @@ class SqliteStore final : public ReservationStore {
   }
 
  private:
-  StoreMission mission(std::int64_t seq) {
-    StoreMission m;
-    m.seq = seq;
-    Statement row(db_, "SELECT id, order_json, plan_json, takeoff_s FROM missions WHERE seq = ?1", path_);
-    row.bind(1, seq);
-    if (!row.step()) throw InputError(path_, "", "mission " + std::to_string(seq) + " vanished while it was read");
-    m.id = row.text(0);
-    m.order_json = row.text(1);
-    m.plan_json = row.text(2);
-    m.takeoff_s = row.real(3);
-    Statement holds(db_, "SELECT hangar, pad, from_s, to_s FROM pad_holds WHERE mission_seq = ?1 ORDER BY k", path_);
-    holds.bind(1, seq);
+  // The missions of the given seqs (ascending), three statements in all.
+  std::vector<StoreMission> missions(const std::vector<std::int64_t>& seqs) {
+    std::vector<StoreMission> out;
+    if (seqs.empty()) return out;
+    std::string list;
+    for (std::int64_t seq : seqs) list += (list.empty() ? "" : ",") + std::to_string(seq);
+    std::map<std::int64_t, std::size_t> at;
+    Statement rows(db_, ("SELECT seq, id, order_json, plan_json, takeoff_s FROM missions WHERE seq IN (" + list + ") ORDER BY seq").c_str(), path_);
+    while (rows.step()) {
+      at[rows.integer(0)] = out.size();
+      out.push_back({rows.integer(0), rows.text(1), rows.text(2), rows.text(3), rows.real(4), {}, {}});
+    }
+    Statement holds(db_, ("SELECT mission_seq, hangar, pad, from_s, to_s FROM pad_holds WHERE mission_seq IN (" + list + ") ORDER BY mission_seq, k").c_str(), path_);
     while (holds.step())
-      m.holds.push_back({holds.text(0), static_cast<int>(holds.integer(1)), holds.real(2), holds.null(3) ? std::nullopt : std::optional<double>(holds.real(3))});
-    Statement flights(db_, "SELECT ax, ay, az, at, bx, by, bz, bt FROM flights WHERE mission_seq = ?1 ORDER BY id", path_);
-    flights.bind(1, seq);
+      out[at.at(holds.integer(0))].holds.push_back(
+          {holds.text(1), static_cast<int>(holds.integer(2)), holds.real(3), holds.null(4) ? std::nullopt : std::optional<double>(holds.real(4))});
+    Statement flights(db_, ("SELECT mission_seq, ax, ay, az, at, bx, by, bz, bt FROM flights WHERE mission_seq IN (" + list + ") ORDER BY mission_seq, id").c_str(), path_);
     while (flights.step())
-      m.flights.push_back({{flights.real(0), flights.real(1), flights.real(2)}, {flights.real(4), flights.real(5), flights.real(6)}, flights.real(3), flights.real(7)});
-    return m;
+      out[at.at(flights.integer(0))].flights.push_back(
+          {{flights.real(1), flights.real(2), flights.real(3)}, {flights.real(5), flights.real(6), flights.real(7)}, flights.real(4), flights.real(8)});
+    if (out.size() != seqs.size()) throw InputError(path_, "", "a mission vanished while it was read");
+    return out;
   }
 
   std::string path_;
