@@ -1,7 +1,10 @@
 #include "export_command.h"
 
+#include <cmath>
+#include <optional>
+#include <vector>
+
 #include "hangarplan/data/export.h"
-#include "hangarplan/geometry/georef.h"
 #include "hangarplan/data/plan_reader.h"
 #include "hangarplan/data/plan_writer.h"
 #include "hangarplan/geometry/atomic_file.h"
@@ -9,6 +12,30 @@
 #include "store_command.h"
 
 namespace hp {
+
+GeoOrigin parse_origin(const std::string& text) {
+  std::vector<double> v;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', at), text.size());
+    const std::string part = text.substr(at, comma - at);
+    std::size_t used = 0;
+    double x = 0.0;
+    try {
+      x = std::stod(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (part.empty() || used != part.size() || !std::isfinite(x)) throw InputError("--origin", text, "expected LAT,LON or LAT,LON,ALT_M in degrees and metres");
+    v.push_back(x);
+    at = comma + 1;
+  }
+  if (v.size() < 2 || v.size() > 3) throw InputError("--origin", text, "expected LAT,LON or LAT,LON,ALT_M in degrees and metres");
+  if (v[0] < -90.0 || v[0] > 90.0) throw InputError("--origin", text, "the latitude must be within -90 to 90 degrees (latitude first, then longitude)");
+  if (v[1] < -180.0 || v[1] > 180.0) throw InputError("--origin", text, "the longitude must be within -180 to 180 degrees");
+  if (v.size() == 3 && std::fabs(v[2]) > 10000.0) throw InputError("--origin", text, "ALT_M is the height above mean sea level of the frame's z = 0, in metres: within 10 km");
+  return {v[0], v[1], v.size() == 3 ? v[2] : 0.0, v.size() == 3};
+}
 
 int run_export_command(const ExportOptions& o, std::ostream& out) {
   const auto format = parse_export_format(o.format);
@@ -20,11 +47,7 @@ int run_export_command(const ExportOptions& o, std::ostream& out) {
     out << "wrote " << o.output << "\n";
     return 0;
   }
-  if (!plan.origin && *format != ExportFormat::f3548) {  // (f3548 refuses such a plan)
-    const GeoOrigin d = default_geo_origin();
-    out << "note: the plan has no WGS84 origin; using the default " << d.lat << ", " << d.lon << "\n";
-  }
-  const ExportResult result = write_export(plan, *format, o.output);
+  const ExportResult result = write_export(plan, *format, o.output, o.origin ? std::optional<GeoOrigin>(parse_origin(*o.origin)) : std::nullopt);
   if (result.flights > 0 || *format == ExportFormat::qgc || *format == ExportFormat::wpl) {
     out << "wrote " << result.flights << " flights into " << o.output << "\n";
     return 0;

@@ -79,6 +79,7 @@ int main(int argc, char** argv) {
   exporter->add_option("plan", export_options.plan, "plan.json, or a store")->required();
   exporter->add_option("--format", export_options.format, "plan (plan.json: a store's bookings as one plan), geojson, kml, qgc, wpl, csv, svg, gltf, glb, f3548 (ASTM F3548-21 volumes) or html (the fleet in time, in a browser)")->required();
   exporter->add_option("-o,--output", export_options.output, "output file (a folder for qgc and wpl)")->required();
+  exporter->add_option("--origin", export_options.origin, "LAT,LON[,ALT_M]: where a plan without an origin (the paper's grid) is on the earth, for the formats that place it there");
 
   hp::TilesOptions tiles_options;
   CLI::App* tiles = app.add_subcommand("tiles", "A mesh scenario's voxel tiles, one job each, for a batch system (README: \"Tiles on many machines\")");

@@ -76,7 +76,7 @@ struct Fixture {
   std::string dir = test::temp_path("export");
   std::string plan_file = dir + "/plan.json";
   nlohmann::json plan;
-  double lat0 = 31.2304, lon0 = 121.4737, alt0 = 0.0;  // the documented default origin
+  double lat0 = 31.2304, lon0 = 121.4737, alt0 = 0.0;  // where the grid plan is placed (export --origin)
   GeographicLib::LocalCartesian frame{lat0, lon0, 0.0};
   Egm96Geoid geoid;
 
@@ -88,7 +88,7 @@ struct Fixture {
   }
   std::string run(const std::string& format, const std::string& out) {
     int code = -1;
-    const std::string log = test::run_command(kCli + " export " + plan_file + " --format " + format + " -o " + out, &code);
+    const std::string log = test::run_command(kCli + " export " + plan_file + " --format " + format + " -o " + out + " --origin 31.2304,121.4737,0", &code);
     INFO(log);
     REQUIRE(code == 0);
     return log;
@@ -205,7 +205,27 @@ TEST_CASE("QGC plans: one per flight, every required key, TAKEOFF, WAYPOINT..., 
       const auto& w = leg.at("waypoints_m");
       const auto& home = mission.at("plannedHomePosition");
       f.expect(w[0], home[1], home[0], home[2]);
-      const auto& items = mission.at("items");
+      // The delay until the take-off's UTC time of day, the take-off, the planned ground speed, the
+      // waypoints, the landing.
+      const auto& all = mission.at("items");
+      REQUIRE(all.size() == w.size() + 1);
+      const auto& delay = all[0];
+      CHECK(delay.at("command") == 93);
+      CHECK(delay.at("frame") == 2);
+      const std::string utc = utc_after("2026-01-01T00:00:00Z", takeoff);
+      CHECK(delay.at("params")[0] == -1);
+      CHECK(delay.at("params")[1] == std::stoi(utc.substr(11, 2)));
+      CHECK(delay.at("params")[2] == std::stoi(utc.substr(14, 2)));
+      CHECK(delay.at("params")[3].get<double>() == Approx(std::stod(utc.substr(17, 6))));
+      const auto& speed = all[2];
+      CHECK(speed.at("command") == 178);
+      CHECK(speed.at("frame") == 2);
+      CHECK(speed.at("params")[0] == 1);  // ground speed
+      CHECK(speed.at("params")[1] == f.plan.at("drone").at("speed_mps"));
+      CHECK(speed.at("params")[2] == -1);
+      nlohmann::json items = nlohmann::json::array();
+      for (std::size_t i = 0; i < all.size(); ++i)
+        if (i != 0 && i != 2) items.push_back(all[i]);
       REQUIRE(items.size() == w.size() - 1);
       CHECK(items.front().at("command") == 22);
       CHECK(items.back().at("command") == 21);
@@ -234,20 +254,39 @@ TEST_CASE("MAVLink WPL: tab-separated, lat in P5 and lon in P6, home first", "[e
   const std::string name = "mission-" + m.at("id").get<std::string>() + "-leg-1-" + leg.at("from").get<std::string>() + "-" +
                            leg.at("to").get<std::string>() + takeoff_suffix(leg.at("times_s")[0]) + ".waypoints";
   const auto lines = split(test::read_text(out + "/" + name), '\n');
-  REQUIRE(lines.size() == leg.at("waypoints_m").size() + 1);
+  // Home, the delay until take-off, the take-off, the speed, the waypoints, the landing.
+  REQUIRE(lines.size() == leg.at("waypoints_m").size() + 3);
   CHECK(lines[0] == "QGC WPL 110");
+  std::vector<std::vector<std::string>> places;
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const auto v = split(lines[i], '\t');
     REQUIRE(v.size() == 12);
     CHECK(std::stoi(v[0]) == static_cast<int>(i - 1));
-    const auto& w = leg.at("waypoints_m")[i - 1];
+    if (i == 2 || i == 4) continue;
+    places.push_back(v);
+  }
+  const auto delay = split(lines[2], '\t'), speed = split(lines[4], '\t');
+  CHECK(delay[3] == "93");
+  CHECK(delay[2] == "2");
+  const std::string utc = utc_after("2026-01-01T00:00:00Z", leg.at("times_s")[0]);
+  CHECK(std::stod(delay[4]) == -1.0);
+  CHECK(std::stod(delay[5]) == std::stoi(utc.substr(11, 2)));
+  CHECK(std::stod(delay[6]) == std::stoi(utc.substr(14, 2)));
+  CHECK(std::stod(delay[7]) == Approx(std::stod(utc.substr(17, 6))).margin(1e-3));
+  CHECK(speed[3] == "178");
+  CHECK(std::stod(speed[4]) == 1.0);
+  CHECK(std::stod(speed[5]) == Approx(f.plan.at("drone").at("speed_mps").get<double>()));
+  REQUIRE(places.size() == leg.at("waypoints_m").size());
+  for (std::size_t i = 0; i < places.size(); ++i) {
+    const auto& v = places[i];
+    const auto& w = leg.at("waypoints_m")[i];
     const double home_z = leg.at("waypoints_m")[0][2];
-    const double alt = std::stod(v[10]) + (i == 1 ? 0.0 : home_z);
+    const double alt = std::stod(v[10]) + (i == 0 ? 0.0 : home_z);
     f.expect(w, std::stod(v[9]), std::stod(v[8]), alt);
     CHECK(std::isnan(std::stod(v[7])));  // yaw: keep the heading, as the .plan's null
   }
-  CHECK(split(lines[2], '\t')[3] == "22");
-  CHECK(split(lines.back(), '\t')[3] == "21");
+  CHECK(places[1][3] == "22");
+  CHECK(places.back()[3] == "21");
 }
 
 TEST_CASE("CSV, SVG and glTF: one row per waypoint, one route element per mission, a scene that re-imports", "[export]") {
@@ -258,7 +297,13 @@ TEST_CASE("CSV, SVG and glTF: one row per waypoint, one route element per missio
   for (const auto& m : f.plan.at("missions"))
     for (const auto& leg : m.at("legs")) waypoints += leg.at("waypoints_m").size();
   CHECK(rows.size() == waypoints + 1);
-  CHECK(rows[0] == "mission,leg,index,x_m,y_m,z_m,lat,lon,alt_amsl_m,time_s");
+  CHECK(rows[0] == "mission,leg,index,x_m,y_m,z_m,lat,lon,alt_amsl_m,time_s,time_utc");
+  // Each row's UTC time is its seconds after the epoch.
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    const auto v = split(rows[r], ',');
+    REQUIRE(v.size() == 11);
+    CHECK(v[10] == utc_after("2026-01-01T00:00:00Z", std::stod(v[9])).substr(0, v[10].size()));
+  }
 
   const std::string svg = f.exported_xml("svg", f.dir + "/plan.svg");
   CHECK(occurrences(svg, "class=\"route\"") == f.plan.at("missions").size());
@@ -525,4 +570,46 @@ TEST_CASE("Khronos' glTF validator finds no error and no warning in the glTF and
       CHECK(report.at("numErrors") == 0);
       CHECK(report.at("numWarnings") == 0);
     }
+}
+
+TEST_CASE("Every format that places a plan on the earth refuses a plan without an origin, and places it where --origin says", "[export]") {
+  Fixture f;
+  for (const std::string format : {"geojson", "kml", "csv", "qgc", "wpl", "f3548"}) {
+    INFO(format);
+    const std::string out = f.dir + "/no-origin-" + format;
+    int code = -1;
+    std::string log = test::run_command(kCli + " export " + f.plan_file + " --format " + format + " -o " + out, &code);
+    CHECK(code == 2);
+    CHECK(log.find("world.origin") != std::string::npos);
+    CHECK(log.find("--origin LAT,LON[,ALT_M]") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(out));
+    log = test::run_command(kCli + " export " + f.plan_file + " --format " + format + " -o " + out + " --origin 31.2304,121.4737,4.5", &code);
+    INFO(log);
+    CHECK(code == 0);
+    CHECK(std::filesystem::exists(out));
+  }
+  // Heights above the sea that nobody gave are not made up: QGC's home needs ALT_M.
+  int code = -1;
+  std::string log = test::run_command(kCli + " export " + f.plan_file + " --format qgc -o " + f.dir + "/qgc-no-alt --origin 31.2304,121.4737", &code);
+  CHECK(code == 2);
+  CHECK(log.find("--origin LAT,LON,ALT_M") != std::string::npos);
+  // A map picture needs no place on the earth.
+  log = test::run_command(kCli + " export " + f.plan_file + " --format svg -o " + f.dir + "/no-origin.svg", &code);
+  CHECK(code == 0);
+  // Bad --origin values, named.
+  for (const std::string bad : {"121.47,31.23", "31.2", "a,b", "31.2,121.4,7,8", "91,0", "31,181"}) {
+    log = test::run_command(kCli + " export " + f.plan_file + " --format geojson -o " + f.dir + "/bad.geojson --origin " + bad, &code);
+    INFO(bad << ": " << log);
+    CHECK(code == 2);
+    CHECK(log.find("--origin") != std::string::npos);
+  }
+  // A plan with an origin of its own: --origin would move it, and is refused.
+  const std::string placed = f.dir + "/placed.json";
+  nlohmann::json plan = f.plan;
+  plan["world"]["origin"] = {{"lat", 40.7}, {"lon", -74.0}, {"alt_m", 10.0}};
+  std::ofstream(placed) << plan.dump();
+  log = test::run_command(kCli + " export " + placed + " --format geojson -o " + f.dir + "/placed.geojson --origin 31.2,121.4,0", &code);
+  INFO(log);
+  CHECK(code == 2);
+  CHECK(log.find("an origin of its own") != std::string::npos);
 }

@@ -8,7 +8,6 @@ struct Georef::Impl {
   GeographicLib::LocalCartesian frame;
 };
 
-GeoOrigin default_geo_origin() { return {31.2304, 121.4737, 0.0}; }
 
 Georef::Georef(const GeoOrigin& origin) : origin_(origin), impl_(std::make_unique<Impl>()) {
   impl_->frame = GeographicLib::LocalCartesian(origin.lat, origin.lon, 0.0);

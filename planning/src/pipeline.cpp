@@ -54,8 +54,8 @@ BuiltWorld build_world(const Scenario& s, const WorldBuildOptions& options, Diag
       diagnostics);
   if (!s.origin && !world->imported().report.origin)
     diagnostics.warning(s.file + ": world.origin: a mesh world without an origin (lat, lon, alt_m of the frame's 0, 0, 0) or a CRS "
-                        "(world.crs, or one its CityJSON declares) is nowhere on Earth: exports will put its routes at the default "
-                        "origin in Shanghai, and f3548 refuses it");
+                        "(world.crs, or one its CityJSON declares) is nowhere on Earth: the exports that place routes on the earth "
+                        "(GeoJSON, KML, CSV, QGC, WPL, F3548) refuse it unless export --origin places it");
   const std::optional<GeoOrigin> placed = world->imported().report.origin ? world->imported().report.origin : s.origin;
   if (placed && !placed->alt_known)
     diagnostics.warning(s.file + ": world.origin.alt_m: how high the frame's z = 0 is above mean sea level is not given" +

@@ -50,20 +50,46 @@ void write_folder_atomically(const std::string& folder, const std::vector<Export
   fs::remove_all(old, ec);
 }
 
-ExportResult write_export(const PlanDoc& plan, ExportFormat f, const std::string& output) {
-  if (f == ExportFormat::f3548 && !plan.origin)
+bool places_on_earth(ExportFormat f) {
+  switch (f) {
+    case ExportFormat::geojson:
+    case ExportFormat::kml:
+    case ExportFormat::csv:
+    case ExportFormat::qgc:
+    case ExportFormat::wpl:
+    case ExportFormat::f3548: return true;
+    case ExportFormat::svg:
+    case ExportFormat::gltf:
+    case ExportFormat::glb:
+    case ExportFormat::html: return false;
+  }
+  return false;
+}
+
+ExportResult write_export(const PlanDoc& plan, ExportFormat f, const std::string& output, const std::optional<GeoOrigin>& given_origin) {
+  // One rule for every format that puts the plan on the earth: the plan's own origin, or the one the
+  // user gives for a plan without one; never a made-up place.
+  std::optional<GeoOrigin> origin = plan.origin;
+  if (given_origin) {
+    if (plan.origin)
+      throw InputError("--origin", "", "the plan has an origin of its own (world.origin, " + std::to_string(plan.origin->lat) + ", " +
+                                           std::to_string(plan.origin->lon) + "): --origin places only a plan without one");
+    origin = given_origin;
+  }
+  if (!origin && places_on_earth(f))
     throw InputError(plan.file, "world.origin",
-                     "the plan has no origin, and F3548 volumes at the default origin would be filed somewhere else: give the "
-                     "scenario's world an origin (lat, lon, alt_m) and plan again");
+                     "the plan has no origin (its frame is a place of its own, as the paper's grid is), and this format puts it on the earth: "
+                     "give export --origin LAT,LON[,ALT_M], or the scenario's world an origin and plan again");
   // Heights above mean sea level (QGC's and WPL's home, F3548's volumes) that nobody gave are not made up.
-  if ((f == ExportFormat::f3548 || f == ExportFormat::qgc || f == ExportFormat::wpl) && plan.origin && !plan.origin->alt_known)
-    throw InputError(plan.file, "world.origin.alt_m",
+  if ((f == ExportFormat::f3548 || f == ExportFormat::qgc || f == ExportFormat::wpl) && origin && !origin->alt_known)
+    throw InputError(given_origin ? "--origin" : plan.file, given_origin ? "" : "world.origin.alt_m",
                      std::string(f == ExportFormat::f3548 ? "F3548 volumes are in heights above the ellipsoid" : "the home position is in metres above mean sea level") +
-                         ", and the plan does not know how high its frame is: give the scenario's world.origin an alt_m (the height "
-                         "above mean sea level of the frame's z = 0, the ground under the model's origin for most city models) and plan again");
+                         ", and the plan does not know how high its frame is: " +
+                         (given_origin ? std::string("give the height as --origin LAT,LON,ALT_M (the height above mean sea level of the frame's z = 0)")
+                                       : std::string("give the scenario's world.origin an alt_m (the height above mean sea level of the frame's z = 0, the "
+                                                     "ground under the model's origin for most city models) and plan again")));
   ExportResult result;
-  result.default_origin = !plan.origin;
-  const Georef geo(plan.origin.value_or(default_geo_origin()));
+  const Georef geo(origin.value_or(GeoOrigin{}));
   switch (f) {
     case ExportFormat::geojson: write_file_atomically(output, export_geojson(plan, geo, Egm96Geoid())); break;
     case ExportFormat::kml: write_file_atomically(output, export_kml(plan, geo)); break;

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hangarplan/data/exporters.h"
+#include "hangarplan/data/utc_time.h"
 
 namespace hp {
 
@@ -36,7 +37,8 @@ std::string export_geojson(const PlanDoc& plan, const Georef& geo, const Egm96Ge
                           {"properties",
                            {{"kind", "leg"}, {"mission", m.id}, {"leg", k + 1}, {"from", leg.from}, {"to", leg.to},
                             {"layer_m", m.layer_m}, {"length_m", leg.length_m}, {"depart_s", times.front()},
-                            {"arrive_s", times.back()}, {"stroke", layer_colour(plan, m.layer_m)}, {"altitude", note}}}});
+                            {"arrive_s", times.back()}, {"depart_utc", utc_after(plan.epoch_utc, times.front())},
+                            {"arrive_utc", utc_after(plan.epoch_utc, times.back())}, {"stroke", layer_colour(plan, m.layer_m)}, {"altitude", note}}}});
       if (!heights) features.back()["properties"]["z_m"] = z;
     }
   const json doc = {{"type", "FeatureCollection"}, {"features", features}};

@@ -68,5 +68,7 @@ inline constexpr const char* kUnknownAltNote =
 std::string layer_colour(const PlanDoc& plan, int layer_m);
 // "mission-<id>-leg-<k>-<from>-<to>-at-<take-off, UTC, 20260101T002730Z>" with unsafe characters replaced.
 std::string flight_name(const PlanDoc& plan, const PlanMissionDoc& m, std::size_t leg);
+// printf into a string of whatever length it needs (no line is cut short by a buffer).
+std::string formatted(const char* format, ...) __attribute__((format(printf, 1, 2)));
 
 }  // namespace hp

@@ -27,9 +27,6 @@ struct LatLonAlt {
   double alt_m = 0.0;  // AMSL
 };
 
-// The origin of plans that give none: People's Square, Shanghai (the export says so).
-GeoOrigin default_geo_origin();
-
 class Georef {
  public:
   explicit Georef(const GeoOrigin& origin);
