@@ -3,14 +3,50 @@
 #include <cmath>
 
 #include "hangarplan/data/json_view.h"
+#include "hangarplan/data/utc_time.h"
 #include "mesh_world_keys.h"
 
 namespace hp {
 namespace {
 
+// The plausible range of a plan's numbers (docs/FORMATS.md): a place within 10 000 km of the frame's
+// origin, a time within 10^9 s (31 years) of the epoch, a length up to 10^8 m. Beyond them a plan is
+// damaged or made by hand, and its distances and dates would overflow.
+constexpr double kMaxCoordinate_m = 1e7, kMaxTime_s = 1e9, kMaxLength_m = 1e8;
+
+double coordinate(const JsonView& v) {
+  const double x = v.number();
+  if (std::fabs(x) > kMaxCoordinate_m) v.fail("expected a coordinate within 1e7 m (10 000 km) of the frame's origin, got " + v.raw().dump());
+  return x;
+}
+
+double time_s(const JsonView& v) {
+  const double t = v.non_negative();
+  if (t > kMaxTime_s) v.fail("expected a time of at most 1e9 s (31 years) after the epoch, got " + v.raw().dump());
+  return t;
+}
+
+double signed_time_s(const JsonView& v) {
+  const double t = v.number();
+  if (std::fabs(t) > kMaxTime_s) v.fail("expected a time of at most 1e9 s (31 years) in size, got " + v.raw().dump());
+  return t;
+}
+
+double length_m(const JsonView& v) {
+  const double x = v.non_negative();
+  if (x > kMaxLength_m) v.fail("expected a length of at most 1e8 m, got " + v.raw().dump());
+  return x;
+}
+
+double bounded_positive(const JsonView& v, double max, const char* what) {
+  const double x = v.positive();
+  if (x > max) v.fail(std::string("expected ") + what + ", got " + v.raw().dump());
+  return x;
+}
+
 Vec3 point3(const JsonView& v) {
   if (v.size() != 3) v.fail("expected [x, y, z] in metres");
-  return {v[0].number(), v[1].number(), v[2].number()};
+  return {coordinate(v[0]), coordinate(v[1]), coordinate(v[2])};
 }
 
 std::size_t count(const JsonView& v) {
@@ -21,7 +57,7 @@ std::size_t count(const JsonView& v) {
 
 std::optional<double> optional_time(const JsonView& v) {
   if (v.raw().is_null()) return std::nullopt;
-  return v.non_negative();
+  return time_s(v);
 }
 
 int small_int(const JsonView& v) {
@@ -85,7 +121,7 @@ PlanLegDoc read_leg(const JsonView& leg, const PlanDoc& p) {
   d.to = leg.at("to").string();
   if (!p.hangar(d.from)) leg.at("from").fail("unknown hangar \"" + d.from + "\"");
   if (!p.hangar(d.to)) leg.at("to").fail("unknown hangar \"" + d.to + "\"");
-  d.length_m = leg.at("length_m").non_negative();
+  d.length_m = length_m(leg.at("length_m"));
   d.planner = leg.at("planner").string();
   d.stopped_by = leg.at("stopped_by").string();
   if (d.stopped_by != "completed" && d.stopped_by != "iterations" && d.stopped_by != "clock")
@@ -103,7 +139,7 @@ PlanLegDoc read_leg(const JsonView& leg, const PlanDoc& p) {
   const JsonView t = leg.at("times_s");
   if (t.size() != w.size()) t.fail("expected one time per waypoint (" + std::to_string(w.size()) + "), got " + std::to_string(t.size()));
   for (std::size_t i = 0; i < t.size(); ++i) {
-    d.times_s.push_back(t[i].non_negative());
+    d.times_s.push_back(time_s(t[i]));
     if (i > 0 && d.times_s[i] < d.times_s[i - 1]) t[i].fail("times must not decrease along a leg");
   }
   return d;
@@ -112,19 +148,19 @@ PlanLegDoc read_leg(const JsonView& leg, const PlanDoc& p) {
 PlanScheduleDoc read_schedule(const JsonView& s, std::size_t legs) {
   PlanScheduleDoc d;
   d.strategy = s.at("strategy").string();
-  d.release_s = s.at("release_s").number();
-  d.start_wait_s = s.at("start_wait_s").non_negative();
+  d.release_s = time_s(s.at("release_s"));
+  d.start_wait_s = time_s(s.at("start_wait_s"));
   const JsonView stops = s.at("stops");
   if (stops.size() + 1 != legs && legs != 0) stops.fail("expected one stop between consecutive legs");
   for (std::size_t i = 0; i < stops.size(); ++i) {
     const JsonView t = stops[i];
-    d.stops.push_back({t.at("hangar").string(), t.at("arrive_s").number(), t.at("soc_arrive").number(), t.at("soc_target").number(),
-                       t.at("charge_s").number(), t.at("wait_s").non_negative(), t.at("depart_s").number()});
+    d.stops.push_back({t.at("hangar").string(), time_s(t.at("arrive_s")), t.at("soc_arrive").number(), t.at("soc_target").number(),
+                       time_s(t.at("charge_s")), time_s(t.at("wait_s")), time_s(t.at("depart_s"))});
   }
-  d.flight_s = s.at("flight_s").number();
-  d.charge_s = s.at("charge_s").number();
-  d.total_s = s.at("total_s").number();
-  d.arrive_s = s.at("arrive_s").number();
+  d.flight_s = time_s(s.at("flight_s"));
+  d.charge_s = time_s(s.at("charge_s"));
+  d.total_s = time_s(s.at("total_s"));
+  d.arrive_s = time_s(s.at("arrive_s"));
   d.soc_at_goal = s.at("soc_at_goal").number();
   return d;
 }
@@ -134,17 +170,17 @@ PlanMissionDoc read_mission(const JsonView& m, const PlanDoc& p) {
   d.id = m.at("id").string();
   d.start = m.at("start").string();
   d.goal = m.at("goal").string();
-  d.release_s = m.at("release_s").non_negative();
+  d.release_s = time_s(m.at("release_s"));
   d.layer_m = small_int(m.at("layer_m"));
   d.layer_pinned = m.at("layer_pinned").boolean();
   const JsonView pr = m.at("priority");
   d.priority = {pr.at("L").number(), pr.at("C").number(), pr.at("T").number(), pr.at("G").number(), pr.at("P").number()};
   const JsonView sequence = m.at("hangar_sequence");
   for (std::size_t k = 0; k < sequence.size(); ++k) d.hangar_sequence.push_back(sequence[k].string());
-  d.coarse_length_m = m.at("coarse_length_m").non_negative();
-  d.length_m = m.at("length_m").non_negative();
+  d.coarse_length_m = length_m(m.at("coarse_length_m"));
+  d.length_m = length_m(m.at("length_m"));
   d.replans = small_int(m.at("replans"));
-  d.delay_s = m.at("delay_s").number();
+  d.delay_s = signed_time_s(m.at("delay_s"));
   const JsonView legs = m.at("legs");
   for (std::size_t l = 0; l < legs.size(); ++l) d.legs.push_back(read_leg(legs[l], p));
   if (auto s = m.find("schedule")) d.schedule = read_schedule(*s, d.legs.size());
@@ -169,6 +205,7 @@ PlanDoc parse_plan(const std::string& text, const std::string& file) {
   if (!seed.raw().is_number_unsigned()) seed.fail("expected a seed >= 0");
   p.seed = seed.raw().get<std::uint64_t>();
   p.epoch_utc = top.at("epoch_utc").string();
+  if (!is_rfc3339(p.epoch_utc)) top.at("epoch_utc").fail("expected an RFC 3339 time such as \"2026-01-01T08:00:00Z\", got \"" + p.epoch_utc + "\"");
   const JsonView world = top.at("world");
   const std::string kind = world.at("kind").string();
   if (kind == "grid") p.world = read_grid(world);
@@ -182,17 +219,21 @@ PlanDoc parse_plan(const std::string& text, const std::string& file) {
   const JsonView layers = top.at("layers_m");
   for (std::size_t k = 0; k < layers.size(); ++k) p.layers_m.push_back(small_int(layers[k]));
   const JsonView d = top.at("drone");
-  p.drone = {d.at("speed_mps").positive(),      d.at("endurance_s").positive(), d.at("range_m").positive(),
-             d.at("charge_range_m").positive(), d.at("radius_m").non_negative(), d.at("safety_margin_m").non_negative()};
+  p.drone = {bounded_positive(d.at("speed_mps"), 1000.0, "a speed of at most 1000 m/s"),
+             bounded_positive(d.at("endurance_s"), kMaxTime_s, "an endurance of at most 1e9 s"),
+             bounded_positive(d.at("range_m"), kMaxLength_m, "a range of at most 1e8 m"),
+             bounded_positive(d.at("charge_range_m"), kMaxLength_m, "a range of at most 1e8 m"),
+             length_m(d.at("radius_m")),
+             length_m(d.at("safety_margin_m"))};
   const JsonView f = top.at("fleet");
-  p.fleet = {f.at("separation_m").non_negative(), f.at("vertical_separation_m").non_negative(), small_int(f.at("pads")),
-             f.at("pad_turnaround_s").non_negative(), optional_time(f.at("goal_dwell_s")), f.at("planner").string(),
+  p.fleet = {length_m(f.at("separation_m")), length_m(f.at("vertical_separation_m")), small_int(f.at("pads")),
+             time_s(f.at("pad_turnaround_s")), optional_time(f.at("goal_dwell_s")), f.at("planner").string(),
              count(f.at("violations")), f.at("total_delay_s").number()};
   if (p.fleet.planner != "fleet" && p.fleet.planner != "isolated") f.at("planner").fail("expected \"fleet\" or \"isolated\"");
   const JsonView hangars = top.at("hangars");
   for (std::size_t k = 0; k < hangars.size(); ++k) {
     const JsonView h = hangars[k];
-    p.hangars.push_back({h.at("id").string(), {h.at("x_m").number(), h.at("y_m").number(), h.at("z_m").number()}, small_int(h.at("pads"))});
+    p.hangars.push_back({h.at("id").string(), {coordinate(h.at("x_m")), coordinate(h.at("y_m")), coordinate(h.at("z_m"))}, small_int(h.at("pads"))});
     if (p.hangars.back().pads < 1) h.at("pads").fail("expected at least one pad");
   }
   const JsonView c = top.at("charging");
@@ -204,7 +245,7 @@ PlanDoc parse_plan(const std::string& text, const std::string& file) {
   const JsonView bookings = top.at("pad_bookings");
   for (std::size_t k = 0; k < bookings.size(); ++k) {
     const JsonView b = bookings[k];
-    p.pad_bookings.push_back({b.at("hangar").string(), small_int(b.at("pad")), b.at("mission").string(), b.at("from_s").non_negative(),
+    p.pad_bookings.push_back({b.at("hangar").string(), small_int(b.at("pad")), b.at("mission").string(), time_s(b.at("from_s")),
                               optional_time(b.at("to_s"))});
   }
   return p;

@@ -1,4 +1,5 @@
 #include "hangarplan/data/scenario_reader.h"
+#include "hangarplan/data/utc_time.h"
 
 #include <algorithm>
 #include <cmath>
@@ -272,31 +273,6 @@ HangarSpec read_hangars(const JsonView& v, const GridSpec* grid) {
     h.list.push_back(std::move(entry));
   }
   return h;
-}
-
-// YYYY-MM-DDTHH:MM:SS[.fraction](Z|+HH:MM|-HH:MM), with the fields in range.
-bool is_rfc3339(const std::string& t) {
-  auto digits = [&](std::size_t at, std::size_t n, int lo, int hi) {
-    if (at + n > t.size()) return false;
-    int v = 0;
-    for (std::size_t k = at; k < at + n; ++k) {
-      if (t[k] < '0' || t[k] > '9') return false;
-      v = 10 * v + (t[k] - '0');
-    }
-    return v >= lo && v <= hi;
-  };
-  if (!(digits(0, 4, 0, 9999) && t.size() > 19 && t[4] == '-' && digits(5, 2, 1, 12) && t[7] == '-' && digits(8, 2, 1, 31) &&
-        (t[10] == 'T' || t[10] == 't') && digits(11, 2, 0, 23) && t[13] == ':' && digits(14, 2, 0, 59) && t[16] == ':' &&
-        digits(17, 2, 0, 60)))
-    return false;
-  std::size_t k = 19;
-  if (t[k] == '.') {
-    const std::size_t start = ++k;
-    while (k < t.size() && t[k] >= '0' && t[k] <= '9') ++k;
-    if (k == start) return false;
-  }
-  if (k < t.size() && (t[k] == 'Z' || t[k] == 'z')) return k + 1 == t.size();
-  return k + 6 == t.size() && (t[k] == '+' || t[k] == '-') && digits(k + 1, 2, 0, 23) && t[k + 3] == ':' && digits(k + 4, 2, 0, 59);
 }
 
 FleetSpec read_fleet(const JsonView& v) {
