@@ -168,9 +168,10 @@ TEST_CASE("a missing scenario file is a usage error naming the file, and writes 
 
 TEST_CASE("an output that cannot be written has its own exit code, not bad input's", "[cli][errors]") {
   int code = -1;
-  const std::string log = test::run_command(kCli + " plan " + kPaper + " -o /nonexistent/folder/plan.json", &code);
+  // A folder that cannot be made, even by root (missing folders are made: -o out/plan.json just works).
+  const std::string log = test::run_command(kCli + " plan " + kPaper + " -o /proc/hangarplan-out/plan.json", &code);
   CHECK(code == 4);
-  CHECK_THAT(log, Catch::Contains("cannot write") && Catch::Contains("/nonexistent/folder/plan.json"));
+  CHECK_THAT(log, Catch::Contains("cannot make its folder") && Catch::Contains("/proc/hangarplan-out/plan.json"));
   const std::string demo = test::run_command(kCli + " demo --dir /proc/hangarplan-demo", &code);
   CHECK(code == 4);
 }

@@ -613,3 +613,53 @@ TEST_CASE("Every format that places a plan on the earth refuses a plan without a
   CHECK(code == 2);
   CHECK(log.find("an origin of its own") != std::string::npos);
 }
+
+TEST_CASE("Every format takes -o the same way: a missing folder is made, a folder or a trailing slash is refused for a file, nothing is left behind", "[export][errors]") {
+  Fixture f;
+  const std::string root = f.dir + "/outputs";
+  std::filesystem::remove_all(root);
+  std::filesystem::create_directories(root + "/existing");
+  auto run = [&](const std::string& format, const std::string& out, int* code) {
+    return test::run_command("cd " + root + " && " + kCli + " export " + f.plan_file + " --format " + format + " -o " + out + " --origin 31.2,121.4,0", code);
+  };
+  auto leftovers = [&] {
+    std::vector<std::string> out;
+    for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
+      const std::string name = e.path().filename().string();
+      if (name.find(".tmp") != std::string::npos || name.find(".old") != std::string::npos || name.rfind(".hangarplan-export", 0) == 0)
+        out.push_back(e.path().string());
+    }
+    return out;
+  };
+  for (const std::string format : {"geojson", "svg", "gltf", "glb", "html", "plan", "csv", "kml"}) {
+    INFO(format);
+    int code = -1;
+    std::string log = run(format, "made/for/" + format + "/out." + format, &code);
+    INFO(log);
+    CHECK(code == 0);
+    CHECK(std::filesystem::is_regular_file(root + "/made/for/" + format + "/out." + format));
+    for (const std::string bad : {"existing", "existing/", "new-folder/", "."}) {
+      log = run(format, bad, &code);
+      INFO(bad << ": " << log);
+      CHECK(code == 4);
+      CHECK(log.find("is a folder") != std::string::npos);
+    }
+    CHECK(std::filesystem::is_empty(root + "/existing"));
+    CHECK_FALSE(std::filesystem::exists(root + "/new-folder"));
+  }
+  for (const std::string format : {"qgc", "wpl"}) {
+    INFO(format);
+    int code = -1;
+    std::string log = run(format, "flights/" + format + "/", &code);
+    INFO(log);
+    CHECK(code == 0);
+    CHECK_FALSE(std::filesystem::is_empty(root + "/flights/" + format));
+    log = run(format, ".", &code);
+    CHECK(code == 4);
+    CHECK(log.find("the current folder") != std::string::npos);
+    log = run(format, "made/for/geojson/out.geojson", &code);
+    CHECK(code == 4);
+    CHECK(log.find("not a folder") != std::string::npos);
+  }
+  CHECK(leftovers().empty());
+}

@@ -23,8 +23,9 @@ std::optional<ExportFormat> parse_export_format(const std::string& f) {
   return std::nullopt;
 }
 
-void write_folder_atomically(const std::string& folder, const std::vector<ExportFile>& files) {
+void write_folder_atomically(const std::string& output, const std::vector<ExportFile>& files) {
   namespace fs = std::filesystem;
+  const std::string folder = prepare_output_folder(output);
   const fs::path target(folder);
   const fs::path tmp = target.string() + ".tmp" + std::to_string(::getpid());
   const fs::path old = target.string() + ".old" + std::to_string(::getpid());
@@ -39,14 +40,19 @@ void write_folder_atomically(const std::string& folder, const std::vector<Export
     throw;
   }
   if (fs::exists(target)) {
-    if (!fs::is_directory(target)) {
-      fs::remove_all(tmp, ec);
-      throw OutputError(folder, "exists and is not a folder");
-    }
     fs::rename(target, old, ec);
+    if (ec) {
+      fs::remove_all(tmp, ec);
+      throw OutputError(folder, "cannot replace the folder: " + ec.message());
+    }
   }
   fs::rename(tmp, target, ec);
-  if (ec) throw OutputError(folder, "cannot write: " + ec.message());
+  if (ec) {
+    const std::string why = ec.message();
+    fs::remove_all(tmp, ec);
+    fs::rename(old, target, ec);
+    throw OutputError(folder, "cannot write: " + why);
+  }
   fs::remove_all(old, ec);
 }
 

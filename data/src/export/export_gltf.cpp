@@ -200,6 +200,7 @@ void export_gltf(const PlanDoc& plan, const std::string& path, bool binary) {
   }
   // Written into a fresh folder beside the target and moved out, so that nothing half-written is left
   // behind (a .gltf comes with a .bin buffer named after it).
+  prepare_output_file(path);
   const std::filesystem::path target(path);
   const std::filesystem::path folder = target.parent_path() / (".hangarplan-export-" + std::to_string(::getpid()));
   std::error_code ec;
@@ -208,12 +209,12 @@ void export_gltf(const PlanDoc& plan, const std::string& path, bool binary) {
   Assimp::Exporter exporter;
   if (exporter.Export(&scene, binary ? "glb2" : "gltf2", (folder / target.filename()).string()) != AI_SUCCESS) {
     std::filesystem::remove_all(folder, ec);
-    throw InputError(path, "", std::string("glTF export failed: ") + exporter.GetErrorString());
+    throw OutputError(path, std::string("glTF export failed: ") + exporter.GetErrorString());
   }
   for (const auto& entry : std::filesystem::directory_iterator(folder))
     std::filesystem::rename(entry.path(), target.parent_path() / entry.path().filename(), ec);
   std::filesystem::remove_all(folder);
-  if (ec) throw InputError(path, "", "cannot write: " + ec.message());
+  if (ec) throw OutputError(path, "cannot write: " + ec.message());
   if (binary) finish_glb(path, radius, tube);
   else finish_gltf(path, radius, tube);
 }
