@@ -149,6 +149,7 @@ TEST_CASE("bad inputs: exit code, where in the message, and no output left", "[e
       {"duplicate hangar id", [] { return with_grid("duphangar", [](json& d) { d["hangars"][1]["id"] = "A"; }); }, 2, {"hangars[1].id", "duplicate"}},
       // Mesh files and mesh worlds.
       {"mesh file missing", [] { return with_mesh("nomesh", "/nonexistent/city.stl", [](json&) {}); }, 2, {"world.sources", "/nonexistent/city.stl"}},
+      {"mesh source a folder", [] { return with_mesh("meshfolder", std::filesystem::temp_directory_path().string(), [](json&) {}); }, 2, {"world.sources[0]", "is a folder"}},
       {"empty mesh file", [] { return with_mesh("emptymesh", write("empty.stl", ""), [](json&) {}); }, 2, {"empty.stl", "empty"}},
       {"garbage mesh", [] { return with_mesh("garbage", write("garbage.glb", std::string(300, '\x07')), [](json&) {}); }, 2, {"garbage.glb", "assimp cannot read"}},
       {"truncated STL", [] {

@@ -166,6 +166,9 @@ MeshSpec read_mesh(const JsonView& v) {
   for (std::size_t k = 0; k < sources.size(); ++k) {
     const std::filesystem::path p(sources[k].string());
     m.source.files.push_back((p.is_absolute() ? p : folder / p).lexically_normal().string());
+    std::error_code ec;
+    if (std::filesystem::is_directory(m.source.files.back(), ec))
+      sources[k].fail(m.source.files.back() + " is a folder: name each mesh file in it (world.sources is a list of files)");
   }
   if (auto x = v.find("scale")) m.source.scale = x->positive();
   if (auto x = v.find("up")) {
