@@ -1,5 +1,6 @@
 #include "hangarplan/data/scenario_reader.h"
 #include "hangarplan/data/utc_time.h"
+#include "hangarplan/geometry/tile_grid.h"
 
 #include <algorithm>
 #include <cmath>
@@ -215,9 +216,11 @@ MeshSpec read_mesh(const JsonView& v) {
   }
   if (auto x = v.find("tile_m")) {
     m.tile_m = x->positive();
-    const double voxels = m.tile_m / m.resolution_m;
-    if (voxels < 16.0 || voxels > 30000.0 || std::fabs(voxels - std::round(voxels)) > 1e-9 * voxels)
-      x->fail("a tile must be a whole number of voxels a side, 16 to 30000 of world.resolution_m (256 m at 1 m is the default)");
+    try {
+      TileGrid::check_tile_size(m.tile_m, m.resolution_m);
+    } catch (const std::invalid_argument& e) {
+      x->fail(e.what());
+    }
   }
   return m;
 }

@@ -33,7 +33,10 @@ class TileGrid {
   // scene: the bounds of the triangles to voxelize (planning frame). Throws std::invalid_argument
   // unless tile_m is a positive whole number of voxels (check_tile_size).
   TileGrid(const Box3& scene, double tile_m, double resolution_m);
-  // The voxels a side of a tile; throws std::invalid_argument unless a whole number, 1 to 30000.
+  // The voxels a side of a tile; throws std::invalid_argument unless a whole number from
+  // kMinTileVoxels (a tile's octree and index cost more than its voxels below) to kMaxTileVoxels.
+  // The one rule: the scenario reader calls it too.
+  static constexpr int kMinTileVoxels = 16, kMaxTileVoxels = 30000;
   static int check_tile_size(double tile_m, double resolution_m);
 
   double tile_m() const { return tile_m_; }

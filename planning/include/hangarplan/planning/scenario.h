@@ -18,6 +18,7 @@
 #include "hangarplan/geometry/mesh_import.h"
 #include "hangarplan/geometry/vec.h"
 #include "hangarplan/planning/altitude_assignment.h"
+#include "hangarplan/planning/fleet_check.h"
 #include "hangarplan/planning/planner_registry.h"
 
 namespace hp {
@@ -122,10 +123,11 @@ enum class FleetOrder {
 };
 
 // The rules a fleet shares its pads and airspace by.
+// The scenario's fleet rules; their defaults are FleetRules' (fleet_check.h), defined once there.
 struct FleetSpec {
-  double separation_m = 30.0;           // no two drones in flight closer horizontally ...
-  double vertical_separation_m = 15.0;  // ... while closer than this vertically
-  double pad_turnaround_s = 60.0;       // a pad is free again this long after a drone leaves it
+  double separation_m = FleetRules{}.separation_m;                    // no two drones in flight closer horizontally ...
+  double vertical_separation_m = FleetRules{}.vertical_separation_m;  // ... while closer than this vertically
+  double pad_turnaround_s = FleetRules{}.pad_turnaround_s;            // a pad is free again this long after a drone leaves it
   std::optional<double> goal_dwell_s;   // how long a drone holds its goal's pad; none: to the end
   FleetOrder order = FleetOrder::priority;
 };
