@@ -154,11 +154,6 @@ class PostgresStore final : public ReservationStore {
     return out;
   }
 
-  StoreContents read_all() override {
-    const double inf = std::numeric_limits<double>::infinity();
-    return read(-inf, inf, 0, 0);
-  }
-
   void begin_write() override {
     run("BEGIN");
     in_write_ = true;

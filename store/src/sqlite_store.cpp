@@ -188,11 +188,6 @@ class SqliteStore final : public ReservationStore {
     return out;
   }
 
-  StoreContents read_all() override {
-    const double inf = std::numeric_limits<double>::infinity();
-    return read(-inf, inf, 0, 0);
-  }
-
   void begin_write() override {
     exec("BEGIN IMMEDIATE");
     in_write_ = true;

@@ -10,6 +10,7 @@
 // file or database) may book at once: begin_write() serializes the writers.
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -69,7 +70,11 @@ class ReservationStore {
   // the store's spatial-temporal index), those with seq above the given ones only. Outside a write
   // transaction a read sees one committed state.
   virtual StoreContents read(double from_s, double to_s, std::int64_t after_mission_seq = 0, std::int64_t after_outage_seq = 0) = 0;
-  virtual StoreContents read_all() = 0;
+  // Everything the store holds.
+  StoreContents read_all() {
+    const double inf = std::numeric_limits<double>::infinity();
+    return read(-inf, inf, 0, 0);
+  }
 
   // One write transaction at a time across every process on the store; begin waits for the others.
   virtual void begin_write() = 0;
