@@ -5,6 +5,9 @@
 // it keeps it takes the store's write lock, adds what others booked meanwhile, checks the route still
 // fits (else searches again against the store as it is now) and commits that one mission: a mission
 // is booked whole or not at all, and two bookers never hold one pad or one piece of sky.
+//
+// Threads: the pass calls its ledger from the thread that runs the pass only (never from the searches
+// ahead, which run on other threads), one call at a time.
 
 #include <cstddef>
 #include <optional>
