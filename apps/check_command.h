@@ -9,6 +9,7 @@
 
 namespace hp {
 
-int run_check_command(const std::string& plan_file, std::ostream& out);
+// json_file: also the result as JSON (hangarplan.check/1, docs/FORMATS.md), written atomically.
+int run_check_command(const std::string& plan_file, std::ostream& out, const std::string& json_file = "");
 
 }  // namespace hp

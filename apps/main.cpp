@@ -121,9 +121,10 @@ int main(int argc, char** argv) {
   outage->add_option("--now-s", outage_options.now_s, "the time now: missions that took off by then are reported, not moved");
   world_options(outage);
 
-  std::string check_plan;
+  std::string check_plan, check_json;
   CLI::App* check = app.add_subcommand("check", "Check a plan's fleet: pad bookings and the separation of every pair of flights");
   check->add_option("plan", check_plan, "plan.json, or a store")->required();
+  check->add_option("--json", check_json, "also write the result as JSON here (hangarplan.check/1)");
 
   try {
     app.parse(argc, argv);
@@ -138,7 +139,7 @@ int main(int argc, char** argv) {
     if (*demo) return hp::run_demo_command(demo_options, diagnostics, std::cout, std::cerr);
     if (*exporter) return hp::run_export_command(export_options, std::cout);
     if (*mosaic) return hp::run_mosaic_command(mosaic_options, diagnostics, std::cout);
-    if (*check) return hp::run_check_command(check_plan, std::cout);
+    if (*check) return hp::run_check_command(check_plan, std::cout, check_json);
     if (*store_init) return hp::run_store_init(store_path, store_scenario, store_world, diagnostics, std::cout);
     if (*book) return hp::run_book(store_path, orders_file, store_world, diagnostics, std::cout);
     if (*cancel) return hp::run_cancel(store_path, cancel_ids, std::cout);

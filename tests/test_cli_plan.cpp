@@ -204,6 +204,26 @@ TEST_CASE("check finds the pads the paper's isolated plans share, and no pad wit
   // And missions 2 and 4 meet over H27, one landing as the other takes off.
   CHECK_THAT(log, Catch::Contains("separation: missions 2 (H27->H32) and 4 (H22->H27) at 132.5 min: 0.0 m apart horizontally"));
   CHECK_THAT(log, Catch::Contains("5 violations: 4 of pad bookings, 0 stops outside a booking, 1 of separation"));
+  // The same as JSON, for tools: the counts, and each violation with its kind, missions and time.
+  const std::string check_json = test::temp_path("check-paper.check.json");
+  test::run_command(kCli + " check " + out + " --json " + check_json, &code);
+  CHECK(code == 1);
+  const auto report = nlohmann::json::parse(test::read_text(check_json));
+  CHECK(report.at("format") == "hangarplan.check/1");
+  CHECK(report.at("planner") == "isolated");
+  CHECK(report.at("counts").at("pad") == 4);
+  CHECK(report.at("counts").at("separation") == 1);
+  REQUIRE(report.at("violations").size() == 5);
+  std::multiset<std::string> kinds;
+  for (const auto& v : report.at("violations")) kinds.insert(v.at("kind").get<std::string>());
+  CHECK(kinds.count("pad_double_booked") == 4);
+  CHECK(kinds.count("separation") == 1);
+  for (const auto& v : report.at("violations"))
+    if (v.at("kind") == "separation") {
+      CHECK(v.at("missions") == nlohmann::json::array({"2", "4"}));
+      CHECK(v.at("time_s").get<double>() / 60.0 == Approx(132.5).margin(0.05));
+      CHECK(v.at("horizontal_m").get<double>() < 30.0);
+    }
 
   // Two pads at every hangar: the same routes, and no pad to report; the two drones over H27 still meet
   // (pads do not part them in the air).
