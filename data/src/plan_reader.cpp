@@ -20,15 +20,11 @@ double coordinate(const JsonView& v) {
   return x;
 }
 
-double time_s(const JsonView& v) {
-  const double t = v.non_negative();
-  if (t > kMaxTime_s) v.fail("expected a time of at most 1e9 s (31 years) after the epoch, got " + v.raw().dump());
-  return t;
-}
-
-double signed_time_s(const JsonView& v) {
-  const double t = v.number();
-  if (std::fabs(t) > kMaxTime_s) v.fail("expected a time of at most 1e9 s (31 years) in size, got " + v.raw().dump());
+// A time after the epoch (signed: a delay, which may be early).
+double time_s(const JsonView& v, bool signed_time = false) {
+  const double t = signed_time ? v.number() : v.non_negative();
+  if (std::fabs(t) > kMaxTime_s)
+    v.fail(std::string("expected a time of at most 1e9 s (31 years) ") + (signed_time ? "in size" : "after the epoch") + ", got " + v.raw().dump());
   return t;
 }
 
@@ -180,7 +176,7 @@ PlanMissionDoc read_mission(const JsonView& m, const PlanDoc& p) {
   d.coarse_length_m = length_m(m.at("coarse_length_m"));
   d.length_m = length_m(m.at("length_m"));
   d.replans = small_int(m.at("replans"));
-  d.delay_s = signed_time_s(m.at("delay_s"));
+  d.delay_s = time_s(m.at("delay_s"), true);
   const JsonView legs = m.at("legs");
   for (std::size_t l = 0; l < legs.size(); ++l) d.legs.push_back(read_leg(legs[l], p));
   if (auto s = m.find("schedule")) d.schedule = read_schedule(*s, d.legs.size());

@@ -78,14 +78,7 @@ std::optional<Inserted> insert_route(const TimedRoute& route, const FleetMission
 // The mission's flight, segment by segment, at its times.
 template <class F>
 bool any_segment(const Inserted& in, F f) {
-  const MissionPlan& m = *in.result.outcome.plan;
-  for (std::size_t leg = 0; leg < m.legs.size(); ++leg) {
-    const auto& w = m.legs[leg].waypoints_m;
-    const auto& t = in.timed.leg_times_s[leg];
-    for (std::size_t i = 0; i + 1 < w.size(); ++i)
-      if (f(SegmentMotion{w[i], w[i + 1], t[i], t[i + 1]})) return true;
-  }
-  return false;
+  return any_flight_segment(in.result.outcome.plan->legs, in.timed, f);
 }
 
 void reserve(Reserved& reserved, std::size_t owner, const Inserted& in) {

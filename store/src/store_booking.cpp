@@ -1,7 +1,6 @@
 #include "hangarplan/store/store_booking.h"
 
 #include <algorithm>
-#include <filesystem>
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -30,15 +29,9 @@ Json parse_json(const std::string& text, const std::string& where) {
 
 // The network as the store keeps it: the scenario's hangars listed (ids, places and pads as the
 // scenario placed them), so that every later order sees the same hangars whatever its ends.
-Json network_scenario(const std::string& scenario_file, const World& world) {
+Json network_scenario(const std::string& scenario_file, const Scenario& scenario, const World& world) {
   Json s = parse_json(read_json_text(scenario_file), scenario_file);
-  if (s.contains("world") && s["world"].contains("sources")) {
-    const std::filesystem::path folder = std::filesystem::absolute(scenario_file).parent_path();
-    for (Json& source : s["world"]["sources"]) {
-      const std::filesystem::path p(source.get<std::string>());
-      source = (p.is_absolute() ? p : folder / p).lexically_normal().string();
-    }
-  }
+  if (const MeshSpec* mesh = scenario.mesh()) s["world"]["sources"] = mesh->source.files;  // as the reader resolved them: absolute
   Json hangars = Json::array();
   for (const Hangar& h : world.hangars())
     hangars.push_back({{"id", h.id}, {"x_m", h.position_m.x}, {"y_m", h.position_m.y}, {"z_m", h.position_m.z}, {"pads", h.pads}});
@@ -52,17 +45,6 @@ Scenario orders_scenario(const StoreHeader& header, const Json& orders, const st
   Json s = parse_json(header.scenario_json, "the store's scenario");
   s["missions"] = orders;
   return parse_scenario(s.dump(), orders_file);
-}
-
-std::vector<SegmentMotion> flights_of(const MissionResult& r, const TimedMission& timed) {
-  std::vector<SegmentMotion> out;
-  const MissionPlan& m = *r.outcome.plan;
-  for (std::size_t leg = 0; leg < m.legs.size(); ++leg) {
-    const auto& w = m.legs[leg].waypoints_m;
-    const auto& t = timed.leg_times_s[leg];
-    for (std::size_t i = 0; i + 1 < w.size(); ++i) out.push_back({w[i], w[i + 1], t[i], t[i + 1]});
-  }
-  return out;
 }
 
 // What the store holds, as the fleet pass must respect it.
@@ -142,7 +124,10 @@ class StoreLedger final : public FleetLedger {
     m.plan_json = mission_json_text(mission_document(kept.result, kept.timed, spec.release_s, kept.delay_s, hangars_));
     m.takeoff_s = kept.timed.leg_times_s.front().front();
     for (const PadBooking& b : kept.bookings) m.holds.push_back({b.hangar, b.pad, b.from_s, b.to_s});
-    m.flights = flights_of(kept.result, kept.timed);
+    any_flight_segment(kept.result.outcome.plan->legs, kept.timed, [&](const SegmentMotion& f) {
+      m.flights.push_back(f);
+      return false;
+    });
     if (replan_) store_.remove(spec.id);
     seen_missions_ = store_.insert(m);
     store_.commit();
@@ -234,7 +219,7 @@ StoreInit store_init(const std::string& scenario_file, const WorldBuildOptions& 
   out.missions_left_out = scenario.missions.size();
   // The world with the scenario's own missions, so that its hangars are those `plan` places.
   BuiltWorld built = build_world(scenario, options, diagnostics);
-  const Json network = network_scenario(scenario_file, *built.world);
+  const Json network = network_scenario(scenario_file, scenario, *built.world);
   out.header.scenario_json = network.dump(1);
   // plan.json's network part: the scenario planned with no mission (one dummy end pair is needed to
   // parse it; its result is not kept).
