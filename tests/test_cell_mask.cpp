@@ -108,6 +108,35 @@ TEST_CASE("the cell walk agrees with per-cell rational clipping on random segmen
   }
 }
 
+// Far from the origin and over more than 2^10 cells: the segment test shifts a segment to its first
+// end's cell for 64-bit arithmetic and keeps 128-bit for longer ones; both must follow the rule.
+TEST_CASE("the cell walk agrees with rational clipping on a large map, near and far, short and long", "[cell_mask][property]") {
+  Rng rng(2026);
+  const int n = 3000;
+  CellMask m(n, n);
+  std::vector<Cell> blocked;
+  for (int k = 0; k < 400; ++k) {
+    const Cell c{static_cast<int>(rng.below(n)), static_cast<int>(rng.below(n))};
+    for (int dr = 0; dr < 3; ++dr)
+      for (int dc = 0; dc < 3; ++dc)
+        if (m.in_map({c.row + dr, c.col + dc})) m.set_blocked({c.row + dr, c.col + dc}, true);
+  }
+  int long_ones = 0, far_ones = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const double span = k % 3 == 0 ? 2000.0 : k % 3 == 1 ? 40.0 : 3.0;  // cells
+    const GridPoint a{rng.between(0, n * U), rng.between(0, n * U)};
+    auto offset = [&] { return static_cast<std::int64_t>((rng.uniform() * 2.0 - 1.0) * span * U); };
+    GridPoint b{a.x + offset(), a.y + offset()};
+    if (k % 2 == 0) b = {b.x - b.x % (U / 2), b.y - b.y % (U / 2)};  // on the half-cell lattice
+    long_ones += std::abs(b.x - a.x) >= (std::int64_t{1} << 30) - U || std::abs(b.y - a.y) >= (std::int64_t{1} << 30) - U;
+    far_ones += a.x >= (std::int64_t{1} << 30) || a.y >= (std::int64_t{1} << 30);
+    INFO("a = (" << a.x << ", " << a.y << "), b = (" << b.x << ", " << b.y << ")");
+    REQUIRE(segment_crosses_blocked(m, a, b) == test::brute_force_crosses(m, a, b));
+  }
+  CHECK(long_ones > 100);
+  CHECK(far_ones > 1000);
+}
+
 TEST_CASE("count_blocked counts within the clamped rectangle", "[cell_mask]") {
   const CellMask m = mask_with(3, 3, {{0, 0}, {1, 1}, {2, 2}});
   CHECK(m.count_blocked() == 3);

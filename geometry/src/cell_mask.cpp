@@ -21,14 +21,25 @@ Int ceil_div(Int a, Int b) {
   return -floor_div<Int>(-a, b);
 }
 
-// Any blocked cell in column col, rows [row_lo, row_hi] (unclamped)?
+// The mask seen from a shifted origin: the tests translate a segment by whole cells so that its
+// first end lies in cell (0, 0), which keeps the coordinates of any segment shorter than 2^10 cells
+// small enough for 64-bit products wherever it lies on the map.
+struct ShiftedMask {
+  const CellMask& mask;
+  std::int64_t col0 = 0, row0 = 0;  // the cell that is (0, 0) in the shifted frame
+  std::int64_t first_col() const { return -col0; }
+  std::int64_t last_col() const { return mask.cols() - 1 - col0; }
+};
+
+// Any blocked cell in column col, rows [row_lo, row_hi] (shifted, unclamped)?
 template <class Int>
-bool column_blocked(const CellMask& mask, Int col, Int row_lo, Int row_hi) {
-  if (col < 0 || col >= mask.cols()) return false;
-  const int lo = static_cast<int>(std::max<Int>(row_lo, 0));
-  const int hi = static_cast<int>(std::min<Int>(row_hi, mask.rows() - 1));
+bool column_blocked(const ShiftedMask& view, Int col, Int row_lo, Int row_hi) {
+  const Int c = col + view.col0;
+  if (c < 0 || c >= view.mask.cols()) return false;
+  const int lo = static_cast<int>(std::max<Int>(row_lo + view.row0, 0));
+  const int hi = static_cast<int>(std::min<Int>(row_hi + view.row0, view.mask.rows() - 1));
   for (int r = lo; r <= hi; ++r)
-    if (mask.blocked({r, static_cast<int>(col)})) return true;
+    if (view.mask.blocked({r, static_cast<int>(c)})) return true;
   return false;
 }
 
@@ -53,7 +64,7 @@ std::pair<Int, Int> column_y_span(GridPoint a, GridPoint b, Int dx, Int dy, Int 
 
 // The test in integer type Int, which must hold the products of two coordinate differences.
 template <class Int>
-bool crosses(const CellMask& mask, GridPoint a, GridPoint b) {
+bool crosses(const ShiftedMask& mask, GridPoint a, GridPoint b) {
   const Int S = kGridUnitsPerCell;
   const auto [dx, dy] = order_west_to_east<Int>(a, b);
 
@@ -71,8 +82,8 @@ bool crosses(const CellMask& mask, GridPoint a, GridPoint b) {
   // Walk the columns the segment spans. Within one column's open x-range the segment's y values form
   // an open interval (or one value if horizontal); the rows whose open y-range meets it are blocked
   // candidates. All y values are kept multiplied by dx so that they stay integers.
-  const Int col_first = std::max<Int>(floor_div<Int>(a.x, S), 0);
-  const Int col_last = std::min<Int>(ceil_div<Int>(b.x, S) - 1, mask.cols() - 1);
+  const Int col_first = std::max<Int>(floor_div<Int>(a.x, S), mask.first_col());
+  const Int col_last = std::min<Int>(ceil_div<Int>(b.x, S) - 1, mask.last_col());
   if (dy == 0) {
     if (a.y % S == 0) return false;  // runs along a horizontal grid line
     const Int row = floor_div<Int>(a.y, S);
@@ -90,7 +101,7 @@ bool crosses(const CellMask& mask, GridPoint a, GridPoint b) {
 
 // The closed-cell walk: every cell whose closed square the segment meets.
 template <class Int>
-bool touches(const CellMask& mask, GridPoint a, GridPoint b) {
+bool touches(const ShiftedMask& mask, GridPoint a, GridPoint b) {
   const Int S = kGridUnitsPerCell;
   const auto [dx, dy] = order_west_to_east<Int>(a, b);
   // Cells [lo, hi] touched by the closed interval [v0, v1] (scaled by `scale`): a value on a line
@@ -100,7 +111,7 @@ bool touches(const CellMask& mask, GridPoint a, GridPoint b) {
     return std::make_pair(lo, floor_div<Int>(v1, scale));
   };
   const auto [col_lo, col_hi] = range(a.x, b.x, S);
-  for (Int col = std::max<Int>(col_lo, 0); col <= std::min<Int>(col_hi, mask.cols() - 1); ++col) {
+  for (Int col = std::max<Int>(col_lo, mask.first_col()); col <= std::min<Int>(col_hi, mask.last_col()); ++col) {
     const auto [ya, yb] = dx == 0 ? std::pair<Int, Int>{std::min(a.y, b.y), std::max(a.y, b.y)} : column_y_span<Int>(a, b, dx, dy, col);
     const Int scale = dx == 0 ? S : S * dx;
     const auto [row_lo, row_hi] = range(ya, yb, scale);
@@ -110,8 +121,37 @@ bool touches(const CellMask& mask, GridPoint a, GridPoint b) {
 }
 
 constexpr std::int64_t kSmall = std::int64_t{1} << 30;
+
+// The segment moved by whole cells so that a lies in cell (0, 0), and the shifted mask to test it on.
+struct Shifted {
+  ShiftedMask view;
+  GridPoint a, b;
+};
+Shifted shift_to_first_end(const CellMask& mask, GridPoint a, GridPoint b) {
+  const std::int64_t col0 = floor_div<std::int64_t>(a.x, kGridUnitsPerCell), row0 = floor_div<std::int64_t>(a.y, kGridUnitsPerCell);
+  const std::int64_t ox = col0 * kGridUnitsPerCell, oy = row0 * kGridUnitsPerCell;
+  return {{mask, col0, row0}, {a.x - ox, a.y - oy}, {b.x - ox, b.y - oy}};
+}
+
+// 64-bit arithmetic suffices when every coordinate is below 2^30 in magnitude (products of two
+// differences stay below 2^62, and S * dx too); it is several times faster than 128-bit division.
+// Shifted, a segment qualifies when it is shorter than some 2^10 - 1 cells along each axis; the shift
+// itself cannot overflow for ends within 2^62 of the origin, and longer or farther ones stay 128-bit.
 bool small(GridPoint a, GridPoint b) {
   return std::abs(a.x) < kSmall && std::abs(a.y) < kSmall && std::abs(b.x) < kSmall && std::abs(b.y) < kSmall;
+}
+constexpr std::int64_t kShiftable = std::int64_t{1} << 62;
+bool shiftable(GridPoint a, GridPoint b) {
+  return std::abs(a.x) < kShiftable && std::abs(a.y) < kShiftable && std::abs(b.x) < kShiftable && std::abs(b.y) < kShiftable;
+}
+
+template <bool (*Test64)(const ShiftedMask&, GridPoint, GridPoint), bool (*TestWide)(const ShiftedMask&, GridPoint, GridPoint)>
+bool exact_test(const CellMask& mask, GridPoint a, GridPoint b) {
+  if (shiftable(a, b)) {
+    const Shifted s = shift_to_first_end(mask, a, b);
+    if (small(s.a, s.b)) return Test64(s.view, s.a, s.b);
+  }
+  return TestWide(ShiftedMask{mask}, a, b);
 }
 
 }  // namespace
@@ -128,13 +168,11 @@ int CellMask::count_blocked(int row_lo, int row_hi, int col_lo, int col_hi) cons
 }
 
 bool segment_crosses_blocked(const CellMask& mask, GridPoint a, GridPoint b) {
-  // 64-bit arithmetic suffices when every coordinate is below 2^30 in magnitude (products of two
-  // differences stay below 2^62, and S * dx too); it is several times faster than 128-bit division.
-  return small(a, b) ? crosses<std::int64_t>(mask, a, b) : crosses<Wide>(mask, a, b);
+  return exact_test<crosses<std::int64_t>, crosses<Wide>>(mask, a, b);
 }
 
 bool segment_touches_blocked(const CellMask& mask, GridPoint a, GridPoint b) {
-  return small(a, b) ? touches<std::int64_t>(mask, a, b) : touches<Wide>(mask, a, b);
+  return exact_test<touches<std::int64_t>, touches<Wide>>(mask, a, b);
 }
 
 }  // namespace hp
