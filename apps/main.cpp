@@ -66,6 +66,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   mosaic->add_option("--pads", mosaic_options.pads, "pads of every hangar")->capture_default_str();
   mosaic->add_option("--goal-dwell-s", mosaic_options.goal_dwell_s, "with --docks: how long a drone holds its goal dock's pad")->capture_default_str();
+  mosaic->add_option("--min-stop-s", mosaic_options.min_stop_s, "with --docks: the least time a drone stands on a dock it stops at, landing to take-off")
+      ->capture_default_str();
 
   hp::ValidateOptions validate_options;
   CLI::App* validate = app.add_subcommand("validate", "Check the paper's grid abstraction of a mesh scenario against the real geometry");

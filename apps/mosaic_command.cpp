@@ -98,6 +98,7 @@ MosaicFiles write_mosaic(const MosaicOptions& options, Diagnostics& diagnostics)
   if (options.pads < 1 || options.pads > 1000) throw InputError("--pads", "", "expected 1 to 1000 pads a hangar");
   if (!(options.goal_dwell_s >= 0.0) || options.goal_dwell_s > 7.0 * 86400.0)
     throw InputError("--goal-dwell-s", "", "expected 0 to 604800 s (a week)");
+  if (!(options.min_stop_s >= 0.0) || options.min_stop_s > 86400.0) throw InputError("--min-stop-s", "", "expected 0 to 86400 s (a day)");
   if (!(options.release_over_s >= 0.0) || options.release_over_s > 7.0 * 86400.0)
     throw InputError("--release-over-s", "", "expected 0 (every mission released at 0) to 604800 s (a week)");
   const std::string data = city_data_folder(options);
@@ -136,12 +137,14 @@ MosaicFiles write_mosaic(const MosaicOptions& options, Diagnostics& diagnostics)
   StreetPoints streets(cells, config.cell_m, options.seed ^ 0x6d6f73616963ULL);
   const std::vector<Vec2> docks = dock_sites(streets, options.docks);
   if (!docks.empty()) {
-    // A dock network: the docks are the hangars, the drones leave their goal dock after goal_dwell_s.
+    // A dock network: the docks are the hangars, the drones leave their goal dock after goal_dwell_s
+    // and stand on a dock they stop at for min_stop_s at least (the landing, the cover, the checks).
     nlohmann::ordered_json list = nlohmann::ordered_json::array();
     for (std::size_t k = 0; k < docks.size(); ++k)
       list.push_back({{"id", "D" + std::to_string(k + 1)}, {"x_m", docks[k].x}, {"y_m", docks[k].y}, {"pads", options.pads}});
     s["hangars"] = std::move(list);
     s["fleet"] = {{"goal_dwell_s", options.goal_dwell_s}};
+    s["charging"]["min_stop_s"] = options.min_stop_s;
   }
   s["missions"] = missions(streets, docks, options);
   const std::string scenario = options.dir + "/mosaic.json";

@@ -145,6 +145,26 @@ TEST_CASE("timeline: times add up and the SOC stays in [0, 1]", "[charging][prop
   }
 }
 
+TEST_CASE("a stop lasts its charge or the least stop, whichever is longer, and charges no more", "[charging]") {
+  const EnergyModel energy;
+  // Three legs: after the first (short) the charge is brief, after the second (long) it is long.
+  const std::vector<double> legs{2000.0, 20000.0, 20000.0};
+  const Schedule plain = schedule_mission(legs, 100.0, energy, strategy("DMCC"));
+  const double min_stop_s = 600.0;
+  const Schedule held = schedule_mission(legs, 100.0, energy, strategy("DMCC"), min_stop_s);
+  REQUIRE(plain.stops.size() == 2);
+  REQUIRE(held.stops.size() == 2);
+  REQUIRE(plain.stops[0].charge_s < min_stop_s);
+  REQUIRE(plain.stops[1].charge_s > min_stop_s);
+  for (std::size_t k = 0; k < 2; ++k) {
+    CHECK(held.stops[k].charge_s == plain.stops[k].charge_s);
+    CHECK(held.stops[k].soc_target == plain.stops[k].soc_target);
+    CHECK(held.stops[k].depart_s - held.stops[k].arrive_s == Approx(std::max(plain.stops[k].charge_s, min_stop_s)));
+  }
+  CHECK(held.charge_s == plain.charge_s);
+  CHECK(held.total_s == Approx(plain.total_s + min_stop_s - plain.stops[0].charge_s));
+}
+
 TEST_CASE("a higher target never charges faster", "[charging][property]") {
   Rng rng(5);
   for (const ChargeProfile& p : {paper_mcc_profile(), paper_cc_profile(), physical_mcc_profile(), physical_cc_profile()})

@@ -244,6 +244,45 @@ TEST_CASE("check finds the pads the paper's isolated plans share, and no pad wit
   for (const auto& h : plan2.at("hangars")) CHECK(h.at("pads") == 2);
 }
 
+TEST_CASE("a least stop holds every stop that long, alone and in the fleet, and check finds it clean", "[cli][fleet][charging]") {
+  auto doc = nlohmann::json::parse(test::read_text(std::string(HANGARPLAN_SOURCE_DIR) + "/data/scenarios/paper_fleet40.json"));
+  const double min_stop_s = 1500.0;  // longer than most of its charges, not all
+  doc["charging"]["min_stop_s"] = min_stop_s;
+  const std::string scenario = test::temp_path("min-stop.json");
+  std::ofstream(scenario) << doc.dump();
+  for (const char* how : {"", " --isolated"}) {
+    INFO(how);
+    const std::string out = test::temp_path(std::string("min-stop-plan") + (*how ? "-isolated" : "") + ".json");
+    int code = -1;
+    const std::string log = test::run_command(kCli + " plan " + scenario + how + " -o " + out, &code);
+    INFO(log);
+    REQUIRE(code == 0);
+    const auto plan = nlohmann::json::parse(test::read_text(out));
+    CHECK(plan.at("charging").at("min_stop_s") == min_stop_s);
+    int stops = 0, held = 0;
+    for (const auto& m : plan.at("missions"))
+      for (const auto& stop : m.at("schedule").at("stops")) {
+        ++stops;
+        const double stood = stop.at("depart_s").get<double>() - stop.at("arrive_s").get<double>();
+        CHECK(stood >= min_stop_s - 1e-6);
+        CHECK(stood == Approx(stop.at("charge_s").get<double>() + stop.at("wait_s").get<double>()));
+        held += stop.at("charge_s").get<double>() < min_stop_s;
+      }
+    CHECK(stops > 10);
+    CHECK(held > 0);  // the rule did something
+    if (!*how) {
+      CHECK(plan.at("fleet").at("violations") == 0);
+      CHECK(plan.at("unplanned").empty());
+    }
+  }
+  doc["charging"]["min_stop_s"] = -1.0;
+  std::ofstream(scenario) << doc.dump();
+  int code = -1;
+  const std::string log = test::run_command(kCli + " plan " + scenario + " -o " + test::temp_path("min-stop-bad.json"), &code);
+  CHECK(code == 2);
+  CHECK_THAT(log, Catch::Contains("charging.min_stop_s"));
+}
+
 TEST_CASE("the fleet planner plans the paper scenario and 40 missions on its map with nothing for check to find", "[cli][fleet]") {
   for (const char* name : {"paper.json", "paper_fleet40.json"}) {
     INFO(name);

@@ -365,6 +365,7 @@ TEST_CASE("mosaic lays the real NYC tiles over 2 km x 2 km, and its 20 missions 
   }
   CHECK(at.count("D1") == 1);
   CHECK(network.at("fleet").at("goal_dwell_s") == 600.0);
+  CHECK(network.at("charging").at("min_stop_s") == 60.0);
   for (const auto& m : network.at("missions")) {
     const std::string from = m.at("start").at("hangar"), to = m.at("goal").at("hangar");
     CHECK(distance(at.at(from), at.at(to)) >= 1000.0);
@@ -373,7 +374,7 @@ TEST_CASE("mosaic lays the real NYC tiles over 2 km x 2 km, and its 20 missions 
   INFO(planned);
   CHECK(code == 0);
   CHECK_THAT(planned, Catch::Contains("10 of 10 missions planned"));
-  for (const char* bad : {"--docks 1", "--docks -3", "--pads 0", "--goal-dwell-s -1"}) {
+  for (const char* bad : {"--docks 1", "--docks -3", "--pads 0", "--goal-dwell-s -1", "--min-stop-s -1"}) {
     test::run_command(kCli + " mosaic " + bad + " --dir " + docks + "-bad", &code);
     CHECK(code == 2);
   }

@@ -65,7 +65,7 @@ double brute_force(Network& n, const Reservations& r, int start, int goal, doubl
       const double len = leg.leg->length_m;
       const double depart_soc = at_start ? soc : std::max(soc, required_target_soc(n.config.strategy, n.config.energy, len));
       if (depart_soc - len / n.config.energy.range_m < n.config.energy.reserve_soc - 1e-12) continue;
-      const double ready = t + (at_start ? 0.0 : n.config.strategy.profile.charge_time_s(soc, depart_soc));
+      const double ready = t + (at_start ? 0.0 : std::max(n.config.min_stop_s, n.config.strategy.profile.charge_time_s(soc, depart_soc)));
       for (double w = 0.0; w <= max_wait_s; w += step_s) {
         const double d = ready + w;
         if (d >= best) break;
@@ -93,7 +93,7 @@ void check_route(Network& n, const Reservations& r, const TimedRoute& route, dou
   REQUIRE(route.legs.size() + 1 == route.hangars.size());
   double t = release_s;
   for (std::size_t k = 0; k < route.legs.size(); ++k) {
-    CHECK(route.depart_s[k] >= t);
+    CHECK(route.depart_s[k] >= t + (k == 0 ? 0.0 : n.config.min_stop_s));
     CHECK(r.pads.free_pad(route.hangars[k], t, route.depart_s[k], 0).has_value());
     CHECK(leg_clear(*route.legs[k], route.depart_s[k], r, n.config.speed_mps));
     t = route.arrive_s[k];
@@ -107,8 +107,12 @@ TEST_CASE("the fleet search finds the earliest arrival that brute force finds, o
   // Full batteries and no reserve on hops of 1 km; and drones starting at 75 % with a 10 % reserve,
   // on a range of 2 km with the diagonals in reach (legs on both sides of the policy's 70 % step, a
   // start that cannot fly far on what it has: every term of the search's bound in play).
+  // And a least stop of 150 s on every pad of a stop (most charges are shorter), which must weigh
+  // against a relay.
   const bool reserve = GENERATE(false, true);
+  const double min_stop_s = GENERATE(0.0, 600.0);
   Network n = reserve ? Network({2000.0, 10.0, 0.1, 0.75}, 1500.0) : Network();
+  n.config.min_stop_s = min_stop_s;
   Rng rng(2026);
   int compared = 0, close = 0;
   for (int round = 0; round < 40; ++round) {
@@ -129,7 +133,7 @@ TEST_CASE("the fleet search finds the earliest arrival that brute force finds, o
     const RouteQuery q{0, 0, 4, 30, 0.0, 1e9};
     const SearchResult found = earliest_route(q, n.net, n.legs, r.pads, r.flights, n.config);
     const double brute = brute_force(n, r, 0, 4, 0.0, 4.0, 1600.0);
-    INFO((reserve ? "with a reserve, " : "") << "round " << round << ": brute force " << brute);
+    INFO((reserve ? "with a reserve, " : "") << "least stop " << min_stop_s << " s, round " << round << ": brute force " << brute);
     if (brute < kInf) {
       REQUIRE(found.route);
       ++compared;

@@ -58,7 +58,7 @@ std::vector<Flight> every_flight(Grid12& g, int start, int goal) {
       const bool at_start = seq.size() == 1;
       const double depart_soc = at_start ? soc : std::max(soc, required_target_soc(g.config.strategy, e, len));
       if (depart_soc - len / e.range_m < e.reserve_soc - 1e-12) continue;
-      const double depart = t + (at_start ? 0.0 : g.config.strategy.profile.charge_time_s(soc, depart_soc));
+      const double depart = t + (at_start ? 0.0 : std::max(g.config.min_stop_s, g.config.strategy.profile.charge_time_s(soc, depart_soc)));
       const double arrive = depart + len / g.config.speed_mps;
       now.takeoffs.push_back({id, depart});
       if (to == goal) {
@@ -84,8 +84,11 @@ TEST_CASE("the fleet search's bound never exceeds the time any route takes to th
           "[fleet][search]") {
   // A full battery without reserve; a part-charged start with a reserve (legs on both sides of the
   // policy's 70 % step, so landings fuller than a target matter).
+  // Each with no least stop and with one longer than some of the charges.
   const EnergyModel energy = GENERATE(EnergyModel{4000.0, 10.0, 0.0, 1.0}, EnergyModel{4000.0, 10.0, 0.1, 0.75}, EnergyModel{3200.0, 10.0, 0.0, 1.0});
+  const double min_stop_s = GENERATE(0.0, 500.0);
   Grid12 g(with_block(), grid12(), 3000.0, energy);
+  g.config.min_stop_s = min_stop_s;
   std::size_t flights = 0, tight = 0;
   for (const auto& [start, goal] : {std::pair{0, 11}, std::pair{3, 8}, std::pair{4, 7}, std::pair{9, 2}, std::pair{1, 3}}) {
     TimeToGoal bound(g.net, start, goal, g.config);

@@ -11,7 +11,7 @@ double required_target_soc(const ChargingStrategy& strategy, const EnergyModel& 
 }
 
 Schedule schedule_mission(const std::vector<double>& leg_lengths_m, double release_s, const EnergyModel& energy,
-                          const ChargingStrategy& strategy) {
+                          const ChargingStrategy& strategy, double min_stop_s) {
   Schedule out;
   out.strategy = strategy.name;
   out.release_s = release_s;
@@ -26,7 +26,7 @@ Schedule schedule_mission(const std::vector<double>& leg_lengths_m, double relea
       stop.soc_arrive = soc;
       stop.soc_target = std::max(soc, required_target_soc(strategy, energy, d));
       stop.charge_s = strategy.profile.charge_time_s(soc, stop.soc_target);
-      stop.depart_s = t + stop.charge_s;
+      stop.depart_s = t + std::max(stop.charge_s, min_stop_s);
       out.charge_s += stop.charge_s;
       t = stop.depart_s;
       soc = stop.soc_target;

@@ -233,7 +233,8 @@ PlanDoc parse_plan(const std::string& text, const std::string& file) {
     if (p.hangars.back().pads < 1) h.at("pads").fail("expected at least one pad");
   }
   const JsonView c = top.at("charging");
-  p.charging = {c.at("preset").string(), c.at("strategy").string(), c.at("t_1c_s").positive(), c.at("reserve_soc").non_negative()};
+  p.charging = {c.at("preset").string(), c.at("strategy").string(), c.at("t_1c_s").positive(), c.at("reserve_soc").non_negative(),
+                c.find("min_stop_s") ? time_s(*c.find("min_stop_s")) : 0.0};
   const JsonView missions = top.at("missions");
   for (std::size_t k = 0; k < missions.size(); ++k) p.missions.push_back(read_mission(missions[k], p));
   const JsonView unplanned = top.at("unplanned");

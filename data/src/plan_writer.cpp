@@ -175,7 +175,8 @@ PlanDoc plan_document(const Scenario& s, const ScenarioPlan& result) {
   doc.fleet = {s.fleet.separation_m, s.fleet.vertical_separation_m, s.hangars.pads, s.fleet.pad_turnaround_s, s.fleet.goal_dwell_s,
                result.mode == FleetMode::fleet ? "fleet" : "isolated", 0, 0.0};
   for (const Hangar& h : hangars) doc.hangars.push_back({h.id, h.position_m, h.pads});
-  doc.charging = {charging_preset_name(s.charging.preset), plan.strategy.name, plan.strategy.profile.t_1c_s(), plan.energy.reserve_soc};
+  doc.charging = {charging_preset_name(s.charging.preset), plan.strategy.name, plan.strategy.profile.t_1c_s(), plan.energy.reserve_soc,
+                  s.charging.min_stop_s};
   for (std::size_t k = 0; k < plan.missions.size(); ++k) {
     const MissionResult& r = plan.missions[k];
     if (!r.outcome.plan) {
@@ -210,7 +211,7 @@ std::string plan_json(const PlanDoc& plan) {
     hangars.push_back({{"id", h.id}, {"x_m", h.position_m.x}, {"y_m", h.position_m.y}, {"z_m", h.position_m.z}, {"pads", h.pads}});
   out["hangars"] = hangars;
   out["charging"] = {{"preset", plan.charging.preset}, {"strategy", plan.charging.strategy}, {"t_1c_s", plan.charging.t_1c_s},
-                     {"reserve_soc", plan.charging.reserve_soc}};
+                     {"reserve_soc", plan.charging.reserve_soc}, {"min_stop_s", plan.charging.min_stop_s}};
   Json missions = Json::array();
   for (const PlanMissionDoc& m : plan.missions) missions.push_back(mission_json(m));
   out["missions"] = missions;

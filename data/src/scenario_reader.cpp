@@ -311,7 +311,7 @@ std::vector<double> fractions(const JsonView& v) {
 
 // defaults: what the drone's preset brings (the docked drone keeps a reserve).
 ChargingSpec read_charging(const JsonView& v, const ChargingSpec& defaults) {
-  v.only_keys({"preset", "strategy", "reserve_soc", "thresholds", "targets"});
+  v.only_keys({"preset", "strategy", "reserve_soc", "thresholds", "targets", "min_stop_s"});
   ChargingSpec c = defaults;
   if (auto p = v.find("preset")) {
     const auto preset = parse_charging_preset(p->string());
@@ -321,6 +321,10 @@ ChargingSpec read_charging(const JsonView& v, const ChargingSpec& defaults) {
   if (auto p = v.find("reserve_soc")) {
     c.reserve_soc = fraction(*p);
     if (c.reserve_soc >= 1.0) p->fail("a reserve must leave some charge to fly on (expected < 1)");
+  }
+  if (auto p = v.find("min_stop_s")) {
+    c.min_stop_s = p->non_negative();
+    if (c.min_stop_s > 86400.0) p->fail("a stop of more than a day on every pad is probably not seconds (expected at most 86400 s)");
   }
   if (auto p = v.find("thresholds")) c.dynamic.thresholds = fractions(*p);
   if (auto p = v.find("targets")) c.dynamic.targets = fractions(*p);

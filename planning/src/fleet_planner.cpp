@@ -49,7 +49,7 @@ std::optional<Inserted> insert_route(const TimedRoute& route, const FleetMission
     plan.coarse_length_m += distance(hangars[static_cast<std::size_t>(leg->from)].xy(), hangars[static_cast<std::size_t>(leg->to)].xy());
     lengths.push_back(leg->length_m);
   }
-  Schedule schedule = schedule_mission(lengths, m.release_s, config.energy, config.strategy);
+  Schedule schedule = schedule_mission(lengths, m.release_s, config.energy, config.strategy, config.min_stop_s);
   if (!schedule.feasible()) return std::nullopt;  // the search charged otherwise: a bug, reported by the caller
   const std::size_t n = route.legs.size();
   in.timed.start_wait_s = route.depart_s.front() - m.release_s;
@@ -427,7 +427,8 @@ FleetPlan plan_fleet(const Scenario& scenario, const World& world, const std::ve
                                  .goal_dwell_s = fleet.goal_dwell_s,
                                  .speed_mps = scenario.drone.speed_mps,
                                  .energy = planner.energy(),
-                                 .strategy = planner.strategy()};
+                                 .strategy = planner.strategy(),
+                                 .min_stop_s = scenario.charging.min_stop_s};
   const std::size_t n = scenario.missions.size();
   FleetInputs in{fleet, world.hangars(), {}, isolated, search, options, world.concurrent_queries() ? options.workers : 1u};
   for (std::size_t k = 0; k < n; ++k) in.missions.push_back({scenario.missions[k].id, ends[k].start, ends[k].goal, scenario.missions[k].release_s});

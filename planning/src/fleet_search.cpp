@@ -94,7 +94,8 @@ class RouteSearch {
         straight_to_goal_s_(static_cast<std::size_t>(net.graph.size())) {
     const Vec2 goal = net.graph.hangar(q.goal).xy();
     for (int v = 0; v < net.graph.size(); ++v)
-      straight_to_goal_s_[static_cast<std::size_t>(v)] = distance(net.graph.hangar(v).xy(), goal) / config.speed_mps * (1.0 - 1e-9);
+      straight_to_goal_s_[static_cast<std::size_t>(v)] =
+          distance(net.graph.hangar(v).xy(), goal) / config.speed_mps * (1.0 - 1e-9) + (v == q.goal ? 0.0 : config.min_stop_s);
   }
 
   SearchResult run();
@@ -108,7 +109,9 @@ class RouteSearch {
   void push_landing(std::size_t takeoff, std::size_t pad, std::size_t gap);
   void land(const Entry& e);
   void expand(const Entry& e);
-  double charge_before(const Label& here, std::size_t edge) const;
+  // The least time the drone stands before it takes off on the edge: the charge to the target of the
+  // leg's lower bound, or the least stop if longer; 0 at the start.
+  double stop_before(const Label& here, std::size_t edge) const;
   void take_off(const Entry& e);
   TimedRoute route_to(std::size_t label) const;
 
@@ -125,7 +128,7 @@ class RouteSearch {
   std::vector<KeptAt> kept_;                              // per hangar
   std::vector<std::vector<std::vector<Gap>>> gaps_;       // per hangar, per pad (empty: not read yet)
   std::vector<const LegResult*> leg_of_;                  // per edge, once asked
-  std::vector<double> straight_to_goal_s_;                // per hangar: the straight flight on (a hair below, for rounding)
+  std::vector<double> straight_to_goal_s_;                // per hangar: the least stop there and the straight flight on (a hair below, for rounding)
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_;
   std::size_t order_ = 0;
 };
@@ -175,20 +178,20 @@ void RouteSearch::land(const Entry& e) {
   const double arrive = landing_time_s(off.leg->waypoints_m, *depart, config_.speed_mps);
   if (arrive < g.from_s) return;  // rounding: the next gap's turn
   const double stay_end =
-      off.to == q_.goal ? (config_.goal_dwell_s ? arrive + *config_.goal_dwell_s + turnaround_s_ : kInf) : arrive + turnaround_s_;
+      off.to == q_.goal ? (config_.goal_dwell_s ? arrive + *config_.goal_dwell_s + turnaround_s_ : kInf) : arrive + config_.min_stop_s + turnaround_s_;
   if (stay_end > g.until_s || bound(off.to, arrive) > q_.deadline_s) return;
   add({off.to, static_cast<int>(e.where), g.until_s, arrive, off.soc_land, static_cast<std::ptrdiff_t>(off.label), off.leg, *depart});
 }
 
-double RouteSearch::charge_before(const Label& here, std::size_t id) const {
+double RouteSearch::stop_before(const Label& here, std::size_t id) const {
   if (here.parent < 0) return 0.0;  // no charging at the start
   const double lb_m = net_.graph.edges(here.hangar)[id - net_.first[static_cast<std::size_t>(here.hangar)]].cost_m;
-  return config_.strategy.profile.charge_time_s(here.soc, required_target_soc(config_.strategy, config_.energy, lb_m));
+  return std::max(config_.min_stop_s, config_.strategy.profile.charge_time_s(here.soc, required_target_soc(config_.strategy, config_.energy, lb_m)));
 }
 
 // The edges out of a label go into the queue with TimeToGoal's bound if it is settled already, else
-// with a cheap one: the least charge before the leg, its lower-bound flight, and the straight flight
-// on from where it lands. The full bound (the charging still to come) is asked only when such an
+// with a cheap one: the least stop before the leg, its lower-bound flight, and the least stop and
+// the straight flight on from where it lands. The full bound (the charging still to come) is asked only when such an
 // entry comes out: where hops need no charging (a city within one battery) most edges never do, and
 // the backward search stays small.
 void RouteSearch::expand(const Entry& e) {
@@ -196,9 +199,9 @@ void RouteSearch::expand(const Entry& e) {
   const auto hangar = static_cast<std::size_t>(here.hangar);
   for (std::size_t id = net_.first[hangar]; id < net_.first[hangar + 1]; ++id) {
     if (!net_.usable[id]) continue;
-    const double charge = charge_before(here, id);
+    const double stop = stop_before(here, id);
     const std::optional<double> known = to_goal_.settled(id);
-    const double f = here.arrive_s + charge + (known ? *known : net_.flight_s[id] + straight_to_goal_s_[static_cast<std::size_t>(net_.to[id])]);
+    const double f = here.arrive_s + stop + (known ? *known : net_.flight_s[id] + straight_to_goal_s_[static_cast<std::size_t>(net_.to[id])]);
     if (f <= q_.deadline_s) open_.push({Entry::Kind::edge, f, e.item, id, 0, order_++, known.has_value()});
   }
 }
@@ -214,7 +217,7 @@ void RouteSearch::take_off(const Entry& e) {
   const bool at_start = here.parent < 0;
   const double soc_depart = at_start ? here.soc : std::max(here.soc, required_target_soc(config_.strategy, config_.energy, planned.length_m));
   if (soc_depart - drain < config_.energy.reserve_soc - 1e-12) return;
-  const double charge = at_start ? 0.0 : config_.strategy.profile.charge_time_s(here.soc, soc_depart);
+  const double charge = at_start ? 0.0 : std::max(config_.min_stop_s, config_.strategy.profile.charge_time_s(here.soc, soc_depart));
   Takeoff off{e.item, net_.to[e.where], &planned, here.arrive_s + charge, here.gap_until_s - turnaround_s_,
               landing_time_s(planned.waypoints_m, 0.0, config_.speed_mps), soc_depart - drain};
   if (off.earliest_s > off.latest_s) return;
@@ -276,7 +279,7 @@ SearchResult RouteSearch::run() {
         if (!e.exact) {
           // Its exact bound now; back into the queue if that is later than what comes out next.
           const Label& from = labels_[e.item];
-          const double f = from.arrive_s + charge_before(from, e.where) + to_goal_.edge(e.where);
+          const double f = from.arrive_s + stop_before(from, e.where) + to_goal_.edge(e.where);
           if (f > q_.deadline_s) break;
           if (f > e.f) {
             open_.push({Entry::Kind::edge, f, e.item, e.where, 0, order_++, true});

@@ -27,7 +27,7 @@ RouteTiming time_route(const MissionPlan& m, const Schedule& s, const std::vecto
     t.leg_times_s.push_back(waypoint_times_s(m.legs[leg].waypoints_m, depart, speed_mps));
     const double arrive = t.leg_times_s.back().back();
     if (leg + 1 < m.legs.size()) {
-      depart = arrive + s.stops[leg].charge_s + waits[leg + 1];
+      depart = arrive + (s.stops[leg].depart_s - s.stops[leg].arrive_s) + waits[leg + 1];
       t.stays.push_back({m.id, hangars[m.hangar_sequence[leg + 1]].id, arrive, depart});
     } else {
       t.stays.push_back({m.id, hangars[m.hangar_sequence.back()].id, arrive,
@@ -75,7 +75,9 @@ FleetTimeline isolated_timeline(const Scenario& s, const World& world, const Mis
     const MissionPlan& m = *r.outcome.plan;
     RouteTiming timing = time_route(m, *r.schedule, std::vector<double>(m.legs.size(), 0.0), hangars, s.drone.speed_mps, s.fleet.goal_dwell_s);
     stays.insert(stays.end(), timing.stays.begin(), timing.stays.end());
-    out.missions.push_back(TimedMission{std::move(timing.leg_times_s), 0.0, std::vector<double>(r.schedule->stops.size(), 0.0)});
+    std::vector<double> beyond_charge_s;  // a stop held past its charge by the least stop
+    for (const ScheduleStop& stop : r.schedule->stops) beyond_charge_s.push_back(std::max(0.0, stop.depart_s - stop.arrive_s - stop.charge_s));
+    out.missions.push_back(TimedMission{std::move(timing.leg_times_s), 0.0, std::move(beyond_charge_s)});
   }
 
   // Pads in order of arrival (ties: mission order), each stay on its hangar's pad that is free first.

@@ -56,6 +56,7 @@ LayerNetwork::LayerNetwork(HangarGraph g, const FleetSearchConfig& config) : gra
 TimeToGoal::TimeToGoal(const LayerNetwork& net, int start, int goal, const FleetSearchConfig& config)
     : net_(net),
       goal_(goal),
+      min_stop_s_(config.min_stop_s),
       settled_(net.to.size(), kInf),
       best_(net.to.size(), kInf),
       node_(static_cast<std::size_t>(net.graph.size()), kInf),
@@ -114,7 +115,7 @@ bool TimeToGoal::step() {
       // A bound below the exact charge time by a hair, for the rounding of the potentials' difference.
       const double landed = std::max(net_.arrive_potential[in], carried_potential_[v]);
       const double charge = std::max(0.0, (net_.target_potential[e] - landed) * (1.0 - 1e-9) - 1e-6);
-      const double via = d + charge + net_.flight_s[in];
+      const double via = d + std::max(charge, min_stop_s_) + net_.flight_s[in];
       if (via < best_[in]) push(in, via);
     }
     return true;

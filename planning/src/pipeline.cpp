@@ -139,7 +139,7 @@ MissionResult ScenarioPlanner::route(std::size_t k, int layer_m) {
       return r;
     }
   }
-  Schedule schedule = schedule_mission(leg_lengths_m(*r.outcome.plan), m.release_s, energy_, strategy_);
+  Schedule schedule = schedule_mission(leg_lengths_m(*r.outcome.plan), m.release_s, energy_, strategy_, scenario_.charging.min_stop_s);
   if (!schedule.feasible()) {
     r.outcome.failure = "mission " + m.id + ": " + schedule.failure;
     r.outcome.plan.reset();

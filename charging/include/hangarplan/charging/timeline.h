@@ -1,7 +1,8 @@
 #pragma once
 // The energy model and the timeline of one mission (DESIGN.md item 11): the drone leaves the start
 // at start_soc, each leg drains length / range of SOC, at every intermediate hangar it charges from
-// the arrival SOC to the target set by the next leg, and it does not charge at the goal.
+// the arrival SOC to the target set by the next leg (and stands there at least min_stop_s), and it
+// does not charge at the goal.
 
 #include <optional>
 #include <string>
@@ -27,7 +28,7 @@ struct ScheduleStop {
   double soc_arrive = 0.0;
   double soc_target = 0.0;  // the SOC at departure
   double charge_s = 0.0;
-  double depart_s = 0.0;
+  double depart_s = 0.0;  // arrive_s plus the charge, or min_stop_s if that is longer
 };
 
 struct Schedule {
@@ -48,7 +49,9 @@ struct Schedule {
 // reserve) if the policy asks for less; at most 1.
 double required_target_soc(const ChargingStrategy& strategy, const EnergyModel& energy, double next_leg_m);
 
+// min_stop_s: the least time a drone stands on the pad of a stop, landing to take-off (charging
+// meanwhile); 0: a stop lasts its charge, as in the paper.
 Schedule schedule_mission(const std::vector<double>& leg_lengths_m, double release_s, const EnergyModel& energy,
-                          const ChargingStrategy& strategy);
+                          const ChargingStrategy& strategy, double min_stop_s = 0.0);
 
 }  // namespace hp

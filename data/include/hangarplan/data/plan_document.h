@@ -67,6 +67,7 @@ struct PlanUnplannedDoc {
 struct PlanChargingDoc {
   std::string preset, strategy;
   double t_1c_s = 0.0, reserve_soc = 0.0;
+  double min_stop_s = 0.0;  // absent in plans written before it existed: 0
 };
 
 struct PlanLegDoc {

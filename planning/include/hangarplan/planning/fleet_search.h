@@ -4,7 +4,7 @@
 // 2011) — whose edges are the legs of the LegLibrary. A state is reached at its earliest time: the
 // drone may wait on a pad while the pad stays free, never in the air. Each take-off waits at least
 // for the charge to the target SOC the next leg sets (the charging strategy: DMCC's target, raised to
-// what the leg needs), and for as long as clears every reserved flight it would conflict with (the
+// what the leg needs), at a stop for min_stop_s if that is longer, and for as long as clears every reserved flight it would conflict with (the
 // exact closest approach; the delay that clears a conflict computed by delay_past). The start pad is
 // held from the release to the take-off, every stop from landing to take-off, the goal from landing for
 // goal_dwell_s (or to the end), each with the turnaround after it.

@@ -12,7 +12,7 @@ namespace hp {
 FleetTimeline isolated_timeline(const Scenario& scenario, const World& world, const MissionsPlan& plan);
 
 // One route in time for given waits before each take-off (waits[0] at the start, waits[k] at stop
-// k): the times along every leg, and the stays on the pads (the start from the release, each stop
+// k, beyond the stop's own time in the schedule: its charge or the least stop): the times along every leg, and the stays on the pads (the start from the release, each stop
 // from landing to take-off, the goal from landing for goal_dwell_s or to the end).
 struct RouteTiming {
   std::vector<std::vector<double>> leg_times_s;

@@ -23,6 +23,7 @@ struct FleetSearchConfig {
   double speed_mps = 10.0;
   EnergyModel energy;
   ChargingStrategy strategy;
+  double min_stop_s = 0.0;  // the least time on a stop's pad, landing to take-off (charging meanwhile)
   std::size_t max_expansions = 500000;  // queue entries taken out, per search: the effort bound
 };
 
@@ -44,8 +45,8 @@ struct LayerNetwork {
 // A lower bound of the time from a take-off on a leg (or from standing at a hangar) to landing at the
 // goal, by a backward search over the legs (a state is a directed edge) from the goal, resumed on
 // demand (Silver's reverse resumable A*). A leg costs its lower-bound flight; between two legs the
-// drone charges at least from the fullest it can land after the first to the least target the
-// second sets. The fullest landing: the first leg's own target less its drain (at most where the
+// drone stands at least min_stop_s, and charges at least from the fullest it can land after the
+// first to the least target the second sets. The fullest landing: the first leg's own target less its drain (at most where the
 // policy's target steps up), or, carried from before, the fullest landing after any leg less this
 // drain, or what the drone started with less the straight flight from its start.
 //
@@ -71,6 +72,7 @@ class TimeToGoal {
 
   const LayerNetwork& net_;
   int goal_;
+  double min_stop_s_;
   std::vector<double> settled_, best_;                          // per edge
   std::vector<double> node_, toward_start_, carried_potential_, least_target_;  // per hangar
   std::priority_queue<std::pair<double, std::size_t>, std::vector<std::pair<double, std::size_t>>, std::greater<>> open_;

@@ -91,6 +91,7 @@ struct ChargingSpec {
   StrategyChoice strategy{"DMCC", ProfileKind::mcc, TargetPolicy::dynamic};
   double reserve_soc = 0.0;
   SocPolicy dynamic = SocPolicy::dynamic();
+  double min_stop_s = 0.0;  // the least time on a stop's pad, landing to take-off (charging meanwhile)
 };
 
 struct HangarEntry {
