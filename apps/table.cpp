@@ -5,12 +5,6 @@
 
 namespace hp {
 
-std::string fixed(double value, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
-}
-
 std::string Table::markdown() const {
   std::vector<std::size_t> width(header_.size(), 3);
   auto measure = [&](const std::vector<std::string>& row) {

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-namespace hp {
+#include "hangarplan/geometry/text_format.h"  // fixed, for the cells
 
-std::string fixed(double value, int decimals);
+namespace hp {
 
 class Table {
  public:

@@ -11,6 +11,7 @@ pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
 add_library(hp_geometry
   src/atomic_file.cpp
   src/cell_mask.cpp
+  src/text_format.cpp
   src/cityjson.cpp
   src/ground_model.cpp
   src/mesh_classes.cpp

@@ -10,6 +10,7 @@ add_library(hp_planning
   src/hangar_graph.cpp
   src/hangar_layout.cpp
   src/fleet_check.cpp
+  src/fleet_slack.cpp
   src/flight_surface.cpp
   src/fleet_planner.cpp
   src/fleet_search.cpp

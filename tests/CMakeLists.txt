@@ -74,6 +74,7 @@ hangarplan_tests(cli_tests LIBS hp_data SOURCES
   test_cli_bench.cpp
   test_cli_mesh.cpp
   test_cli_plan.cpp
+  test_time_buffer.cpp
   test_cli_tiles.cpp
   test_export.cpp
   test_same_plans.cpp

@@ -471,6 +471,7 @@ TEST_CASE("F3548 volumes: a Volume4D per piece of flight, the buffers of the pla
   auto scenario = nlohmann::json::parse(test::read_text(kPaper));
   const double lat0 = 40.7579, lon0 = -73.9690, alt0 = 10.0;
   scenario["world"]["origin"] = {{"lat", lat0}, {"lon", lon0}, {"alt_m", alt0}};
+  scenario["fleet"]["time_buffer_s"] = 20.0;  // the volumes' times widened by it
   const std::string dir = test::temp_path("f3548");
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "/scenario.json") << scenario.dump();
@@ -484,6 +485,7 @@ TEST_CASE("F3548 volumes: a Volume4D per piece of flight, the buffers of the pla
   const double b = doc.at("buffers").at("horizontal_m"), vb = doc.at("buffers").at("vertical_m"), tb = doc.at("buffers").at("time_s");
   CHECK(b == 15.0);
   CHECK(vb == 7.5);
+  CHECK(tb == 25.0);
   const auto& intents = doc.at("operational_intents");
   REQUIRE(intents.size() == plan.at("missions").size());
   GeographicLib::LocalCartesian frame(lat0, lon0, 0.0);

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "hangarplan/geometry/rng.h"
 #include "hangarplan/planning/fleet_check.h"
 
 // The fleet check on hand-made plans with known conflicts, and near misses that are not conflicts:
@@ -130,4 +131,84 @@ TEST_CASE("the delay that clears a crossing is the end of the interval of confli
   // Already clear: no delay; on another layer, too.
   CHECK(delay_past({p.a, p.b, 10, 110}, q, rules) == 0.0);
   CHECK(delay_past({{0, 0, 90}, {1000, 0, 90}, 0, 100}, q, rules) == 0.0);
+}
+
+TEST_CASE("the delays at which a crossing conflicts: the known interval, and the buffer's check on it", "[fleet][check][buffer]") {
+  // As above: under 30 m while |d| < sqrt(18) s, early or late.
+  const FleetRules rules;
+  const SegmentMotion p{{0, 0, 60}, {1000, 0, 60}, 0, 100};
+  const SegmentMotion q{{500, -500, 60}, {500, 500, 60}, 0, 100};
+  const auto c = conflict_delays(p, q, rules);
+  REQUIRE(c);
+  CHECK(c->from_s == Approx(-std::sqrt(18.0)).margin(2e-6));
+  CHECK(c->to_s == Approx(std::sqrt(18.0)).margin(2e-6));
+  // q 10 s later as planned: clear, but within a buffer of 10 s it is not (d in (10 - 4.24, 10 + 4.24)).
+  const SegmentMotion later{q.a, q.b, 10, 110};
+  CHECK_FALSE(segment_conflict(p, later, rules));
+  const auto shifted = conflict_delays(p, later, rules);
+  REQUIRE(shifted);
+  CHECK(shifted->from_s == Approx(10.0 - std::sqrt(18.0)).margin(2e-6));
+  FleetRules buffered = rules;
+  buffered.time_buffer_s = 5.0;
+  CHECK_FALSE(conflict_within_buffer(p, later, buffered));
+  buffered.time_buffer_s = 6.0;
+  const auto within = conflict_within_buffer(p, later, buffered);
+  REQUIRE(within);
+  CHECK(within->delay_s > 10.0 - std::sqrt(18.0));
+  CHECK(within->delay_s <= 6.0);
+  CHECK(within->encounter.horizontal_m < 30.0);
+  // The delay that clears it with the buffer: past the interval's end by the buffer.
+  CHECK(delay_past(p, later, buffered) == Approx(10.0 + std::sqrt(18.0) + 6.0).margin(0.003));
+  // Another layer: no delay brings them closer than 15 m vertically.
+  CHECK_FALSE(conflict_delays({{0, 0, 90}, {1000, 0, 90}, 0, 100}, q, rules));
+}
+
+TEST_CASE("conflict_delays agrees with segment_conflict delay by delay on random pairs", "[fleet][check][buffer][property]") {
+  Rng rng(2027);
+  const FleetRules rules;
+  int met = 0;
+  for (int round = 0; round < 300; ++round) {
+    auto point = [&] { return Vec3{rng.uniform() * 300.0, rng.uniform() * 300.0, 30.0 + rng.uniform() * 40.0}; };
+    const Vec3 a = point(), b = point(), c = point(), d = point();
+    const double t0 = rng.uniform() * 60.0, t1 = t0 + 1.0 + rng.uniform() * 60.0;
+    const double u0 = rng.uniform() * 60.0, u1 = u0 + 1.0 + rng.uniform() * 60.0;
+    const SegmentMotion p{a, b, t0, t1}, q{c, d, u0, u1};
+    const auto found = conflict_delays(p, q, rules);
+    // Every delay on a fine grid: inside the interval a conflict, outside none (the grid steps off
+    // the ends by more than the interval's precision).
+    bool any = false;
+    for (double delay = -130.0; delay <= 130.0; delay += 0.37) {
+      const bool conflict = segment_conflict({a, b, t0 + delay, t1 + delay}, q, rules).has_value();
+      any = any || conflict;
+      INFO("round " << round << ", delay " << delay);
+      if (found && delay > found->from_s + 1e-5 && delay < found->to_s - 1e-5) CHECK(conflict);
+      if (!found || delay < found->from_s - 1e-5 || delay > found->to_s + 1e-5) CHECK_FALSE(conflict);
+    }
+    met += any;
+  }
+  CHECK(met > 50);
+}
+
+TEST_CASE("with a time buffer, pads and flights closer in time than the buffer are violations of it", "[fleet][check][buffer]") {
+  FleetInput in;
+  in.rules.time_buffer_s = 30.0;
+  in.hangar_pads = {{"A", 1}};
+  // Free at 160 s (100 + the 60 s turnaround): a landing at 180 s is 20 s after, less than the buffer.
+  in.bookings = {{"A", 0, "1", 0.0, 100.0}, {"A", 0, "2", 180.0, 300.0}};
+  std::vector<FleetViolation> v = check_fleet(in);
+  REQUIRE(v.size() == 1);
+  CHECK(v[0].kind == FleetViolation::Kind::time_buffer);
+  CHECK(v[0].missions == std::vector<std::string>{"1", "2"});
+  in.bookings[1].from_s = 190.0;  // exactly the buffer: clean
+  CHECK(check_fleet(in).empty());
+  // Two crossings 10 s apart: clean without a buffer, a violation of one of 6 s.
+  FleetInput air = two_flights(flight("1", {{{0, 0, 60}, 0}, {{1000, 0, 60}, 100}}), flight("2", {{{500, -500, 60}, 10}, {{500, 500, 60}, 110}}));
+  CHECK(check_fleet(air).empty());
+  air.rules.time_buffer_s = 6.0;
+  v = check_fleet(air);
+  REQUIRE(v.size() == 1);
+  CHECK(v[0].kind == FleetViolation::Kind::time_buffer);
+  CHECK(v[0].horizontal_m < 30.0);
+  air.rules.time_buffer_s = 5.0;
+  CHECK(check_fleet(air).empty());
 }

@@ -37,7 +37,7 @@ struct Network : test::SearchNetwork {
 };
 
 struct Reservations {
-  Reservations(const Network& n) : pads(n.hangars, n.config.rules.pad_turnaround_s), flights(n.config.rules) {}
+  Reservations(const Network& n) : pads(n.hangars, n.config.rules.pad_turnaround_s, n.config.rules.time_buffer_s), flights(n.config.rules) {}
   PadReservations pads;
   FlightIndex flights;
 };

@@ -222,9 +222,15 @@ PlanDoc parse_plan(const std::string& text, const std::string& file) {
              length_m(d.at("radius_m")),
              length_m(d.at("safety_margin_m"))};
   const JsonView f = top.at("fleet");
-  p.fleet = {length_m(f.at("separation_m")), length_m(f.at("vertical_separation_m")), small_int(f.at("pads")),
-             time_s(f.at("pad_turnaround_s")), optional_time(f.at("goal_dwell_s")), f.at("planner").string(),
-             count(f.at("violations")), f.at("total_delay_s").number()};
+  p.fleet = {.separation_m = length_m(f.at("separation_m")),
+             .vertical_separation_m = length_m(f.at("vertical_separation_m")),
+             .pads = small_int(f.at("pads")),
+             .pad_turnaround_s = time_s(f.at("pad_turnaround_s")),
+             .time_buffer_s = f.find("time_buffer_s") ? time_s(*f.find("time_buffer_s")) : 0.0,
+             .goal_dwell_s = optional_time(f.at("goal_dwell_s")),
+             .planner = f.at("planner").string(),
+             .violations = count(f.at("violations")),
+             .total_delay_s = f.at("total_delay_s").number()};
   if (p.fleet.planner != "fleet" && p.fleet.planner != "isolated") f.at("planner").fail("expected \"fleet\" or \"isolated\"");
   const JsonView hangars = top.at("hangars");
   for (std::size_t k = 0; k < hangars.size(); ++k) {

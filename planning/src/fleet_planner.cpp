@@ -25,7 +25,8 @@ struct FleetMission {
 
 // What a pass holds: the pads and the flights of the missions inserted so far.
 struct Reserved {
-  Reserved(const std::vector<Hangar>& hangars, const FleetRules& rules) : pads(hangars, rules.pad_turnaround_s), flights(rules) {}
+  Reserved(const std::vector<Hangar>& hangars, const FleetRules& rules)
+      : pads(hangars, rules.pad_turnaround_s, rules.time_buffer_s), flights(rules) {}
   PadReservations pads;
   FlightIndex flights;
 };
@@ -416,7 +417,13 @@ std::size_t planned_count(const FleetPlan& p) {
 }  // namespace
 
 FleetConfig fleet_config(const Scenario& s) {
-  return {{s.fleet.separation_m, s.fleet.vertical_separation_m, s.fleet.pad_turnaround_s}, s.fleet.goal_dwell_s, s.fleet.order, s.layers_m};
+  return {{.separation_m = s.fleet.separation_m,
+           .vertical_separation_m = s.fleet.vertical_separation_m,
+           .pad_turnaround_s = s.fleet.pad_turnaround_s,
+           .time_buffer_s = s.fleet.time_buffer_s},
+          s.fleet.goal_dwell_s,
+          s.fleet.order,
+          s.layers_m};
 }
 
 FleetPlan plan_fleet(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends, const FleetPlanOptions& options) {

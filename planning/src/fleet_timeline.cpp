@@ -4,6 +4,8 @@
 #include <limits>
 #include <map>
 
+#include "hangarplan/planning/fleet_planner.h"  // fleet_config
+
 namespace hp {
 
 std::vector<double> waypoint_times_s(const std::vector<Vec3>& w, double depart_s, double speed_mps) {
@@ -39,7 +41,7 @@ RouteTiming time_route(const MissionPlan& m, const Schedule& s, const std::vecto
 
 FleetInput fleet_input(const Scenario& s, const std::vector<Hangar>& hangars, const MissionsPlan& plan, const FleetTimeline& timeline) {
   FleetInput in;
-  in.rules = {s.fleet.separation_m, s.fleet.vertical_separation_m, s.fleet.pad_turnaround_s};
+  in.rules = fleet_config(s).rules;
   for (const Hangar& h : hangars) in.hangar_pads.push_back({h.id, std::max(1, h.pads)});
   in.bookings = timeline.bookings;
   for (std::size_t k = 0; k < plan.missions.size(); ++k) {

@@ -55,16 +55,29 @@ std::optional<FlightIndex::Conflict> FlightIndex::first_conflict(const SegmentMo
   // the answer. The list is this thread's own, so that queries may run on several threads at once.
   thread_local std::vector<std::uint32_t> candidates;
   candidates.clear();
-  for_each_key(m, 0.0, [&](std::uint64_t key) {
+  auto collect = [&](std::uint64_t key) {
     const auto b = buckets_.find(key);
     if (b != buckets_.end()) candidates.insert(candidates.end(), b->second.begin(), b->second.end());
-  });
+  };
+  const double buffer = rules_.time_buffer_s;
+  if (buffer > 0.0) {
+    // Flown up to the buffer early or late, the motion may be anywhere on its segment at any time of
+    // [t0 - buffer, t1 + buffer]: every key of that, a stationary motion over the segment's box.
+    const auto first_bin = static_cast<std::int64_t>(std::floor((m.t0 - buffer) / bin_s_));
+    const auto last_bin = static_cast<std::int64_t>(std::floor((m.t1 + buffer) / bin_s_));
+    for (std::int64_t bin = first_bin; bin <= last_bin; ++bin) {
+      const double mid = (static_cast<double>(bin) + 0.5) * bin_s_;  // a motion standing still is keyed by its box
+      for_each_key({m.a, m.b, mid, mid}, 0.0, collect);
+    }
+  } else {
+    for_each_key(m, 0.0, collect);
+  }
   std::sort(candidates.begin(), candidates.end());
   candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
   for (std::uint32_t id : candidates) {
     const SegmentMotion& r = segments_[id];
-    if (r.t0 <= m.t1 && m.t0 <= r.t1)
-      if (auto e = segment_conflict(m, r, rules_)) return Conflict{r, *e};
+    if (r.t0 <= m.t1 + buffer && m.t0 - buffer <= r.t1)
+      if (auto c = conflict_within_buffer(m, r, rules_)) return Conflict{r, c->encounter};
   }
   return std::nullopt;
 }

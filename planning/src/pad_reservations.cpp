@@ -9,7 +9,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
-PadReservations::PadReservations(const std::vector<Hangar>& hangars, double turnaround_s) : turnaround_s_(turnaround_s) {
+PadReservations::PadReservations(const std::vector<Hangar>& hangars, double turnaround_s, double buffer_s)
+    : turnaround_s_(turnaround_s), buffer_s_(buffer_s) {
   for (const Hangar& h : hangars) pads_.emplace_back(static_cast<std::size_t>(std::max(1, h.pads)));
 }
 
@@ -69,7 +70,7 @@ std::vector<std::size_t> PadReservations::holders(int hangar, double from_s, dou
 
 void PadReservations::hold(int hangar, int pad, double from_s, std::optional<double> to_s, std::size_t owner) {
   auto& holds = pads_[static_cast<std::size_t>(hangar)][static_cast<std::size_t>(pad)];
-  const Hold h{from_s, to_s ? *to_s + turnaround_s_ : kInf, owner};
+  const Hold h{from_s - buffer_s_, to_s ? *to_s + turnaround_s_ + buffer_s_ : kInf, owner};
   holds.insert(std::upper_bound(holds.begin(), holds.end(), h, [](const Hold& a, const Hold& b) { return a.from_s < b.from_s; }), h);
   if (held_by_.size() <= owner) held_by_.resize(owner + 1);
   held_by_[owner].push_back({hangar, pad});

@@ -177,7 +177,7 @@ std::vector<OrderOutcome> plan_into_store(ReservationStore& store, const Scenari
                                                               " is at no hangar of the store's network (an order flies between its hangars: give {\"hangar\": ID})");
   double from_s = kInf;
   for (const MissionSpec& m : scenario.missions) from_s = std::min(from_s, m.release_s);
-  from_s -= scenario.fleet.pad_turnaround_s + 1.0;
+  from_s -= scenario.fleet.pad_turnaround_s + scenario.fleet.time_buffer_s + 1.0;  // what ends before can hold nothing up
   const BookedReader reader(hangars, store_name);
   const StoreContents now = store.read(from_s, kInf);
   FleetPlanOptions fleet_options;

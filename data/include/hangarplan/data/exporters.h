@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "hangarplan/geometry/text_format.h"  // formatted, for every exporter
 #include "hangarplan/data/geoid.h"
 #include "hangarplan/geometry/georef.h"
 #include "hangarplan/data/plan_document.h"
@@ -32,7 +33,7 @@ std::vector<ExportFile> export_wpl(const PlanDoc& plan, const Georef& geo);
 struct F3548Buffers {
   double horizontal_m;  // half the plan's separation_m: volumes of drones that keep it do not touch
   double vertical_m;    // half the plan's vertical_separation_m
-  double time_s;        // before and after each piece
+  double time_s;        // before and after each piece: 5 s for clocks and the drone's own timing, and the plan's time_buffer_s
   double max_piece_s;
 };
 F3548Buffers f3548_buffers(const PlanDoc& plan);
@@ -68,7 +69,5 @@ inline constexpr const char* kUnknownAltNote =
 std::string layer_colour(const PlanDoc& plan, int layer_m);
 // "mission-<id>-leg-<k>-<from>-<to>-at-<take-off, UTC, 20260101T002730Z>" with unsafe characters replaced.
 std::string flight_name(const PlanDoc& plan, const PlanMissionDoc& m, std::size_t leg);
-// printf into a string of whatever length it needs (no line is cut short by a buffer).
-std::string formatted(const char* format, ...) __attribute__((format(printf, 1, 2)));
 
 }  // namespace hp

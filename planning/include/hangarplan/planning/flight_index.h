@@ -4,8 +4,10 @@
 // into bins of bin_s and the plane into square cells of cell_m; a reserved segment is listed, per
 // bin it spans, in every cell that the part of it flown in that bin comes within separation_m of.
 // A segment that conflicts with the query therefore shares a (bin, cell) with it: the index only
-// narrows the candidates, and segment_conflict (exact) decides. bin_s and cell_m change speed, never
-// the answer. first_conflict may be called from several threads at once (not while add is).
+// narrows the candidates, and segment_conflict (exact) decides. With a time buffer in the rules, a
+// query is a conflict if flown by any delay within the buffer it would be one (conflict_within_buffer):
+// it is looked up over its segment's box in every bin of its times widened by the buffer. bin_s and
+// cell_m change speed, never the answer. first_conflict may be called from several threads at once (not while add is).
 
 #include <cstdint>
 #include <optional>

@@ -1,7 +1,9 @@
 #pragma once
 // What the missions planned so far hold of the hangars' pads: per hangar and pad, the times it is held,
-// [from, to + turnaround) (to = infinity for a drone parked at its goal), with whose mission. A pad's
-// free gaps between those holds are the safe intervals the fleet search (fleet_search.h) lands in.
+// [from, to + turnaround) (to = infinity for a drone parked at its goal), with whose mission; with a
+// time buffer, each hold widened by it on both sides, so that a stay fitted between them stays clear
+// with either mission up to the buffer early or late. A pad's free gaps between those holds are the
+// safe intervals the fleet search (fleet_search.h) lands in.
 // Hangars are indices into the world's hangars. The const queries may run on several threads at once
 // (not while hold or release does).
 
@@ -16,11 +18,11 @@ namespace hp {
 
 class PadReservations {
  public:
-  PadReservations(const std::vector<Hangar>& hangars, double turnaround_s);
+  PadReservations(const std::vector<Hangar>& hangars, double turnaround_s, double buffer_s);
 
   struct Hold {
-    double from_s = 0.0;
-    double until_s = std::numeric_limits<double>::infinity();  // to_s + turnaround, or infinity
+    double from_s = 0.0;                                       // less the buffer
+    double until_s = std::numeric_limits<double>::infinity();  // to_s + turnaround and the buffer, or infinity
     std::size_t owner = 0;
   };
   // A free stretch of a pad: a stay [from, to) fits iff from_s <= from and to + turnaround <= until_s.
@@ -49,7 +51,7 @@ class PadReservations {
   void release(std::size_t owner);
 
  private:
-  double turnaround_s_;
+  double turnaround_s_, buffer_s_;
   std::vector<std::vector<std::vector<Hold>>> pads_;  // per hangar, per pad: holds in order of from_s
   std::vector<std::vector<std::pair<int, int>>> held_by_;  // per owner: (hangar, pad) it holds
 };

@@ -129,6 +129,7 @@ struct FleetSpec {
   double separation_m = FleetRules{}.separation_m;                    // no two drones in flight closer horizontally ...
   double vertical_separation_m = FleetRules{}.vertical_separation_m;  // ... while closer than this vertically
   double pad_turnaround_s = FleetRules{}.pad_turnaround_s;            // a pad is free again this long after a drone leaves it
+  double time_buffer_s = FleetRules{}.time_buffer_s;                  // any one mission may run this much early or late
   std::optional<double> goal_dwell_s;   // how long a drone holds its goal's pad; none: to the end
   FleetOrder order = FleetOrder::priority;
 };
