@@ -16,17 +16,6 @@ namespace hp {
 
 namespace {
 
-const char* kind_name(FleetViolation::Kind k) {
-  switch (k) {
-    case FleetViolation::Kind::no_such_pad: return "no_such_pad";
-    case FleetViolation::Kind::pad_double_booked: return "pad_double_booked";
-    case FleetViolation::Kind::stay_outside_booking: return "stay_outside_booking";
-    case FleetViolation::Kind::separation: return "separation";
-    case FleetViolation::Kind::time_buffer: return "time_buffer";
-  }
-  return "";
-}
-
 std::string slack_text(double s) { return s == std::numeric_limits<double>::infinity() ? "> " + fixed(kSlackHorizon_s / 60.0, 0) + " min" : fixed(s, 1) + " s"; }
 nlohmann::ordered_json slack_json(double s) { return s == std::numeric_limits<double>::infinity() ? nlohmann::ordered_json() : nlohmann::ordered_json(s); }
 
@@ -70,7 +59,7 @@ int run_check_command(const std::string& plan_file, std::ostream& out, const std
   if (!json_file.empty()) {
     nlohmann::ordered_json list = nlohmann::ordered_json::array();
     for (const FleetViolation& v : violations)
-      list.push_back({{"kind", kind_name(v.kind)}, {"missions", v.missions}, {"time_s", v.time_s}, {"horizontal_m", v.horizontal_m},
+      list.push_back({{"kind", violation_kind_name(v.kind)}, {"missions", v.missions}, {"time_s", v.time_s}, {"horizontal_m", v.horizontal_m},
                       {"vertical_m", v.vertical_m}, {"description", v.description}});
     nlohmann::ordered_json slack_list = nlohmann::ordered_json::array();
     for (const MissionSlack& s : slack)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "support/browser.h"
 #include "support/city_data.h"
@@ -162,4 +163,46 @@ TEST_CASE("the HTML viewer of the NYC fleet plan (the city's triangles in it) sh
                     &code);
   REQUIRE(code == 0);
   check_page(*chromium, plan, "viewer-nyc", 20u << 20);
+}
+
+TEST_CASE("the viewer of an isolated plan says what check finds, lists it, and a click on a violation moves the clock there", "[cli][export][html][browser]") {
+  const auto chromium = test::chromium_or_skip();
+  if (!chromium) return;
+  const std::string plan = test::temp_path("viewer-isolated.plan.json"), report = test::temp_path("viewer-isolated.check.json");
+  const std::string html = test::temp_path("viewer-isolated.html");
+  int code = -1;
+  test::run_command(kCli + " plan " + std::string(HANGARPLAN_SOURCE_DIR) + "/data/scenarios/paper.json --isolated -o " + plan, &code);
+  REQUIRE(code == 0);
+  test::run_command(kCli + " check " + plan + " --json " + report, &code);
+  REQUIRE(code == 1);
+  test::run_command(kCli + " export " + plan + " --format html -o " + html, &code);
+  REQUIRE(code == 0);
+  const json check = json::parse(test::read_text(report));
+  const auto& violations = check.at("violations");
+  REQUIRE(violations.size() == 5);
+  std::set<std::string> flagged;
+  for (const auto& v : violations)
+    for (const auto& m : v.at("missions")) flagged.insert(m);
+  for (std::size_t k = 0; k < violations.size(); ++k) {
+    INFO("violation " << k);
+    const json page = json::parse(test::element_text(test::dump_dom(*chromium, html, "click=" + std::to_string(k)), "hp-report"));
+    CHECK(page.at("check") == "Isolated plan: each mission planned as if alone. 5 violations: 4 pad, 1 separation");
+    CHECK(page.at("violations_listed") == 5);
+    CHECK(page.at("flagged") == flagged.size());
+    // The clock at the violation's time (a pad's just inside its overlap), its first mission selected
+    // and both drones found there.
+    CHECK(page.at("clock_s").get<double>() == Approx(violations[k].at("time_s").get<double>()).margin(0.002));
+    CHECK(page.at("selected") == violations[k].at("missions")[0]);
+    CHECK(page.at("pair") == violations[k].at("missions"));
+  }
+  // The fleet plan of the same missions: clean, and said so.
+  const std::string fleet = test::temp_path("viewer-fleet.plan.json"), fleet_html = test::temp_path("viewer-fleet.html");
+  test::run_command(kCli + " plan " + std::string(HANGARPLAN_SOURCE_DIR) + "/data/scenarios/paper.json -o " + fleet, &code);
+  REQUIRE(code == 0);
+  test::run_command(kCli + " export " + fleet + " --format html -o " + fleet_html, &code);
+  REQUIRE(code == 0);
+  const json page = json::parse(test::element_text(test::dump_dom(*chromium, fleet_html, "test=60"), "hp-report"));
+  CHECK(page.at("check") == "Clean: hangarplan check finds no violation.");
+  CHECK(page.at("violations_listed") == 0);
+  CHECK(page.at("flagged") == 0);
 }

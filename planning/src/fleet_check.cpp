@@ -123,6 +123,17 @@ std::optional<BufferedConflict> conflict_within_buffer(const SegmentMotion& p, c
   return e ? std::optional<BufferedConflict>(BufferedConflict{d, *e}) : std::nullopt;  // none: the interval is thinner than rounding
 }
 
+const char* violation_kind_name(FleetViolation::Kind kind) {
+  switch (kind) {
+    case FleetViolation::Kind::no_such_pad: return "no_such_pad";
+    case FleetViolation::Kind::pad_double_booked: return "pad_double_booked";
+    case FleetViolation::Kind::stay_outside_booking: return "stay_outside_booking";
+    case FleetViolation::Kind::separation: return "separation";
+    case FleetViolation::Kind::time_buffer: return "time_buffer";
+  }
+  return "";
+}
+
 std::string minutes_text(double seconds) {
   char b[32];
   std::snprintf(b, sizeof b, "%.1f min", seconds / 60.0);

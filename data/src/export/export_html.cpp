@@ -81,11 +81,16 @@ std::string export_html(const PlanDoc& plan) {
     hangars.push_back({{"id", h.id}, {"x", h.position_m.x}, {"y", h.position_m.y}, {"z", h.position_m.z}, {"pads", h.pads}});
   }
   doc["hangars"] = hangars;
-  // What hangarplan check finds, per mission (a fleet plan has none; an isolated one may).
+  // What hangarplan check finds, listed and per mission (a fleet plan has none; an isolated one may).
   const FleetInput fleet = fleet_input(plan);
   std::map<std::string, std::vector<std::string>> violations;
-  for (const FleetViolation& v : check_fleet(fleet))
+  json found = json::array();
+  for (const FleetViolation& v : check_fleet(fleet)) {
     for (const std::string& m : v.missions) violations[m].push_back(v.description);
+    found.push_back({{"kind", violation_kind_name(v.kind)}, {"missions", v.missions}, {"time_s", v.time_s}, {"horizontal_m", v.horizontal_m},
+                     {"vertical_m", v.vertical_m}, {"description", v.description}});
+  }
+  doc["check"] = {{"planner", plan.fleet.planner}, {"violations", found}};
   json missions = json::array();
   for (const PlanMissionDoc& m : plan.missions) {
     json legs = json::array();

@@ -72,6 +72,9 @@ struct FleetViolation {
 
 std::vector<FleetViolation> check_fleet(const FleetInput& input);
 
+// The kind as check --json and the viewer name it ("pad_double_booked", ...).
+const char* violation_kind_name(FleetViolation::Kind kind);
+
 // "12.3 min": how the fleet's messages give times.
 std::string minutes_text(double seconds);
 
