@@ -357,7 +357,7 @@ TEST_CASE("CSV, SVG and glTF: one row per waypoint, one route element per missio
   for (const auto& n : gltf.at("nodes"))
     if (n.at("name").get<std::string>().rfind("route-", 0) == 0) {
       ++routes;
-      CHECK(n.at("extras").at("tube_width_m").get<double>() >= 0.002 * 100000.0);  // 0.2 % of the paper's 100 km map
+      CHECK(n.at("extras").at("tube_width_m").get<double>() == 15.0);  // 0.2 % of the paper's 100 km map, but half its 30 m layer spacing
       CHECK(n.at("extras").contains("drone_radius_m"));
     }
   CHECK(routes == static_cast<int>(f.plan.at("missions").size()));

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include "support/browser.h"
@@ -195,14 +196,56 @@ TEST_CASE("the viewer of an isolated plan says what check finds, lists it, and a
     CHECK(page.at("selected") == violations[k].at("missions")[0]);
     CHECK(page.at("pair") == violations[k].at("missions"));
   }
-  // The fleet plan of the same missions: clean, and said so.
-  const std::string fleet = test::temp_path("viewer-fleet.plan.json"), fleet_html = test::temp_path("viewer-fleet.html");
-  test::run_command(kCli + " plan " + std::string(HANGARPLAN_SOURCE_DIR) + "/data/scenarios/paper.json -o " + fleet, &code);
+}
+
+TEST_CASE("the viewer of a fleet plan says it is clean and why each mission is late or early; labels declutter; heights exaggerated", "[cli][export][html][browser]") {
+  const auto chromium = test::chromium_or_skip();
+  if (!chromium) return;
+  const std::string fleet = test::temp_path("viewer-fleet40.plan.json"), html = test::temp_path("viewer-fleet40.html");
+  int code = -1;
+  test::run_command(kCli + " plan " + std::string(HANGARPLAN_SOURCE_DIR) + "/data/scenarios/paper_fleet40.json -o " + fleet, &code);
   REQUIRE(code == 0);
-  test::run_command(kCli + " export " + fleet + " --format html -o " + fleet_html, &code);
+  test::run_command(kCli + " export " + fleet + " --format html -o " + html, &code);
   REQUIRE(code == 0);
-  const json page = json::parse(test::element_text(test::dump_dom(*chromium, fleet_html, "test=60"), "hp-report"));
+  const json plan = json::parse(test::read_text(fleet));
+  const json page = json::parse(test::element_text(test::dump_dom(*chromium, html, "test=60"), "hp-report"));
   CHECK(page.at("check") == "Clean: hangarplan check finds no violation.");
   CHECK(page.at("violations_listed") == 0);
   CHECK(page.at("flagged") == 0);
+  // 70 hangars on a 100 km map: not every label fits, none drawn over another (the page counts those drawn).
+  CHECK(page.at("hangar_labels").get<int>() > 10);
+  CHECK(page.at("hangar_labels").get<std::size_t>() < plan.at("hangars").size());
+  // The 30 m layers of a 100 km map are a hair apart at 1x: the 3-D view's default stretches heights.
+  CHECK(page.at("exaggeration").get<int>() >= 20);
+  // Each mission's reason against plan.json: a route that differs from its route alone names the
+  // hangars it left out; a wait beyond charging names its hangar; the same route and no wait says so.
+  std::map<std::string, std::string> why;
+  for (const auto& w : page.at("why_all")) why[w[0]] = w[1];
+  int rerouted = 0, same = 0;
+  for (const auto& m : plan.at("missions")) {
+    const std::string id = m.at("id");
+    INFO("mission " << id << ": " << why.at(id));
+    REQUIRE_FALSE(m.at("alone").is_null());
+    const auto& alone = m.at("alone").at("hangar_sequence");
+    std::set<std::string> now(m.at("hangar_sequence").begin(), m.at("hangar_sequence").end());
+    std::vector<std::string> left;
+    for (const auto& h : alone)
+      if (!now.count(h)) left.push_back(h);
+    if (!left.empty()) {
+      ++rerouted;
+      CHECK_THAT(why.at(id), Catch::Contains("re-routed round " + left.front()));
+    }
+    bool waited = m.at("schedule").at("start_wait_s").get<double>() > 0.05;
+    for (const auto& s : m.at("schedule").at("stops"))
+      if (s.at("wait_s").get<double>() > 0.05) {
+        waited = true;
+        CHECK_THAT(why.at(id), Catch::Contains("at " + s.at("hangar").get<std::string>() + " beyond charging"));
+      }
+    if (left.empty() && !waited && alone == m.at("hangar_sequence") && m.at("alone").at("layer_m") == m.at("layer_m")) {
+      ++same;
+      CHECK_THAT(why.at(id), Catch::Contains("the same route, no wait beyond charging"));
+    }
+  }
+  CHECK(rerouted > 3);
+  CHECK(same > 3);
 }

@@ -169,6 +169,12 @@ PlanMissionDoc read_mission(const JsonView& m, const PlanDoc& p) {
   d.release_s = time_s(m.at("release_s"));
   d.layer_m = small_int(m.at("layer_m"));
   d.layer_pinned = m.at("layer_pinned").boolean();
+  d.assigned_layer_m = m.find("assigned_layer_m") ? small_int(*m.find("assigned_layer_m")) : d.layer_m;
+  if (auto a = m.find("alone"); a && !a->raw().is_null()) {
+    d.alone = PlanAloneDoc{small_int(a->at("layer_m")), {}};
+    const JsonView route = a->at("hangar_sequence");
+    for (std::size_t k = 0; k < route.size(); ++k) d.alone->hangar_sequence.push_back(route[k].string());
+  }
   const JsonView pr = m.at("priority");
   d.priority = {pr.at("L").number(), pr.at("C").number(), pr.at("T").number(), pr.at("G").number(), pr.at("P").number()};
   const JsonView sequence = m.at("hangar_sequence");

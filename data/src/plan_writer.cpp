@@ -122,12 +122,14 @@ Json mission_json(const PlanMissionDoc& m) {
               {"release_s", m.release_s},
               {"layer_m", m.layer_m},
               {"layer_pinned", m.layer_pinned},
+              {"assigned_layer_m", m.assigned_layer_m},
               {"priority", {{"L", p.L}, {"C", p.C}, {"T", p.T}, {"G", p.G}, {"P", p.P}}},
               {"hangar_sequence", m.hangar_sequence},
               {"coarse_length_m", m.coarse_length_m},
               {"length_m", m.length_m},
               {"replans", m.replans},
               {"delay_s", m.delay_s},
+              {"alone", m.alone ? Json{{"layer_m", m.alone->layer_m}, {"hangar_sequence", m.alone->hangar_sequence}} : Json(nullptr)},
               {"legs", legs}};
   if (m.schedule) out["schedule"] = schedule_json(*m.schedule);
   return out;
@@ -144,6 +146,11 @@ PlanMissionDoc mission_document(const MissionResult& r, const TimedMission& time
   md.release_s = release_s;
   md.layer_m = m.layer_m;
   md.layer_pinned = r.layer_pinned;
+  md.assigned_layer_m = r.assigned_layer_m;
+  if (r.alone) {
+    md.alone = PlanAloneDoc{r.alone->layer_m, {}};
+    for (int h : r.alone->hangar_sequence) md.alone->hangar_sequence.push_back(hangars[static_cast<std::size_t>(h)].id);
+  }
   md.priority = *r.priority;
   for (int h : m.hangar_sequence) md.hangar_sequence.push_back(hangars[h].id);
   md.coarse_length_m = m.coarse_length_m;

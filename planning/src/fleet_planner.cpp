@@ -337,6 +337,7 @@ void FleetPass::keep(std::size_t k, Inserted& placed, PassResult& out) {
   placed.result.priority = alone.priority;
   placed.result.layer_pinned = alone.layer_pinned;
   placed.result.assigned_layer_m = alone.assigned_layer_m;
+  if (alone.outcome.plan) placed.result.alone = AloneRoute{alone.outcome.plan->layer_m, alone.outcome.plan->hangar_sequence};
   reserve(reserved_, k, placed);
   const double delay = alone.schedule ? placed.result.schedule->arrive_goal_s - alone.schedule->arrive_goal_s : 0.0;
   out.plan.delay_s[k] = std::fabs(delay) < 1e-6 ? 0.0 : delay;  // the same arrival summed in another order

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -151,9 +152,12 @@ void export_gltf(const PlanDoc& plan, const std::string& path, bool binary) {
     const Box3 b = world.bounds();
     extent = std::max(b.max.x - b.min.x, b.max.y - b.min.y);
   }
-  // Tubes as wide as the drone, or 0.2 % of the scene if that is wider: a 1 m drone is a hairline in a city.
+  // Tubes as wide as the drone, or 0.2 % of the scene if that is wider (a 1 m drone is a hairline in a
+  // city), but no wider than half the layers' spacing, so that routes on neighbouring layers stay apart.
   const double radius = plan.drone.radius_m;
-  const double tube = std::max({2.0 * radius, 0.002 * extent, 0.5});
+  double spacing = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 1; k < plan.layers_m.size(); ++k) spacing = std::min(spacing, static_cast<double>(plan.layers_m[k] - plan.layers_m[k - 1]));
+  const double tube = std::max({2.0 * radius, std::min(0.002 * extent, 0.5 * spacing), 0.5});
 
   aiScene scene;
   const unsigned n_layers = static_cast<unsigned>(plan.layers_m.size());

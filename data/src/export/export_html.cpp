@@ -113,7 +113,8 @@ std::string export_html(const PlanDoc& plan) {
     }
     missions.push_back({{"id", m.id}, {"layer_m", m.layer_m}, {"release_s", m.release_s}, {"start_wait_s", start_wait},
                         {"delay_s", m.delay_s}, {"hangar_sequence", m.hangar_sequence}, {"soc_at_goal", soc_at_goal},
-                        {"legs", legs}, {"stops", stops}, {"violations", violations[m.id]}});
+                        {"legs", legs}, {"stops", stops}, {"violations", violations[m.id]}, {"assigned_layer_m", m.assigned_layer_m},
+                        {"alone", m.alone ? json{{"layer_m", m.alone->layer_m}, {"hangar_sequence", m.alone->hangar_sequence}} : json(nullptr)}});
   }
   doc["missions"] = missions;
   json stays = json::array(), bookings = json::array(), unplanned = json::array();

@@ -97,11 +97,18 @@ struct PlanScheduleDoc {
   double flight_s = 0, charge_s = 0, total_s = 0, arrive_s = 0, soc_at_goal = 0;
 };
 
+struct PlanAloneDoc {
+  int layer_m = 0;
+  std::vector<std::string> hangar_sequence;
+};
+
 struct PlanMissionDoc {
   std::string id, start, goal;
   double release_s = 0.0;
   int layer_m = 0;
   bool layer_pinned = false;
+  int assigned_layer_m = 0;            // the layer its priority (or the scenario) gave it; read as layer_m where absent
+  std::optional<PlanAloneDoc> alone;   // a fleet plan's mission: its route planned alone (what it was moved from)
   Priority priority;
   std::vector<std::string> hangar_sequence;
   double coarse_length_m = 0.0, length_m = 0.0;

@@ -40,6 +40,12 @@ BuiltWorld build_world(const Scenario& scenario, const WorldBuildOptions& option
 // The settings build_world gives a mesh scenario's world (scenario.mesh() must be set).
 MeshWorldConfig mesh_world_config(const Scenario& scenario, const WorldBuildOptions& options);
 
+// A fleet mission's route as planned alone (its baseline): what it was moved from.
+struct AloneRoute {
+  int layer_m = 0;
+  std::vector<int> hangar_sequence;
+};
+
 struct MissionResult {
   std::optional<std::vector<int>> coarse_sequence;  // A* on straight-line costs
   std::optional<Priority> priority;                 // for missions with a coarse sequence
@@ -47,6 +53,7 @@ struct MissionResult {
   int assigned_layer_m = 0;                         // the layer the priority (or the scenario) gave it
   MissionOutcome outcome;                           // the fine plan, or why there is none
   std::optional<Schedule> schedule;
+  std::optional<AloneRoute> alone;                  // a fleet plan's mission: its route planned alone
 };
 
 struct MissionsPlan {
