@@ -287,6 +287,24 @@ TEST_CASE("MAVLink WPL: tab-separated, lat in P5 and lon in P6, home first", "[e
   }
   CHECK(places[1][3] == "22");
   CHECK(places.back()[3] == "21");
+  // Every flight file, read as MAVWPLoader reads one (the header, then 12 tab-separated fields a
+  // line): its take-off time (93) before the take-off (22) and its speed (178) after it.
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(out)) {
+    if (e.path().extension() != ".waypoints") continue;
+    ++files;
+    INFO(e.path().filename());
+    const auto rows = split(test::read_text(e.path().string()), '\n');
+    REQUIRE(rows.size() >= 5);
+    CHECK(rows[0] == "QGC WPL 110");
+    for (std::size_t i = 1; i < rows.size(); ++i) CHECK(split(rows[i], '\t').size() == 12);
+    CHECK(split(rows[2], '\t')[3] == "93");
+    CHECK(split(rows[3], '\t')[3] == "22");
+    CHECK(split(rows[4], '\t')[3] == "178");
+  }
+  std::size_t flights = 0;
+  for (const auto& mission : f.plan.at("missions")) flights += mission.at("legs").size();
+  CHECK(files == flights);
 }
 
 TEST_CASE("CSV, SVG and glTF: one row per waypoint, one route element per mission, a scene that re-imports", "[export]") {
