@@ -35,9 +35,9 @@ std::string world_summary(const World& world, const TerminalDiagnostics& d) {
                 "octree of %zu nodes at %.2f m in %zu tiles of %g m, %s in %.2f s (%zu evicted, peak %.0f MB resident); import %.2f s, layers %.2f s, hangars %.2f s",
                 r.files.size(), r.triangles, r.dropped_degenerate, r.dropped_non_triangle, r.bounds.max.x - r.bounds.min.x,
                 r.bounds.max.y - r.bounds.min.y, r.bounds.max.z - r.bounds.min.z, m.stats().octree_nodes, m.config().mesh.resolution_m,
-                m.stats().tiles, m.tiles().grid().tile_m(), cached ? "loaded from the cache" : "voxelized", d.seconds(cached ? "voxel cache load" : "voxelize"),
-                m.tiles().stats().evicted, m.tiles().stats().peak_resident_bytes / 1e6, d.seconds("import"),
-                d.seconds("layers"), d.seconds("hangars"));
+                m.stats().tiles, m.tiles().grid().tile_m(), cached ? "loaded from the cache" : "voxelized", d.seconds(cached ? BuildStage::voxel_cache_load : BuildStage::voxelize),
+                m.tiles().stats().evicted, m.tiles().stats().peak_resident_bytes / 1e6, d.seconds(BuildStage::import),
+                d.seconds(BuildStage::layers), d.seconds(BuildStage::hangars));
   std::string out = buffer;
   const SelectedMesh& s = m.selected();
   const GroundModel& g = m.ground();

@@ -3,7 +3,6 @@
 // only on a terminal (a log gets nothing), and the stages' times kept for the summary line.
 
 #include <cstdio>
-#include <map>
 #include <string>
 
 #include <unistd.h>
@@ -32,13 +31,10 @@ class TerminalDiagnostics final : public Diagnostics {
     std::fflush(stderr);
     drawn_ = true;
   }
-  void timing(std::string_view stage, double seconds) override { timings_[std::string(stage)] += seconds; }
+  void timing(BuildStage stage, double seconds) override { timings_.add(stage, seconds); }
 
   // Seconds of a stage, 0 if it did not run.
-  double seconds(const std::string& stage) const {
-    const auto f = timings_.find(stage);
-    return f == timings_.end() ? 0.0 : f->second;
-  }
+  double seconds(BuildStage stage) const { return timings_[stage]; }
 
  private:
   void end_line() {
@@ -49,7 +45,7 @@ class TerminalDiagnostics final : public Diagnostics {
   bool drawn_ = false;
   int last_percent_ = -1;
   std::string last_stage_;
-  std::map<std::string, double> timings_;
+  StageSeconds timings_;
 };
 
 }  // namespace hp

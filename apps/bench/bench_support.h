@@ -4,11 +4,8 @@
 
 #include <sys/resource.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <initializer_list>
-#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -27,20 +24,15 @@ inline double peak_rss_mb() {
   return usage.ru_maxrss / 1024.0;
 }
 
-// The seconds of each stage a build reported (Diagnostics::timing), summed per stage name.
+// The seconds of each stage a build reported (Diagnostics::timing), summed per stage.
 class StageClock final : public Diagnostics {
  public:
-  void timing(std::string_view stage, double seconds) override { seconds_[std::string(stage)] += seconds; }
-  double operator[](const std::string& stage) const { return seconds_.count(stage) ? seconds_.at(stage) : 0.0; }
-  double total() const { return total_except({}); }
-  double total_except(std::initializer_list<std::string_view> stages) const {
-    double total = 0.0;
-    for (const auto& [name, s] : seconds_) total += std::find(stages.begin(), stages.end(), name) == stages.end() ? s : 0.0;
-    return total;
-  }
+  void timing(BuildStage stage, double seconds) override { seconds_.add(stage, seconds); }
+  double operator[](BuildStage stage) const { return seconds_[stage]; }
+  double total() const { return seconds_.total(); }
 
  private:
-  std::map<std::string, double> seconds_;
+  StageSeconds seconds_;
 };
 
 // What a shell command prints on standard output.

@@ -38,8 +38,8 @@ int run_mesh_benchmark(const std::string& file, int repeats, std::ostream& out) 
     t0 = now_s();
     BuiltWorld cached_world = build_world(scenario, options, cached_times);
     ready.push_back(now_s() - t0);
-    build.push_back(fresh_times.total_except({"layers", "hangars"}));
-    reload.push_back(cached_times.total_except({"layers", "hangars"}));
+    build.push_back(fresh_times.total() - fresh_times[BuildStage::layers] - fresh_times[BuildStage::hangars]);
+    reload.push_back(cached_times.total() - cached_times[BuildStage::layers] - cached_times[BuildStage::hangars]);
     const auto* cached = dynamic_cast<const MeshPlanWorld*>(cached_world.world.get());
 
     // Capsule checks: random segments of a fixed length at the layers, over the scene, for about a

@@ -72,7 +72,7 @@ MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& 
   MeshScene scene = load_mesh_scene(config_, diagnostics);
   imported_ = std::move(scene.imported);
   selected_ = std::move(scene.selected);
-  diagnostics.timing("import", seconds_since(t0));
+  diagnostics.timing(BuildStage::import, seconds_since(t0));
   const Box3 bounds = imported_.report.bounds;
 
   // Stage 2: the ground, then the voxels tile by tile (built, or loaded from the cache), each tile
@@ -81,7 +81,7 @@ MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& 
   const Rect area = padded_xy(bounds, std::max(2.0 * m.lattice_m, 2.0 * clearance + r), m.lattice_m);
   t0 = std::chrono::steady_clock::now();
   ground_ = build_ground_model(selected_.solid, selected_.ground_class, selected_.water_class, area, r);
-  diagnostics.timing("ground", seconds_since(t0));
+  diagnostics.timing(BuildStage::ground, seconds_since(t0));
   if (m.layers_reference == LayersReference::datum) check_datum_ceiling(ground_, config_.layers_m, config_.file, diagnostics);
   std::vector<ColumnBand> bands;
   std::vector<std::shared_ptr<const FlightSurface>> surfaces;
@@ -128,7 +128,7 @@ MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& 
   stats_.from_cache = built.built == 0;
   stats_.tiles = built.tiles;
   stats_.octree_nodes = built.octree_nodes;
-  diagnostics.timing(stats_.from_cache ? "voxel cache load" : "voxelize", seconds_since(t0));
+  diagnostics.timing(stats_.from_cache ? BuildStage::voxel_cache_load : BuildStage::voxelize, seconds_since(t0));
 
   // Stage 3: the layer spaces (and last the footprints), each on its own, on every core.
   t0 = std::chrono::steady_clock::now();
@@ -141,12 +141,12 @@ MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& 
   footprint_ = std::move(spaces.back());
   spaces.pop_back();
   spaces_ = std::move(spaces);
-  diagnostics.timing("layers", seconds_since(t0));
+  diagnostics.timing(BuildStage::layers, seconds_since(t0));
 
   // Stage 4: the hangars.
   t0 = std::chrono::steady_clock::now();
   hangars_ = place(*this);
-  diagnostics.timing("hangars", seconds_since(t0));
+  diagnostics.timing(BuildStage::hangars, seconds_since(t0));
 }
 
 MeshPlanWorld::~MeshPlanWorld() = default;

@@ -4,9 +4,34 @@
 // the terminal; the CLI's sink draws a progress bar and prints warnings, the benchmark's collects
 // the timings, tests pass a silent one or one that records.
 
+#include <array>
+#include <cstddef>
 #include <string_view>
 
 namespace hp {
+
+// The timed stages of building a world, in order: a sink keeps them by this, never by a name.
+enum class BuildStage { import, ground, voxelize, voxel_cache_load, layers, hangars };
+inline constexpr std::size_t kBuildStages = 6;
+constexpr std::string_view build_stage_name(BuildStage s) {
+  constexpr std::array<std::string_view, kBuildStages> names{"import", "ground", "voxelize", "voxel cache load", "layers", "hangars"};
+  return names[static_cast<std::size_t>(s)];
+}
+
+// Seconds per stage, summed.
+class StageSeconds {
+ public:
+  void add(BuildStage s, double seconds) { seconds_[static_cast<std::size_t>(s)] += seconds; }
+  double operator[](BuildStage s) const { return seconds_[static_cast<std::size_t>(s)]; }
+  double total() const {
+    double t = 0.0;
+    for (double s : seconds_) t += s;
+    return t;
+  }
+
+ private:
+  std::array<double, kBuildStages> seconds_{};
+};
 
 class Diagnostics {
  public:
@@ -19,7 +44,7 @@ class Diagnostics {
     (void)fraction;
   }
   // A finished stage and its wall-clock time.
-  virtual void timing(std::string_view stage, double seconds) {
+  virtual void timing(BuildStage stage, double seconds) {
     (void)stage;
     (void)seconds;
   }
