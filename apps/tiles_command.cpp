@@ -43,7 +43,7 @@ struct TileBuilt {
 
 // From the tile's own triangles, if `tiles list` stored them for the sources as they are now.
 std::optional<TileBuilt> build_from_manifest(const TilesOptions& options, const MeshWorldConfig& config, TileId id, Diagnostics& diagnostics) {
-  const auto manifest = load_tile_manifest(config);
+  const auto manifest = load_tile_manifest(config, diagnostics);
   if (!manifest) {
     diagnostics.warning("no tile manifest for " + options.scenario + "'s sources as they are now in " + config.cache_dir +
                         " (`hangarplan tiles list` with the same --cache-dir writes one): reading the whole scene");
@@ -52,9 +52,9 @@ std::optional<TileBuilt> build_from_manifest(const TilesOptions& options, const 
   if (!manifest->has(id)) throw InputError("--tile", "", no_such_tile(options, manifest->tiles.size()));
   const SceneTilesConfig tiles = scene_tiles_config(config, manifest->scene_key);
   const VoxelCache cache = tile_cache(tiles, id);
-  const auto triangles = cache.load_mesh();
+  const auto triangles = cache.load_mesh(*manifest->hash_of(id));
   if (!triangles) {
-    diagnostics.warning(cache.mesh_file() + ": the tile's triangles are missing or damaged: reading the whole scene");
+    diagnostics.warning(cache.mesh_file() + ": the tile's triangles are missing, damaged or not those its manifest lists: reading the whole scene");
     return std::nullopt;
   }
   try {

@@ -130,11 +130,45 @@ TEST_CASE("tiles list prints tile names only, and tiles build jobs under xargs -
   const std::string tile_file = dir + "/jobs/" + octree->first;
   const std::string stem = tile_file.substr(0, tile_file.size() - 3);
   const std::string tile = stem.substr(stem.rfind('.') + 1);
+  // Its triangles changed behind the manifest (a hand edit, another scene's): not used, rebuilt from
+  // the whole scene, to the same bytes.
+  const std::string mesh_file = stem + ".mesh";
+  std::string mesh = test::read_text(mesh_file);
+  REQUIRE(mesh.size() > 100);
+  mesh[mesh.size() - 20] ^= 0x40;
+  std::ofstream(mesh_file, std::ios::binary) << mesh;
+  std::filesystem::remove(stem + ".bt");
+  std::filesystem::remove(stem + ".idx");
+  const std::string edited_tile = test::run_command(kCli + " tiles build " + scenario + " --tile " + tile + " --cache-dir " + dir + "/jobs", &code);
+  INFO(edited_tile);
+  CHECK(code == 0);
+  CHECK_THAT(edited_tile, Catch::Contains("not those its manifest lists: reading the whole scene"));
+  CHECK(test::read_text(tile_file) == octree->second);
+  // The manifest edited by hand, its form kept (the bounds moved): not used, with a warning, and the
+  // tile built from the whole scene as it is.
+  std::string manifest_file;
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/jobs"))
+    if (e.path().extension() == ".tiles") manifest_file = e.path().string();
+  REQUIRE_FALSE(manifest_file.empty());
+  std::string manifest = test::read_text(manifest_file);
+  const std::size_t bounds = manifest.find("bounds ");
+  REQUIRE(bounds != std::string::npos);
+  manifest.insert(bounds + 7, "-");
+  std::ofstream(manifest_file, std::ios::binary) << manifest;
+  std::filesystem::remove(stem + ".bt");
+  std::filesystem::remove(stem + ".idx");
+  const std::string edited = test::run_command(kCli + " tiles build " + scenario + " --tile " + tile + " --cache-dir " + dir + "/jobs", &code);
+  INFO(edited);
+  CHECK(code == 0);
+  CHECK_THAT(edited, Catch::Contains("the tile manifest is damaged or was edited") && Catch::Contains("reading the whole scene"));
+  CHECK(test::read_text(tile_file) == octree->second);
+  manifest.erase(bounds + 7, 1);
+  std::ofstream(manifest_file, std::ios::binary) << manifest;  // as the list wrote it, for what follows
   for (const char* lost : {".bt", ".idx", ".mesh"}) std::filesystem::remove(stem + lost);
   const std::string whole = test::run_command(kCli + " tiles build " + scenario + " --tile " + tile + " --cache-dir " + dir + "/jobs", &code);
   INFO(whole);
   CHECK(code == 0);
-  CHECK_THAT(whole, Catch::Contains("the tile's triangles are missing or damaged: reading the whole scene") && Catch::Contains("from the whole scene"));
+  CHECK_THAT(whole, Catch::Contains("the tile's triangles are missing, damaged or not those its manifest lists: reading the whole scene") && Catch::Contains("from the whole scene"));
   CHECK(test::read_text(tile_file) == octree->second);
   std::filesystem::last_write_time(source, written + std::chrono::seconds(5));
   const std::string changed = test::run_command(kCli + " tiles build " + scenario + " --tile " + tile + " --cache-dir " + dir + "/jobs", &code);

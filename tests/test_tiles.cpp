@@ -274,7 +274,8 @@ TEST_CASE("tiles built by several workers, or one by one into the cache, are the
 }
 
 TEST_CASE("a tile manifest reads back to itself, and a damaged one is refused", "[tiles][cache]") {
-  TileManifest m{"0123456789abcdef", 0.5, 128.0, {{-12.25, 3.0000000000000004, -1.5}, {700.125, 1e5 / 3.0, 43.2}}, {{0, 0}, {-3, 2}, {12, -40}}};
+  TileManifest m{"0123456789abcdef", 0.5, 128.0, {{-12.25, 3.0000000000000004, -1.5}, {700.125, 1e5 / 3.0, 43.2}}, {{0, 0}, {-3, 2}, {12, -40}},
+                 {0x0123456789abcdefULL, 7, 0xffffffffffffffffULL}};
   const std::string text = serialize(m);
   const auto back = deserialize_manifest(text);
   REQUIRE(back);
@@ -284,19 +285,25 @@ TEST_CASE("a tile manifest reads back to itself, and a damaged one is refused", 
   CHECK(back->scene_bounds.min.y == m.scene_bounds.min.y);  // to the last bit
   CHECK(back->scene_bounds.max.y == m.scene_bounds.max.y);
   CHECK(back->tiles == m.tiles);
+  CHECK(back->tile_hashes == m.tile_hashes);
+  CHECK(back->hash_of({-3, 2}) == 7u);
   CHECK(back->has({-3, 2}));
   CHECK_FALSE(back->has({2, -3}));
   CHECK(serialize(*back) == text);
   CHECK_FALSE(deserialize_manifest(""));
-  CHECK_FALSE(deserialize_manifest(text.substr(0, text.size() - 4)));  // a tile cut short
-  CHECK_FALSE(deserialize_manifest(text + "x1y1\n"));               // more tiles than it says
+  CHECK_FALSE(deserialize_manifest(text.substr(0, text.size() - 4)));  // its hash cut short
+  CHECK_FALSE(deserialize_manifest(text + "x1y1 0000000000000000\n"));  // more than it says
   CHECK_FALSE(deserialize_manifest(text + " "));
   for (const auto& [from, to] : {std::pair<std::string, std::string>{"tile_m 128", "tile_m -128"},
                                  {"resolution_m 0.5", "resolution_m nan"},
                                  {"bounds -12.25", "bounds 800"},  // min over max
                                  {"tiles 3", "tiles 2"},
                                  {"x-3y2", "x-3y02"},
-                                 {"manifest/1", "manifest/2"}}) {
+                                 {"manifest/2", "manifest/1"},
+                                 // Edited by hand, its form kept: the content hash no longer matches.
+                                 {"bounds -12.25", "bounds -12.5"},
+                                 {"x-3y2 0000000000000007", "x-3y2 0000000000000008"},
+                                 {"x0y0", "x1y0"}}) {
     std::string damaged = text;
     REQUIRE(damaged.find(from) != std::string::npos);
     damaged.replace(damaged.find(from), from.size(), to);

@@ -22,7 +22,13 @@ constexpr const char* kCacheVersion = "hangarplan-voxels/1";
 constexpr const char* kStampVersion = "hangarplan-sources/1";
 constexpr const char* kBtHeader = "# Octomap OcTree binary file";
 constexpr std::string_view kIndexMagic = "hangarplan-tile-index/1";
-constexpr const char* kManifestMagic = "hangarplan-tile-manifest/1";
+constexpr const char* kManifestMagic = "hangarplan-tile-manifest/2";
+
+std::string hex16(std::uint64_t v) {
+  char b[17];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(v));
+  return b;
+}
 
 }  // namespace
 
@@ -46,6 +52,14 @@ std::optional<VoxelIndexEntry> deserialize_index(std::string_view in) {
 
 bool TileManifest::has(TileId id) const { return std::find(tiles.begin(), tiles.end(), id) != tiles.end(); }
 
+std::optional<std::uint64_t> TileManifest::hash_of(TileId id) const {
+  const auto at = std::find(tiles.begin(), tiles.end(), id);
+  if (at == tiles.end() || tile_hashes.size() != tiles.size()) return std::nullopt;
+  return tile_hashes[static_cast<std::size_t>(at - tiles.begin())];
+}
+
+std::uint64_t mesh_bytes_hash(std::string_view bytes) { return hash_name(bytes); }
+
 std::string serialize(const TileManifest& m) {
   char head[512];
   const Box3& b = m.scene_bounds;
@@ -53,8 +67,8 @@ std::string serialize(const TileManifest& m) {
                 kManifestMagic, m.scene_key.substr(0, 64).c_str(), m.resolution_m, m.tile_m, b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z,
                 m.tiles.size());
   std::string out = head;
-  for (TileId id : m.tiles) out += tile_name(id) + "\n";
-  return out;
+  for (std::size_t k = 0; k < m.tiles.size(); ++k) out += tile_name(m.tiles[k]) + " " + hex16(k < m.tile_hashes.size() ? m.tile_hashes[k] : 0) + "\n";
+  return out + "content " + hex16(hash_name(out)) + "\n";
 }
 
 std::optional<TileManifest> deserialize_manifest(std::string_view text) {
@@ -73,10 +87,14 @@ std::optional<TileManifest> deserialize_manifest(std::string_view text) {
     return std::nullopt;
   m.scene_bounds = b;
   for (std::size_t k = 0; k < tiles; ++k) {
-    if (!(in >> word)) return std::nullopt;
+    std::string hash;
+    if (!(in >> word >> hash) || hash.size() != 16) return std::nullopt;
     const auto id = parse_tile_name(word);
     if (!id) return std::nullopt;
     m.tiles.push_back(*id);
+    char* end = nullptr;
+    m.tile_hashes.push_back(std::strtoull(hash.c_str(), &end, 16));
+    if (end != hash.c_str() + 16) return std::nullopt;
   }
   // Only the form serialize writes (no other spacing, nothing after): what is accepted reads back to itself.
   if (serialize(m) != text) return std::nullopt;
@@ -156,6 +174,12 @@ std::optional<ImportedMesh> VoxelCache::load_mesh() const {
   return deserialize(bytes);
 }
 
+std::optional<ImportedMesh> VoxelCache::load_mesh(std::uint64_t bytes_hash) const {
+  std::string bytes;
+  if (!enabled() || !read_file(mesh_file(), bytes) || mesh_bytes_hash(bytes) != bytes_hash) return std::nullopt;
+  return deserialize(bytes);
+}
+
 std::optional<TileManifest> VoxelCache::load_manifest() const {
   std::string bytes;
   if (!enabled() || !read_file(manifest_file(), bytes)) return std::nullopt;
@@ -188,8 +212,10 @@ void VoxelCache::store(const std::string& file, const std::string& bytes, const 
   }
 }
 
-void VoxelCache::store_mesh(const ImportedMesh& mesh, Diagnostics& diagnostics) const {
-  if (enabled()) store(mesh_file(), serialize(mesh), "mesh", diagnostics);
+std::uint64_t VoxelCache::store_mesh(const ImportedMesh& mesh, Diagnostics& diagnostics) const {
+  const std::string bytes = serialize(mesh);
+  if (enabled()) store(mesh_file(), bytes, "mesh", diagnostics);
+  return mesh_bytes_hash(bytes);
 }
 
 void VoxelCache::store_manifest(const TileManifest& manifest, Diagnostics& diagnostics) const {

@@ -148,7 +148,7 @@ TileManifest list_tile_sources(const MeshWorldConfig& config, Diagnostics& diagn
   check_scene_size(report.bounds, m.source, config.file, diagnostics);
   report_selection(solid_triangles, unmatched.value_or(std::vector<std::string>{}), class_names, config.file, diagnostics);
 
-  TileManifest manifest{key, tiles.resolution_m, tiles.tile_m, whole ? solid_whole : solid_used, {}};
+  TileManifest manifest{key, tiles.resolution_m, tiles.tile_m, whole ? solid_whole : solid_used, {}, {}};
   const TileGrid grid(manifest.scene_bounds, tiles.tile_m, tiles.resolution_m);
   std::vector<TileId> ids(parts.touched().begin(), parts.touched().end());
   std::sort(ids.begin(), ids.end(), row_by_row);
@@ -157,7 +157,7 @@ TileManifest list_tile_sources(const MeshWorldConfig& config, Diagnostics& diagn
       parts.discard(id);
       continue;
     }
-    tile_cache(tiles, id).store_mesh({parts.take(id), {}}, diagnostics);
+    manifest.tile_hashes.push_back(tile_cache(tiles, id).store_mesh({parts.take(id), {}}, diagnostics));
     manifest.tiles.push_back(id);
   }
   // Last: a manifest in the cache says its tiles' triangles are there.
@@ -165,10 +165,13 @@ TileManifest list_tile_sources(const MeshWorldConfig& config, Diagnostics& diagn
   return manifest;
 }
 
-std::optional<TileManifest> load_tile_manifest(const MeshWorldConfig& config) {
+std::optional<TileManifest> load_tile_manifest(const MeshWorldConfig& config, Diagnostics& diagnostics) {
   const auto cache = tile_manifest_cache(config);
   if (!cache) return std::nullopt;
   auto manifest = cache->load_manifest();
+  std::error_code ec;
+  if (!manifest && std::filesystem::exists(cache->manifest_file(), ec))
+    diagnostics.warning(cache->manifest_file() + ": the tile manifest is damaged or was edited (its form or its content hash is not what `tiles list` wrote): not used");
   const SceneTilesConfig c = scene_tiles_config(config, "");
   if (!manifest || manifest->tile_m != c.tile_m || manifest->resolution_m != c.resolution_m) return std::nullopt;
   return manifest;

@@ -40,16 +40,23 @@ std::optional<VoxelIndexEntry> deserialize_index(std::string_view bytes);  // no
 
 // What a tile job needs of the whole scene, written by `hangarplan tiles list`: the scene's key, the
 // bounds its tile grid is cut by (TileGrid) and its tiles.
+// Each tile with the hash of its stored triangles' bytes, and the text's own hash on its last line
+// (FNV-1a: against a hand edit or damage, not an attacker), so that an edited manifest or a tile's
+// triangles changed behind it are never read as another scene's.
 struct TileManifest {
   std::string scene_key;
   double resolution_m = 1.0;
   double tile_m = 256.0;
   Box3 scene_bounds;
   std::vector<TileId> tiles;
+  std::vector<std::uint64_t> tile_hashes;  // per tile: mesh_bytes_hash of its stored triangles
   bool has(TileId id) const;
+  std::optional<std::uint64_t> hash_of(TileId id) const;
 };
-std::string serialize(const TileManifest& manifest);  // text, one tile name per line at the end
-std::optional<TileManifest> deserialize_manifest(std::string_view text);  // none unless whole and as serialize writes it
+std::string serialize(const TileManifest& manifest);  // text, one tile name and its hash per line, then the text's hash
+std::optional<TileManifest> deserialize_manifest(std::string_view text);  // none unless whole, its hash right, and as serialize writes it
+// The hash a manifest keeps of a stored .mesh entry: of its bytes.
+std::uint64_t mesh_bytes_hash(std::string_view bytes);
 
 // $HANGARPLAN_CACHE_DIR, else $XDG_CACHE_HOME/hangarplan, else ~/.cache/hangarplan (empty: none).
 std::string default_voxel_cache_dir();
@@ -73,10 +80,13 @@ class VoxelCache {
   std::string manifest_file() const;  // empty when disabled
 
   std::optional<ImportedMesh> load_mesh() const;
+  // None also if its bytes' hash is not this one (a manifest's record of them).
+  std::optional<ImportedMesh> load_mesh(std::uint64_t bytes_hash) const;
   std::shared_ptr<octomap::OcTree> load_octree(double resolution_m) const;  // null: absent or unreadable
   std::optional<VoxelIndexEntry> load_index(double resolution_m) const;       // none: absent or unreadable
   std::optional<TileManifest> load_manifest() const;                          // none: absent or unreadable
-  void store_mesh(const ImportedMesh& mesh, Diagnostics& diagnostics) const;
+  // The hash of the bytes stored (mesh_bytes_hash), for a manifest.
+  std::uint64_t store_mesh(const ImportedMesh& mesh, Diagnostics& diagnostics) const;
   void store_octree(const octomap::OcTree& tree, Diagnostics& diagnostics) const;
   void store_index(const VoxelIndexEntry& index, Diagnostics& diagnostics) const;
   void store_manifest(const TileManifest& manifest, Diagnostics& diagnostics) const;

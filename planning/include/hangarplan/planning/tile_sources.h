@@ -19,7 +19,8 @@ namespace hp {
 // OutputError if a tile's triangles cannot be written.
 TileManifest list_tile_sources(const MeshWorldConfig& config, Diagnostics& diagnostics);
 
-// The manifest `list_tile_sources` stored for the sources as they are now, if any.
-std::optional<TileManifest> load_tile_manifest(const MeshWorldConfig& config);
+// The manifest `list_tile_sources` stored for the sources as they are now, if any; one there that
+// does not read back (damaged, or edited: its content hash) is not used, with a warning.
+std::optional<TileManifest> load_tile_manifest(const MeshWorldConfig& config, Diagnostics& diagnostics);
 
 }  // namespace hp
