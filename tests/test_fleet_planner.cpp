@@ -105,7 +105,7 @@ TEST_CASE("two missions share one pad in turn: the second waits on its start pad
   // m1 (first by priority: a tie, then by id) flies as if alone; m2 lands on S one turnaround after m1 left.
   CHECK(r.plan.timeline.missions[0]->start_wait_s == 0.0);
   CHECK(r.plan.delay_s[0] == 0.0);
-  CHECK(second.stops[0].arrive_s == Approx(first.stops[0].depart_s + s.fleet.pad_turnaround_s));
+  CHECK(second.stops[0].arrive_s == Approx(first.stops[0].depart_s + s.fleet.rules.pad_turnaround_s));
   const double alone_arrival = 1120.0 / 10.0;  // 1000 m at 60 m, climb and descent
   CHECK(r.plan.timeline.missions[1]->start_wait_s == Approx(second.stops[0].arrive_s - alone_arrival));
   CHECK(r.plan.delay_s[1] == Approx(r.plan.timeline.missions[1]->start_wait_s));
@@ -138,7 +138,7 @@ TEST_CASE("a stop that stays full sends the mission round it through another han
   REQUIRE(patient.plan.plan.all_planned());
   CHECK(sequence(patient, 1) == std::vector<std::string>{"C", "S", "D"});
   // It lands on S one turnaround after m0's dwell ends, and no sooner.
-  const double s_free = patient.plan.plan.missions[0].schedule->arrive_goal_s + 30.0 + s.fleet.pad_turnaround_s;
+  const double s_free = patient.plan.plan.missions[0].schedule->arrive_goal_s + 30.0 + s.fleet.rules.pad_turnaround_s;
   CHECK(patient.plan.plan.missions[1].schedule->stops[0].arrive_s == Approx(s_free).margin(1e-3));
   CHECK(violations(s, patient).empty());
   // With a delay limit shorter than either, it fits nowhere, and the reason names S and m0.
@@ -218,7 +218,7 @@ TEST_CASE("a mission whose start pad is taken before it can leave is inserted fi
   // to 30 m, and with 800 m of separation it cannot leave S before m1 has landed there. In the first
   // pass x loses S to m1 and fits nowhere; the repair pass inserts x first, and m1 fits round it.
   Scenario s = small_fleet();
-  s.fleet.separation_m = 800.0;
+  s.fleet.rules.separation_m = 800.0;
   add_hangar(s, "A", 500, 1500);
   add_hangar(s, "S", 1500, 1500);
   add_hangar(s, "B", 2500, 1500);
@@ -245,7 +245,7 @@ TEST_CASE("the fleet plan is the same bytes with its searches on one thread or o
   // 40 missions over 20 minutes on a 12 x 12 grid of 2 km with buildings, one pad per hangar, 5 min at
   // the goal: routes that meet at stops and in the air, searched eight at a time.
   Scenario s = test::grid_fleet("threads.json", 12, {{30, 14}, {60, 8}, {90, 4}}, 9, 5000.0);
-  s.fleet.separation_m = 300.0;
+  s.fleet.rules.separation_m = 300.0;
   Rng rng(41);
   for (int k = 0; k < 40; ++k) {
     const Cell start{static_cast<int>(rng.uniform() * 3), static_cast<int>(rng.uniform() * 12)};
@@ -333,7 +333,7 @@ TEST_CASE("a pass booking through a ledger respects what was booked before and m
   std::vector<std::string> m1;
   for (int h : plan.plan.missions[0].outcome.plan->hangar_sequence) m1.push_back(hangars[static_cast<std::size_t>(h)].id);
   CHECK(m1 == std::vector<std::string>{"C", "S2", "D"});
-  CHECK(plan.plan.missions[0].schedule->stops.at(0).arrive_s >= 3600.0 + s.fleet.pad_turnaround_s);
+  CHECK(plan.plan.missions[0].schedule->stops.at(0).arrive_s >= 3600.0 + s.fleet.rules.pad_turnaround_s);
   // m2 refused by the ledger, with its reason; m3's goal S is held by b0: the reason names it.
   CHECK(plan.failure[1] == FleetFailure::refused);
   CHECK_THAT(plan.plan.missions[1].outcome.failure, Catch::Contains("booked meanwhile"));

@@ -36,7 +36,7 @@ Scenario mesh_fleet(const std::string& mesh_file) {
   s.hangars.spacing_m = 90.0;
   s.hangars.pads = 2;
   s.fleet.goal_dwell_s = 60.0;
-  s.fleet.separation_m = 40.0;
+  s.fleet.rules.separation_m = 40.0;
   const double far = 358.0, mid = 180.0;
   const std::vector<std::pair<Vec2, Vec2>> ends{{{2, 2}, {far, far}},   {{far, 2}, {2, far}},   {{2, mid}, {far, mid}}, {{mid, 2}, {mid, far}},
                                                 {{far, far}, {2, 2}},   {{2, far}, {far, 2}},   {{far, mid}, {2, mid}}, {{mid, far}, {mid, 2}},

@@ -148,9 +148,9 @@ TEST_CASE("the fleet's keys: epoch, separation, pads, each checked under its key
   doc["hangars"]["pads"] = 3;
   const Scenario s = load_scenario(write_scenario("fleet.json", doc));
   CHECK(s.epoch_utc == "2026-06-01T08:30:00+02:00");
-  CHECK(s.fleet.separation_m == 50.0);
-  CHECK(s.fleet.vertical_separation_m == 10.0);
-  CHECK(s.fleet.pad_turnaround_s == 120.0);
+  CHECK(s.fleet.rules.separation_m == 50.0);
+  CHECK(s.fleet.rules.vertical_separation_m == 10.0);
+  CHECK(s.fleet.rules.pad_turnaround_s == 120.0);
   CHECK(s.fleet.goal_dwell_s == 600.0);
   CHECK(s.hangars.pads == 3);
   CHECK(load_scenario(kPaper).epoch_utc == "2026-01-01T00:00:00Z");

@@ -60,7 +60,7 @@ std::size_t violations_with_shift(FleetInput in, const std::string& mission, dou
 
 TEST_CASE("a plan with a time buffer of 30 s stays clean with any one mission 29 s early or late", "[cli][fleet][buffer]") {
   const PlanDoc buffered = plan_fleet40(30.0);
-  CHECK(buffered.fleet.time_buffer_s == 30.0);
+  CHECK(buffered.fleet.rules.time_buffer_s == 30.0);
   const FleetInput in = fleet_input(buffered);
   REQUIRE(in.rules.time_buffer_s == 30.0);
   CHECK(check_fleet(in).empty());

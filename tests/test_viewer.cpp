@@ -198,7 +198,7 @@ TEST_CASE("the viewer of an isolated plan says what check finds, lists it, and a
   }
 }
 
-TEST_CASE("the viewer of a fleet plan says it is clean and why each mission is late or early; labels declutter; heights exaggerated", "[cli][export][html][browser]") {
+TEST_CASE("the viewer of a fleet plan says it is clean and why each mission is late or early, with labels decluttered and heights exaggerated", "[cli][export][html][browser]") {
   const auto chromium = test::chromium_or_skip();
   if (!chromium) return;
   const std::string fleet = test::temp_path("viewer-fleet40.plan.json"), html = test::temp_path("viewer-fleet40.html");

@@ -229,7 +229,7 @@ int run_fleet_benchmark(const std::string& file, int repeats, const std::string&
     nlohmann::ordered_json doc;
     doc["experiment"] = {{"scenario", file},           {"missions", scenario.missions.size()}, {"hangars", world.hangars().size()},
                          {"runs", repeats},            {"world_build_s", world_s},
-                         {"separation_m", scenario.fleet.separation_m}, {"vertical_separation_m", scenario.fleet.vertical_separation_m}};
+                         {"separation_m", scenario.fleet.rules.separation_m}, {"vertical_separation_m", scenario.fleet.rules.vertical_separation_m}};
     doc["methods"] = methods_json;
     doc["fleet_legs_against_optimum"] = {{"legs", optimum.legs}, {"median_ratio", optimum.median_ratio}, {"max_ratio", optimum.max_ratio},
                                          {"worst", optimum.worst}};

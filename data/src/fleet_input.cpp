@@ -4,10 +4,7 @@ namespace hp {
 
 FleetInput fleet_input(const PlanDoc& plan) {
   FleetInput in;
-  in.rules = {.separation_m = plan.fleet.separation_m,
-              .vertical_separation_m = plan.fleet.vertical_separation_m,
-              .pad_turnaround_s = plan.fleet.pad_turnaround_s,
-              .time_buffer_s = plan.fleet.time_buffer_s};
+  in.rules = plan.fleet.rules;
   for (const PlanHangarDoc& h : plan.hangars) in.hangar_pads.push_back({h.id, h.pads});
   in.bookings = plan.pad_bookings;
   for (const PlanMissionDoc& m : plan.missions) {

@@ -228,11 +228,11 @@ PlanDoc parse_plan(const std::string& text, const std::string& file) {
              length_m(d.at("radius_m")),
              length_m(d.at("safety_margin_m"))};
   const JsonView f = top.at("fleet");
-  p.fleet = {.separation_m = length_m(f.at("separation_m")),
-             .vertical_separation_m = length_m(f.at("vertical_separation_m")),
+  p.fleet = {.rules = {.separation_m = length_m(f.at("separation_m")),
+                       .vertical_separation_m = length_m(f.at("vertical_separation_m")),
+                       .pad_turnaround_s = time_s(f.at("pad_turnaround_s")),
+                       .time_buffer_s = f.find("time_buffer_s") ? time_s(*f.find("time_buffer_s")) : 0.0},
              .pads = small_int(f.at("pads")),
-             .pad_turnaround_s = time_s(f.at("pad_turnaround_s")),
-             .time_buffer_s = f.find("time_buffer_s") ? time_s(*f.find("time_buffer_s")) : 0.0,
              .goal_dwell_s = optional_time(f.at("goal_dwell_s")),
              .planner = f.at("planner").string(),
              .violations = count(f.at("violations")),

@@ -179,11 +179,8 @@ PlanDoc plan_document(const Scenario& s, const ScenarioPlan& result) {
   if (const auto* m = dynamic_cast<const MeshPlanWorld*>(&world); m && m->imported().report.origin) doc.origin = m->imported().report.origin;
   doc.layers_m = s.layers_m;
   doc.drone = {s.drone.speed_mps, s.drone.endurance_s, s.drone.range_m(), s.drone.charge_range_m(), s.drone.radius_m, s.drone.safety_margin_m};
-  doc.fleet = {.separation_m = s.fleet.separation_m,
-               .vertical_separation_m = s.fleet.vertical_separation_m,
+  doc.fleet = {.rules = s.fleet.rules,
                .pads = s.hangars.pads,
-               .pad_turnaround_s = s.fleet.pad_turnaround_s,
-               .time_buffer_s = s.fleet.time_buffer_s,
                .goal_dwell_s = s.fleet.goal_dwell_s,
                .planner = result.mode == FleetMode::fleet ? "fleet" : "isolated"};
   for (const Hangar& h : hangars) doc.hangars.push_back({h.id, h.position_m, h.pads});
@@ -215,8 +212,8 @@ std::string plan_json(const PlanDoc& plan) {
   out["drone"] = {{"speed_mps", d.speed_mps}, {"endurance_s", d.endurance_s},   {"range_m", d.range_m},
                   {"charge_range_m", d.charge_range_m}, {"radius_m", d.radius_m}, {"safety_margin_m", d.safety_margin_m}};
   const PlanFleetDoc& f = plan.fleet;
-  out["fleet"] = {{"separation_m", f.separation_m}, {"vertical_separation_m", f.vertical_separation_m}, {"pads", f.pads},
-                  {"pad_turnaround_s", f.pad_turnaround_s}, {"time_buffer_s", f.time_buffer_s}, {"goal_dwell_s", optional_number(f.goal_dwell_s)}, {"planner", f.planner},
+  out["fleet"] = {{"separation_m", f.rules.separation_m}, {"vertical_separation_m", f.rules.vertical_separation_m}, {"pads", f.pads},
+                  {"pad_turnaround_s", f.rules.pad_turnaround_s}, {"time_buffer_s", f.rules.time_buffer_s}, {"goal_dwell_s", optional_number(f.goal_dwell_s)}, {"planner", f.planner},
                   {"violations", f.violations}, {"total_delay_s", f.total_delay_s}};
   Json hangars = Json::array();
   for (const PlanHangarDoc& h : plan.hangars)

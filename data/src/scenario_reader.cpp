@@ -284,13 +284,13 @@ HangarSpec read_hangars(const JsonView& v, const GridSpec* grid) {
 FleetSpec read_fleet(const JsonView& v) {
   v.only_keys({"separation_m", "vertical_separation_m", "pad_turnaround_s", "time_buffer_s", "goal_dwell_s", "order"});
   FleetSpec f;
-  if (auto x = v.find("separation_m")) f.separation_m = x->non_negative();
-  if (auto x = v.find("vertical_separation_m")) f.vertical_separation_m = x->non_negative();
-  if (auto x = v.find("pad_turnaround_s")) f.pad_turnaround_s = x->non_negative();
+  if (auto x = v.find("separation_m")) f.rules.separation_m = x->non_negative();
+  if (auto x = v.find("vertical_separation_m")) f.rules.vertical_separation_m = x->non_negative();
+  if (auto x = v.find("pad_turnaround_s")) f.rules.pad_turnaround_s = x->non_negative();
   if (auto x = v.find("goal_dwell_s")) f.goal_dwell_s = x->non_negative();
   if (auto x = v.find("time_buffer_s")) {
-    f.time_buffer_s = x->non_negative();
-    if (f.time_buffer_s > 3600.0) x->fail("a buffer of more than an hour around every reservation is probably not seconds (expected at most 3600 s)");
+    f.rules.time_buffer_s = x->non_negative();
+    if (f.rules.time_buffer_s > 3600.0) x->fail("a buffer of more than an hour around every reservation is probably not seconds (expected at most 3600 s)");
   }
   if (auto x = v.find("order")) {
     const std::string order = x->string();

@@ -418,10 +418,7 @@ std::size_t planned_count(const FleetPlan& p) {
 }  // namespace
 
 FleetConfig fleet_config(const Scenario& s) {
-  return {{.separation_m = s.fleet.separation_m,
-           .vertical_separation_m = s.fleet.vertical_separation_m,
-           .pad_turnaround_s = s.fleet.pad_turnaround_s,
-           .time_buffer_s = s.fleet.time_buffer_s},
+  return {s.fleet.rules,
           s.fleet.goal_dwell_s,
           s.fleet.order,
           s.layers_m};

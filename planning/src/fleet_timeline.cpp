@@ -89,7 +89,7 @@ FleetTimeline isolated_timeline(const Scenario& s, const World& world, const Mis
   for (const PadStay& stay : stays) {
     std::vector<double>& pads = free_at.at(stay.hangar);
     const std::size_t pad = static_cast<std::size_t>(std::min_element(pads.begin(), pads.end()) - pads.begin());
-    pads[pad] = stay.to_s ? *stay.to_s + s.fleet.pad_turnaround_s : std::numeric_limits<double>::infinity();
+    pads[pad] = stay.to_s ? *stay.to_s + s.fleet.rules.pad_turnaround_s : std::numeric_limits<double>::infinity();
     out.bookings.push_back({stay.hangar, static_cast<int>(pad), stay.mission, stay.from_s, stay.to_s});
   }
   return out;

@@ -177,7 +177,7 @@ std::vector<OrderOutcome> plan_into_store(ReservationStore& store, const Scenari
                                                               " is at no hangar of the store's network (an order flies between its hangars: give {\"hangar\": ID})");
   double from_s = kInf;
   for (const MissionSpec& m : scenario.missions) from_s = std::min(from_s, m.release_s);
-  from_s -= scenario.fleet.pad_turnaround_s + scenario.fleet.time_buffer_s + 1.0;  // what ends before can hold nothing up
+  from_s -= scenario.fleet.rules.pad_turnaround_s + scenario.fleet.rules.time_buffer_s + 1.0;  // what ends before can hold nothing up
   const BookedReader reader(hangars, store_name);
   const StoreContents now = store.read(from_s, kInf);
   FleetPlanOptions fleet_options;
@@ -235,7 +235,7 @@ StoreInit store_init(const std::string& scenario_file, const WorldBuildOptions& 
   doc.fleet.pads = scenario.hangars.pads;  // the scenario's rule for generated hangars, though the store lists them
   out.header.plan_json = plan_json(doc);
   out.header.epoch_utc = scenario.epoch_utc;
-  out.header.pad_turnaround_s = scenario.fleet.pad_turnaround_s;
+  out.header.pad_turnaround_s = scenario.fleet.rules.pad_turnaround_s;
   out.header.created_by = std::string("hangarplan ") + HANGARPLAN_VERSION;
   return out;
 }

@@ -18,7 +18,7 @@ json point(const LatLonAlt& g) { return {{"lat", g.lat}, {"lng", g.lon}}; }
 }  // namespace
 
 F3548Buffers f3548_buffers(const PlanDoc& plan) {
-  return {plan.fleet.separation_m / 2.0, plan.fleet.vertical_separation_m / 2.0, 5.0 + plan.fleet.time_buffer_s, 60.0};
+  return {plan.fleet.rules.separation_m / 2.0, plan.fleet.rules.vertical_separation_m / 2.0, 5.0 + plan.fleet.rules.time_buffer_s, 60.0};
 }
 
 std::string export_f3548(const PlanDoc& plan, const Georef& geo, const Egm96Geoid& geoid) {

@@ -73,7 +73,7 @@ std::string export_html(const PlanDoc& plan) {
   doc["layer_colours"] = colours;
   doc["top_layer_m"] = plan.layers_m.empty() ? 120 : plan.layers_m.back();
   doc["world"] = world_json(plan, bounds);
-  doc["fleet"] = {{"separation_m", plan.fleet.separation_m}, {"vertical_separation_m", plan.fleet.vertical_separation_m},
+  doc["fleet"] = {{"separation_m", plan.fleet.rules.separation_m}, {"vertical_separation_m", plan.fleet.rules.vertical_separation_m},
                   {"goal_dwell_s", optional_time(plan.fleet.goal_dwell_s)}, {"violations", plan.fleet.violations}};
   json hangars = json::array();
   for (const PlanHangarDoc& h : plan.hangars) {

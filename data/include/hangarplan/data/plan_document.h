@@ -50,10 +50,8 @@ struct PlanHangarDoc {
 };
 
 struct PlanFleetDoc {
-  double separation_m = FleetRules{}.separation_m, vertical_separation_m = FleetRules{}.vertical_separation_m;
-  int pads = 1;  // of generated hangars (each hangar says its own)
-  double pad_turnaround_s = FleetRules{}.pad_turnaround_s;
-  double time_buffer_s = FleetRules{}.time_buffer_s;  // absent in plans written before it existed: 0
+  FleetRules rules;  // time_buffer_s absent in plans written before it existed: 0
+  int pads = 1;      // of generated hangars (each hangar says its own)
   std::optional<double> goal_dwell_s;  // none: a drone holds its goal's pad to the end
   std::string planner = "fleet";       // how the missions were planned: "fleet", or "isolated" (each as if alone)
   std::size_t violations = 0;          // what hangarplan check finds in this plan

@@ -126,10 +126,7 @@ enum class FleetOrder {
 // The rules a fleet shares its pads and airspace by.
 // The scenario's fleet rules; their defaults are FleetRules' (fleet_check.h), defined once there.
 struct FleetSpec {
-  double separation_m = FleetRules{}.separation_m;                    // no two drones in flight closer horizontally ...
-  double vertical_separation_m = FleetRules{}.vertical_separation_m;  // ... while closer than this vertically
-  double pad_turnaround_s = FleetRules{}.pad_turnaround_s;            // a pad is free again this long after a drone leaves it
-  double time_buffer_s = FleetRules{}.time_buffer_s;                  // any one mission may run this much early or late
+  FleetRules rules;                     // separation, turnaround, time buffer (their defaults: fleet_check.h)
   std::optional<double> goal_dwell_s;   // how long a drone holds its goal's pad; none: to the end
   FleetOrder order = FleetOrder::priority;
 };
