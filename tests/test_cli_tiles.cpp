@@ -130,6 +130,17 @@ TEST_CASE("tiles list prints tile names only, and tiles build jobs under xargs -
   const std::string tile_file = dir + "/jobs/" + octree->first;
   const std::string stem = tile_file.substr(0, tile_file.size() - 3);
   const std::string tile = stem.substr(stem.rfind('.') + 1);
+  // The tile's octree and index built again (they are gone first): what the job says; the octree must
+  // come out the same bytes.
+  auto rebuild = [&] {
+    std::filesystem::remove(stem + ".bt");
+    std::filesystem::remove(stem + ".idx");
+    int built = -1;
+    const std::string log = test::run_command(kCli + " tiles build " + scenario + " --tile " + tile + " --cache-dir " + dir + "/jobs", &built);
+    CHECK(built == 0);
+    CHECK(test::read_text(tile_file) == octree->second);
+    return log;
+  };
   // Its triangles changed behind the manifest (a hand edit, another scene's): not used, rebuilt from
   // the whole scene, to the same bytes.
   const std::string mesh_file = stem + ".mesh";
@@ -137,13 +148,7 @@ TEST_CASE("tiles list prints tile names only, and tiles build jobs under xargs -
   REQUIRE(mesh.size() > 100);
   mesh[mesh.size() - 20] ^= 0x40;
   std::ofstream(mesh_file, std::ios::binary) << mesh;
-  std::filesystem::remove(stem + ".bt");
-  std::filesystem::remove(stem + ".idx");
-  const std::string edited_tile = test::run_command(kCli + " tiles build " + scenario + " --tile " + tile + " --cache-dir " + dir + "/jobs", &code);
-  INFO(edited_tile);
-  CHECK(code == 0);
-  CHECK_THAT(edited_tile, Catch::Contains("not those its manifest lists: reading the whole scene"));
-  CHECK(test::read_text(tile_file) == octree->second);
+  CHECK_THAT(rebuild(), Catch::Contains("not those its manifest lists: reading the whole scene"));
   // The manifest edited by hand, its form kept (the bounds moved): not used, with a warning, and the
   // tile built from the whole scene as it is.
   std::string manifest_file;
@@ -155,13 +160,7 @@ TEST_CASE("tiles list prints tile names only, and tiles build jobs under xargs -
   REQUIRE(bounds != std::string::npos);
   manifest.insert(bounds + 7, "-");
   std::ofstream(manifest_file, std::ios::binary) << manifest;
-  std::filesystem::remove(stem + ".bt");
-  std::filesystem::remove(stem + ".idx");
-  const std::string edited = test::run_command(kCli + " tiles build " + scenario + " --tile " + tile + " --cache-dir " + dir + "/jobs", &code);
-  INFO(edited);
-  CHECK(code == 0);
-  CHECK_THAT(edited, Catch::Contains("the tile manifest is damaged or was edited") && Catch::Contains("reading the whole scene"));
-  CHECK(test::read_text(tile_file) == octree->second);
+  CHECK_THAT(rebuild(), Catch::Contains("the tile manifest is damaged or was edited") && Catch::Contains("reading the whole scene"));
   manifest.erase(bounds + 7, 1);
   std::ofstream(manifest_file, std::ios::binary) << manifest;  // as the list wrote it, for what follows
   for (const char* lost : {".bt", ".idx", ".mesh"}) std::filesystem::remove(stem + lost);
