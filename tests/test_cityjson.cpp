@@ -43,10 +43,13 @@ json cube_shell() {
   return json::parse("[[[0,3,2,1]],[[4,5,6,7]],[[0,1,5,4]],[[1,2,6,5]],[[2,3,7,6]],[[3,0,4,7]]]");
 }
 
+// Whole numbers as JSON integers (what a file with a transform must hold), others as they are.
+json number(double x) { return x == std::floor(x) && std::fabs(x) < 1e15 ? json(static_cast<long long>(x)) : json(x); }
+
 json cube_vertices(double s, double dx = 0.0) {
   json v = json::array();
   for (const auto& p : {std::array<double, 3>{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}})
-    v.push_back({p[0] * s + dx, p[1] * s, p[2] * s});
+    v.push_back({number(p[0] * s + dx), number(p[1] * s), number(p[2] * s)});
   return v;
 }
 
@@ -152,7 +155,25 @@ TEST_CASE("CityJSON errors name the key path and what was expected", "[cityjson]
   json bad = city(objects, cube_vertices(1.0));
   bad["CityObjects"]["b"]["geometry"][0]["boundaries"][0][1][0][2] = 99;
   CHECK_THAT(error_of(bad.dump()), Catch::Contains("CityObjects.b.geometry[0].boundaries[0][1][0][2]") && Catch::Contains("below 8"));
-  CHECK_THAT(error_of(city(objects, cube_vertices(1.0), "0.6").dump()), Catch::Contains("version") && Catch::Contains("0.8 to 2.0"));
+  // Versions the specification does not have, or not read here.
+  for (const char* version : {"0.6", "2.1", "1.5", "2", "v2.0", "2.0.0"})
+    CHECK_THAT(error_of(city(objects, cube_vertices(1.0), version).dump()), Catch::Contains("version") && Catch::Contains("0.8, 0.9, 1.0, 1.1 and 2.0"));
+  // With a transform: a vertex that is not integers, a scale of 0.
+  bad = city(objects, cube_vertices(1.0));
+  bad["transform"] = {{"scale", {0.001, 0.001, 0.001}}, {"translate", {0, 0, 0}}};
+  CHECK(error_of(bad.dump()).empty());
+  bad["vertices"][2] = {1000.5, 1000, 0};
+  CHECK_THAT(error_of(bad.dump()), Catch::Contains("vertices[2]") && Catch::Contains("integers"));
+  bad["vertices"][2] = {1000, 1000, 0};
+  bad["transform"]["scale"] = {0.001, 0.001, 0};
+  CHECK_THAT(error_of(bad.dump()), Catch::Contains("transform.scale[2]") && Catch::Contains("flattens"));
+  // A hole outside its outer ring: a floor with a "hole" beside it.
+  json floor = city({{"f", {{"type", "LandUse"}, {"geometry", {{{"type", "MultiSurface"}, {"lod", "1"},
+                                                                 {"boundaries", {{{0, 1, 2, 3}, {4, 5, 6, 7}}}}}}}}}},
+                    json::parse("[[0,0,0],[10,0,0],[10,10,0],[0,10,0],[2,2,0],[8,2,0],[8,8,0],[2,8,0]]"));
+  CHECK(error_of(floor.dump()).empty());
+  floor["vertices"][5] = {18, 2, 0};
+  CHECK_THAT(error_of(floor.dump()), Catch::Contains("CityObjects.f.geometry[0].boundaries[0][1]") && Catch::Contains("outside its surface's outer ring"));
   CHECK_THAT(error_of("{\"type\": \"FeatureCollection\"}"), Catch::Contains("not a CityJSON file"));
   CHECK_THAT(error_of("{\"type\": \"CityJSON\", "), Catch::Contains("not valid JSON"));
   CHECK_THAT(error_of("{\"type\": \"CityJSON\", \"version\": \"2.0\", \"vertices\": [[1e999, 0, 0]]}"), Catch::Contains("not valid JSON"));  // found by the fuzzer

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -57,11 +58,17 @@ class Reader {
     const json& version = member(doc, "version", "");
     if (!version.is_string()) fail("version", "expected a string such as \"2.0\"");
     out_.version = version.get<std::string>();
-    const double v = lod_value(version);
-    if (v < 0.8 || v >= 3.0) fail("version", "CityJSON " + out_.version + " is not read (versions 0.8 to 2.0 are)");
+    // The versions the specification has (1.0's files say "1.0", some its patch level).
+    constexpr std::array<const char*, 8> kVersions{"0.8", "0.9", "1.0", "1.0.1", "1.0.2", "1.0.3", "1.1", "2.0"};
+    if (std::find(kVersions.begin(), kVersions.end(), out_.version) == kVersions.end())
+      fail("version", "CityJSON " + version.dump() + " is not a version of the specification read here (0.8, 0.9, 1.0, 1.1 and 2.0 are)");
     if (const auto t = doc.find("transform"); t != doc.end()) {
       scale_ = triple(member(*t, "scale", "transform"), "transform.scale");
       translate_ = triple(member(*t, "translate", "transform"), "transform.translate");
+      for (int k = 0; k < 3; ++k)
+        if (!(scale_[static_cast<std::size_t>(k)] != 0.0))
+          fail("transform.scale[" + std::to_string(k) + "]", "a scale of 0 flattens every vertex onto one plane: check the file's transform");
+      integer_vertices_ = true;
     }
     if (const auto m = doc.find("metadata"); m != doc.end() && m->is_object())
       if (const auto r = m->find("referenceSystem"); r != m->end() && r->is_string()) out_.reference_system = r->get<std::string>();
@@ -84,6 +91,8 @@ class Reader {
     out.reserve(list.size());
     for (std::size_t k = 0; k < list.size(); ++k) {
       const auto p = triple(list[k], path + "[" + std::to_string(k) + "]");
+      if (integer_vertices_ && !(list[k][0].is_number_integer() && list[k][1].is_number_integer() && list[k][2].is_number_integer()))
+        fail(path + "[" + std::to_string(k) + "]", "with a \"transform\", vertices are integers (the specification's compressed form): got " + list[k].dump());
       const Vec3 v{p[0] * scale_[0] + translate_[0], p[1] * scale_[1] + translate_[1], p[2] * scale_[2] + translate_[2]};
       if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z) || std::fabs(v.x) > 1e12 || std::fabs(v.y) > 1e12 || std::fabs(v.z) > 1e12)
         fail(path + "[" + std::to_string(k) + "]", "a vertex beyond 1e12 (after the transform): check the file's transform");
@@ -235,6 +244,10 @@ class Reader {
       if (points.size() > 1 && points.front() == points.back()) points.pop_back();  // a closed ring, as some writers give
       rings.push_back(std::move(points));
     }
+    for (std::size_t r = 1; r < rings.size(); ++r)
+      if (const auto outside = vertex_outside(rings[0], rings[r]))
+        fail(path + "[" + std::to_string(r) + "]", "a hole whose vertex " + std::to_string(*outside) +
+                                                      " lies outside its surface's outer ring (ring 0): the hole would be a surface of its own");
     const auto triangles = triangulate_polygon(rings);
     if (triangles.empty()) {
       ++out_.degenerate_polygons;
@@ -249,6 +262,42 @@ class Reader {
     }
   }
 
+  // The first vertex of `hole` outside `outer` (seen along the outer ring's normal; on its edges is
+  // inside, to a millionth of its size), if any; nothing for a degenerate outer ring.
+  static std::optional<std::size_t> vertex_outside(const std::vector<Vec3>& outer, const std::vector<Vec3>& hole) {
+    Vec3 n{0, 0, 0};  // Newell's normal
+    for (std::size_t i = 0; i < outer.size(); ++i) {
+      const Vec3& a = outer[i];
+      const Vec3& b = outer[(i + 1) % outer.size()];
+      n = n + Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
+    }
+    const double ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
+    if (!(ax + ay + az > 0.0)) return std::nullopt;
+    // Drop the normal's largest axis.
+    auto flat = [&](const Vec3& p) { return az >= ax && az >= ay ? Vec2{p.x, p.y} : ax >= ay ? Vec2{p.y, p.z} : Vec2{p.x, p.z}; };
+    std::vector<Vec2> ring;
+    double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
+    for (const Vec3& p : outer) {
+      ring.push_back(flat(p));
+      lo_x = std::min(lo_x, ring.back().x), hi_x = std::max(hi_x, ring.back().x), lo_y = std::min(lo_y, ring.back().y), hi_y = std::max(hi_y, ring.back().y);
+    }
+    const double tolerance = 1e-6 * std::max(hi_x - lo_x, hi_y - lo_y);
+    for (std::size_t k = 0; k < hole.size(); ++k) {
+      const Vec2 q = flat(hole[k]);
+      bool inside = false, on_edge = false;
+      for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+        const Vec2 a = ring[j], b = ring[i];
+        const Vec2 ab{b.x - a.x, b.y - a.y};
+        const double len2 = ab.x * ab.x + ab.y * ab.y;
+        const double u = len2 > 0.0 ? std::clamp(((q.x - a.x) * ab.x + (q.y - a.y) * ab.y) / len2, 0.0, 1.0) : 0.0;
+        if (std::hypot(a.x + u * ab.x - q.x, a.y + u * ab.y - q.y) <= tolerance) on_edge = true;
+        if ((a.y > q.y) != (b.y > q.y) && q.x < a.x + (q.y - a.y) / (b.y - a.y) * (b.x - a.x)) inside = !inside;
+      }
+      if (!inside && !on_edge) return k;
+    }
+    return std::nullopt;
+  }
+
   std::uint16_t class_of(const std::string& name) {
     const auto f = class_index_.find(name);
     if (f != class_index_.end()) return f->second;
@@ -261,6 +310,7 @@ class Reader {
   const CityJsonOptions& options_;
   CityJsonModel& out_;
   std::array<double, 3> scale_{1.0, 1.0, 1.0}, translate_{0.0, 0.0, 0.0};
+  bool integer_vertices_ = false;  // a transform is given
   json templates_json_;
   const json* templates_ = nullptr;
   std::vector<Vec3> template_vertices_;
