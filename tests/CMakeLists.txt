@@ -39,7 +39,12 @@ hangarplan_tests(geometry_tests LIBS hp_geometry hp_exact SOURCES
   test_mesh_import.cpp
   test_tiles.cpp
   test_voxels.cpp
+  test_zip_archive.cpp
 )
+# The zip test writes its archives with minizip's own writer.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TEST_MINIZIP REQUIRED IMPORTED_TARGET minizip)
+target_link_libraries(geometry_tests PRIVATE PkgConfig::TEST_MINIZIP)
 hangarplan_tests(charging_tests LIBS hp_charging SOURCES
   test_charging.cpp
 )

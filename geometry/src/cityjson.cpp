@@ -317,7 +317,35 @@ class Reader {
   std::map<std::string, std::uint16_t> class_index_;
 };
 
+// Deeper than any CityJSON (its boundaries nest 5 levels, its objects a few more; attributes are a
+// user's, so some room): refused before a DOM is built for it.
+constexpr int kMaxJsonDepth = 256;
+
+// The nesting of [ and { outside strings, scanned before parsing.
+int json_depth(const std::string& text) {
+  int depth = 0, deepest = 0;
+  bool in_string = false, escaped = false;
+  for (char c : text) {
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+      if (deepest > kMaxJsonDepth) return deepest;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
 json parse(const std::string& text, const std::string& file, const std::string& where) {
+  if (json_depth(text) > kMaxJsonDepth)
+    throw MeshImportError(file, (where.empty() ? "" : where + ": ") + "nested deeper than " + std::to_string(kMaxJsonDepth) +
+                                    " levels: no CityJSON is (a damaged or a hostile file)");
   try {
     return json::parse(text);
   } catch (const json::exception& e) {  // a syntax error, or a number out of range (1e999)
