@@ -15,7 +15,7 @@ echo "== the test suite under AddressSanitizer and UndefinedBehaviorSanitizer"
 ctest --test-dir build-fuzz --output-on-failure -j2
 
 root=$(pwd)
-for target in scenario heights mesh_import plan_reader cityjson; do
+for target in scenario heights mesh_import plan_reader cityjson tile_manifest; do
   corpus="tests/fuzz/corpus/${target%_import}"
   [ "$target" = plan_reader ] && corpus=tests/fuzz/corpus/plan
   # Everything a run writes (its growing corpus, crash units, the reports of mesh-import children,
