@@ -193,6 +193,12 @@ TEST_CASE("QGC plans: one per flight, every required key, TAKEOFF, WAYPOINT..., 
       ++flights;
       CHECK(doc.at("hangarplan").at("takeoff_s") == takeoff);
       CHECK(doc.at("hangarplan").at("takeoff_utc").get<std::string>().rfind("2026-01-01T", 0) == 0);
+      // The climb and descent rates the times assume, and the parameters that set them on each autopilot.
+      const double v = f.plan.at("drone").at("speed_mps");
+      CHECK(doc.at("hangarplan").at("climb_mps") == v);
+      CHECK(doc.at("hangarplan").at("descent_mps") == v);
+      CHECK(doc.at("hangarplan").at("vehicle_parameters").at("ArduPilot").at("WPNAV_SPEED_UP").get<double>() == Approx(100.0 * v));
+      CHECK(doc.at("hangarplan").at("vehicle_parameters").at("PX4").at("MPC_Z_V_AUTO_DN") == v);
       CHECK(doc.at("fileType") == "Plan");
       CHECK(doc.at("version") == 1);
       CHECK(doc.contains("groundStation"));

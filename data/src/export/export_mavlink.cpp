@@ -87,9 +87,15 @@ std::vector<ExportFile> export_qgc(const PlanDoc& plan, const Georef& geo) {
                           {"version", 2}}},
                         {"rallyPoints", {{"points", json::array()}, {"version", 2}}},
                         {"version", 1},
-                        // Ours, beside QGroundControl's keys (it reads only its own): when this flight takes off.
+                        // Ours, beside QGroundControl's keys (it reads only its own): when this flight takes off,
+                        // and the climb and descent rates the plan's times assume, with the vehicle parameters
+                        // that set them (no mission item sets them on both autopilots: README, "Flying it as planned").
                         {"hangarplan", {{"mission", m.id}, {"leg", k + 1}, {"takeoff_utc", utc_after(plan.epoch_utc, m.legs[k].times_s.front())},
-                                        {"takeoff_s", m.legs[k].times_s.front()}, {"landing_utc", utc_after(plan.epoch_utc, m.legs[k].times_s.back())}}}};
+                                        {"takeoff_s", m.legs[k].times_s.front()}, {"landing_utc", utc_after(plan.epoch_utc, m.legs[k].times_s.back())},
+                                        {"climb_mps", plan.drone.speed_mps}, {"descent_mps", plan.drone.speed_mps},
+                                        {"vehicle_parameters",
+                                         {{"ArduPilot", {{"WPNAV_SPEED_UP", plan.drone.speed_mps * 100.0}, {"WPNAV_SPEED_DN", plan.drone.speed_mps * 100.0}}},
+                                          {"PX4", {{"MPC_Z_V_AUTO_UP", plan.drone.speed_mps}, {"MPC_Z_V_AUTO_DN", plan.drone.speed_mps}}}}}}}};
       files.push_back({flight_name(plan, m, k) + ".plan", doc.dump(1) + "\n"});
     }
   return files;
