@@ -175,7 +175,23 @@ TEST_CASE("bad inputs: exit code, where in the message, and no output left", "[e
       {"geographic CRS for a mesh", [] { return with_mesh("crs4326", box_stl(), [](json& d) { d["world"]["crs"] = "EPSG:4326"; }); }, 2, {"world.crs", "geographic"}},
       {"CityJSON too old", [] {
          return with_mesh("cjold", write("old.city.json", "{\"type\":\"CityJSON\",\"version\":\"0.6\",\"CityObjects\":{},\"vertices\":[]}"), [](json&) {});
-       }, 2, {"old.city.json", "0.8 to 2.0"}},
+       }, 2, {"old.city.json", "version", "0.8, 0.9, 1.0, 1.1 and 2.0"}},
+      {"CityJSON version the specification does not have", [] {
+         return with_mesh("cj21", write("v21.city.json", "{\"type\":\"CityJSON\",\"version\":\"2.1\",\"CityObjects\":{},\"vertices\":[]}"), [](json&) {});
+       }, 2, {"v21.city.json", "version", "\"2.1\""}},
+      {"CityJSON transform with a zero scale", [] {
+         return with_mesh("cjscale", write("flat.city.json", "{\"type\":\"CityJSON\",\"version\":\"2.0\",\"transform\":{\"scale\":[0.001,0.001,0],"
+                                                            "\"translate\":[0,0,0]},\"CityObjects\":{},\"vertices\":[[0,0,0]]}"), [](json&) {});
+       }, 2, {"flat.city.json", "transform.scale[2]", "flattens"}},
+      {"CityJSON vertex not integers under a transform", [] {
+         return with_mesh("cjfloat", write("float.city.json", "{\"type\":\"CityJSON\",\"version\":\"2.0\",\"transform\":{\"scale\":[0.001,0.001,0.001],"
+                                                              "\"translate\":[0,0,0]},\"CityObjects\":{},\"vertices\":[[0,0,0],[1.5,0,0]]}"), [](json&) {});
+       }, 2, {"float.city.json", "vertices[1]", "integers"}},
+      {"CityJSON hole outside its outer ring", [] {
+         return with_mesh("cjhole", write("hole.city.json", "{\"type\":\"CityJSON\",\"version\":\"2.0\",\"CityObjects\":{\"f\":{\"type\":\"LandUse\","
+                                                            "\"geometry\":[{\"type\":\"MultiSurface\",\"lod\":\"1\",\"boundaries\":[[[0,1,2,3],[4,5,6,7]]]}]}},"
+                                                            "\"vertices\":[[0,0,0],[10,0,0],[10,10,0],[0,10,0],[12,2,0],[18,2,0],[18,8,0],[12,8,0]]}"), [](json&) {});
+       }, 2, {"hole.city.json", "CityObjects.f.geometry[0].boundaries[0][1]", "outside"}},
       {"zero clearance", [] { return with_mesh("clearance", box_stl(), [](json& d) { d["drone"]["radius_m"] = 0; d["drone"]["safety_margin_m"] = 0; }); }, 2, {"drone", "capsule"}},
       {"cell in a mesh world", [] { return with_mesh("meshcell", box_stl(), [](json& d) { d["missions"][0]["goal"] = {{"cell", {1, 1}}}; }); }, 2, {"missions[0].goal.cell", "grid worlds"}},
       {"hangar inside a building", [] { return with_mesh("meshinside", box_stl(), [](json& d) { d["hangars"][0]["x_m"] = 0.0; d["hangars"][0]["z_m"] = 5.0; }); }, 2, {"hangars[0]", "no free climb"}},
