@@ -21,6 +21,9 @@ Vec3 position_at(const SegmentMotion& m, double t) {
   return m.a + f * (m.b - m.a);
 }
 
+// The velocity of a segment's motion (none for one standing still).
+Vec3 velocity(const SegmentMotion& m) { return m.t1 > m.t0 ? (1.0 / (m.t1 - m.t0)) * (m.b - m.a) : Vec3{}; }
+
 // The open interval of tau where A tau^2 + B tau + C < 0, or nothing.
 std::optional<std::pair<double, double>> below_zero(double A, double B, double C) {
   if (A == 0.0) {
@@ -47,9 +50,7 @@ double closeness(const SegmentMotion& p, const SegmentMotion& q, double d, doubl
   if (lo > hi) return kInf;
   const double T = hi - lo;
   const Vec3 r0 = position_at(p, lo - d) - position_at(q, lo);
-  const Vec3 vp = p.t1 > p.t0 ? (1.0 / (p.t1 - p.t0)) * (p.b - p.a) : Vec3{};
-  const Vec3 vq = q.t1 > q.t0 ? (1.0 / (q.t1 - q.t0)) * (q.b - q.a) : Vec3{};
-  const Vec3 v = vp - vq;
+  const Vec3 v = velocity(p) - velocity(q);
   auto at = [&](double tau) {
     tau = std::clamp(tau, 0.0, T);
     const Vec3 r = r0 + tau * v;
@@ -146,9 +147,7 @@ std::optional<Encounter> segment_conflict(const SegmentMotion& p, const SegmentM
   const double T = hi - lo;
   // r(tau) = P(lo + tau) - Q(lo + tau) = r0 + v tau on [0, T].
   const Vec3 r0 = position_at(p, lo) - position_at(q, lo);
-  const Vec3 vp = p.t1 > p.t0 ? (1.0 / (p.t1 - p.t0)) * (p.b - p.a) : Vec3{};
-  const Vec3 vq = q.t1 > q.t0 ? (1.0 / (q.t1 - q.t0)) * (q.b - q.a) : Vec3{};
-  const Vec3 v = vp - vq;
+  const Vec3 v = velocity(p) - velocity(q);
   const double S = rules.separation_m, V = rules.vertical_separation_m;
   const auto horizontal = below_zero(v.x * v.x + v.y * v.y, 2.0 * (r0.x * v.x + r0.y * v.y), r0.x * r0.x + r0.y * r0.y - S * S);
   if (!horizontal) return std::nullopt;
