@@ -159,6 +159,39 @@ TEST_CASE("the leg store: a warm run plans no leg and gives the same fleet plan,
   std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("a run that plans for long writes the leg store on the way, and a new library reads what it wrote", "[legs][store]") {
+  const GridWorld w = walled();
+  const GridLayerSpace space(w, 30);
+  const std::vector<Hangar> hangars{{"SW", {500, 500, 0}, 1}, {"NW", {500, 10500, 0}, 1}, {"SE", {10500, 500, 0}, 1}};
+  auto irrt = [](const LayerSpace& s) { return make_planner(PlannerKind::irrt, s, {}); };
+  const std::string dir = test::temp_path("leg-checkpoint");
+  std::filesystem::remove_all(dir);
+  LegLibraryConfig c = config(200000, true);
+  c.store_file = leg_store_file(dir, 7);
+  c.store_key = 7;
+  c.save_every_s = 1e-9;  // every leg planned is due
+  LegLibrary first(hangars, {{30, &space}}, irrt, c);
+  first.plan_all({{30, 0, 1}, {30, 1, 2}, {30, 2, 0}}, 2);
+  first.leg(30, 0, 2);
+  // No save(): what is on disk was written on the way, while the library was planning.
+  LegLibrary second(hangars, {{30, &space}}, irrt, c);
+  for (const auto& [from, to] : std::vector<std::pair<int, int>>{{0, 1}, {1, 2}, {2, 0}, {0, 2}}) {
+    REQUIRE(second.leg(30, from, to).ok());
+    CHECK(second.leg(30, from, to).leg->waypoints_m == first.leg(30, from, to).leg->waypoints_m);
+  }
+  CHECK(second.planned() == 0);
+  CHECK(second.from_store() == 4);
+  // With no interval the store is written by save() alone.
+  std::filesystem::remove_all(dir);
+  c.save_every_s = 0.0;
+  LegLibrary quiet(hangars, {{30, &space}}, irrt, c);
+  quiet.leg(30, 0, 1);
+  CHECK_FALSE(std::filesystem::exists(c.store_file));
+  quiet.save();
+  CHECK(std::filesystem::exists(c.store_file));
+  std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("the leg store's bytes round-trip, and anything but a whole store of its key is refused", "[legs][store]") {
   StoredLeg a;
   a.layer_m = 60;

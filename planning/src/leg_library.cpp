@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "hangarplan/geometry/atomic_file.h"
+#include "hangarplan/geometry/errors.h"
 #include "hangarplan/geometry/parallel.h"
 #include "hangarplan/geometry/rng.h"
 #include "hangarplan/planning/leg_path.h"
@@ -75,26 +76,46 @@ std::optional<LegResult> LegLibrary::from_store(int layer_m, int from, int to) c
 
 void LegLibrary::save() {
   if (config_.store_file.empty() || planned_ == 0) return;
+  std::lock_guard writing(save_mutex_);
+  last_save_ = std::chrono::steady_clock::now();
   std::map<std::tuple<int, std::string, std::string>, StoredLeg> all;
   std::string bytes;
   if (read_file(config_.store_file, bytes))
     if (auto legs = decode_legs(bytes, config_.store_key))
       for (StoredLeg& s : *legs) all.insert_or_assign({s.layer_m, s.from_id, s.to_id}, std::move(s));
   for (const auto& [key, s] : stored_) all.insert_or_assign(key, s);
-  for (const auto& [key, entry] : entries_) {
-    if (!entry.ready) continue;
-    const auto [layer, from, to] = key;
-    const Hangar& a = hangars_[static_cast<std::size_t>(from)];
-    const Hangar& b = hangars_[static_cast<std::size_t>(to)];
-    StoredLeg s{layer, a.id, b.id, a.position_m, b.position_m, entry.result.verdict, entry.result.leg.value_or(PlannedLeg{})};
-    s.leg.check = {};
-    all.insert_or_assign({layer, a.id, b.id}, std::move(s));
+  {
+    // A ready entry is never changed again: copied under the lock, it is the leg handed out.
+    std::lock_guard lock(mutex_);
+    for (const auto& [key, entry] : entries_) {
+      if (!entry.ready) continue;
+      const auto [layer, from, to] = key;
+      const Hangar& a = hangars_[static_cast<std::size_t>(from)];
+      const Hangar& b = hangars_[static_cast<std::size_t>(to)];
+      StoredLeg s{layer, a.id, b.id, a.position_m, b.position_m, entry.result.verdict, entry.result.leg.value_or(PlannedLeg{})};
+      s.leg.check = {};
+      all.insert_or_assign({layer, a.id, b.id}, std::move(s));
+    }
   }
   std::vector<StoredLeg> legs;
   for (auto& [key, s] : all) legs.push_back(std::move(s));
   std::error_code ignored;  // a folder that cannot be made shows as the write's error
   std::filesystem::create_directories(std::filesystem::path(config_.store_file).parent_path(), ignored);
   write_file_atomically(config_.store_file, encode_legs(config_.store_key, legs));
+}
+
+void LegLibrary::save_if_due() {
+  if (config_.store_file.empty() || config_.save_every_s <= 0.0) return;
+  {
+    std::unique_lock writing(save_mutex_, std::try_to_lock);
+    if (!writing.owns_lock()) return;  // another thread is writing it now
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - last_save_).count() < config_.save_every_s) return;
+  }
+  try {
+    save();
+  } catch (const OutputError&) {
+    // The last save() reports it; a run is not stopped for a cache it cannot write.
+  }
 }
 
 LegResult LegLibrary::plan(int layer_m, int from, int to) const {
@@ -149,6 +170,8 @@ const LegResult& LegLibrary::leg(int layer_m, int from, int to) {
   entry.ready = true;
   ++(planned_now ? planned_ : from_store_);
   planned_one_.notify_all();
+  lock.unlock();
+  if (planned_now) save_if_due();
   return entry.result;
 }
 

@@ -16,6 +16,7 @@
 // world.h). A leg is planned by one thread; others asking for it wait for it.
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <map>
@@ -60,6 +61,9 @@ struct LegLibraryConfig {
   // names the world and the settings above (leg_settings_key): a store of another key is not read.
   std::string store_file;
   std::uint64_t store_key = 0;
+  // A run that plans legs for longer than this writes the store on the way (from leg(), after a leg
+  // is planned), so that a long cold run that is stopped keeps what it planned; 0: only save() writes.
+  double save_every_s = 300.0;
 };
 
 class LegLibrary {
@@ -76,7 +80,7 @@ class LegLibrary {
 
   // Writes every leg known (planned, or read from the store and not asked for) to the store, if any
   // leg was planned since it was read, merged with what another process wrote there meanwhile.
-  // Throws OutputError if it cannot be written. Not concurrently with leg().
+  // Throws OutputError if it cannot be written. May run beside leg() (it writes the legs ready then).
   void save();
 
   bool has_layer(int layer_m) const { return layers_.count(layer_m) > 0; }
@@ -97,6 +101,9 @@ class LegLibrary {
   // is none for these hangars or it fails the check now.
   std::optional<LegResult> from_store(int layer_m, int from, int to) const;
   void read_store();
+  // save() when save_every_s has passed since the last write and no other thread is writing; an
+  // error is left for the last save() to report.
+  void save_if_due();
 
   const std::vector<Hangar>& hangars_;
   std::map<int, const LayerSpace*> layers_;
@@ -104,6 +111,8 @@ class LegLibrary {
   LegLibraryConfig config_;
   std::mutex mutex_;
   std::condition_variable planned_one_;
+  std::mutex save_mutex_;  // one write of the store at a time
+  std::chrono::steady_clock::time_point last_save_ = std::chrono::steady_clock::now();  // under save_mutex_
   struct KeyHash {
     std::size_t operator()(const std::tuple<int, int, int>& k) const {
       const auto [layer, from, to] = k;
