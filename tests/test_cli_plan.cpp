@@ -181,9 +181,9 @@ TEST_CASE("check finds the pads the paper's isolated plans share, and no pad wit
   int code = -1;
   std::string log = test::run_command(kCli + " plan " + kPaper + " --isolated -o " + out, &code);
   REQUIRE(code == 0);
-  CHECK_THAT(log, Catch::Contains("warning: the missions were planned each as if alone") && Catch::Contains("5 violation"));
+  CHECK_THAT(log, Catch::Contains("warning: the missions were planned each as if alone") && Catch::Contains("4 violation"));
   const auto plan = nlohmann::json::parse(test::read_text(out));
-  CHECK(plan.at("fleet").at("violations") == 5);
+  CHECK(plan.at("fleet").at("violations") == 4);
   CHECK(plan.at("fleet").at("planner") == "isolated");
   CHECK(plan.at("epoch_utc") == "2026-01-01T00:00:00Z");
   // Every leg has a time per waypoint; every stop's charge and wait fill the time between legs.
@@ -200,10 +200,10 @@ TEST_CASE("check finds the pads the paper's isolated plans share, and no pad wit
   log = test::run_command(kCli + " check " + out, &code);
   CHECK(code == 1);
   // The double booking the isolated plans make at H22 (missions 4 and 1), listed with its times.
-  CHECK_THAT(log, Catch::Contains("pad 0 of H22 is held by missions 4 (89.6 min to 103.7 min") && Catch::Contains("1 (95.4 min to 108.7 min)"));
+  CHECK_THAT(log, Catch::Contains("pad 0 of H22 is held by missions 4 (89.6 min to 103.7 min") && Catch::Contains("1 (94.7 min to 108.1 min)"));
   // And missions 2 and 4 meet over H27, one landing as the other takes off.
   CHECK_THAT(log, Catch::Contains("separation: missions 2 (H27->H32) and 4 (H22->H27) at 132.5 min: 0.0 m apart horizontally"));
-  CHECK_THAT(log, Catch::Contains("5 violations: 4 of pad bookings, 0 stops outside a booking, 1 of separation"));
+  CHECK_THAT(log, Catch::Contains("4 violations: 3 of pad bookings, 0 stops outside a booking, 1 of separation"));
   // The same as JSON, for tools: the counts, and each violation with its kind, missions and time.
   const std::string check_json = test::temp_path("check-paper.check.json");
   test::run_command(kCli + " check " + out + " --json " + check_json, &code);
@@ -211,12 +211,12 @@ TEST_CASE("check finds the pads the paper's isolated plans share, and no pad wit
   const auto report = nlohmann::json::parse(test::read_text(check_json));
   CHECK(report.at("format") == "hangarplan.check/1");
   CHECK(report.at("planner") == "isolated");
-  CHECK(report.at("counts").at("pad") == 4);
+  CHECK(report.at("counts").at("pad") == 3);
   CHECK(report.at("counts").at("separation") == 1);
-  REQUIRE(report.at("violations").size() == 5);
+  REQUIRE(report.at("violations").size() == 4);
   std::multiset<std::string> kinds;
   for (const auto& v : report.at("violations")) kinds.insert(v.at("kind").get<std::string>());
-  CHECK(kinds.count("pad_double_booked") == 4);
+  CHECK(kinds.count("pad_double_booked") == 3);
   CHECK(kinds.count("separation") == 1);
   for (const auto& v : report.at("violations"))
     if (v.at("kind") == "separation") {

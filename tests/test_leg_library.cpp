@@ -63,6 +63,68 @@ TEST_CASE("a leg the sampling planner misses is flown by the exact planner, and 
   CHECK(easy.leg(30, 0, 1).leg->planner == "irrt");
 }
 
+namespace {
+
+// A planner that always goes round the east side of what is in its way: a valid path, not the shortest.
+class EastAboutPlanner final : public LocalPlanner {
+ public:
+  explicit EastAboutPlanner(std::vector<Vec2> via) : via_(std::move(via)) {}
+  std::string_view name() const override { return "east-about"; }
+  LegSolution solve(const LegQuery& query, const Termination&) override {
+    LegSolution out;
+    out.solved = true;
+    out.path.push_back(query.start);
+    out.path.insert(out.path.end(), via_.begin(), via_.end());
+    out.path.push_back(query.goal);
+    out.length_m = polyline_length(out.path);
+    return out;
+  }
+  void clear() override {}
+
+ private:
+  std::vector<Vec2> via_;
+};
+
+}  // namespace
+
+TEST_CASE("a leg that goes the long way round a block is made shortest by the exact planner, one near the straight line is kept", "[legs]") {
+  // A block one cell wide (x 5 to 6 km, y 4 to 7 km; cells meet only along edges across the way, so no
+  // seam runs through it) between two hangars at x = 5.3 km: round its west side is 8 036 m, round
+  // its east side 8 192 m, 2.4 % over the straight line.
+  std::vector<int> h(121, 0);
+  for (int r = 4; r < 7; ++r) h[static_cast<std::size_t>(r * 11 + 5)] = 120;
+  const GridWorld w(11, 11, 1000.0, h);
+  const GridLayerSpace space(w, 30);
+  const std::vector<Hangar> hangars{{"S", {5300, 1500, 0}, 1}, {"N", {5300, 9500, 0}, 1}, {"E", {9500, 1500, 0}, 1}};
+  auto east_about = [](const LayerSpace&) { return std::make_unique<EastAboutPlanner>(std::vector<Vec2>{{6000, 4000}, {6000, 7000}}); };
+  const double west_m = 2.0 * std::hypot(300.0, 2500.0) + 3000.0, east_m = 2.0 * std::hypot(700.0, 2500.0) + 3000.0;
+  auto horizontal_m = [](const LegResult& r) {
+    std::vector<Vec2> xy;
+    for (const Vec3& p : r.leg->waypoints_m)
+      if (xy.empty() || !(xy.back() == Vec2{p.x, p.y})) xy.push_back({p.x, p.y});
+    return polyline_length(xy);
+  };
+  LegLibrary refined(hangars, {{30, &space}}, east_about, config(1000, true));
+  const LegResult& leg = refined.leg(30, 0, 1);
+  REQUIRE(leg.ok());
+  CHECK(leg.leg->planner == "optimal");
+  CHECK(horizontal_m(leg) == Approx(west_m).epsilon(1e-9));
+  // Nothing refined without the rule, nor a leg the block is not in the way of (E to N: the straight line).
+  LegLibraryConfig off = config(1000, true);
+  off.refine_detour = 0.0;
+  LegLibrary kept(hangars, {{30, &space}}, east_about, off);
+  CHECK(kept.leg(30, 0, 1).leg->planner == "east-about");
+  CHECK(horizontal_m(kept.leg(30, 0, 1)) == Approx(east_m).epsilon(1e-9));
+  // An ellipse over the limit is not searched either.
+  LegLibraryConfig small = config(1000, true);
+  small.refine_max_points = 10.0;
+  LegLibrary unrefined(hangars, {{30, &space}}, east_about, small);
+  CHECK(unrefined.leg(30, 0, 1).leg->planner == "east-about");
+  auto straight = [](const LayerSpace&) { return std::make_unique<EastAboutPlanner>(std::vector<Vec2>{}); };
+  LegLibrary direct(hangars, {{30, &space}}, straight, config(1000, true));
+  CHECK(direct.leg(30, 2, 1).leg->planner == "east-about");
+}
+
 TEST_CASE("a leg is planned once and shared, and asked again it is the same leg", "[legs]") {
   const GridWorld w = walled();
   const GridLayerSpace space(w, 30);

@@ -180,15 +180,15 @@ TEST_CASE("the viewer of an isolated plan says what check finds, lists it, and a
   REQUIRE(code == 0);
   const json check = json::parse(test::read_text(report));
   const auto& violations = check.at("violations");
-  REQUIRE(violations.size() == 5);
+  REQUIRE(violations.size() == 4);
   std::set<std::string> flagged;
   for (const auto& v : violations)
     for (const auto& m : v.at("missions")) flagged.insert(m);
   for (std::size_t k = 0; k < violations.size(); ++k) {
     INFO("violation " << k);
     const json page = json::parse(test::element_text(test::dump_dom(*chromium, html, "click=" + std::to_string(k)), "hp-report"));
-    CHECK(page.at("check") == "Isolated plan: each mission planned as if alone. 5 violations: 4 pad, 1 separation");
-    CHECK(page.at("violations_listed") == 5);
+    CHECK(page.at("check") == "Isolated plan: each mission planned as if alone. 4 violations: 3 pad, 1 separation");
+    CHECK(page.at("violations_listed") == 4);
     CHECK(page.at("flagged") == flagged.size());
     // The clock at the violation's time (a pad's just inside its overlap), its first mission selected
     // and both drones found there.

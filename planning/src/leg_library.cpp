@@ -131,6 +131,16 @@ LegResult LegLibrary::plan(int layer_m, int from, int to) const {
     OptimalPlanner exact(space);
     solution = exact.solve(query, Termination(std::max(config_.leg_iterations, kExactIterations), config_.leg_time_s));
     name = "optimal";
+  } else if (solution.solved && config_.refine_detour > 0.0 && name != "optimal" &&
+             solution.length_m > config_.refine_detour * distance(query.start, query.goal)) {
+    // A detour this long may have gone round the wrong side of something: the exact planner looks for
+    // a shorter path inside the ellipse of this one's length, where that ellipse is small enough.
+    const OptimalPlanner exact(space);
+    const double found_m = solution.length_m;
+    if (exact.ellipse_points(query, found_m) <= config_.refine_max_points) {
+      solution = exact.shortest_within(query, std::move(solution), Termination(std::max(config_.leg_iterations, kExactIterations), config_.leg_time_s));
+      if (solution.length_m < found_m) name = "optimal";
+    }
   }
   LegResult out;
   if (!solution.solved) return out;

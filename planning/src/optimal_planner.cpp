@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <limits>
 #include <queue>
 #include <tuple>
@@ -166,6 +167,16 @@ LegSolution OptimalPlanner::solve(const LegQuery& query, const Termination& term
   if (!bound.solved) return bound;
   bound.path = shortcut_path(space_, bound.path);
   bound.length_m = polyline_length(bound.path);
+  return shortest_within(query, std::move(bound), termination);
+}
+
+double OptimalPlanner::ellipse_points(const LegQuery& query, double bound_m) const {
+  const double a = 0.5 * bound_m, c = 0.5 * distance(query.start, query.goal);
+  const double step = space_.lattice().step_m;
+  return a <= c ? 0.0 : std::numbers::pi * a * std::sqrt(a * a - c * c) / (step * step);
+}
+
+LegSolution OptimalPlanner::shortest_within(const LegQuery& query, LegSolution bound, const Termination& termination) const {
   const double upper = bound.length_m * (1.0 + 1e-12) + 1e-9;
   const Lattice& lattice = space_.lattice();
 

@@ -89,7 +89,7 @@ LegLibraryConfig leg_library_config(const Scenario& scenario, const World& w, do
     KeyHash key;
     key.add("legs").add(kLegPlanningVersion).add(static_cast<std::int64_t>(*world_key)).add(static_cast<std::int64_t>(planner_settings_key(scenario.planner.kind, scenario.planner.params)));
     key.add(static_cast<std::int64_t>(config.leg_iterations)).add(config.leg_time_s).add(static_cast<std::int64_t>(config.seed)).add(max_leg_m);
-    key.add(config.exact_fallback ? 1 : 0);
+    key.add(config.exact_fallback ? 1 : 0).add(config.refine_detour).add(config.refine_max_points);
     config.store_key = key.value();
     config.store_file = leg_store_file(store.cache_dir, config.store_key);
   }

@@ -25,6 +25,14 @@ class OptimalPlanner final : public LocalPlanner {
   // lattice (a feasible path that may cut across cells; not optimal).
   LegSolution lattice_path(const LegQuery& query, const Termination& termination, bool any_angle = false) const;
 
+  // Step 2 alone: the shortest path no longer than `bound` (a solved path of the query, e.g. another
+  // planner's), or `bound` itself if none is shorter or the termination stops the search first. Its
+  // cost grows with the ellipse of the bound's length: small for a path close to the straight line.
+  LegSolution shortest_within(const LegQuery& query, LegSolution bound, const Termination& termination) const;
+  // How many lattice points the ellipse of a path of bound_m between the query's ends holds: each step
+  // of shortest_within visits up to that many.
+  double ellipse_points(const LegQuery& query, double bound_m) const;
+
  private:
   const LayerSpace& space_;
 };
