@@ -12,6 +12,7 @@
 #include "hangarplan/geometry/voxel_cache.h"
 #include "hangarplan/planning/grid_plan_world.h"
 #include "hangarplan/planning/mesh_plan_world.h"
+#include "hangarplan/geometry/text_format.h"
 #include "hangarplan/planning/pipeline.h"
 #include "table.h"
 
@@ -19,18 +20,17 @@ namespace hp {
 namespace {
 
 // One line for the terminal: what the world is and how it was built.
-std::string world_summary(const World& world, const TerminalDiagnostics& d) {
-  if (const auto* g = dynamic_cast<const GridPlanWorld*>(&world)) {
+std::string world_summary(const BuiltWorld& world, const TerminalDiagnostics& d) {
+  if (const GridPlanWorld* g = world.grid) {
     const GridWorld& w = g->grid();
     return "grid world: " + std::to_string(w.rows()) + " x " + std::to_string(w.cols()) + " cells of " +
            std::to_string(static_cast<long long>(std::llround(w.cell_m()))) + " m, " + std::to_string(w.buildings().count_blocked()) +
            " buildings";
   }
-  const auto& m = dynamic_cast<const MeshPlanWorld&>(world);
+  const MeshPlanWorld& m = *world.mesh;
   const ImportReport& r = m.imported().report;
   const bool cached = m.stats().from_cache;
-  char buffer[512];
-  std::snprintf(buffer, sizeof buffer,
+  std::string out = formatted(
                 "mesh world: %zu file(s), %zu triangles (%zu degenerate and %zu non-triangle faces dropped), %.0f x %.0f x %.0f m; "
                 "octree of %zu nodes at %.2f m in %zu tiles of %g m, %s in %.2f s (%zu evicted, peak %.0f MB resident); import %.2f s, layers %.2f s, hangars %.2f s",
                 r.files.size(), r.triangles, r.dropped_degenerate, r.dropped_non_triangle, r.bounds.max.x - r.bounds.min.x,
@@ -38,21 +38,18 @@ std::string world_summary(const World& world, const TerminalDiagnostics& d) {
                 m.stats().tiles, m.tiles().grid().tile_m(), cached ? "loaded from the cache" : "voxelized", d.seconds(cached ? BuildStage::voxel_cache_load : BuildStage::voxelize),
                 m.tiles().stats().evicted, m.tiles().stats().peak_resident_bytes / 1e6, d.seconds(BuildStage::import),
                 d.seconds(BuildStage::layers), d.seconds(BuildStage::hangars));
-  std::string out = buffer;
   const SelectedMesh& s = m.selected();
   const GroundModel& g = m.ground();
   const bool above_ground = m.config().mesh.layers_reference == LayersReference::ground;
   if (g.from_classes)
-    std::snprintf(buffer, sizeof buffer,
+    return out + formatted(
                   "\nground: %zu triangles of ground classes, %zu of obstacles, %zu of neither (left out); of the columns %.0f %% ground "
                   "(%.0f %% water), %.0f %% under obstacles only, %.0f %% no data; layers above the %s",
                   s.ground_triangles, s.obstacle_triangles, s.ignored_triangles, 100.0 * (g.share(GroundCover::land) + g.share(GroundCover::water)),
                   100.0 * g.share(GroundCover::water), 100.0 * g.share(GroundCover::covered), 100.0 * g.share(GroundCover::none),
                   above_ground ? "ground" : "datum");
-  else
-    std::snprintf(buffer, sizeof buffer, "\nground: no triangle of a ground class: flat ground at z = %.1f m (the model's lowest point); layers above the %s",
+  return out + formatted("\nground: no triangle of a ground class: flat ground at z = %.1f m (the model's lowest point); layers above the %s",
                   g.height_m.empty() ? 0.0 : g.height_m.front(), above_ground ? "ground" : "datum");
-  return out + buffer;
 }
 
 std::string route_table(const MissionsPlan& plan) {
@@ -105,7 +102,7 @@ int run_plan_command(const PlanCommandOptions& options, TerminalDiagnostics& dia
   const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const auto& hangars = result.world().hangars();
 
-  out << world_summary(result.world(), diagnostics) << "\n\n";
+  out << world_summary(result.built, diagnostics) << "\n\n";
   out << "Priorities and layers (Table 4):\n" << priority_table(scenario, result) << "\n";
   out << "Routes (charging strategy " << plan.strategy.name << "):\n" << route_table(plan);
   for (const MissionResult& r : plan.missions) {

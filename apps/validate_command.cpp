@@ -19,7 +19,7 @@ int run_validate_command(const ValidateOptions& options, Diagnostics& diagnostic
   WorldBuildOptions build;
   build.cache_dir = options.cache_dir.value_or(default_voxel_cache_dir());
   const BuiltWorld built = build_world(scenario, build, diagnostics);
-  const auto& mesh = dynamic_cast<const MeshPlanWorld&>(*built.world);
+  const MeshPlanWorld& mesh = *built.mesh;  // a mesh scenario builds a mesh world
   const GridValidation v = validate_grid_abstraction(scenario, mesh, built.mission_ends, options.cell_m);
 
   Table agreement({"layer", "cells", "grid blocked", "geometry at layer", "agree %", "grid free, geometry there", "grid blocked, no geometry"});

@@ -32,7 +32,7 @@ int run_mesh_benchmark(const std::string& file, int repeats, std::ostream& out) 
     StageClock fresh_times, cached_times;  // up to the octree: every stage but the layers and the hangars
     double t0 = now_s();
     const BuiltWorld fresh_world = build_world(scenario, options, fresh_times);
-    const auto& fresh = dynamic_cast<const MeshPlanWorld&>(*fresh_world.world);
+    const MeshPlanWorld& fresh = *fresh_world.mesh;
     triangles = fresh.imported().report.triangles;
     nodes = fresh.stats().octree_nodes;
     t0 = now_s();
@@ -40,7 +40,7 @@ int run_mesh_benchmark(const std::string& file, int repeats, std::ostream& out) 
     ready.push_back(now_s() - t0);
     build.push_back(fresh_times.total() - fresh_times[BuildStage::layers] - fresh_times[BuildStage::hangars]);
     reload.push_back(cached_times.total() - cached_times[BuildStage::layers] - cached_times[BuildStage::hangars]);
-    const auto* cached = dynamic_cast<const MeshPlanWorld*>(cached_world.world.get());
+    const MeshPlanWorld* cached = cached_world.mesh;
 
     // Capsule checks: random segments of a fixed length at the layers, over the scene, for about a
     // second per length (5 m: a lattice step; 50 m: a long output segment), through the voxel index

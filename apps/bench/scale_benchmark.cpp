@@ -43,7 +43,7 @@ int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, s
   std::size_t nodes = 0, tiles = 0;
   {
     const BuiltWorld world = build_world(scenario, build, cold);
-    const auto& mesh = dynamic_cast<const MeshPlanWorld&>(*world.world);
+    const MeshPlanWorld& mesh = *world.mesh;
     nodes = mesh.stats().octree_nodes;
     tiles = mesh.stats().tiles;
   }
@@ -67,7 +67,7 @@ int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, s
   const auto& [warm_s, warm] = warm_runs[warm_runs.size() / 2];
   std::size_t planned = 0;
   for (const MissionResult& m : plan->plan.missions) planned += m.outcome.plan.has_value();
-  const auto& world = dynamic_cast<const MeshPlanWorld&>(plan->world());
+  const MeshPlanWorld& world = *plan->built.mesh;
   const SceneTilesStats after_plan = world.tiles().stats();  // before the capsule checks below load tiles of their own
 
   // Capsule checks of 5 m segments on the layers (at the height each is flown at there): drawn over

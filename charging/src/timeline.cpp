@@ -2,8 +2,21 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
 
 namespace hp {
+namespace {
+
+// The value with that many decimals, however long (charging does not link the geometry library's
+// text_format.h).
+std::string decimals(double value, int places) {
+  const int n = std::snprintf(nullptr, 0, "%.*f", places, value);
+  std::string out(n > 0 ? static_cast<std::size_t>(n) : 0, '\0');
+  if (n > 0) std::snprintf(out.data(), out.size() + 1, "%.*f", places, value);
+  return out;
+}
+
+}  // namespace
 
 double required_target_soc(const ChargingStrategy& strategy, const EnergyModel& energy, double next_leg_m) {
   const double fraction = next_leg_m / energy.range_m;
@@ -35,10 +48,9 @@ Schedule schedule_mission(const std::vector<double>& leg_lengths_m, double relea
     const double drain = d / energy.range_m;
     if (soc - drain < energy.reserve_soc - 1e-12) {
       out.infeasible_leg = k;
-      char buffer[200];
-      std::snprintf(buffer, sizeof buffer, "leg %zu (%.0f m) needs %.1f %% SOC but at most %.1f %% is available above the %.1f %% reserve",
-                    k + 1, d, 100.0 * drain, 100.0 * (soc - energy.reserve_soc), 100.0 * energy.reserve_soc);
-      out.failure = buffer;
+      out.failure = "leg " + std::to_string(k + 1) + " (" + decimals(d, 0) + " m) needs " + decimals(100.0 * drain, 1) + " % SOC but at most " +
+                    decimals(100.0 * (soc - energy.reserve_soc), 1) + " % is available above the " + decimals(100.0 * energy.reserve_soc, 1) +
+                    " % reserve";
       return out;
     }
     const double flight = d / energy.speed_mps;

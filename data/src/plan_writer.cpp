@@ -12,15 +12,15 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-std::variant<GridWorldDoc, MeshWorldDoc> world_document(const World& world) {
-  if (const auto* g = dynamic_cast<const GridPlanWorld*>(&world)) {
+std::variant<GridWorldDoc, MeshWorldDoc> world_document(const BuiltWorld& built) {
+  if (const GridPlanWorld* g = built.grid) {
     const GridWorld& w = g->grid();
     GridWorldDoc d{w.rows(), w.cols(), w.cell_m(), {}};
     for (int r = 0; r < w.rows(); ++r)
       for (int c = 0; c < w.cols(); ++c) d.heights_m.push_back(w.height_m({r, c}));
     return d;
   }
-  if (const auto* m = dynamic_cast<const MeshPlanWorld*>(&world)) {
+  if (const MeshPlanWorld* m = built.mesh) {
     const MeshSpec& spec = m->config().mesh;
     const ImportReport& report = m->imported().report;
     MeshSource source = spec.source;
@@ -174,9 +174,9 @@ PlanDoc plan_document(const Scenario& s, const ScenarioPlan& result) {
   PlanDoc doc;
   doc.seed = s.seed;
   doc.epoch_utc = s.epoch_utc;
-  doc.world = world_document(world);
+  doc.world = world_document(result.built);
   doc.origin = s.origin;
-  if (const auto* m = dynamic_cast<const MeshPlanWorld*>(&world); m && m->imported().report.origin) doc.origin = m->imported().report.origin;
+  if (const MeshPlanWorld* m = result.built.mesh; m && m->imported().report.origin) doc.origin = m->imported().report.origin;
   doc.layers_m = s.layers_m;
   doc.drone = {s.drone.speed_mps, s.drone.endurance_s, s.drone.range_m(), s.drone.charge_range_m(), s.drone.radius_m, s.drone.safety_margin_m};
   doc.fleet = {.rules = s.fleet.rules,

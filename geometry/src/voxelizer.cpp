@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "hangarplan/geometry/text_format.h"
+
 namespace hp {
 namespace {
 
@@ -89,12 +91,10 @@ VoxelGrid voxelize(const TriangleMesh& mesh, const VoxelWindow& window, const Vo
   const std::uint64_t cells = static_cast<std::uint64_t>(window.nx) * window.ny * window.nz;
   const double bytes = kBytesPerGridCell * static_cast<double>(cells);
   if (bytes > static_cast<double>(config.max_memory_bytes)) {
-    char message[256];
-    std::snprintf(message, sizeof message,
+    throw std::invalid_argument(formatted(
                   "a %g m voxel grid over this mesh has %llu cells, about %.2f GiB, more than the memory limit of %.2f GiB "
                   "(choose a coarser resolution_m or raise --max-memory)",
-                  r, static_cast<unsigned long long>(cells), bytes / (1 << 30), static_cast<double>(config.max_memory_bytes) / (1 << 30));
-    throw std::invalid_argument(message);
+                  r, static_cast<unsigned long long>(cells), bytes / (1 << 30), static_cast<double>(config.max_memory_bytes) / (1 << 30)));
   }
 
   VoxelGrid grid;

@@ -136,9 +136,7 @@ const char* violation_kind_name(FleetViolation::Kind kind) {
 }
 
 std::string minutes_text(double seconds) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.1f min", seconds / 60.0);
-  return b;
+  return fixed(seconds / 60.0, 1) + " min";
 }
 
 std::optional<Encounter> segment_conflict(const SegmentMotion& p, const SegmentMotion& q, const FleetRules& rules) {
@@ -278,8 +276,7 @@ std::vector<FleetViolation> check_fleet(const FleetInput& in) {
   for (const auto& [key, e] : worst) {
     const FleetFlight& a = in.flights[key.first];
     const FleetFlight& b = in.flights[key.second];
-    char d[160];
-    std::snprintf(d, sizeof d, ": %.1f m apart horizontally and %.1f m vertically (closer than %.0f m and %.0f m from %s to %s)",
+    const std::string d = formatted(": %.1f m apart horizontally and %.1f m vertically (closer than %.0f m and %.0f m from %s to %s)",
                   e.horizontal_m, e.vertical_m, in.rules.separation_m, in.rules.vertical_separation_m, minutes_text(e.from_s).c_str(),
                   minutes_text(e.to_s).c_str());
     out.push_back({FleetViolation::Kind::separation, {a.mission, b.mission}, e.closest_s, e.horizontal_m, e.vertical_m,

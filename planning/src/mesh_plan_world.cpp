@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <mutex>
 
+#include "hangarplan/geometry/text_format.h"
 #include "hangarplan/geometry/errors.h"
 #include "hangarplan/geometry/layer_raster.h"
 #include "hangarplan/geometry/parallel.h"
@@ -35,12 +36,10 @@ void check_datum_ceiling(const GroundModel& ground, const std::vector<int>& laye
   const double above = layers_m.back() - ground.height_m[lowest];
   if (above <= kCeilingM) return;
   const double x = ground.origin.x + (lowest % ground.cols + 0.5) * ground.cell_m, y = ground.origin.y + (lowest / ground.cols + 0.5) * ground.cell_m;
-  char text[320];
-  std::snprintf(text, sizeof text,
+  diagnostics.warning(formatted(
                 "%s: world.layers_reference: over the datum the %d m layer is %.1f m above the ground at (%.0f, %.0f), over the %.0f m ceiling; "
                 "measure the layers from the ground (\"ground\", the default) or lower them",
-                file.c_str(), layers_m.back(), above, x, y, kCeilingM);
-  diagnostics.warning(text);
+                file.c_str(), layers_m.back(), above, x, y, kCeilingM));
 }
 
 }  // namespace
@@ -57,10 +56,7 @@ std::optional<Vec2> MeshPlanWorld::site_of(const Endpoint& where) const {
 
 std::string MeshPlanWorld::extent() const {
   const Box3& b = imported_.report.bounds;
-  char text[160];
-  std::snprintf(text, sizeof text, "(the model covers x [%.1f, %.1f] m, y [%.1f, %.1f] m of the planning frame)", b.min.x, b.max.x, b.min.y,
-                b.max.y);
-  return text;
+  return formatted("(the model covers x [%.1f, %.1f] m, y [%.1f, %.1f] m of the planning frame)", b.min.x, b.max.x, b.min.y, b.max.y);
 }
 
 MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& place, Diagnostics& diagnostics) : config_(config) {
@@ -205,11 +201,8 @@ std::string MeshPlanWorld::roof_of(const Vec3& pad) const {
   if (ground_.cover_at(xy) == GroundCover::none || above < 2.0 || std::fabs(pad.z - pad_height(xy)) > 1e-6 ||
       (cls < selected_.ground_class.size() && selected_.ground_class[cls]))
     return "";
-  char text[200];
   const std::string& name = selected_.solid.class_names.empty() ? "" : selected_.solid.class_names[cls];
-  std::snprintf(text, sizeof text, "the roof of %s at z = %.1f m, %.1f m above the ground", name.empty() ? "an obstacle" : ("\"" + name + "\"").c_str(), pad.z,
-                above);
-  return text;
+  return "the roof of " + (name.empty() ? std::string("an obstacle") : "\"" + name + "\"") + formatted(" at z = %.1f m, %.1f m above the ground", pad.z, above);
 }
 
 std::string MeshPlanWorld::note(const Vec3& pad) const {
@@ -230,12 +223,10 @@ std::string MeshPlanWorld::unusable(const Vec3& pad) const {
   if (const std::string roof = roof_of(pad); !roof.empty() && !flat_at(xy, pad.z))
     return "the point is inside a building whose roof is not flat there (" + roof + "): move it to the open or onto a flat roof, or give z_m";
   if (climb_free(pad)) return "";
-  char text[240];
-  std::snprintf(text, sizeof text,
+  return formatted(
                 "no free climb from a pad at (%.1f, %.1f, %.1f) to the top layer: something is within the drone's %.1f m clearance of the "
                 "climb (a wall or an overhang near the point? move it a few metres into the open)",
                 pad.x, pad.y, pad.z, config_.clearance_m);
-  return text;
 }
 
 std::vector<Vec3> MeshPlanWorld::checked_path(const std::vector<Vec3>& w) const {
@@ -260,10 +251,8 @@ LegCheck MeshPlanWorld::check_leg(const std::vector<Vec3>& waypoints_m) const {
     // the leg passes near a wall. What is independent of our voxels is the second check, CGAL
     // against the original triangles.
     if (tiles_->capsule_hits(path[k], path[k + 1], clearance_m)) {
-      char buffer[200];
-      std::snprintf(buffer, sizeof buffer, "segment %zu from (%.1f, %.1f, %.1f) to (%.1f, %.1f, %.1f) touches the octree", k, path[k].x,
-                    path[k].y, path[k].z, path[k + 1].x, path[k + 1].y, path[k + 1].z);
-      check.problem = buffer;
+      check.problem = formatted("segment %zu from (%.1f, %.1f, %.1f) to (%.1f, %.1f, %.1f) touches the octree", k, path[k].x, path[k].y,
+                                path[k].z, path[k + 1].x, path[k + 1].y, path[k + 1].z);
       check.min_clearance_m = tiles_->segment_distance(path[k], path[k + 1], 100.0);
       return check;
     }

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "hangarplan/geometry/errors.h"
+#include "hangarplan/geometry/text_format.h"
 #include "hangarplan/geometry/voxel_cache.h"
 
 namespace hp {
@@ -12,10 +13,8 @@ namespace hp {
 // its narrower side is wide is probably lying on its side (a warning: a lone tower is such a scene).
 void check_scene_size(const Box3& b, const MeshSource& source, const std::string& file, Diagnostics& diagnostics) {
   const double dx = b.max.x - b.min.x, dy = b.max.y - b.min.y, tall = b.max.z - b.min.z;
-  char size[160];
-  std::snprintf(size, sizeof size, "%.4g m x %.4g m x %.4g m", dx, dy, tall);
-  char scale[32];
-  std::snprintf(scale, sizeof scale, "%g", source.scale);
+  const std::string size = formatted("%.4g m x %.4g m x %.4g m", dx, dy, tall);
+  const std::string scale = formatted("%g", source.scale);
   const std::string units = " (0.001 for millimetres, 0.3048 for feet, 1 for metres)";
   if (std::max({dx, dy, tall}) < 10.0)
     throw InputError(file, "world.scale", std::string("with scale ") + scale + " the scene is " + size + ", smaller than a house: check world.scale" + units);

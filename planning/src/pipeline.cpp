@@ -41,7 +41,8 @@ MeshWorldConfig mesh_world_config(const Scenario& s, const WorldBuildOptions& op
 BuiltWorld build_world(const Scenario& s, const WorldBuildOptions& options, Diagnostics& diagnostics) {
   if (const GridSpec* grid = s.grid()) {
     GridBuild g = build_grid_world(s, *grid);
-    return {std::move(g.world), std::move(g.mission_ends)};
+    const GridPlanWorld* kind = g.world.get();
+    return {.world = std::move(g.world), .mission_ends = std::move(g.mission_ends), .grid = kind};
   }
   std::vector<MissionEnds> ends;
   auto world = std::make_unique<MeshPlanWorld>(
@@ -62,7 +63,8 @@ BuiltWorld build_world(const Scenario& s, const WorldBuildOptions& options, Diag
                         (s.origin ? std::string("") : " (the CRS has no vertical datum)") +
                         ": exports give heights over the frame (KML relative to the ground, GeoJSON in two dimensions) and refuse "
                         "where only heights above the sea will do (QGC and WPL home, F3548)");
-  return {std::move(world), std::move(ends)};
+  const MeshPlanWorld* kind = world.get();
+  return {.world = std::move(world), .mission_ends = std::move(ends), .mesh = kind};
 }
 
 ScenarioPlan plan_scenario(const Scenario& s, const WorldBuildOptions& options, Diagnostics& diagnostics, FleetMode mode) {

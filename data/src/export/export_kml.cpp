@@ -3,6 +3,7 @@
 
 #include "hangarplan/data/exporters.h"
 #include "hangarplan/data/utc_time.h"
+#include "hangarplan/geometry/text_format.h"
 
 namespace hp {
 namespace {
@@ -24,9 +25,7 @@ std::string kml_colour(const std::string& rgb) { return "ff" + rgb.substr(5, 2) 
 
 std::string coordinate(const Georef& geo, Vec3 p) {
   const LatLonAlt g = geo.to_wgs84(p);
-  char buffer[96];
-  std::snprintf(buffer, sizeof buffer, "%.10f,%.10f,%.3f", g.lon, g.lat, g.alt_m);
-  return buffer;
+  return formatted("%.10f,%.10f,%.3f", g.lon, g.lat, g.alt_m);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "hangarplan/data/exporters.h"
 #include "hangarplan/planning/mesh_plan_world.h"
 #include "hangarplan/geometry/mesh_import.h"
+#include "hangarplan/geometry/text_format.h"
 
 namespace hp {
 namespace {
@@ -18,9 +19,7 @@ std::string escape(const std::string& s) {
 }
 
 std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.1f", v);
-  return b;
+  return fixed(v, 1);
 }
 
 constexpr const char* kGroundFill = "#dfe6c8";

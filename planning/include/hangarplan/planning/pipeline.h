@@ -30,9 +30,16 @@ struct WorldBuildOptions {
   unsigned workers = 0;   // mesh worlds: tiles built at once; 0: one per core
 };
 
+class GridPlanWorld;
+class MeshPlanWorld;
+
 struct BuiltWorld {
   std::unique_ptr<World> world;
   std::vector<MissionEnds> mission_ends;  // parallel to Scenario::missions
+  // The same world as the kind it was built as (exactly one is set), for what only that kind has
+  // (a grid's cells; a mesh's import report, tiles and build figures): no caller casts a World.
+  const GridPlanWorld* grid = nullptr;
+  const MeshPlanWorld* mesh = nullptr;
 };
 
 // The world a scenario describes (grid or mesh), with its hangars placed.
