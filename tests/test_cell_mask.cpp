@@ -104,12 +104,13 @@ TEST_CASE("the cell walk agrees with per-cell rational clipping on random segmen
       const GridPoint b{coordinate(cols), coordinate(rows)};
       INFO("a = (" << a.x << ", " << a.y << "), b = (" << b.x << ", " << b.y << ")");
       REQUIRE(segment_crosses_blocked(m, a, b) == test::brute_force_crosses(m, a, b));
+      REQUIRE(segment_touches_blocked(m, a, b) == test::brute_force_touches(m, a, b));
     }
   }
 }
 
 // Far from the origin and over more than 2^10 cells: the segment test shifts a segment to its first
-// end's cell for 64-bit arithmetic and keeps 128-bit for longer ones; both must follow the rule.
+// end's cell for 64-bit arithmetic, and sets a longer one's walk up in 128 bits; all must follow the rule.
 TEST_CASE("the cell walk agrees with rational clipping on a large map, near and far, short and long", "[cell_mask][property]") {
   Rng rng(2026);
   const int n = 3000;
@@ -132,9 +133,28 @@ TEST_CASE("the cell walk agrees with rational clipping on a large map, near and 
     far_ones += a.x >= (std::int64_t{1} << 30) || a.y >= (std::int64_t{1} << 30);
     INFO("a = (" << a.x << ", " << a.y << "), b = (" << b.x << ", " << b.y << ")");
     REQUIRE(segment_crosses_blocked(m, a, b) == test::brute_force_crosses(m, a, b));
+    REQUIRE(segment_touches_blocked(m, a, b) == test::brute_force_touches(m, a, b));
   }
   CHECK(long_ones > 100);
   CHECK(far_ones > 1000);
+}
+
+// Ends beyond 2^62 units (2^42 cells) are not shifted: the walk runs in 128 bits from the start.
+TEST_CASE("the cell walk agrees with rational clipping from ends far off the map", "[cell_mask][property]") {
+  Rng rng(7);
+  CellMask m(12, 12);
+  for (int r = 0; r < 12; ++r)
+    for (int c = 0; c < 12; ++c) m.set_blocked({r, c}, rng.uniform() < 0.3);
+  const std::int64_t far = std::int64_t{1} << 62;
+  for (int k = 0; k < 400; ++k) {
+    const GridPoint inside{rng.between(-U, 13 * U), rng.between(-U, 13 * U)};
+    const std::int64_t off = far + static_cast<std::int64_t>(rng.below(1u << 30));
+    const GridPoint outside = k % 4 == 0 ? GridPoint{-off, inside.y} : k % 4 == 1 ? GridPoint{inside.x, off} : k % 4 == 2 ? GridPoint{off, -off} : GridPoint{-off, off / 3};
+    const GridPoint a = k % 2 ? inside : outside, b = k % 2 ? outside : inside;
+    INFO("a = (" << a.x << ", " << a.y << "), b = (" << b.x << ", " << b.y << ")");
+    REQUIRE(segment_crosses_blocked(m, a, b) == test::brute_force_crosses(m, a, b));
+    REQUIRE(segment_touches_blocked(m, a, b) == test::brute_force_touches(m, a, b));
+  }
 }
 
 TEST_CASE("count_blocked counts within the clamped rectangle", "[cell_mask]") {

@@ -50,20 +50,56 @@ std::pair<Int, Int> order_west_to_east(GridPoint& a, GridPoint& b) {
   return {Int{b.x} - a.x, Int{b.y} - a.y};
 }
 
-// The segment's y values over column col's x-range [col S, (col + 1) S] (clipped to the segment),
-// multiplied by dx (> 0) so that they stay integers: (lowest, highest).
+// A y value of the segment scaled by dx (so an integer), as q * scale + r with 0 <= r < scale and
+// scale = S * dx: q is the row it lies in (its floor), r == 0 on a row line.
 template <class Int>
-std::pair<Int, Int> column_y_span(GridPoint a, GridPoint b, Int dx, Int dy, Int col) {
-  const Int S = kGridUnitsPerCell;
-  const Int lo = std::max<Int>(a.x, col * S);
-  const Int hi = std::min<Int>(b.x, (col + 1) * S);
-  const Int y_at_lo = Int{a.y} * dx + (lo - a.x) * dy;
-  const Int y_at_hi = Int{a.y} * dx + (hi - a.x) * dy;
-  return {std::min(y_at_lo, y_at_hi), std::max(y_at_lo, y_at_hi)};
-}
+struct RowValue {
+  Int q, r;
+  friend bool operator<(RowValue a, RowValue b) { return a.q != b.q ? a.q < b.q : a.r < b.r; }
+  Int ceil() const { return q + (r != 0 ? 1 : 0); }
+};
 
-// The test in integer type Int, which must hold the products of two coordinate differences.
-template <class Int>
+// The columns a segment with dx > 0 spans, west to east from col_begin: for each, its y values at
+// the two ends of the column's x-range clipped to the segment, (lowest, highest). One division sets
+// it up (in Init, which must hold a coordinate times dx); each column after costs additions in Int,
+// which must hold S * dx twice over, so that a long segment is walked without dividing at all.
+template <class Int, class Init>
+class ColumnWalk {
+ public:
+  ColumnWalk(GridPoint a, GridPoint b, Int dx, Int dy, Int col_begin)
+      : ax_(a.x), bx_(b.x), scale_(Int{kGridUnitsPerCell} * dx), col_(col_begin) {
+    const Int S = kGridUnitsPerCell;
+    step_.q = floor_div<Int>(dy, dx);
+    step_.r = (dy - step_.q * dx) * S;
+    const Int qa = floor_div<Int>(a.y, S), qb = floor_div<Int>(b.y, S);
+    at_a_ = {qa, (Int{a.y} - qa * S) * dx};
+    at_b_ = {qb, (Int{b.y} - qb * S) * dx};
+    const Init y = Init{a.y} * Init{dx} + (Init{col_begin} * Init{S} - Init{a.x}) * Init{dy};
+    const Init q = floor_div<Init>(y, Init{scale_});
+    line_ = {static_cast<Int>(q), static_cast<Int>(y - q * Init{scale_})};
+  }
+  // The span of the next column (col_begin first).
+  std::pair<RowValue<Int>, RowValue<Int>> next() {
+    const Int S = kGridUnitsPerCell;
+    const RowValue<Int> lo = col_ * S <= ax_ ? at_a_ : line_;
+    line_.q += step_.q;
+    line_.r += step_.r;
+    if (line_.r >= scale_) {
+      line_.r -= scale_;
+      ++line_.q;
+    }
+    ++col_;
+    const RowValue<Int> hi = col_ * S >= bx_ ? at_b_ : line_;
+    return hi < lo ? std::pair{hi, lo} : std::pair{lo, hi};
+  }
+
+ private:
+  Int ax_, bx_, scale_, col_;
+  RowValue<Int> step_{}, at_a_{}, at_b_{}, line_{};  // line_: the value at x = col_ * S
+};
+
+// The test with the walk's state in Int and its set-up in Init (see ColumnWalk).
+template <class Int, class Init>
 bool crosses(const ShiftedMask& mask, GridPoint a, GridPoint b) {
   const Int S = kGridUnitsPerCell;
   const auto [dx, dy] = order_west_to_east<Int>(a, b);
@@ -81,7 +117,7 @@ bool crosses(const ShiftedMask& mask, GridPoint a, GridPoint b) {
 
   // Walk the columns the segment spans. Within one column's open x-range the segment's y values form
   // an open interval (or one value if horizontal); the rows whose open y-range meets it are blocked
-  // candidates. All y values are kept multiplied by dx so that they stay integers.
+  // candidates.
   const Int col_first = std::max<Int>(floor_div<Int>(a.x, S), mask.first_col());
   const Int col_last = std::min<Int>(ceil_div<Int>(b.x, S) - 1, mask.last_col());
   if (dy == 0) {
@@ -91,31 +127,35 @@ bool crosses(const ShiftedMask& mask, GridPoint a, GridPoint b) {
       if (column_blocked<Int>(mask, col, row, row)) return true;
     return false;
   }
-  const Int scale = S * dx;
+  if (col_first > col_last) return false;
+  ColumnWalk<Int, Init> walk(a, b, dx, dy, col_first);
   for (Int col = col_first; col <= col_last; ++col) {
-    const auto [ya, yb] = column_y_span<Int>(a, b, dx, dy, col);
-    if (column_blocked<Int>(mask, col, floor_div<Int>(ya, scale), ceil_div<Int>(yb, scale) - 1)) return true;
+    const auto [ya, yb] = walk.next();
+    if (column_blocked<Int>(mask, col, ya.q, yb.ceil() - 1)) return true;
   }
   return false;
 }
 
-// The closed-cell walk: every cell whose closed square the segment meets.
-template <class Int>
+// The closed-cell walk: every cell whose closed square the segment meets. A value on a line between
+// two cells touches both.
+template <class Int, class Init>
 bool touches(const ShiftedMask& mask, GridPoint a, GridPoint b) {
   const Int S = kGridUnitsPerCell;
   const auto [dx, dy] = order_west_to_east<Int>(a, b);
-  // Cells [lo, hi] touched by the closed interval [v0, v1] (scaled by `scale`): a value on a line
-  // between two cells touches both.
-  auto range = [](Int v0, Int v1, Int scale) {
-    const Int lo = floor_div<Int>(v0, scale) - (v0 % scale == 0 ? 1 : 0);
-    return std::make_pair(lo, floor_div<Int>(v1, scale));
-  };
-  const auto [col_lo, col_hi] = range(a.x, b.x, S);
-  for (Int col = std::max<Int>(col_lo, mask.first_col()); col <= std::min<Int>(col_hi, mask.last_col()); ++col) {
-    const auto [ya, yb] = dx == 0 ? std::pair<Int, Int>{std::min(a.y, b.y), std::max(a.y, b.y)} : column_y_span<Int>(a, b, dx, dy, col);
-    const Int scale = dx == 0 ? S : S * dx;
-    const auto [row_lo, row_hi] = range(ya, yb, scale);
-    if (column_blocked<Int>(mask, col, row_lo, row_hi)) return true;
+  const Int col_lo = std::max<Int>(floor_div<Int>(a.x, S) - (a.x % S == 0 ? 1 : 0), mask.first_col());
+  const Int col_hi = std::min<Int>(floor_div<Int>(b.x, S), mask.last_col());
+  if (col_lo > col_hi) return false;
+  if (dx == 0) {
+    const Int y_lo = std::min(a.y, b.y), y_hi = std::max(a.y, b.y);
+    const Int row_lo = floor_div<Int>(y_lo, S) - (y_lo % S == 0 ? 1 : 0), row_hi = floor_div<Int>(y_hi, S);
+    for (Int col = col_lo; col <= col_hi; ++col)
+      if (column_blocked<Int>(mask, col, row_lo, row_hi)) return true;
+    return false;
+  }
+  ColumnWalk<Int, Init> walk(a, b, dx, dy, col_lo);
+  for (Int col = col_lo; col <= col_hi; ++col) {
+    const auto [ya, yb] = walk.next();
+    if (column_blocked<Int>(mask, col, ya.q - (ya.r == 0 ? 1 : 0), yb.q)) return true;
   }
   return false;
 }
@@ -133,26 +173,35 @@ Shifted shift_to_first_end(const CellMask& mask, GridPoint a, GridPoint b) {
   return {{mask, col0, row0}, {a.x - ox, a.y - oy}, {b.x - ox, b.y - oy}};
 }
 
-// 64-bit arithmetic suffices when every coordinate is below 2^30 in magnitude (products of two
-// differences stay below 2^62, and S * dx too); it is several times faster than 128-bit division.
-// Shifted, a segment qualifies when it is shorter than some 2^10 - 1 cells along each axis; the shift
-// itself cannot overflow for ends within 2^62 of the origin, and longer or farther ones stay 128-bit.
-bool small(GridPoint a, GridPoint b) {
-  return std::abs(a.x) < kSmall && std::abs(a.y) < kSmall && std::abs(b.x) < kSmall && std::abs(b.y) < kSmall;
+// 64-bit arithmetic throughout suffices when every coordinate is below 2^30 in magnitude (products
+// of two differences stay below 2^62); below 2^41 the walk stays 64-bit (S * dx below 2^62) and only
+// its set-up is 128-bit; beyond, all of it. Shifted to its first end's cell, a segment shorter than
+// some 2^10 cells takes the first way, one shorter than 2^21 cells (10 000 km at 5 m) the second,
+// wherever it lies; the shift itself cannot overflow for ends within 2^62 of the origin.
+bool below(GridPoint a, GridPoint b, std::int64_t limit) {
+  return std::abs(a.x) < limit && std::abs(a.y) < limit && std::abs(b.x) < limit && std::abs(b.y) < limit;
 }
+constexpr std::int64_t kWalk64 = std::int64_t{1} << 41;
 constexpr std::int64_t kShiftable = std::int64_t{1} << 62;
-bool shiftable(GridPoint a, GridPoint b) {
-  return std::abs(a.x) < kShiftable && std::abs(a.y) < kShiftable && std::abs(b.x) < kShiftable && std::abs(b.y) < kShiftable;
+
+template <template <class, class> class Test>
+bool exact_test(const CellMask& mask, GridPoint a, GridPoint b) {
+  if (below(a, b, kShiftable)) {
+    const Shifted s = shift_to_first_end(mask, a, b);
+    if (below(s.a, s.b, kSmall)) return Test<std::int64_t, std::int64_t>::run(s.view, s.a, s.b);
+    if (below(s.a, s.b, kWalk64)) return Test<std::int64_t, Wide>::run(s.view, s.a, s.b);
+  }
+  return Test<Wide, Wide>::run(ShiftedMask{mask}, a, b);
 }
 
-template <bool (*Test64)(const ShiftedMask&, GridPoint, GridPoint), bool (*TestWide)(const ShiftedMask&, GridPoint, GridPoint)>
-bool exact_test(const CellMask& mask, GridPoint a, GridPoint b) {
-  if (shiftable(a, b)) {
-    const Shifted s = shift_to_first_end(mask, a, b);
-    if (small(s.a, s.b)) return Test64(s.view, s.a, s.b);
-  }
-  return TestWide(ShiftedMask{mask}, a, b);
-}
+template <class Int, class Init>
+struct Crosses {
+  static bool run(const ShiftedMask& m, GridPoint a, GridPoint b) { return crosses<Int, Init>(m, a, b); }
+};
+template <class Int, class Init>
+struct Touches {
+  static bool run(const ShiftedMask& m, GridPoint a, GridPoint b) { return touches<Int, Init>(m, a, b); }
+};
 
 }  // namespace
 
@@ -168,11 +217,11 @@ int CellMask::count_blocked(int row_lo, int row_hi, int col_lo, int col_hi) cons
 }
 
 bool segment_crosses_blocked(const CellMask& mask, GridPoint a, GridPoint b) {
-  return exact_test<crosses<std::int64_t>, crosses<Wide>>(mask, a, b);
+  return exact_test<Crosses>(mask, a, b);
 }
 
 bool segment_touches_blocked(const CellMask& mask, GridPoint a, GridPoint b) {
-  return exact_test<touches<std::int64_t>, touches<Wide>>(mask, a, b);
+  return exact_test<Touches>(mask, a, b);
 }
 
 }  // namespace hp

@@ -1,5 +1,7 @@
 #include "support/brute_force_grid.h"
 
+#include <tuple>
+
 namespace hp::test {
 namespace {
 
@@ -61,7 +63,31 @@ bool meets_open_square(GridPoint a, GridPoint b, Wide x0, Wide y0) {
   return !less(hi, lo);
 }
 
+// The closed segment against the closed square: p + t d within [lo, hi] on both axes for some t in [0, 1].
+bool meets_closed_square(GridPoint a, GridPoint b, Wide x0, Wide y0) {
+  const Wide s = kGridUnitsPerCell;
+  Frac lo{0, 1}, hi{1, 1};
+  for (const auto& [p, d, low] : {std::tuple<Wide, Wide, Wide>{a.x, Wide{b.x} - a.x, x0}, std::tuple<Wide, Wide, Wide>{a.y, Wide{b.y} - a.y, y0}}) {
+    if (d == 0) {
+      if (p < low || p > low + s) return false;
+      continue;
+    }
+    const Frac enter = d > 0 ? Frac{low - p, d} : Frac{p - low - s, -d};
+    const Frac leave = d > 0 ? Frac{low + s - p, d} : Frac{p - low, -d};
+    if (less(lo, enter)) lo = enter;
+    if (less(leave, hi)) hi = leave;
+  }
+  return !less(hi, lo);
+}
+
 }  // namespace
+
+bool brute_force_touches(const CellMask& mask, GridPoint a, GridPoint b) {
+  for (int r = 0; r < mask.rows(); ++r)
+    for (int c = 0; c < mask.cols(); ++c)
+      if (mask.blocked({r, c}) && meets_closed_square(a, b, Wide{c} * kGridUnitsPerCell, Wide{r} * kGridUnitsPerCell)) return true;
+  return false;
+}
 
 bool brute_force_crosses(const CellMask& mask, GridPoint a, GridPoint b) {
   for (int r = 0; r < mask.rows(); ++r)
