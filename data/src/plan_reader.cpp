@@ -105,8 +105,12 @@ MeshWorldDoc read_mesh(const JsonView& world) {
   const JsonView files = world.at("import");
   for (std::size_t k = 0; k < files.size(); ++k) {
     const JsonView f = files[k];
-    m.import.push_back({f.at("path").string(), count(f.at("meshes")), count(f.at("triangles")), count(f.at("dropped_degenerate")),
-                        count(f.at("dropped_non_triangle")), count(f.at("unused_vertices"))});
+    m.import.push_back({.path = f.at("path").string(),
+                        .meshes = count(f.at("meshes")),
+                        .triangles = count(f.at("triangles")),
+                        .dropped_degenerate = count(f.at("dropped_degenerate")),
+                        .dropped_non_triangle = count(f.at("dropped_non_triangle")),
+                        .unused_vertices = count(f.at("unused_vertices"))});
   }
   return m;
 }
@@ -150,8 +154,13 @@ PlanScheduleDoc read_schedule(const JsonView& s, std::size_t legs) {
   if (stops.size() + 1 != legs && legs != 0) stops.fail("expected one stop between consecutive legs");
   for (std::size_t i = 0; i < stops.size(); ++i) {
     const JsonView t = stops[i];
-    d.stops.push_back({t.at("hangar").string(), time_s(t.at("arrive_s")), t.at("soc_arrive").number(), t.at("soc_target").number(),
-                       time_s(t.at("charge_s")), time_s(t.at("wait_s")), time_s(t.at("depart_s"))});
+    d.stops.push_back({.hangar = t.at("hangar").string(),
+                       .arrive_s = time_s(t.at("arrive_s")),
+                       .soc_arrive = t.at("soc_arrive").number(),
+                       .soc_target = t.at("soc_target").number(),
+                       .charge_s = time_s(t.at("charge_s")),
+                       .wait_s = time_s(t.at("wait_s")),
+                       .depart_s = time_s(t.at("depart_s"))});
   }
   d.flight_s = time_s(s.at("flight_s"));
   d.charge_s = time_s(s.at("charge_s"));
@@ -241,7 +250,9 @@ PlanDoc parse_plan(const std::string& text, const std::string& file) {
   const JsonView hangars = top.at("hangars");
   for (std::size_t k = 0; k < hangars.size(); ++k) {
     const JsonView h = hangars[k];
-    p.hangars.push_back({h.at("id").string(), {coordinate(h.at("x_m")), coordinate(h.at("y_m")), coordinate(h.at("z_m"))}, small_int(h.at("pads"))});
+    p.hangars.push_back({.id = h.at("id").string(),
+                         .position_m = {coordinate(h.at("x_m")), coordinate(h.at("y_m")), coordinate(h.at("z_m"))},
+                         .pads = small_int(h.at("pads"))});
     if (p.hangars.back().pads < 1) h.at("pads").fail("expected at least one pad");
   }
   const JsonView c = top.at("charging");
@@ -250,12 +261,16 @@ PlanDoc parse_plan(const std::string& text, const std::string& file) {
   const JsonView missions = top.at("missions");
   for (std::size_t k = 0; k < missions.size(); ++k) p.missions.push_back(read_mission(missions[k], p));
   const JsonView unplanned = top.at("unplanned");
-  for (std::size_t k = 0; k < unplanned.size(); ++k) p.unplanned.push_back({unplanned[k].at("id").string(), unplanned[k].at("reason").string()});
+  for (std::size_t k = 0; k < unplanned.size(); ++k)
+    p.unplanned.push_back({.id = unplanned[k].at("id").string(), .reason = unplanned[k].at("reason").string()});
   const JsonView bookings = top.at("pad_bookings");
   for (std::size_t k = 0; k < bookings.size(); ++k) {
     const JsonView b = bookings[k];
-    p.pad_bookings.push_back({b.at("hangar").string(), small_int(b.at("pad")), b.at("mission").string(), time_s(b.at("from_s")),
-                              optional_time(b.at("to_s"))});
+    p.pad_bookings.push_back({.hangar = b.at("hangar").string(),
+                              .pad = small_int(b.at("pad")),
+                              .mission = b.at("mission").string(),
+                              .from_s = time_s(b.at("from_s")),
+                              .to_s = optional_time(b.at("to_s"))});
   }
   return p;
 }

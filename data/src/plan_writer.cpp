@@ -15,7 +15,7 @@ using Json = nlohmann::ordered_json;
 std::variant<GridWorldDoc, MeshWorldDoc> world_document(const BuiltWorld& built) {
   if (const GridPlanWorld* g = built.grid) {
     const GridWorld& w = g->grid();
-    GridWorldDoc d{w.rows(), w.cols(), w.cell_m(), {}};
+    GridWorldDoc d{.rows = w.rows(), .cols = w.cols(), .cell_m = w.cell_m(), .heights_m = {}};
     for (int r = 0; r < w.rows(); ++r)
       for (int c = 0; c < w.cols(); ++c) d.heights_m.push_back(w.height_m({r, c}));
     return d;
@@ -25,24 +25,55 @@ std::variant<GridWorldDoc, MeshWorldDoc> world_document(const BuiltWorld& built)
     const ImportReport& report = m->imported().report;
     MeshSource source = spec.source;
     if (!report.crs.empty()) source.crs = report.crs;  // the one it was placed by, given or declared
-    return MeshWorldDoc{source,         spec.resolution_m,    spec.lattice_m,    spec.fill_interior, spec.classes, spec.layers_reference,
-                        spec.ground_step_m, m->clearance_m(), report.bounds, report.triangles, report.files};
+    return MeshWorldDoc{.source = source,
+                        .resolution_m = spec.resolution_m,
+                        .lattice_m = spec.lattice_m,
+                        .fill_interior = spec.fill_interior,
+                        .classes = spec.classes,
+                        .layers_reference = spec.layers_reference,
+                        .ground_step_m = spec.ground_step_m,
+                        .clearance_m = m->clearance_m(),
+                        .bounds_m = report.bounds,
+                        .triangles = report.triangles,
+                        .import = report.files};
   }
   throw std::logic_error("plan.json describes grid and mesh worlds only");
 }
 
 PlanLegDoc leg_document(const PlannedLeg& leg, const std::vector<Hangar>& hangars, std::vector<double> times_s) {
-  return {hangars[leg.from].id, hangars[leg.to].id, leg.length_m, leg.planner, stop_reason_name(leg.stopped_by),
-          leg.check.collision_free, leg.within_range, leg.check.checker, leg.check.min_clearance_m, leg.waypoints_m, std::move(times_s)};
+  return {.from = hangars[leg.from].id,
+          .to = hangars[leg.to].id,
+          .length_m = leg.length_m,
+          .planner = leg.planner,
+          .stopped_by = stop_reason_name(leg.stopped_by),
+          .collision_free = leg.check.collision_free,
+          .within_range = leg.within_range,
+          .checker = leg.check.checker,
+          .min_clearance_m = leg.check.min_clearance_m,
+          .waypoints_m = leg.waypoints_m,
+          .times_s = std::move(times_s)};
 }
 
 PlanScheduleDoc schedule_document(const Schedule& s, const MissionPlan& m, const std::vector<Hangar>& hangars, double start_wait_s,
                                   const std::vector<double>& wait_s) {
-  PlanScheduleDoc d{s.strategy, s.release_s, start_wait_s, {}, s.flight_s, s.charge_s, s.total_s, s.arrive_goal_s, s.soc_at_goal};
+  PlanScheduleDoc d{.strategy = s.strategy,
+                    .release_s = s.release_s,
+                    .start_wait_s = start_wait_s,
+                    .stops = {},
+                    .flight_s = s.flight_s,
+                    .charge_s = s.charge_s,
+                    .total_s = s.total_s,
+                    .arrive_s = s.arrive_goal_s,
+                    .soc_at_goal = s.soc_at_goal};
   for (std::size_t k = 0; k < s.stops.size(); ++k) {
     const ScheduleStop& stop = s.stops[k];
-    d.stops.push_back({hangars[m.hangar_sequence[stop.hangar_index]].id, stop.arrive_s, stop.soc_arrive, stop.soc_target, stop.charge_s,
-                       wait_s[k], stop.depart_s});
+    d.stops.push_back({.hangar = hangars[m.hangar_sequence[stop.hangar_index]].id,
+                       .arrive_s = stop.arrive_s,
+                       .soc_arrive = stop.soc_arrive,
+                       .soc_target = stop.soc_target,
+                       .charge_s = stop.charge_s,
+                       .wait_s = wait_s[k],
+                       .depart_s = stop.depart_s});
   }
   return d;
 }
@@ -178,14 +209,22 @@ PlanDoc plan_document(const Scenario& s, const ScenarioPlan& result) {
   doc.origin = s.origin;
   if (const MeshPlanWorld* m = result.built.mesh; m && m->imported().report.origin) doc.origin = m->imported().report.origin;
   doc.layers_m = s.layers_m;
-  doc.drone = {s.drone.speed_mps, s.drone.endurance_s, s.drone.range_m(), s.drone.charge_range_m(), s.drone.radius_m, s.drone.safety_margin_m};
+  doc.drone = {.speed_mps = s.drone.speed_mps,
+               .endurance_s = s.drone.endurance_s,
+               .range_m = s.drone.range_m(),
+               .charge_range_m = s.drone.charge_range_m(),
+               .radius_m = s.drone.radius_m,
+               .safety_margin_m = s.drone.safety_margin_m};
   doc.fleet = {.rules = s.fleet.rules,
                .pads = s.hangars.pads,
                .goal_dwell_s = s.fleet.goal_dwell_s,
                .planner = result.mode == FleetMode::fleet ? "fleet" : "isolated"};
-  for (const Hangar& h : hangars) doc.hangars.push_back({h.id, h.position_m, h.pads});
-  doc.charging = {charging_preset_name(s.charging.preset), plan.strategy.name, plan.strategy.profile.t_1c_s(), plan.energy.reserve_soc,
-                  s.charging.min_stop_s};
+  for (const Hangar& h : hangars) doc.hangars.push_back({.id = h.id, .position_m = h.position_m, .pads = h.pads});
+  doc.charging = {.preset = charging_preset_name(s.charging.preset),
+                  .strategy = plan.strategy.name,
+                  .t_1c_s = plan.strategy.profile.t_1c_s(),
+                  .reserve_soc = plan.energy.reserve_soc,
+                  .min_stop_s = s.charging.min_stop_s};
   for (std::size_t k = 0; k < plan.missions.size(); ++k) {
     const MissionResult& r = plan.missions[k];
     if (!r.outcome.plan) {
