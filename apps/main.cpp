@@ -13,6 +13,7 @@
 #include "demo_command.h"
 #include "export_command.h"
 #include "hangarplan/geometry/errors.h"
+#include "hangarplan/planning/setting_keys.h"
 #include "huge_page_heap.h"
 #include "mosaic_command.h"
 #include "plan_command.h"
@@ -158,6 +159,10 @@ int main(int argc, char** argv) {
   } catch (const hp::OutputError& e) {
     std::cerr << "error: cannot write the output: " << e.what() << "\n";
     return 4;
+  } catch (const hp::SettingError& e) {
+    // A setting no edge turned into an InputError with its file: still the input's fault, by its key.
+    std::cerr << "error: " << hp::setting_key(e.setting()) << ": " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << "\n";
     return 3;

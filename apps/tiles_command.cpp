@@ -7,6 +7,7 @@
 #include "hangarplan/geometry/errors.h"
 #include "hangarplan/geometry/voxel_cache.h"
 #include "hangarplan/planning/pipeline.h"
+#include "hangarplan/planning/setting_keys.h"
 #include "hangarplan/planning/tile_sources.h"
 
 namespace hp {
@@ -61,8 +62,8 @@ std::optional<TileBuilt> build_from_manifest(const TilesOptions& options, const 
     const TileGrid grid(manifest->scene_bounds, tiles.tile_m, tiles.resolution_m);
     return TileBuilt{build_tile_into_cache(triangles->mesh, grid, id, tiles, diagnostics), cache.octree_file(),
                      "its " + std::to_string(triangles->mesh.triangles.size()) + " triangles"};
-  } catch (const std::invalid_argument& e) {
-    throw InputError(config.file, "world.tile_m", e.what());
+  } catch (const SettingError& e) {
+    throw_input_error(config.file, e);
   }
 }
 

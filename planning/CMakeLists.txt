@@ -25,6 +25,7 @@ add_library(hp_planning
   src/mesh_scene.cpp
   src/tile_sources.cpp
   src/leg_library.cpp
+  src/setting_keys.cpp
   src/leg_store.cpp
   src/mission_planner.cpp
   src/pad_reservations.cpp

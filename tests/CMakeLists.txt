@@ -67,6 +67,7 @@ hangarplan_tests(planning_tests LIBS hp_planning SOURCES
   test_mesh_layer_space.cpp
   test_planners.cpp
   test_search_tree.cpp
+  test_setting_errors.cpp
 )
 hangarplan_tests(data_tests LIBS hp_data SOURCES
   test_geoid.cpp

@@ -184,7 +184,7 @@ MeshSpec read_mesh(const JsonView& v) {
   if (auto x = v.find("crs")) {
     try {
       const MapProjection projection(x->string());
-    } catch (const std::invalid_argument& e) {
+    } catch (const SettingError& e) {
       x->fail(e.what());
     }
     m.source.crs = normalized_crs(x->string());
@@ -218,7 +218,7 @@ MeshSpec read_mesh(const JsonView& v) {
     m.tile_m = x->positive();
     try {
       TileGrid::check_tile_size(m.tile_m, m.resolution_m);
-    } catch (const std::invalid_argument& e) {
+    } catch (const SettingError& e) {
       x->fail(e.what());
     }
   }
@@ -397,7 +397,7 @@ std::vector<MissionSpec> read_random_missions(const JsonView& missions, const Sc
     std::vector<MissionSpec> out = random_missions(*s.grid(), spec, s.seed);
     for (MissionSpec& m : out) m.path = m.start.path = m.goal.path = r.path();
     return out;
-  } catch (const std::invalid_argument& e) {
+  } catch (const SettingError& e) {
     r.fail(e.what());
   }
 }

@@ -4,6 +4,8 @@
 #include <string>
 #include <utility>
 
+#include "hangarplan/geometry/errors.h"
+
 namespace hp {
 
 std::vector<int> generate_building_heights(int rows, int cols, const std::map<int, int>& counts,
@@ -21,7 +23,7 @@ std::vector<int> generate_building_heights(int rows, int cols, const std::map<in
   std::size_t wanted = 0;
   for (auto [height, n] : counts) wanted += static_cast<std::size_t>(n);
   if (wanted > free_cells.size())
-    throw std::invalid_argument("building counts need " + std::to_string(wanted) + " cells but only " +
+    throw SettingError(Setting::building_counts, "building counts need " + std::to_string(wanted) + " cells but only " +
                                 std::to_string(free_cells.size()) + " are free of hangars");
 
   // Partial Fisher-Yates: the first `wanted` entries become a uniform random sample, in random order.

@@ -3,14 +3,16 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "hangarplan/geometry/errors.h"
+
 namespace hp {
 
 GridWorld::GridWorld(int rows, int cols, double cell_m, std::vector<int> heights_m)
     : rows_(rows), cols_(cols), cell_m_(cell_m), heights_m_(std::move(heights_m)) {
   if (rows <= 0 || cols <= 0 || !(cell_m > 0.0) || !std::isfinite(cell_m))
-    throw std::invalid_argument("GridWorld: rows, cols and cell_m must be positive");
+    throw SettingError(Setting::grid_shape, "GridWorld: rows, cols and cell_m must be positive");
   if (heights_m_.size() != static_cast<std::size_t>(rows) * cols)
-    throw std::invalid_argument("GridWorld: heights_m must hold rows*cols values");
+    throw SettingError(Setting::grid_shape, "GridWorld: heights_m must hold rows*cols values");
 }
 
 CellMask GridWorld::blocked_at(int layer_m) const {

@@ -6,6 +6,8 @@
 #include <regex>
 #include <stdexcept>
 
+#include "hangarplan/geometry/errors.h"
+
 namespace hp {
 
 std::string normalized_crs(const std::string& crs) {
@@ -45,7 +47,7 @@ MapProjection::MapProjection(const std::string& crs_text) : impl_(std::make_uniq
   proj_log_level(impl_->context, PJ_LOG_NONE);
   const std::string crs_name = normalized_crs(crs_text);
   PJ* crs = proj_create(impl_->context, crs_name.c_str());
-  if (!crs) throw std::invalid_argument("PROJ does not know the CRS \"" + crs_text + "\" (" + impl_->error() + ")");
+  if (!crs) throw SettingError(Setting::map_projection, "PROJ does not know the CRS \"" + crs_text + "\" (" + impl_->error() + ")");
   const char* name = proj_get_name(crs);
   name_ = name ? name : crs_name;
   // Heights: in the vertical part of a compound CRS, else in the horizontal units (a 2-D CRS in feet
@@ -61,13 +63,13 @@ MapProjection::MapProjection(const std::string& crs_text) : impl_(std::make_uniq
   const PJ_TYPE type = proj_get_type(crs);
   proj_destroy(crs);
   if (type == PJ_TYPE_GEOGRAPHIC_2D_CRS || type == PJ_TYPE_GEOGRAPHIC_3D_CRS)
-    throw std::invalid_argument("\"" + crs_text + "\" is a geographic CRS (degrees): a mesh needs a projected one (metres or feet)");
+    throw SettingError(Setting::map_projection, "\"" + crs_text + "\" is a geographic CRS (degrees): a mesh needs a projected one (metres or feet)");
   PJ* op = proj_create_crs_to_crs(impl_->context, crs_name.c_str(), "EPSG:4326", nullptr);
-  if (!op) throw std::invalid_argument("PROJ finds no way from \"" + crs_text + "\" to WGS 84 (" + impl_->error() + ")");
+  if (!op) throw SettingError(Setting::map_projection, "PROJ finds no way from \"" + crs_text + "\" to WGS 84 (" + impl_->error() + ")");
   // Easting, northing in; longitude, latitude out, whatever the CRSs' official axis order.
   impl_->to_lonlat = proj_normalize_for_visualization(impl_->context, op);
   proj_destroy(op);
-  if (!impl_->to_lonlat) throw std::invalid_argument("PROJ cannot order the axes of \"" + crs_text + "\" (" + impl_->error() + ")");
+  if (!impl_->to_lonlat) throw SettingError(Setting::map_projection, "PROJ cannot order the axes of \"" + crs_text + "\" (" + impl_->error() + ")");
 }
 
 MapProjection::~MapProjection() = default;
@@ -87,7 +89,7 @@ void to_planning_frame(TriangleMesh& mesh, const MapProjection& crs, const GeoOr
   for (Vec3& v : mesh.vertices) {
     LatLonAlt g = crs.to_wgs84(v.x, v.y);
     if (!std::isfinite(g.lat) || !std::isfinite(g.lon))
-      throw std::invalid_argument("a vertex at (" + std::to_string(v.x) + ", " + std::to_string(v.y) + ") is outside the area of " + crs.name());
+      throw SettingError(Setting::map_projection, "a vertex at (" + std::to_string(v.x) + ", " + std::to_string(v.y) + ") is outside the area of " + crs.name());
     g.alt_m = v.z * crs.vertical_unit_m();
     v = frame.to_local(g);
   }

@@ -392,7 +392,7 @@ class Placement {
   void guarded(F&& f) const {
     try {
       f();
-    } catch (const std::invalid_argument& e) {
+    } catch (const SettingError& e) {  // Setting::map_projection: the only one a projection throws
       throw MeshImportError(source_, std::string("world.crs: ") + e.what());
     }
   }

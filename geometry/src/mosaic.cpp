@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "hangarplan/geometry/errors.h"
 #include "hangarplan/geometry/rng.h"
 
 namespace hp {
@@ -11,11 +12,11 @@ namespace hp {
 int mosaic_cells(const MosaicConfig& c) { return std::max(1, static_cast<int>(std::lround(c.size_m / c.cell_m))); }
 
 TriangleMesh make_mosaic(const std::vector<TriangleMesh>& blocks, const MosaicConfig& config) {
-  if (blocks.empty()) throw std::invalid_argument("a mosaic needs at least one block");
+  if (blocks.empty()) throw SettingError(Setting::mosaic_blocks, "a mosaic needs at least one block");
   for (const TriangleMesh& b : blocks) {
     const Box3 box = b.bounds();
     if (std::max(box.max.x - box.min.x, box.max.y - box.min.y) > config.cell_m - 20.0)
-      throw std::invalid_argument("a block is wider than a mosaic cell less its streets");
+      throw SettingError(Setting::mosaic_blocks, "a block is wider than a mosaic cell less its streets");
   }
   const int n = mosaic_cells(config);
   Rng rng(config.seed);

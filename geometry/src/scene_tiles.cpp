@@ -257,7 +257,7 @@ void SceneTiles::prepare(const TileVisitor& visit, Diagnostics& diagnostics) {
 }
 
 bool SceneTiles::build_into_cache(TileId id, Diagnostics& diagnostics) {
-  if (!bins_.count(id)) throw std::invalid_argument("the scene has no tile " + tile_name(id));
+  if (!bins_.count(id)) throw std::out_of_range("the scene has no tile " + tile_name(id));
   return build_tile_into_cache(triangles(id), grid_, id, config_, diagnostics);
 }
 

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "hangarplan/geometry/errors.h"
+
 namespace hp {
 namespace {
 
@@ -36,7 +38,7 @@ std::string tile_size_name(double tile_m) {
 int TileGrid::check_tile_size(double tile_m, double resolution_m) {
   const double n = tile_m / resolution_m;
   if (!(tile_m > 0.0) || !(n >= kMinTileVoxels) || std::fabs(n - std::round(n)) > 1e-9 * n || n > kMaxTileVoxels)
-    throw std::invalid_argument("a tile must be a whole number of voxels a side, " + std::to_string(kMinTileVoxels) + " to " + std::to_string(kMaxTileVoxels) +
+    throw SettingError(Setting::tile_size, "a tile must be a whole number of voxels a side, " + std::to_string(kMinTileVoxels) + " to " + std::to_string(kMaxTileVoxels) +
                                 " of world.resolution_m (256 m at 1 m is the default)");
   return static_cast<int>(std::round(n));
 }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "hangarplan/geometry/errors.h"
 #include "hangarplan/geometry/text_format.h"
 
 namespace hp {
@@ -79,19 +80,19 @@ VoxelWindow scene_window(const Box3& b, double r) {
 
 VoxelGrid voxelize(const TriangleMesh& mesh, const VoxelizeConfig& config, Diagnostics& diagnostics) {
   const double r = config.resolution_m;
-  if (!(r > 0.0) || !std::isfinite(r)) throw std::invalid_argument("the voxel resolution must be positive");
+  if (!(r > 0.0) || !std::isfinite(r)) throw SettingError(Setting::voxel_resolution, "the voxel resolution must be positive");
   const Box3 bounds = mesh.bounds();
-  if (bounds.empty()) throw std::invalid_argument("the mesh has no triangles");
+  if (bounds.empty()) throw SettingError(Setting::scene_content, "the mesh has no triangles");
   return voxelize(mesh, scene_window(bounds, r), config, diagnostics);
 }
 
 VoxelGrid voxelize(const TriangleMesh& mesh, const VoxelWindow& window, const VoxelizeConfig& config, Diagnostics& diagnostics) {
   const double r = config.resolution_m;
-  if (!(r > 0.0) || !std::isfinite(r)) throw std::invalid_argument("the voxel resolution must be positive");
+  if (!(r > 0.0) || !std::isfinite(r)) throw SettingError(Setting::voxel_resolution, "the voxel resolution must be positive");
   const std::uint64_t cells = static_cast<std::uint64_t>(window.nx) * window.ny * window.nz;
   const double bytes = kBytesPerGridCell * static_cast<double>(cells);
   if (bytes > static_cast<double>(config.max_memory_bytes)) {
-    throw std::invalid_argument(formatted(
+    throw SettingError(Setting::voxel_memory, formatted(
                   "a %g m voxel grid over this mesh has %llu cells, about %.2f GiB, more than the memory limit of %.2f GiB "
                   "(choose a coarser resolution_m or raise --max-memory)",
                   r, static_cast<unsigned long long>(cells), bytes / (1 << 30), static_cast<double>(config.max_memory_bytes) / (1 << 30)));
@@ -266,7 +267,7 @@ std::shared_ptr<octomap::OcTree> build_octree(const VoxelGrid& grid, Diagnostics
                                                 static_cast<float>(grid.origin.y + (grid.ny - 0.5) * r),
                                                 static_cast<float>(grid.origin.z + (grid.nz - 0.5) * r)),
                                first))
-    throw std::invalid_argument("the voxel grid does not fit in an octree at this resolution (recentre the scene)");
+    throw SettingError(Setting::scene_position, "the voxel grid does not fit in an octree at this resolution (recentre the scene)");
   tree->coordToKeyChecked(octomap::point3d(static_cast<float>(grid.origin.x + 0.5 * r), static_cast<float>(grid.origin.y + 0.5 * r),
                                            static_cast<float>(grid.origin.z + 0.5 * r)),
                           first);

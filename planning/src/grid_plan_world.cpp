@@ -4,6 +4,7 @@
 #include "hangarplan/geometry/grid_generator.h"
 #include "hangarplan/geometry/grid_route_check.h"
 #include "hangarplan/geometry/rng.h"
+#include "hangarplan/planning/setting_keys.h"
 
 namespace hp {
 namespace {
@@ -62,8 +63,8 @@ GridBuild build_grid_world(const Scenario& s, const GridSpec& spec) {
     Rng rng(mix64(s.seed ^ hash_name("buildings")));
     try {
       heights = generate_building_heights(spec.rows, spec.cols, spec.building_counts, hangar_cells, rng);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(s.file, "world.buildings", e.what());
+    } catch (const SettingError& e) {
+      throw_input_error(s.file, e);
     }
   }
   return {std::make_unique<GridPlanWorld>(GridWorld(spec.rows, spec.cols, spec.cell_m, heights), std::move(placement.hangars), s.layers_m),

@@ -12,6 +12,7 @@
 #include "hangarplan/geometry/parallel.h"
 #include "hangarplan/geometry/rng.h"
 #include "hangarplan/geometry/voxel_cache.h"
+#include "hangarplan/planning/setting_keys.h"
 
 namespace hp {
 namespace {
@@ -117,8 +118,8 @@ MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& 
           for (std::size_t k = 0; k < bands.size(); ++k) apply_layer_marks(rasters[k], marks[k]);
         },
         diagnostics);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(config_.file, "world.resolution_m", e.what());  // a tile's voxel grid over the voxelizer's limit
+  } catch (const SettingError& e) {
+    throw_input_error(config_.file, e);  // a tile's voxel grid over the voxelizer's limit, a scene too far out
   }
   const SceneTilesStats& built = tiles_->stats();
   stats_.from_cache = built.built == 0;

@@ -6,6 +6,7 @@
 #include "hangarplan/geometry/errors.h"
 #include "hangarplan/geometry/text_format.h"
 #include "hangarplan/geometry/voxel_cache.h"
+#include "hangarplan/planning/setting_keys.h"
 
 namespace hp {
 
@@ -90,8 +91,8 @@ SceneTilesConfig scene_tiles_config(const MeshWorldConfig& config, const std::st
 std::unique_ptr<SceneTiles> make_scene_tiles(const MeshWorldConfig& config, const TriangleMesh& solid, const std::string& cache_key) {
   try {
     return std::make_unique<SceneTiles>(solid, scene_tiles_config(config, cache_key));
-  } catch (const std::invalid_argument& e) {
-    throw InputError(config.file, "world.tile_m", e.what());
+  } catch (const SettingError& e) {
+    throw_input_error(config.file, e);
   }
 }
 

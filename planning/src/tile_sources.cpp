@@ -13,6 +13,7 @@
 #include "hangarplan/geometry/atomic_file.h"
 #include "hangarplan/geometry/errors.h"
 #include "hangarplan/geometry/tile_grid.h"
+#include "hangarplan/planning/setting_keys.h"
 
 namespace hp {
 namespace {
@@ -109,8 +110,8 @@ TileManifest list_tile_sources(const MeshWorldConfig& config, Diagnostics& diagn
     if (auto there = manifest_cache->load_manifest(); there && there->scene_key == key) return *there;
   try {
     TileGrid::check_tile_size(tiles.tile_m, tiles.resolution_m);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(config.file, "world.tile_m", e.what());
+  } catch (const SettingError& e) {
+    throw_input_error(config.file, e);
   }
 
   // What load_mesh_scene finds of the whole scene, gathered file by file: the solid's bounds are

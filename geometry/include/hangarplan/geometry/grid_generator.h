@@ -11,7 +11,7 @@
 namespace hp {
 
 // counts maps building height (m) to the number of cells of that height. Returns row-major heights.
-// Throws std::invalid_argument if the counts need more cells than are free.
+// Throws SettingError (building_counts) if the counts need more cells than are free.
 std::vector<int> generate_building_heights(int rows, int cols, const std::map<int, int>& counts,
                                            const std::vector<Cell>& reserved, Rng& rng);
 

@@ -19,7 +19,7 @@ std::string normalized_crs(const std::string& crs);
 
 class MapProjection {
  public:
-  // Throws std::invalid_argument with PROJ's reason when it does not know the CRS.
+  // Throws SettingError (map_projection) with PROJ's reason when it does not know the CRS.
   explicit MapProjection(const std::string& crs);
   ~MapProjection();
   MapProjection(const MapProjection&) = delete;

@@ -17,7 +17,7 @@ struct MosaicConfig {
   std::uint64_t seed = 7;
 };
 
-// Throws std::invalid_argument if a block (its footprint, turned) does not fit in a cell with 10 m
+// Throws SettingError (mosaic_blocks) if a block (its footprint, turned) does not fit in a cell with 10 m
 // of street on every side. The mosaic covers [0, n cell_m] on both axes, z as the blocks have it.
 TriangleMesh make_mosaic(const std::vector<TriangleMesh>& blocks, const MosaicConfig& config);
 

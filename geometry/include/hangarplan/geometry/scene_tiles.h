@@ -76,7 +76,7 @@ struct SceneTilesStats {
 class SceneTiles {
  public:
   // solid: the triangles to voxelize and check against, planning frame; kept by reference.
-  // Throws std::invalid_argument on a tile size that is no whole number of voxels.
+  // Throws SettingError (tile_size) on a tile size that is no whole number of voxels.
   SceneTiles(const TriangleMesh& solid, const SceneTilesConfig& config);
   ~SceneTiles();
   SceneTiles(const SceneTiles&) = delete;

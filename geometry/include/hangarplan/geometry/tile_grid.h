@@ -30,10 +30,10 @@ std::string tile_size_name(double tile_m);
 
 class TileGrid {
  public:
-  // scene: the bounds of the triangles to voxelize (planning frame). Throws std::invalid_argument
+  // scene: the bounds of the triangles to voxelize (planning frame). Throws SettingError (tile_size)
   // unless tile_m is a positive whole number of voxels (check_tile_size).
   TileGrid(const Box3& scene, double tile_m, double resolution_m);
-  // The voxels a side of a tile; throws std::invalid_argument unless a whole number from
+  // The voxels a side of a tile; throws SettingError (tile_size) unless a whole number from
   // kMinTileVoxels (a tile's octree and index cost more than its voxels below) to kMaxTileVoxels.
   // The one rule: the scenario reader calls it too.
   static constexpr int kMinTileVoxels = 16, kMaxTileVoxels = 30000;

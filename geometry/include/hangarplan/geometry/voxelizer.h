@@ -62,7 +62,7 @@ struct VoxelGrid {
   bool occupied(int i, int j, int k) const;
 };
 
-// The whole mesh (its scene_window). Throws std::invalid_argument, with the numbers, if the grid's
+// The whole mesh (its scene_window). Throws SettingError (voxel_memory), with the numbers, if the grid's
 // estimated memory exceeds config.max_memory_bytes.
 VoxelGrid voxelize(const TriangleMesh& mesh, const VoxelizeConfig& config, Diagnostics& diagnostics = silent_diagnostics());
 // The voxels of a window; the grid's origin is the window's corner in the mesh's frame.

@@ -19,7 +19,7 @@ struct RandomMissionsSpec {
   std::string id_prefix = "r";
 };
 
-// Throws std::invalid_argument when the grid has no pair of cells that far apart.
+// Throws SettingError (mission_distance) when the grid has no pair of cells that far apart.
 std::vector<MissionSpec> random_missions(const GridSpec& grid, const RandomMissionsSpec& spec, std::uint64_t seed);
 
 }  // namespace hp
