@@ -221,7 +221,7 @@ TEST_CASE("the leg store: a warm run plans no leg and gives the same fleet plan,
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("a run that plans for long writes the leg store on the way, and a new library reads what it wrote", "[legs][store]") {
+TEST_CASE("a run that plans for long writes the leg store on the way, and a new library reads what it wrote", "[legs][store][threads]") {
   const GridWorld w = walled();
   const GridLayerSpace space(w, 30);
   const std::vector<Hangar> hangars{{"SW", {500, 500, 0}, 1}, {"NW", {500, 10500, 0}, 1}, {"SE", {10500, 500, 0}, 1}};
