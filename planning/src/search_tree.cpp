@@ -6,6 +6,56 @@
 
 namespace hp {
 
+std::size_t SearchTree::BucketTable::home(std::int64_t key) const {
+  return static_cast<std::size_t>((static_cast<std::uint64_t>(key) * 0x9E3779B97F4A7C15ull) >> (64 - bits_));
+}
+
+const std::vector<int>* SearchTree::BucketTable::find(std::int64_t key) const {
+  if (used_ == 0) return nullptr;
+  const std::size_t mask = keys_.size() - 1;
+  for (std::size_t i = home(key);; i = (i + 1) & mask) {
+    if (list_of_[i] < 0) return nullptr;
+    if (keys_[i] == key) return &lists_[static_cast<std::size_t>(list_of_[i])];
+  }
+}
+
+void SearchTree::BucketTable::add(std::int64_t key, int node) {
+  if (2 * (used_ + 1) > keys_.size()) grow();
+  const std::size_t mask = keys_.size() - 1;
+  std::size_t i = home(key);
+  for (; list_of_[i] >= 0; i = (i + 1) & mask)
+    if (keys_[i] == key) {
+      lists_[static_cast<std::size_t>(list_of_[i])].push_back(node);
+      return;
+    }
+  keys_[i] = key;
+  list_of_[i] = static_cast<int>(used_);
+  if (lists_.size() <= used_) lists_.emplace_back();
+  lists_[used_++].push_back(node);
+}
+
+void SearchTree::BucketTable::grow() {
+  const std::vector<std::int64_t> keys = std::move(keys_);
+  const std::vector<int> list_of = std::move(list_of_);
+  bits_ = std::max(bits_ + 1, 6);
+  keys_.assign(std::size_t{1} << bits_, 0);
+  list_of_.assign(keys_.size(), -1);
+  const std::size_t mask = keys_.size() - 1;
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    if (list_of[k] < 0) continue;
+    std::size_t i = home(keys[k]);
+    while (list_of_[i] >= 0) i = (i + 1) & mask;
+    keys_[i] = keys[k];
+    list_of_[i] = list_of[k];
+  }
+}
+
+void SearchTree::BucketTable::clear() {
+  std::fill(list_of_.begin(), list_of_.end(), -1);
+  for (std::size_t k = 0; k < used_; ++k) lists_[k].clear();
+  used_ = 0;
+}
+
 std::int64_t SearchTree::Buckets::of(double v) const { return static_cast<std::int64_t>(std::floor(v / side_m)); }
 
 void SearchTree::reset(Vec2 root, double bucket_m) {
@@ -32,10 +82,10 @@ bool SearchTree::ring_search(const Buckets& g, Vec2 q, std::size_t max_lookups, 
   const std::int64_t bx = g.of(q.x), by = g.of(q.y);
   std::size_t seen = 0, lookups = 0;
   auto visit = [&](std::int64_t x, std::int64_t y) {
-    auto f = g.nodes.find(Buckets::key(x, y));
-    if (f == g.nodes.end()) return;
-    seen += f->second.size();
-    for (int k : f->second) {
+    const std::vector<int>* bucket = g.nodes.find(Buckets::key(x, y));
+    if (!bucket) return;
+    seen += bucket->size();
+    for (int k : *bucket) {
       const Vec2 d = nodes_[k].p - q;
       const double d2 = dot(d, d);
       if (d2 < best_d2 || (d2 == best_d2 && k < best)) {
@@ -92,9 +142,9 @@ std::vector<int> SearchTree::within(Vec2 q, double radius) const {
   const double r2 = radius * radius;
   for (std::int64_t y = fine_.of(q.y - radius); y <= fine_.of(q.y + radius); ++y)
     for (std::int64_t x = fine_.of(q.x - radius); x <= fine_.of(q.x + radius); ++x) {
-      auto f = fine_.nodes.find(Buckets::key(x, y));
-      if (f == fine_.nodes.end()) continue;
-      for (int k : f->second) {
+      const std::vector<int>* bucket = fine_.nodes.find(Buckets::key(x, y));
+      if (!bucket) continue;
+      for (int k : *bucket) {
         const Vec2 d = nodes_[k].p - q;
         if (dot(d, d) <= r2) out.push_back(k);
       }

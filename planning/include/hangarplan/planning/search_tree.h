@@ -8,7 +8,6 @@
 // passes few of those before it meets the tree.
 
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "hangarplan/geometry/vec.h"
@@ -43,12 +42,30 @@ class SearchTree {
   static constexpr int kCoarseFactor = 16;
 
  private:
+  // The node lists of the occupied buckets by key, in an open-addressing table (linear probing, at
+  // most half full): a lookup is a multiply and a probe or two, where a node-based hash map followed a
+  // pointer per bucket (a fifth of a long leg's planning time). Cleared lists keep their memory.
+  class BucketTable {
+   public:
+    const std::vector<int>* find(std::int64_t key) const;
+    void add(std::int64_t key, int node);
+    void clear();
+
+   private:
+    std::size_t home(std::int64_t key) const;
+    void grow();
+    std::vector<std::int64_t> keys_;
+    std::vector<int> list_of_;  // per slot: its list in lists_, -1 when the slot is free
+    std::vector<std::vector<int>> lists_;
+    std::size_t used_ = 0;  // lists_[0, used_) are in use
+    int bits_ = 0;
+  };
   struct Buckets {
     double side_m = 1.0;
-    std::unordered_map<std::int64_t, std::vector<int>> nodes;
+    BucketTable nodes;
     std::int64_t of(double v) const;
     static std::int64_t key(std::int64_t bx, std::int64_t by) { return (bx << 32) ^ (by & 0xffffffff); }
-    void file(Vec2 p, int k) { nodes[key(of(p.x), of(p.y))].push_back(k); }
+    void file(Vec2 p, int k) { nodes.add(key(of(p.x), of(p.y)), k); }
   };
   // Rings of g's buckets round q, best and best_d2 updated; true once they are the answer, false when
   // more than max_lookups buckets would be looked up.
