@@ -184,24 +184,17 @@ bool below(GridPoint a, GridPoint b, std::int64_t limit) {
 constexpr std::int64_t kWalk64 = std::int64_t{1} << 41;
 constexpr std::int64_t kShiftable = std::int64_t{1} << 62;
 
-template <template <class, class> class Test>
+using Test = bool (*)(const ShiftedMask&, GridPoint, GridPoint);
+
+template <Test Small, Test Walk64, Test Wide128>
 bool exact_test(const CellMask& mask, GridPoint a, GridPoint b) {
   if (below(a, b, kShiftable)) {
     const Shifted s = shift_to_first_end(mask, a, b);
-    if (below(s.a, s.b, kSmall)) return Test<std::int64_t, std::int64_t>::run(s.view, s.a, s.b);
-    if (below(s.a, s.b, kWalk64)) return Test<std::int64_t, Wide>::run(s.view, s.a, s.b);
+    if (below(s.a, s.b, kSmall)) return Small(s.view, s.a, s.b);
+    if (below(s.a, s.b, kWalk64)) return Walk64(s.view, s.a, s.b);
   }
-  return Test<Wide, Wide>::run(ShiftedMask{mask}, a, b);
+  return Wide128(ShiftedMask{mask}, a, b);
 }
-
-template <class Int, class Init>
-struct Crosses {
-  static bool run(const ShiftedMask& m, GridPoint a, GridPoint b) { return crosses<Int, Init>(m, a, b); }
-};
-template <class Int, class Init>
-struct Touches {
-  static bool run(const ShiftedMask& m, GridPoint a, GridPoint b) { return touches<Int, Init>(m, a, b); }
-};
 
 }  // namespace
 
@@ -217,11 +210,11 @@ int CellMask::count_blocked(int row_lo, int row_hi, int col_lo, int col_hi) cons
 }
 
 bool segment_crosses_blocked(const CellMask& mask, GridPoint a, GridPoint b) {
-  return exact_test<Crosses>(mask, a, b);
+  return exact_test<crosses<std::int64_t, std::int64_t>, crosses<std::int64_t, Wide>, crosses<Wide, Wide>>(mask, a, b);
 }
 
 bool segment_touches_blocked(const CellMask& mask, GridPoint a, GridPoint b) {
-  return exact_test<Touches>(mask, a, b);
+  return exact_test<touches<std::int64_t, std::int64_t>, touches<std::int64_t, Wide>, touches<Wide, Wide>>(mask, a, b);
 }
 
 }  // namespace hp

@@ -124,12 +124,14 @@ LegResult LegLibrary::plan(int layer_m, int from, int to) const {
   const Hangar& b = hangars_[static_cast<std::size_t>(to)];
   const LegQuery query{a.xy(), b.xy(), leg_seed(config_.seed, a.id, b.id, layer_m)};
   const Termination termination(config_.leg_iterations, config_.leg_time_s);
+  // The exact planner's own clock starts when it starts.
+  const auto exact_termination = [&] { return Termination(std::max(config_.leg_iterations, kExactIterations), config_.leg_time_s); };
   auto planner = factory_(space);
   LegSolution solution = planner->solve(query, termination);
   std::string name(planner->name());
   if (!solution.solved && config_.exact_fallback && name != "optimal") {
     OptimalPlanner exact(space);
-    solution = exact.solve(query, Termination(std::max(config_.leg_iterations, kExactIterations), config_.leg_time_s));
+    solution = exact.solve(query, exact_termination());
     name = "optimal";
   } else if (solution.solved && config_.refine_detour > 0.0 && name != "optimal" &&
              solution.length_m > config_.refine_detour * distance(query.start, query.goal)) {
@@ -138,7 +140,7 @@ LegResult LegLibrary::plan(int layer_m, int from, int to) const {
     const OptimalPlanner exact(space);
     const double found_m = solution.length_m;
     if (exact.ellipse_points(query, found_m) <= config_.refine_max_points) {
-      solution = exact.shortest_within(query, std::move(solution), Termination(std::max(config_.leg_iterations, kExactIterations), config_.leg_time_s));
+      solution = exact.shortest_within(query, std::move(solution), exact_termination());
       if (solution.length_m < found_m) name = "optimal";
     }
   }
