@@ -130,8 +130,8 @@ TEST_CASE("the fleet search finds the earliest arrival that brute force finds, o
       const double t0 = rng.uniform() * 1500.0;
       r.flights.add({a, b, t0, t0 + distance(a, b) / 10.0});
     }
-    const RouteQuery q{0, 0, 4, 30, 0.0, 1e9};
-    const SearchResult found = earliest_route(q, n.net, n.legs, r.pads, r.flights, n.config);
+    const RouteQuery q{0, 0, 4, 0.0, 1e9};
+    const SearchResult found = earliest_route(q, n.net, n.net_legs, r.pads, r.flights, n.config);
     const double brute = brute_force(n, r, 0, 4, 0.0, 4.0, 1600.0);
     INFO((reserve ? "with a reserve, " : "") << "least stop " << min_stop_s << " s, round " << round << ": brute force " << brute);
     if (brute < kInf) {
@@ -152,12 +152,12 @@ TEST_CASE("the fleet search waits on a pad for a stop to free up, and names who 
   Network n;
   {
     Reservations r(n);
-    const SearchResult alone = earliest_route({0, 0, 1, 30, 0.0, 1e9}, n.net, n.legs, r.pads, r.flights, n.config);
+    const SearchResult alone = earliest_route({0, 0, 1, 0.0, 1e9}, n.net, n.net_legs, r.pads, r.flights, n.config);
     REQUIRE(alone.route);
     const double flight = alone.route->arrive_s.back();
     // B held from just before the landing to 500 s: the drone waits at A and lands one turnaround after.
     r.pads.hold(1, 0, flight - 10.0, 500.0, 1);
-    const SearchResult waited = earliest_route({0, 0, 1, 30, 0.0, 1e9}, n.net, n.legs, r.pads, r.flights, n.config);
+    const SearchResult waited = earliest_route({0, 0, 1, 0.0, 1e9}, n.net, n.net_legs, r.pads, r.flights, n.config);
     REQUIRE(waited.route);
     CHECK(waited.route->arrive_s.back() == Approx(560.0));
     CHECK(waited.route->depart_s.front() == Approx(560.0 - flight));
@@ -165,10 +165,10 @@ TEST_CASE("the fleet search waits on a pad for a stop to free up, and names who 
   {
     Reservations r(n);
     r.pads.hold(0, 0, 0.0, std::nullopt, 7);  // A's one pad held to the end by mission 7
-    const SearchResult start = earliest_route({0, 0, 4, 30, 10.0, 1e9}, n.net, n.legs, r.pads, r.flights, n.config);
+    const SearchResult start = earliest_route({0, 0, 4, 10.0, 1e9}, n.net, n.net_legs, r.pads, r.flights, n.config);
     CHECK(start.failure == SearchFailure::start_pads_held);
     CHECK(start.holders == std::vector<std::size_t>{7});
-    const SearchResult goal = earliest_route({1, 4, 0, 30, 10.0, 1e9}, n.net, n.legs, r.pads, r.flights, n.config);
+    const SearchResult goal = earliest_route({1, 4, 0, 10.0, 1e9}, n.net, n.net_legs, r.pads, r.flights, n.config);
     CHECK(goal.failure == SearchFailure::goal_pads_held);
     CHECK(goal.holders == std::vector<std::size_t>{7});
   }

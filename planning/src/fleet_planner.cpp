@@ -191,7 +191,14 @@ class FleetPass {
   void keep(std::size_t k, Inserted& placed, PassResult& out);
   // Why the search found no route at the layer, typed and for people.
   std::pair<FleetFailure, std::string> why_not(std::size_t k, int layer, const SearchResult& found, Attempt& attempt);
-  const LayerNetwork& network(int layer);
+  // A layer's network, and its legs by edge, shared by the pass's searches.
+  struct LayerSearch {
+    LayerSearch(HangarGraph graph, const FleetSearchConfig& config, LegLibrary& library, int layer_m)
+        : net(std::move(graph), config), legs(net, library, layer_m) {}
+    LayerNetwork net;
+    NetworkLegs legs;
+  };
+  LayerSearch& network(int layer);
   double straight_m(std::size_t k) const {
     return distance(in_.hangars[static_cast<std::size_t>(in_.missions[k].start)].xy(), in_.hangars[static_cast<std::size_t>(in_.missions[k].goal)].xy());
   }
@@ -199,7 +206,7 @@ class FleetPass {
   const FleetInputs& in_;
   ScenarioPlanner& planner_;
   Reserved reserved_;
-  std::map<int, LayerNetwork> networks_;  // every layer's, built before the searches ahead
+  std::map<int, LayerSearch> networks_;  // every layer's, built before the searches ahead
   std::vector<std::string> booked_ids_;   // per booked owner (in_.missions.size() + j)
 };
 
@@ -225,9 +232,10 @@ std::string FleetPass::names_of(const std::vector<std::size_t>& owners) const {
   return out;
 }
 
-const LayerNetwork& FleetPass::network(int layer) {
+FleetPass::LayerSearch& FleetPass::network(int layer) {
   auto it = networks_.find(layer);
-  if (it == networks_.end()) it = networks_.emplace(layer, LayerNetwork(planner_.mission_planner().layer_graph(layer), in_.search)).first;
+  if (it == networks_.end())
+    it = networks_.try_emplace(layer, planner_.mission_planner().layer_graph(layer), in_.search, planner_.legs(), layer).first;
   return it->second;
 }
 
@@ -307,8 +315,9 @@ FleetPass::Attempt FleetPass::insert(std::size_t k, bool ahead) {
       attempt.failure = attempt.failure.value_or(alone.outcome.plan ? FleetFailure::too_late : FleetFailure::no_route);
       continue;
     }
+    LayerSearch& at_layer = network(layer);
     const SearchResult found =
-        earliest_route({k, m.start, m.goal, layer, m.release_s, deadline}, network(layer), planner_.legs(), reserved_.pads, reserved_.flights, in_.search);
+        earliest_route({k, m.start, m.goal, m.release_s, deadline}, at_layer.net, at_layer.legs, reserved_.pads, reserved_.flights, in_.search);
     attempt.expansions += found.expansions;
     if (found.route) {
       attempt.placed = insert_route(*found.route, m, layer, in_.hangars, in_.search);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <queue>
 
@@ -38,14 +39,16 @@ struct Takeoff {
 
 // A queue entry: a label to expand; an edge out of a label whose leg is not evaluated yet; or a
 // landing in one gap of one pad of an evaluated take-off, whose conflicts are not checked yet.
+// 32 bits a field (a search stops long before 2^32 entries): the queue's sifting moves these.
 struct Entry {
-  enum class Kind { expand, edge, landing } kind = Kind::expand;
+  enum class Kind : std::uint8_t { expand, edge, landing };
   double f = 0.0;
-  std::size_t item = 0;   // expand, edge: the label; landing: the take-off
-  std::size_t where = 0;  // edge: the edge's id; landing: the pad
-  std::size_t gap = 0;    // landing: the gap's index
-  std::size_t order = 0;  // ties: first in, first out, so that results do not depend on the heap
-  bool exact = true;      // edge: f is TimeToGoal's bound (else the cheap one expand puts it in with)
+  std::uint32_t order = 0;  // ties: first in, first out, so that results do not depend on the heap
+  std::uint32_t item = 0;   // expand, edge: the label; landing: the take-off
+  std::uint32_t where = 0;  // edge: the edge's id; landing: the pad
+  std::uint32_t gap = 0;    // landing: the gap's index
+  Kind kind = Kind::expand;
+  bool exact = true;  // edge: f is TimeToGoal's bound (else the cheap one expand puts it in with)
   bool operator>(const Entry& o) const { return f != o.f ? f > o.f : order > o.order; }
 };
 
@@ -78,7 +81,7 @@ struct KeptAt {
 
 class RouteSearch {
  public:
-  RouteSearch(const RouteQuery& q, const LayerNetwork& net, LegLibrary& legs, const PadReservations& pads, const FlightIndex& flights,
+  RouteSearch(const RouteQuery& q, const LayerNetwork& net, NetworkLegs& legs, const PadReservations& pads, const FlightIndex& flights,
               const FleetSearchConfig& config)
       : q_(q),
         net_(net),
@@ -90,7 +93,6 @@ class RouteSearch {
         to_goal_(net, q.start, q.goal, config),
         kept_(static_cast<std::size_t>(net.graph.size())),
         gaps_(static_cast<std::size_t>(net.graph.size())),
-        leg_of_(net.to.size(), nullptr),
         straight_to_goal_s_(static_cast<std::size_t>(net.graph.size())) {
     const Vec2 goal = net.graph.hangar(q.goal).xy();
     for (int v = 0; v < net.graph.size(); ++v)
@@ -117,7 +119,7 @@ class RouteSearch {
 
   const RouteQuery& q_;
   const LayerNetwork& net_;
-  LegLibrary& legs_;
+  NetworkLegs& legs_;
   const PadReservations& pads_;
   const FlightIndex& flights_;
   const FleetSearchConfig& config_;
@@ -127,10 +129,12 @@ class RouteSearch {
   std::vector<Takeoff> takeoffs_;
   std::vector<KeptAt> kept_;                              // per hangar
   std::vector<std::vector<std::vector<Gap>>> gaps_;       // per hangar, per pad (empty: not read yet)
-  std::vector<const LegResult*> leg_of_;                  // per edge, once asked
   std::vector<double> straight_to_goal_s_;                // per hangar: the least stop there and the straight flight on (a hair below, for rounding)
+  void push(Entry::Kind kind, double f, std::size_t item, std::size_t where = 0, std::size_t gap = 0, bool exact = true) {
+    open_.push({f, order_++, static_cast<std::uint32_t>(item), static_cast<std::uint32_t>(where), static_cast<std::uint32_t>(gap), kind, exact});
+  }
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_;
-  std::size_t order_ = 0;
+  std::uint32_t order_ = 0;
 };
 
 const std::vector<std::vector<Gap>>& RouteSearch::gaps(int hangar) {
@@ -146,7 +150,7 @@ void RouteSearch::add(const Label& l) {
   if (kept.dominates(start, l.arrive_s, l.soc, l.gap_until_s)) return;
   kept.keep(start, l.arrive_s, l.soc, l.gap_until_s);
   labels_.push_back(l);
-  open_.push({Entry::Kind::expand, bound(l.hangar, l.arrive_s), labels_.size() - 1, 0, 0, order_++});
+  push(Entry::Kind::expand, bound(l.hangar, l.arrive_s), labels_.size() - 1);
 }
 
 // The landing in gap g of the take-off's pad (or the first later gap that can still hold it) into the
@@ -158,7 +162,7 @@ void RouteSearch::push_landing(std::size_t t, std::size_t pad, std::size_t g) {
     if (free[g].until_s <= off.earliest_s + off.flight_s + turnaround_s_) continue;
     if (free[g].from_s > off.latest_s + off.flight_s) return;
     const double f = bound(off.to, std::max(off.earliest_s + off.flight_s, free[g].from_s));
-    if (f <= q_.deadline_s) open_.push({Entry::Kind::landing, f, t, pad, g, order_++});
+    if (f <= q_.deadline_s) push(Entry::Kind::landing, f, t, pad, g);
     return;
   }
 }
@@ -185,8 +189,7 @@ void RouteSearch::land(const Entry& e) {
 
 double RouteSearch::stop_before(const Label& here, std::size_t id) const {
   if (here.parent < 0) return 0.0;  // no charging at the start
-  const double lb_m = net_.graph.edges(here.hangar)[id - net_.first[static_cast<std::size_t>(here.hangar)]].cost_m;
-  return std::max(config_.min_stop_s, config_.strategy.profile.charge_time_s(here.soc, required_target_soc(config_.strategy, config_.energy, lb_m)));
+  return std::max(config_.min_stop_s, config_.strategy.profile.charge_time_s(here.soc, net_.target_soc[id]));
 }
 
 // The edges out of a label go into the queue with TimeToGoal's bound if it is settled already, else
@@ -202,17 +205,16 @@ void RouteSearch::expand(const Entry& e) {
     const double stop = stop_before(here, id);
     const std::optional<double> known = to_goal_.settled(id);
     const double f = here.arrive_s + stop + (known ? *known : net_.flight_s[id] + straight_to_goal_s_[static_cast<std::size_t>(net_.to[id])]);
-    if (f <= q_.deadline_s) open_.push({Entry::Kind::edge, f, e.item, id, 0, order_++, known.has_value()});
+    if (f <= q_.deadline_s) push(Entry::Kind::edge, f, e.item, id, 0, known.has_value());
   }
 }
 
 // A lazy edge: its leg, the charge before it, and the pads it may land on.
 void RouteSearch::take_off(const Entry& e) {
   const Label& here = labels_[e.item];
-  const LegResult*& leg = leg_of_[e.where];
-  if (!leg) leg = &legs_.leg(q_.layer_m, here.hangar, net_.to[e.where]);
-  if (!leg->ok()) return;
-  const PlannedLeg& planned = *leg->leg;
+  const LegResult& leg = legs_.leg(e.where);
+  if (!leg.ok()) return;
+  const PlannedLeg& planned = *leg.leg;
   const double drain = planned.length_m / config_.energy.range_m;
   const bool at_start = here.parent < 0;
   const double soc_depart = at_start ? here.soc : std::max(here.soc, required_target_soc(config_.strategy, config_.energy, planned.length_m));
@@ -282,7 +284,7 @@ SearchResult RouteSearch::run() {
           const double f = from.arrive_s + stop_before(from, e.where) + to_goal_.edge(e.where);
           if (f > q_.deadline_s) break;
           if (f > e.f) {
-            open_.push({Entry::Kind::edge, f, e.item, e.where, 0, order_++, true});
+            push(Entry::Kind::edge, f, e.item, e.where);
             break;
           }
         }
@@ -323,7 +325,7 @@ std::optional<double> clear_departure(const PlannedLeg& leg, double depart_s, do
   return std::nullopt;
 }
 
-SearchResult earliest_route(const RouteQuery& q, const LayerNetwork& net, LegLibrary& legs, const PadReservations& pads,
+SearchResult earliest_route(const RouteQuery& q, const LayerNetwork& net, NetworkLegs& legs, const PadReservations& pads,
                             const FlightIndex& flights, const FleetSearchConfig& config) {
   return RouteSearch(q, net, legs, pads, flights, config).run();
 }

@@ -33,7 +33,8 @@ LayerNetwork::LayerNetwork(HangarGraph g, const FleetSearchConfig& config) : gra
       usable.push_back(!e.removed);
       flight_s.push_back(e.cost_m / config.speed_mps);
       at_target.push_back(fullest_landing_at_target(e.cost_m, config));
-      target_potential.push_back(profile.charge_time_s(0.0, required_target_soc(config.strategy, config.energy, e.cost_m)));
+      target_soc.push_back(required_target_soc(config.strategy, config.energy, e.cost_m));
+      target_potential.push_back(profile.charge_time_s(0.0, target_soc.back()));
     }
   }
   first.push_back(to.size());
@@ -51,6 +52,27 @@ LayerNetwork::LayerNetwork(HangarGraph g, const FleetSearchConfig& config) : gra
   for (std::size_t e = 0; e < to.size(); ++e)
     for (std::size_t j = first[static_cast<std::size_t>(to[e])]; j < first[static_cast<std::size_t>(to[e]) + 1]; ++j)
       if (to[j] == from[e]) back[e] = j;
+  for (int v = 0; v < graph.size(); ++v) {
+    into_first.push_back(into.size());
+    for (std::size_t j = first[static_cast<std::size_t>(v)]; j < first[static_cast<std::size_t>(v) + 1]; ++j)
+      if (back[j] != kNone && usable[back[j]]) into.push_back(back[j]);
+  }
+  into_first.push_back(into.size());
+}
+
+NetworkLegs::NetworkLegs(const LayerNetwork& net, LegLibrary& legs, int layer_m)
+    : net_(net), legs_(legs), layer_m_(layer_m), by_edge_(new std::atomic<const LegResult*>[net.to.size()]) {
+  for (std::size_t e = 0; e < net.to.size(); ++e) by_edge_[e].store(nullptr, std::memory_order_relaxed);
+}
+
+// The library hands out references that stay valid, so a pointer published once is good for all.
+const LegResult& NetworkLegs::leg(std::size_t edge) {
+  const LegResult* known = by_edge_[edge].load(std::memory_order_acquire);
+  if (!known) {
+    known = &legs_.leg(layer_m_, net_.from[edge], net_.to[edge]);
+    by_edge_[edge].store(known, std::memory_order_release);
+  }
+  return *known;
 }
 
 TimeToGoal::TimeToGoal(const LayerNetwork& net, int start, int goal, const FleetSearchConfig& config)
@@ -71,10 +93,8 @@ TimeToGoal::TimeToGoal(const LayerNetwork& net, int start, int goal, const Fleet
     carried_potential_[static_cast<std::size_t>(v)] = config.strategy.profile.charge_time_s(0.0, carried);
   }
   node_[static_cast<std::size_t>(goal)] = 0.0;
-  for (std::size_t e = net.first[static_cast<std::size_t>(goal)]; e < net.first[static_cast<std::size_t>(goal) + 1]; ++e) {
-    const std::size_t in = net.back[e];
-    if (in != LayerNetwork::kNone && net.usable[in]) push(in, net.flight_s[in]);
-  }
+  for (std::size_t j = net.into_first[static_cast<std::size_t>(goal)]; j < net.into_first[static_cast<std::size_t>(goal) + 1]; ++j)
+    push(net.into[j], net.flight_s[net.into[j]]);
 }
 
 double TimeToGoal::edge(std::size_t e) {
@@ -108,10 +128,10 @@ bool TimeToGoal::step() {
     // settled before offers no leg into v a shorter way.
     if (net_.target_potential[e] >= least_target_[v]) return true;
     least_target_[v] = net_.target_potential[e];
-    // The legs that land on v: the edges back of v's own.
-    for (std::size_t j = net_.first[v]; j < net_.first[v + 1]; ++j) {
-      const std::size_t in = net_.back[j];
-      if (in == LayerNetwork::kNone || !net_.usable[in] || net_.from[in] == goal_ || settled_[in] != kInf) continue;
+    // The legs that land on v.
+    for (std::size_t j = net_.into_first[v]; j < net_.into_first[v + 1]; ++j) {
+      const std::size_t in = net_.into[j];
+      if (settled_[in] != kInf || net_.from[in] == goal_) continue;
       // A bound below the exact charge time by a hair, for the rounding of the potentials' difference.
       const double landed = std::max(net_.arrive_potential[in], carried_potential_[v]);
       const double charge = std::max(0.0, (net_.target_potential[e] - landed) * (1.0 - 1e-9) - 1e-6);

@@ -27,7 +27,8 @@ struct SearchNetwork {
                .speed_mps = 10.0,
                .energy = energy,
                .strategy = make_strategy(*parse_strategy("DMCC"), ChargingPreset::paper)},
-        net(planner.layer_graph(30), config) {}
+        net(planner.layer_graph(30), config),
+        net_legs(net, legs, 30) {}
   static LegLibraryConfig library_config(const EnergyModel& energy) {
     LegLibraryConfig c;
     c.max_leg_m = energy.max_leg_m();
@@ -41,6 +42,7 @@ struct SearchNetwork {
   MissionPlanner planner;
   FleetSearchConfig config;
   LayerNetwork net;
+  NetworkLegs net_legs;
 };
 
 }  // namespace hp::test

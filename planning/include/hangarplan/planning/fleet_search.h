@@ -35,7 +35,6 @@ namespace hp {
 struct RouteQuery {
   std::size_t owner = 0;  // the mission's index: its own holds do not count against it
   int start = 0, goal = 0;
-  int layer_m = 30;
   double release_s = 0.0;
   double deadline_s = 0.0;  // no arrival at the goal later than this
 };
@@ -61,8 +60,8 @@ struct SearchResult {
 };
 
 // May run on several threads at once for different missions, while nothing is added to `pads` and
-// `flights` (the fleet pass searches missions ahead so).
-SearchResult earliest_route(const RouteQuery& query, const LayerNetwork& network, LegLibrary& legs, const PadReservations& pads,
+// `flights` (the fleet pass searches missions ahead so). legs: the network's at the query's layer.
+SearchResult earliest_route(const RouteQuery& query, const LayerNetwork& network, NetworkLegs& legs, const PadReservations& pads,
                             const FlightIndex& flights, const FleetSearchConfig& config);
 
 // The earliest take-off at or after depart_s, and no later than latest_s, at which the leg flown

@@ -1,9 +1,12 @@
 #pragma once
 // A layer's hangar network as the fleet search reads it, and the search's bound on the time still to
-// go. LayerNetwork is built once per layer and read only (safe to share between threads); TimeToGoal
+// go. LayerNetwork is built once per layer and read only (safe to share between threads), NetworkLegs
+// is safe for concurrent use; TimeToGoal
 // is one search's own (not for concurrent use).
 
+#include <atomic>
 #include <cstddef>
+#include <memory>
 #include <limits>
 #include <optional>
 #include <queue>
@@ -14,6 +17,7 @@
 #include "hangarplan/charging/timeline.h"
 #include "hangarplan/planning/fleet_check.h"
 #include "hangarplan/planning/hangar_graph.h"
+#include "hangarplan/planning/leg_library.h"
 
 namespace hp {
 
@@ -40,6 +44,25 @@ struct LayerNetwork {
   std::vector<double> flight_s;          // the lower-bound flight
   std::vector<double> arrive_potential;  // the charge time from empty to the fullest a drone lands after it, but for what it started with
   std::vector<double> target_potential;  // the charge time from empty to the least target before it
+  std::vector<double> target_soc;        // the least target before it (its lower-bound length's)
+  // Per hangar, the usable legs that land on it (those whose way back is an edge too), contiguous
+  // for the backward search: into[into_first[v] .. into_first[v + 1]).
+  std::vector<std::size_t> into_first, into;
+};
+
+// The legs of a layer's network by edge, the library asked once per edge by whichever search asks
+// first. Safe for concurrent use (searches ahead share it); the library must outlive it.
+class NetworkLegs {
+ public:
+  NetworkLegs(const LayerNetwork& net, LegLibrary& legs, int layer_m);
+  const LegResult& leg(std::size_t edge);
+  int layer_m() const { return layer_m_; }
+
+ private:
+  const LayerNetwork& net_;
+  LegLibrary& legs_;
+  int layer_m_;
+  std::unique_ptr<std::atomic<const LegResult*>[]> by_edge_;
 };
 
 // A lower bound of the time from a take-off on a leg (or from standing at a hangar) to landing at the
