@@ -111,7 +111,10 @@ int main(int argc, char** argv) {
   world_options(store_init);
   CLI::App* book = app.add_subcommand("book", "Book orders into a store, each planned against everything it holds and committed on its own");
   book->add_option("store", store_path, "the store")->required();
-  book->add_option("orders", orders_file, "ORDERS.json: {\"missions\": [...]} in the scenario's mission form")->required();
+  bool serve = false;
+  CLI::Option* orders_option = book->add_option("orders", orders_file, "ORDERS.json: {\"missions\": [...]} in the scenario's mission form");
+  book->add_flag("--serve", serve, "stay up: book one orders document a line from standard input until its end, the world and legs loaded once")
+      ->excludes(orders_option);
   world_options(book);
   CLI::App* cancel = app.add_subcommand("cancel", "Cancel booked missions: their pads and airspace are free again");
   cancel->add_option("store", store_path, "the store")->required();
@@ -144,6 +147,8 @@ int main(int argc, char** argv) {
     if (*mosaic) return hp::run_mosaic_command(mosaic_options, diagnostics, std::cout);
     if (*check) return hp::run_check_command(check_plan, std::cout, check_json);
     if (*store_init) return hp::run_store_init(store_path, store_scenario, store_world, diagnostics, std::cout);
+    if (*book && serve) return hp::run_book_served(store_path, store_world, diagnostics, std::cin, std::cout, std::cerr);
+    if (*book && orders_file.empty()) throw hp::InputError("book", "", "give ORDERS.json, or --serve to read orders from standard input");
     if (*book) return hp::run_book(store_path, orders_file, store_world, diagnostics, std::cout);
     if (*cancel) return hp::run_cancel(store_path, cancel_ids, std::cout);
     if (*outage) return hp::run_outage(store_path, outage_options, store_world, diagnostics, std::cout);

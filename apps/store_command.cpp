@@ -4,6 +4,7 @@
 #include "hangarplan/geometry/errors.h"
 #include "hangarplan/geometry/voxel_cache.h"
 #include "hangarplan/planning/fleet_check.h"
+#include "hangarplan/store/booker.h"
 #include "hangarplan/store/store_booking.h"
 
 namespace hp {
@@ -47,6 +48,35 @@ int run_book(const std::string& store, const std::string& orders, const StoreWor
   }
   out << booked << " of " << outcomes.size() << " orders booked into " << store << "\n";
   return booked == outcomes.size() ? 0 : 1;
+}
+
+int run_book_served(const std::string& store, const StoreWorldOptions& world, Diagnostics& diagnostics, std::istream& in, std::ostream& out,
+                    std::ostream& err) {
+  const auto opened = open_store(store);
+  Booker booker(*opened, world.build(), diagnostics);
+  out << "ready: " << store << " (one orders document a line; end of input stops)" << std::endl;
+  bool refused = false, bad = false;
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string where = "standard input, line " + std::to_string(number);
+    try {
+      const std::vector<OrderOutcome> outcomes = booker.book(line, where);
+      std::size_t booked = 0;
+      for (const OrderOutcome& o : outcomes) {
+        print(o, out);
+        booked += o.result == OrderResult::booked;
+      }
+      refused = refused || booked < outcomes.size();
+      out << "line " << number << ": " << booked << " of " << outcomes.size() << " orders booked" << std::endl;
+    } catch (const InputError& e) {
+      // A bad document books nothing and the booker takes the next.
+      bad = true;
+      err << "error: " << e.what() << std::endl;
+      out << "line " << number << ": not booked (bad input)" << std::endl;
+    }
+  }
+  return bad ? 2 : refused ? 1 : 0;
 }
 
 int run_cancel(const std::string& store, const std::vector<std::string>& ids, std::ostream& out) {

@@ -3,6 +3,7 @@
 // book, cancel and outage. Exit 0 when everything asked was done, 1 when an order was refused (or an
 // id to cancel was not there), 2 on bad input with the store unchanged.
 
+#include <istream>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -23,6 +24,11 @@ struct StoreWorldOptions {
 
 int run_store_init(const std::string& store, const std::string& scenario, const StoreWorldOptions& world, Diagnostics& diagnostics, std::ostream& out);
 int run_book(const std::string& store, const std::string& orders, const StoreWorldOptions& world, Diagnostics& diagnostics, std::ostream& out);
+// book --serve: a booker that stays up (booker.h), one orders document a line of `in` until its end;
+// per line the orders' outcomes and a line "line N: B of K orders booked" (flushed). A bad line is
+// reported on err and the next one taken. Exit 2 if any line was bad, else 1 if any order was refused.
+int run_book_served(const std::string& store, const StoreWorldOptions& world, Diagnostics& diagnostics, std::istream& in, std::ostream& out,
+                    std::ostream& err);
 int run_cancel(const std::string& store, const std::vector<std::string>& ids, std::ostream& out);
 
 struct OutageOptions {

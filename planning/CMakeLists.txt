@@ -29,6 +29,7 @@ add_library(hp_planning
   src/leg_store.cpp
   src/mission_planner.cpp
   src/pad_reservations.cpp
+  src/fleet_reservations.cpp
   src/optimal_planner.cpp
   src/path_shortcut.cpp
   src/pipeline.cpp

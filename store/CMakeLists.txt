@@ -3,6 +3,8 @@ find_package(SQLite3 REQUIRED)
 find_package(PostgreSQL REQUIRED)
 
 add_library(hp_store
+  src/booker.cpp
+  src/order_booking.cpp
   src/postgres_store.cpp
   src/reservation_store.cpp
   src/sqlite_store.cpp

@@ -21,7 +21,10 @@
 #include <thread>
 
 #include "hangarplan/geometry/errors.h"
+#include "hangarplan/geometry/diagnostics.h"
+#include "hangarplan/store/booker.h"
 #include "hangarplan/store/reservation_store.h"
+#include "hangarplan/store/store_booking.h"
 #include "support/plan_check.h"
 #include "support/postgres_cluster.h"
 
@@ -333,6 +336,109 @@ void refusals(Backend& backend) {
   CHECK(store_plan(fresh).at("missions").empty());
 }
 
+// The fleet-40 missions as orders between hangars named by id (the hangars `plan` gives their ends),
+// a document a line.
+std::vector<std::string> hangar_orders() {
+  const std::string plan_file = test::temp_path("hangar-orders-plan.json");
+  run("plan " + kFleet40 + " -o " + plan_file + " --cache-dir " + test::temp_path("cache"), 0);
+  const Json plan = Json::parse(test::read_text(plan_file));
+  const Json scenario = Json::parse(test::read_text(kFleet40));
+  const std::map<std::string, Json> planned = by_id(plan);
+  std::vector<std::string> out;
+  for (const Json& order : scenario.at("missions")) {
+    const Json& m = planned.at(order.at("id"));
+    Json o = order;
+    o["start"] = Json::object({{"hangar", m.at("start")}});
+    o["goal"] = Json::object({{"hangar", m.at("goal")}});
+    out.push_back(Json{{"missions", {o}}}.dump());
+  }
+  return out;
+}
+
+std::string lines_file(const std::string& name, const std::vector<std::string>& lines) {
+  const std::string path = test::temp_path(name);
+  std::ofstream f(path);
+  for (const std::string& l : lines) f << l << "\n";
+  return path;
+}
+
+std::string serve_args(const std::string& store, const std::string& lines) {
+  return "book " + q(store) + " --serve --cache-dir " + test::temp_path("cache") + " < " + lines;
+}
+
+void served_booker(Backend& backend) {
+  // Order by order: each by a `book` of its own, and all by one booker that stays up, into two
+  // empty stores: the same missions and pad bookings, to the byte. The ends named by hangar id
+  // (nothing built per order) and by cell (placed as `book` places them).
+  const std::vector<std::string> by_hangar = hangar_orders();
+  std::vector<std::string> by_cell;
+  for (std::size_t k = 0; k < 40; ++k) by_cell.push_back(test::read_text(orders_file("orders-" + std::to_string(k) + ".json", [k](std::size_t j) { return j == k; })));
+  for (const std::vector<std::string>* lines : {&by_hangar, static_cast<const std::vector<std::string>*>(&by_cell)}) {
+    const std::string form = lines == &by_hangar ? "hangar" : "cell";
+    const std::string one_by_one = new_store(backend, "served-one-" + form + ".db"), served = new_store(backend, "served-" + form + ".db");
+    for (std::size_t k = 0; k < lines->size(); ++k) {
+      const std::string file = test::temp_path("order-line.json");
+      std::ofstream(file) << (*lines)[k];
+      int code = -1;
+      test::run_command(kCli + " " + book_args(one_by_one, file), &code);
+      CHECK((code == 0 || code == 1));
+    }
+    int code = -1;
+    const std::string log = test::run_command(kCli + " " + serve_args(served, lines_file("lines.txt", *lines)), &code);
+    INFO(log);
+    CHECK((code == 0 || code == 1));
+    CHECK(log.find("ready: ") != std::string::npos);
+    CHECK(log.find("line 40: ") != std::string::npos);
+    const Json a = store_plan(one_by_one), b = store_plan(served);
+    CHECK(a.at("missions").size() >= 35);
+    CHECK(b.at("missions") == a.at("missions"));
+    CHECK(b.at("pad_bookings") == a.at("pad_bookings"));
+    run("check " + q(served), 0);
+  }
+
+  // A booker that stays up sees what others did meanwhile: a cancellation (the room it leaves is
+  // booked again, by the same route), and missions another booker committed (booked round them).
+  const std::string store = new_store(backend, "served-live.db");
+  const auto handle = open_store(store), other = open_store(store);
+  Booker booker(*handle, WorldBuildOptions{.cache_dir = test::temp_path("cache")}, silent_diagnostics());
+  std::map<std::string, OrderOutcome> first;
+  for (std::size_t k = 0; k < 20; ++k) {
+    const OrderOutcome o = booker.book(by_hangar[k], "line").at(0);
+    first[o.id] = o;
+  }
+  REQUIRE(first.at("f1").result == OrderResult::booked);
+  CHECK(cancel_missions(*other, {"f1"}) == std::vector<bool>{true});
+  const OrderOutcome again = booker.book(by_hangar[1], "line").at(0);
+  CHECK(again.result == OrderResult::booked);
+  CHECK(again.takeoff_s == first.at("f1").takeoff_s);
+  CHECK(again.landing_s == first.at("f1").landing_s);
+  const std::string rest = lines_file("rest.txt", std::vector<std::string>(by_hangar.begin() + 20, by_hangar.begin() + 30));
+  int served_code = -1;
+  const std::string served_log = test::run_command(kCli + " " + serve_args(store, rest), &served_code);
+  INFO(served_log);
+  CHECK(served_code == 0);
+  for (std::size_t k = 30; k < 40; ++k) {
+    const OrderOutcome o = booker.book(by_hangar[k], "line").at(0);
+    INFO(o.id << ": " << o.reason);
+    CHECK(o.result == OrderResult::booked);
+  }
+  // An id the other booker took is refused as booked, not booked twice.
+  CHECK(booker.book(by_hangar[25], "line").at(0).result == OrderResult::duplicate);
+  const std::string check = run("check " + q(store), 0);
+  CHECK(check.find("0 violations") != std::string::npos);
+  CHECK(store_plan(store).at("missions").size() >= 35);
+
+  // A bad line is named and skipped; the lines after it are booked.
+  const std::string fresh = new_store(backend, "served-bad.db");
+  const std::string bad = run(serve_args(fresh, lines_file("bad.txt", {by_hangar[0], "{\"missions\": [", by_hangar[2], by_hangar[0]})), 2);
+  CHECK(bad.find("error: standard input, line 2") != std::string::npos);
+  CHECK(bad.find("line 2: not booked (bad input)") != std::string::npos);
+  CHECK(bad.find("line 3: 1 of 1 orders booked") != std::string::npos);
+  CHECK(bad.find("refused f0: the id \"f0\" is in the store already") != std::string::npos);
+  CHECK(store_plan(fresh).at("missions").size() == 2);
+  run("book " + q(fresh) + " --cache-dir " + test::temp_path("cache"), 2);
+}
+
 void index_window(Backend& backend) {
   const std::string path = backend.place("index.db");
   create_store(path, StoreHeader{kStoreFormat, "{}", "{}", "2026-01-01T00:00:00Z", "test", 60.0});
@@ -443,6 +549,14 @@ TEST_CASE("A store is refused with a clear message when it is not one, not of th
 TEST_CASE("A store is refused with a clear message when it is not one, not of this version, or not reachable (PostgreSQL)", "[store][cli][postgres]") {
   Backend b(true);
   if (b.available()) refusals(b);
+}
+TEST_CASE("A booker that stays up books what book books order by order and sees what others cancel and book meanwhile (SQLite)", "[store][cli][e2e]") {
+  Backend b(false);
+  served_booker(b);
+}
+TEST_CASE("A booker that stays up books what book books order by order and sees what others cancel and book meanwhile (PostgreSQL)", "[store][cli][e2e][postgres]") {
+  Backend b(true);
+  if (b.available()) served_booker(b);
 }
 TEST_CASE("The store's index finds the reservations in a time window, and only those (SQLite)", "[store]") {
   Backend b(false);

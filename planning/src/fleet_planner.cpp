@@ -8,8 +8,7 @@
 
 #include "hangarplan/geometry/parallel.h"
 #include "hangarplan/planning/fleet_search.h"
-#include "hangarplan/planning/flight_index.h"
-#include "hangarplan/planning/pad_reservations.h"
+#include "hangarplan/planning/fleet_reservations.h"
 
 namespace hp {
 namespace {
@@ -21,14 +20,6 @@ struct FleetMission {
   std::string id;
   int start = 0, goal = 0;
   double release_s = 0.0;
-};
-
-// What a pass holds: the pads and the flights of the missions inserted so far.
-struct Reserved {
-  Reserved(const std::vector<Hangar>& hangars, const FleetRules& rules)
-      : pads(hangars, rules.pad_turnaround_s, rules.time_buffer_s), flights(rules) {}
-  PadReservations pads;
-  FlightIndex flights;
 };
 
 // A mission inserted: its route, schedule and timeline, with the holds and flights to reserve.
@@ -82,7 +73,7 @@ bool any_segment(const Inserted& in, F f) {
   return any_flight_segment(in.result.outcome.plan->legs, in.timed, f);
 }
 
-void reserve(Reserved& reserved, std::size_t owner, const Inserted& in) {
+void reserve(FleetReservations& reserved, std::size_t owner, const Inserted& in) {
   reserved.pads.release(owner);
   for (std::size_t b = 0; b < in.bookings.size(); ++b)
     reserved.pads.hold(in.booking_hangars[b], in.bookings[b].pad, in.bookings[b].from_s, in.bookings[b].to_s, owner);
@@ -94,7 +85,7 @@ void reserve(Reserved& reserved, std::size_t owner, const Inserted& in) {
 
 // The ground-delay baseline: the route alone, its whole wait at the start, until every stay has a
 // free pad and every leg a clear sky.
-std::optional<Inserted> ground_delay_fit(std::size_t owner, const MissionResult& alone, const FleetMission& spec, const Reserved& reserved,
+std::optional<Inserted> ground_delay_fit(std::size_t owner, const MissionResult& alone, const FleetMission& spec, const FleetReservations& reserved,
                                          const std::vector<Hangar>& hangars, const FleetSearchConfig& config, double deadline_s) {
   const MissionPlan& m = *alone.outcome.plan;
   const Schedule& s = *alone.schedule;
@@ -154,6 +145,16 @@ struct FleetInputs {
   unsigned workers = 0;  // threads for the searches ahead (0: one per core; 1 where the world takes one query at a time)
 };
 
+// A layer's network, and its legs by edge, shared by the searches of every pass (and, in a session,
+// of every call).
+struct LayerSearch {
+  LayerSearch(HangarGraph graph, const FleetSearchConfig& config, LegLibrary& library, int layer_m)
+      : net(std::move(graph), config), legs(net, library, layer_m) {}
+  LayerNetwork net;
+  NetworkLegs legs;
+};
+using LayerSearches = std::map<int, LayerSearch>;
+
 // Missions are searched kSearchAhead at a time, on every core, against the reservations before the
 // first of them; then, in order, each route found is kept if it still fits the reservations of those
 // kept before it in the window (it is then the earliest against them too: they only took room away),
@@ -163,9 +164,9 @@ constexpr std::size_t kSearchAhead = 8;
 // One pass: every mission inserted in an order against those before it.
 class FleetPass {
  public:
-  FleetPass(const FleetInputs& in, ScenarioPlanner& planner) : in_(in), planner_(planner), reserved_(in.hangars, in.fleet.rules) {
-    for (const BookedMission& b : in.options.booked) add_booked(b);
-  }
+  // Plans against what `reserved` holds, and leaves in it what it plans (owned by the missions' indices).
+  FleetPass(const FleetInputs& in, ScenarioPlanner& planner, FleetReservations& reserved, LayerSearches& layers)
+      : in_(in), planner_(planner), reserved_(reserved), layers_(layers) {}
   PassResult run(const std::vector<std::size_t>& order);
 
  private:
@@ -178,8 +179,7 @@ class FleetPass {
   };
   void hold_start(std::size_t k);
   void hold_goal(std::size_t k);
-  // What a store holds (owners after the scenario's missions); whether there was any.
-  void add_booked(const BookedMission& b);
+  // What others booked meanwhile; whether there was any.
   bool add_booked(const std::vector<BookedMission>& booked);
   // Up to five owners' ids, for reasons.
   std::string names_of(const std::vector<std::size_t>& owners) const;
@@ -191,13 +191,6 @@ class FleetPass {
   void keep(std::size_t k, Inserted& placed, PassResult& out);
   // Why the search found no route at the layer, typed and for people.
   std::pair<FleetFailure, std::string> why_not(std::size_t k, int layer, const SearchResult& found, Attempt& attempt);
-  // A layer's network, and its legs by edge, shared by the pass's searches.
-  struct LayerSearch {
-    LayerSearch(HangarGraph graph, const FleetSearchConfig& config, LegLibrary& library, int layer_m)
-        : net(std::move(graph), config), legs(net, library, layer_m) {}
-    LayerNetwork net;
-    NetworkLegs legs;
-  };
   LayerSearch& network(int layer);
   double straight_m(std::size_t k) const {
     return distance(in_.hangars[static_cast<std::size_t>(in_.missions[k].start)].xy(), in_.hangars[static_cast<std::size_t>(in_.missions[k].goal)].xy());
@@ -205,26 +198,18 @@ class FleetPass {
 
   const FleetInputs& in_;
   ScenarioPlanner& planner_;
-  Reserved reserved_;
-  std::map<int, LayerSearch> networks_;  // every layer's, built before the searches ahead
-  std::vector<std::string> booked_ids_;   // per booked owner (in_.missions.size() + j)
+  FleetReservations& reserved_;
+  LayerSearches& layers_;  // every layer's, built before the searches ahead
 };
 
-void FleetPass::add_booked(const BookedMission& b) {
-  const std::size_t owner = in_.missions.size() + booked_ids_.size();
-  booked_ids_.push_back(b.id);
-  for (const BookedHold& h : b.holds) reserved_.pads.hold(h.hangar, h.pad, h.from_s, h.to_s, owner);
-  for (const SegmentMotion& m : b.flights) reserved_.flights.add(m);
-}
-
 bool FleetPass::add_booked(const std::vector<BookedMission>& booked) {
-  for (const BookedMission& b : booked) add_booked(b);
+  for (const BookedMission& b : booked) reserved_.add(b);
   return !booked.empty();
 }
 
 std::string FleetPass::names_of(const std::vector<std::size_t>& owners) const {
   auto name = [&](std::size_t owner) -> const std::string& {
-    return owner < in_.missions.size() ? in_.missions[owner].id : booked_ids_[owner - in_.missions.size()];
+    return owner < in_.missions.size() ? in_.missions[owner].id : reserved_.booked_id(owner);
   };
   std::string out;
   for (std::size_t k = 0; k < owners.size() && k < 5; ++k) out += (k ? ", " : "") + name(owners[k]);
@@ -232,10 +217,9 @@ std::string FleetPass::names_of(const std::vector<std::size_t>& owners) const {
   return out;
 }
 
-FleetPass::LayerSearch& FleetPass::network(int layer) {
-  auto it = networks_.find(layer);
-  if (it == networks_.end())
-    it = networks_.try_emplace(layer, planner_.mission_planner().layer_graph(layer), in_.search, planner_.legs(), layer).first;
+LayerSearch& FleetPass::network(int layer) {
+  auto it = layers_.find(layer);
+  if (it == layers_.end()) it = layers_.try_emplace(layer, planner_.mission_planner().layer_graph(layer), in_.search, planner_.legs(), layer).first;
   return it->second;
 }
 
@@ -424,6 +408,42 @@ std::size_t planned_count(const FleetPlan& p) {
       std::count_if(p.plan.missions.begin(), p.plan.missions.end(), [](const MissionResult& m) { return m.outcome.plan.has_value(); }));
 }
 
+// The search's configuration from the scenario and its planner.
+FleetSearchConfig search_config(const Scenario& scenario, const FleetConfig& fleet, const ScenarioPlanner& planner) {
+  return {.rules = fleet.rules,
+          .goal_dwell_s = fleet.goal_dwell_s,
+          .speed_mps = scenario.drone.speed_mps,
+          .energy = planner.energy(),
+          .strategy = planner.strategy(),
+          .min_stop_s = scenario.charging.min_stop_s};
+}
+
+std::vector<FleetMission> fleet_missions(const Scenario& scenario, const std::vector<MissionEnds>& ends) {
+  std::vector<FleetMission> out;
+  for (std::size_t k = 0; k < scenario.missions.size(); ++k)
+    out.push_back({scenario.missions[k].id, ends[k].start, ends[k].goal, scenario.missions[k].release_s});
+  return out;
+}
+
+// The fleet's order: the paper's priority P (or release time), ties by release, then id.
+std::vector<std::size_t> fleet_order(const FleetInputs& in) {
+  std::vector<std::size_t> order(in.missions.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  auto p_of = [&](std::size_t k) { return in.isolated.missions[k].priority ? in.isolated.missions[k].priority->P : -1.0; };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const FleetMission& ma = in.missions[a];
+    const FleetMission& mb = in.missions[b];
+    if (in.fleet.order == FleetOrder::priority && p_of(a) != p_of(b)) return p_of(a) > p_of(b);
+    if (ma.release_s != mb.release_s) return ma.release_s < mb.release_s;
+    return ma.id < mb.id;
+  });
+  return order;
+}
+
+FleetStats run_stats(std::size_t passes, LegLibrary& legs, std::size_t expansions) {
+  return {passes, legs.planned(), legs.from_store(), legs.reused(), expansions};
+}
+
 }  // namespace
 
 FleetConfig fleet_config(const Scenario& s) {
@@ -437,46 +457,74 @@ FleetPlan plan_fleet(const Scenario& scenario, const World& world, const std::ve
   ScenarioPlanner planner(scenario, world, ends, options.legs);
   const MissionsPlan isolated = planner.plan_isolated();
   const FleetConfig fleet = fleet_config(scenario);
-  const FleetSearchConfig search{.rules = fleet.rules,
-                                 .goal_dwell_s = fleet.goal_dwell_s,
-                                 .speed_mps = scenario.drone.speed_mps,
-                                 .energy = planner.energy(),
-                                 .strategy = planner.strategy(),
-                                 .min_stop_s = scenario.charging.min_stop_s};
-  const std::size_t n = scenario.missions.size();
-  FleetInputs in{fleet, world.hangars(), {}, isolated, search, options, world.concurrent_queries() ? options.workers : 1u};
-  for (std::size_t k = 0; k < n; ++k) in.missions.push_back({scenario.missions[k].id, ends[k].start, ends[k].goal, scenario.missions[k].release_s});
-
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  auto p_of = [&](std::size_t k) { return isolated.missions[k].priority ? isolated.missions[k].priority->P : -1.0; };
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    const FleetMission& ma = in.missions[a];
-    const FleetMission& mb = in.missions[b];
-    if (fleet.order == FleetOrder::priority && p_of(a) != p_of(b)) return p_of(a) > p_of(b);
-    if (ma.release_s != mb.release_s) return ma.release_s < mb.release_s;
-    return ma.id < mb.id;
-  });
+  const FleetInputs in{fleet,   world.hangars(), fleet_missions(scenario, ends), isolated, search_config(scenario, fleet, planner),
+                       options, world.concurrent_queries() ? options.workers : 1u};
+  std::vector<std::size_t> order = fleet_order(in);
+  LayerSearches layers;
+  // Each pass from what is booked outside it.
+  auto pass = [&](const std::vector<std::size_t>& in_order) {
+    FleetReservations reserved(world.hangars(), fleet.rules);
+    for (const BookedMission& b : options.booked) reserved.add(b);
+    return FleetPass(in, planner, reserved, layers).run(in_order);
+  };
 
   // Repair: the missions that found no room go first in another pass; a pass is kept only if it plans
   // more missions than the best before it.
-  PassResult best = FleetPass(in, planner).run(order);
+  PassResult best = pass(order);
   std::size_t passes = 1, expansions = best.plan.stats.expansions;
   for (std::size_t round = 0; round < options.repair_passes && !options.ground_delay && !options.ledger; ++round) {
     std::vector<std::size_t> first, rest;
     for (std::size_t k : order) (best.repairable[k] ? first : rest).push_back(k);
     if (first.empty()) break;
     first.insert(first.end(), rest.begin(), rest.end());
-    PassResult again = FleetPass(in, planner).run(first);
+    PassResult again = pass(first);
     ++passes;
     expansions += again.plan.stats.expansions;
     if (planned_count(again.plan) <= planned_count(best.plan)) break;
     best = std::move(again);
     order = std::move(first);
   }
-  best.plan.stats = {passes, planner.legs().planned(), planner.legs().from_store(), planner.legs().reused(), expansions};
+  best.plan.stats = run_stats(passes, planner.legs(), expansions);
   planner.save_legs();
   return std::move(best.plan);
+}
+
+struct FleetSession::State {
+  State(const Scenario& settings, const World& w, const LegStoreOptions& legs)
+      : world(w), network(settings, w, legs), reserved(std::make_unique<FleetReservations>(w.hangars(), settings.fleet.rules)), rules(settings.fleet.rules) {}
+  const World& world;
+  NetworkPlanner network;
+  LayerSearches layers;
+  std::unique_ptr<FleetReservations> reserved;
+  FleetRules rules;
+};
+
+FleetSession::FleetSession(const Scenario& settings, const World& world, const LegStoreOptions& legs)
+    : state_(std::make_unique<State>(settings, world, legs)) {}
+
+FleetSession::~FleetSession() { state_->network.save_legs(); }
+
+void FleetSession::add_booked(const BookedMission& booked) { state_->reserved->add(booked); }
+
+void FleetSession::clear_booked() { state_->reserved = std::make_unique<FleetReservations>(state_->world.hangars(), state_->rules); }
+
+NetworkPlanner& FleetSession::network() { return state_->network; }
+
+FleetPlan FleetSession::plan(const Scenario& orders, const std::vector<MissionEnds>& ends, const FleetPlanOptions& options) {
+  ScenarioPlanner planner(orders, state_->world, ends, state_->network);
+  const MissionsPlan isolated = planner.plan_isolated();
+  const FleetConfig fleet = fleet_config(orders);
+  const FleetInputs in{fleet,   state_->world.hangars(), fleet_missions(orders, ends), isolated, search_config(orders, fleet, planner),
+                       options, state_->world.concurrent_queries() ? options.workers : 1u};
+  for (const BookedMission& b : options.booked) state_->reserved->add(b);
+  PassResult result = FleetPass(in, planner, *state_->reserved, state_->layers).run(fleet_order(in));
+  // What was kept stays reserved for the calls after, as booked; the rest of the pass's holds go.
+  for (std::size_t k = 0; k < in.missions.size(); ++k) {
+    if (result.plan.plan.missions[k].outcome.plan) state_->reserved->rebook(k, in.missions[k].id);
+    else state_->reserved->pads.release(k);
+  }
+  result.plan.stats = run_stats(1, planner.legs(), result.plan.stats.expansions);
+  return std::move(result.plan);
 }
 
 }  // namespace hp

@@ -72,17 +72,28 @@ void PadReservations::hold(int hangar, int pad, double from_s, std::optional<dou
   auto& holds = pads_[static_cast<std::size_t>(hangar)][static_cast<std::size_t>(pad)];
   const Hold h{from_s - buffer_s_, to_s ? *to_s + turnaround_s_ + buffer_s_ : kInf, owner};
   holds.insert(std::upper_bound(holds.begin(), holds.end(), h, [](const Hold& a, const Hold& b) { return a.from_s < b.from_s; }), h);
-  if (held_by_.size() <= owner) held_by_.resize(owner + 1);
   held_by_[owner].push_back({hangar, pad});
 }
 
 void PadReservations::release(std::size_t owner) {
-  if (owner >= held_by_.size()) return;
-  for (const auto& [hangar, pad] : held_by_[owner]) {
+  const auto it = held_by_.find(owner);
+  if (it == held_by_.end()) return;
+  for (const auto& [hangar, pad] : it->second) {
     auto& holds = pads_[static_cast<std::size_t>(hangar)][static_cast<std::size_t>(pad)];
     holds.erase(std::remove_if(holds.begin(), holds.end(), [&](const Hold& h) { return h.owner == owner; }), holds.end());
   }
-  held_by_[owner].clear();
+  held_by_.erase(it);
+}
+
+void PadReservations::transfer(std::size_t from, std::size_t to) {
+  const auto it = held_by_.find(from);
+  if (it == held_by_.end()) return;
+  for (const auto& [hangar, pad] : it->second)
+    for (Hold& h : pads_[static_cast<std::size_t>(hangar)][static_cast<std::size_t>(pad)])
+      if (h.owner == from) h.owner = to;
+  std::vector<std::pair<int, int>> held = std::move(it->second);
+  held_by_.erase(it);
+  held_by_[to] = std::move(held);
 }
 
 }  // namespace hp

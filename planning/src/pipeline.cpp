@@ -105,11 +105,8 @@ std::vector<int> layers_to_try(const std::vector<int>& layers_m, int own_layer_m
   return layers;
 }
 
-ScenarioPlanner::ScenarioPlanner(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends, const LegStoreOptions& store)
-    : scenario_(scenario),
-      world_(world),
-      ends_(ends),
-      strategy_(make_strategy(scenario.charging.strategy, scenario.charging.preset, scenario.charging.dynamic)),
+NetworkPlanner::NetworkPlanner(const Scenario& scenario, const World& world, const LegStoreOptions& store)
+    : strategy_(make_strategy(scenario.charging.strategy, scenario.charging.preset, scenario.charging.dynamic)),
       energy_{scenario.drone.range_m(), scenario.drone.speed_mps, scenario.charging.reserve_soc, 1.0},
       graph_(world.hangars(), scenario.drone.charge_range_m()),
       legs_(world.hangars(), world.layers(),
@@ -118,7 +115,7 @@ ScenarioPlanner::ScenarioPlanner(const Scenario& scenario, const World& world, c
       planner_(graph_, legs_, {energy_.max_leg_m(), scenario.planner.max_replans}),
       diagnostics_(store.diagnostics) {}
 
-void ScenarioPlanner::save_legs() {
+void NetworkPlanner::save_legs() {
   try {
     legs_.save();
   } catch (const OutputError& e) {
@@ -126,22 +123,28 @@ void ScenarioPlanner::save_legs() {
   }
 }
 
+ScenarioPlanner::ScenarioPlanner(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends, const LegStoreOptions& store)
+    : scenario_(scenario), world_(world), ends_(ends), own_(std::make_unique<NetworkPlanner>(scenario, world, store)), network_(*own_) {}
+
+ScenarioPlanner::ScenarioPlanner(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends, NetworkPlanner& shared)
+    : scenario_(scenario), world_(world), ends_(ends), network_(shared) {}
+
 MissionResult ScenarioPlanner::route(std::size_t k, int layer_m) {
   const MissionSpec& m = scenario_.missions[k];
   MissionResult r;
   r.layer_pinned = m.layer_m.has_value();
-  r.outcome = planner_.plan({m.id, ends_[k].start, ends_[k].goal, layer_m});
+  r.outcome = network_.mission_planner().plan({m.id, ends_[k].start, ends_[k].goal, layer_m});
   if (!r.outcome.plan) return r;
   // Every leg re-checked: collision-free by the world's own check, and within range.
   for (PlannedLeg& leg : r.outcome.plan->legs) {
-    leg.within_range = polyline_length(leg.waypoints_m) <= energy_.max_leg_m();
+    leg.within_range = polyline_length(leg.waypoints_m) <= network_.energy().max_leg_m();
     if (!leg.check.collision_free || !leg.within_range) {
       r.outcome.failure = "mission " + m.id + ": internal error, a planned leg fails its re-check";
       r.outcome.plan.reset();
       return r;
     }
   }
-  Schedule schedule = schedule_mission(leg_lengths_m(*r.outcome.plan), m.release_s, energy_, strategy_, scenario_.charging.min_stop_s);
+  Schedule schedule = schedule_mission(leg_lengths_m(*r.outcome.plan), m.release_s, network_.energy(), network_.strategy(), scenario_.charging.min_stop_s);
   if (!schedule.feasible()) {
     r.outcome.failure = "mission " + m.id + ": " + schedule.failure;
     r.outcome.plan.reset();
@@ -154,7 +157,7 @@ MissionResult ScenarioPlanner::route(std::size_t k, int layer_m) {
 MissionsPlan ScenarioPlanner::plan_isolated() {
   const Scenario& scenario = scenario_;
   const World& w = world_;
-  MissionsPlan result{{}, strategy_, energy_};
+  MissionsPlan result{{}, network_.strategy(), network_.energy()};
 
   // Coarse plans and their priorities.
   const std::size_t n = scenario.missions.size();
@@ -163,7 +166,7 @@ MissionsPlan ScenarioPlanner::plan_isolated() {
   std::vector<std::size_t> ranked;  // missions with a coarse plan
   std::vector<std::optional<std::vector<int>>> coarse(n);
   for (std::size_t k = 0; k < n; ++k) {
-    coarse[k] = planner_.coarse_sequence(ends_[k].start, ends_[k].goal);
+    coarse[k] = network_.mission_planner().coarse_sequence(ends_[k].start, ends_[k].goal);
     if (!coarse[k]) continue;
     std::vector<Vec2> polyline;
     for (int h : *coarse[k]) polyline.push_back(w.hangars()[h].xy());
@@ -197,9 +200,9 @@ MissionsPlan ScenarioPlanner::plan_isolated() {
         for (std::size_t i = 0; i + 1 < coarse[k]->size(); ++i) {
           const int from = (*coarse[k])[i], to = (*coarse[k])[i + 1];
           // Legs whose climbs alone put them over the range are never asked for: not planned either.
-          if (planner_.leg_lower_bound_m(layer_of[k], from, to) <= planner_.max_leg_m()) wanted.emplace_back(layer_of[k], from, to);
+          if (network_.mission_planner().leg_lower_bound_m(layer_of[k], from, to) <= network_.mission_planner().max_leg_m()) wanted.emplace_back(layer_of[k], from, to);
         }
-    legs_.plan_all(wanted);
+    network_.legs().plan_all(wanted);
   }
   for (std::size_t k = 0; k < n; ++k) {
     const bool pinned = scenario.missions[k].layer_m.has_value();

@@ -169,6 +169,7 @@ class PostgresStore final : public ReservationStore {
   }
 
   bool contains(const std::string& id) override { return run("SELECT 1 FROM missions WHERE id = $1", {id}).rows() > 0; }
+  std::size_t mission_count() override { return static_cast<std::size_t>(run("SELECT count(*) FROM missions", {}).integer(0, 0)); }
 
   std::int64_t insert(const StoreMission& m) override {
     if (turnaround_s_ < 0.0) header();

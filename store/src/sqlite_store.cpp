@@ -107,6 +107,13 @@ class SqliteStore final : public ReservationStore {
       throw InputError(path, "", "cannot open the store: " + why);
     }
     sqlite3_busy_timeout(db_, kBusyTimeoutMs);
+    // Whether it is a database at all, asked of SQLite: reading the file's header with a descriptor of
+    // our own would drop this process's POSIX locks on it when that descriptor is closed (every
+    // connection's, another store open on the same file included).
+    if (sqlite3_exec(db_, "PRAGMA schema_version", nullptr, nullptr, nullptr) == SQLITE_NOTADB) {
+      sqlite3_close(db_);
+      throw InputError(path, "", "not a hangarplan store: not a SQLite file");
+    }
     exec("PRAGMA foreign_keys = ON");
     exec("PRAGMA journal_mode = WAL");
     exec("PRAGMA synchronous = FULL");
@@ -207,6 +214,12 @@ class SqliteStore final : public ReservationStore {
     return s.step();
   }
 
+  std::size_t mission_count() override {
+    Statement s(db_, "SELECT count(*) FROM missions", path_);
+    s.step();
+    return static_cast<std::size_t>(s.integer(0));
+  }
+
   std::int64_t insert(const StoreMission& m) override {
     Statement row(db_, "INSERT INTO missions(id, order_json, plan_json, takeoff_s) VALUES (?1, ?2, ?3, ?4)", path_);
     row.bind(1, m.id).bind(2, m.order_json).bind(3, m.plan_json).bind(4, m.takeoff_s).run();
@@ -300,7 +313,6 @@ void create_sqlite_store(const std::string& path, const StoreHeader& header) {
 std::unique_ptr<ReservationStore> open_sqlite_store(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "", "no store here (make one with hangarplan store init)");
-  if (!is_sqlite_file(path)) throw InputError(path, "", "not a hangarplan store: not a SQLite file");
   return std::make_unique<SqliteStore>(path, false);
 }
 

@@ -11,6 +11,7 @@
 // no path). The result passes check_fleet by construction.
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -60,5 +61,34 @@ struct FleetConfig {
 FleetConfig fleet_config(const Scenario& scenario);
 
 FleetPlan plan_fleet(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends, const FleetPlanOptions& options = {});
+
+// A fleet planner that stays up between calls (a booker taking orders through the day): the
+// network's legs and mission planner, the layers' search networks and everything reserved are kept,
+// so that a call costs its own missions' searches, not the loading of what came before. Each call
+// is one pass in the fleet's order (no repair: with a ledger, what is committed stays) against what
+// is reserved, and what it plans stays reserved for the calls after it. The legs are written to the
+// store when the session ends (and every LegLibraryConfig::save_every_s while legs are planned).
+// Calls must give scenarios with the settings the session was made with. Not for concurrent calls
+// (each call searches on every core itself).
+class FleetSession {
+ public:
+  FleetSession(const Scenario& settings, const World& world, const LegStoreOptions& legs = {});
+  ~FleetSession();
+  FleetSession(const FleetSession&) = delete;
+  FleetSession& operator=(const FleetSession&) = delete;
+
+  // Booked outside the session (a store's missions and outages): reserved from now on.
+  void add_booked(const BookedMission& booked);
+  // Everything reserved forgotten (after a cancellation: one mission's room cannot be taken back alone).
+  void clear_booked();
+  // The scenario's missions planned as plan_fleet plans them with options (booked: added for good
+  // first; repair_passes and legs are not read).
+  FleetPlan plan(const Scenario& orders, const std::vector<MissionEnds>& ends, const FleetPlanOptions& options = {});
+  NetworkPlanner& network();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 }  // namespace hp

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <limits>
 #include <optional>
+#include <unordered_map>
 #include <vector>
 
 #include "hangarplan/planning/hangar_graph.h"
@@ -49,11 +50,13 @@ class PadReservations {
   void hold(int hangar, int pad, double from_s, std::optional<double> to_s, std::size_t owner);
   // Drops every hold of the owner's.
   void release(std::size_t owner);
+  // Every hold of `from`'s, owned by `to` from now on (which holds nothing yet).
+  void transfer(std::size_t from, std::size_t to);
 
  private:
   double turnaround_s_, buffer_s_;
   std::vector<std::vector<std::vector<Hold>>> pads_;  // per hangar, per pad: holds in order of from_s
-  std::vector<std::vector<std::pair<int, int>>> held_by_;  // per owner: (hangar, pad) it holds
+  std::unordered_map<std::size_t, std::vector<std::pair<int, int>>> held_by_;  // per owner (any number): (hangar, pad) it holds
 };
 
 }  // namespace hp

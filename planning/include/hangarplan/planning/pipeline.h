@@ -70,19 +70,48 @@ struct MissionsPlan {
   bool all_planned() const;
 };
 
-// The missions of a scenario in a world, with its drone, charging, planner and priority settings
-// (scenario.world is not read: any World will do). Legs come from one LegLibrary, planned once per
-// (layer, from, to) and kept, so routes at other layers and the fleet search's cost only their new legs.
-// Where a ScenarioPlanner keeps its legs between runs (the leg store, leg_store.h), and whom it tells
-// when it cannot. An empty folder, or a world without a content key: no store.
+// Where a planner keeps its legs between runs (the leg store, leg_store.h), and whom it tells when it
+// cannot. An empty folder, or a world without a content key: no store.
 struct LegStoreOptions {
   std::string cache_dir;
   Diagnostics* diagnostics = nullptr;
 };
 
+// What planning needs of a hangar network whatever its missions, from a scenario's drone, charging
+// and planner settings: the charging strategy, the energy model, the hangar graph, the LegLibrary
+// (legs planned once per (layer, from, to) and kept) and the MissionPlanner over them. Kept by a
+// planner that stays up between calls (a booker), so that a new mission costs only its new legs.
+class NetworkPlanner {
+ public:
+  NetworkPlanner(const Scenario& settings, const World& world, const LegStoreOptions& store = {});
+  NetworkPlanner(const NetworkPlanner&) = delete;
+  NetworkPlanner& operator=(const NetworkPlanner&) = delete;
+
+  LegLibrary& legs() { return legs_; }
+  // The legs planned into the store; a store that cannot be written is a warning.
+  void save_legs();
+  MissionPlanner& mission_planner() { return planner_; }
+  const MissionPlanner& mission_planner() const { return planner_; }
+  const ChargingStrategy& strategy() const { return strategy_; }
+  const EnergyModel& energy() const { return energy_; }
+
+ private:
+  ChargingStrategy strategy_;
+  EnergyModel energy_;
+  HangarGraph graph_;
+  LegLibrary legs_;
+  MissionPlanner planner_;
+  Diagnostics* diagnostics_;
+};
+
+// The missions of a scenario in a world, with its drone, charging, planner and priority settings
+// (scenario.world is not read: any World will do), over a NetworkPlanner of its own or one shared
+// (which must have the same settings), so routes at other layers and the fleet search's cost only
+// their new legs.
 class ScenarioPlanner {
  public:
   ScenarioPlanner(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends, const LegStoreOptions& store = {});
+  ScenarioPlanner(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends, NetworkPlanner& shared);
   ScenarioPlanner(const ScenarioPlanner&) = delete;
   ScenarioPlanner& operator=(const ScenarioPlanner&) = delete;
 
@@ -94,23 +123,19 @@ class ScenarioPlanner {
   // re-checked, and its schedule (or why not).
   MissionResult route(std::size_t k, int layer_m);
 
-  LegLibrary& legs() { return legs_; }
-  // The legs planned into the store; a store that cannot be written is a warning.
-  void save_legs();
-  const MissionPlanner& mission_planner() const { return planner_; }
-  const ChargingStrategy& strategy() const { return strategy_; }
-  const EnergyModel& energy() const { return energy_; }
+  NetworkPlanner& network() { return network_; }
+  LegLibrary& legs() { return network_.legs(); }
+  void save_legs() { network_.save_legs(); }
+  const MissionPlanner& mission_planner() const { return network_.mission_planner(); }
+  const ChargingStrategy& strategy() const { return network_.strategy(); }
+  const EnergyModel& energy() const { return network_.energy(); }
 
  private:
   const Scenario& scenario_;
   const World& world_;
   const std::vector<MissionEnds>& ends_;
-  ChargingStrategy strategy_;
-  EnergyModel energy_;
-  HangarGraph graph_;
-  LegLibrary legs_;
-  MissionPlanner planner_;
-  Diagnostics* diagnostics_;
+  std::unique_ptr<NetworkPlanner> own_;
+  NetworkPlanner& network_;
 };
 
 MissionsPlan plan_missions(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends, const LegStoreOptions& store = {});

@@ -82,6 +82,9 @@ class ReservationStore {
   virtual void rollback() = 0;
   // Whether a mission of that id is booked (in a write transaction: as the transaction sees it).
   virtual bool contains(const std::string& id) = 0;
+  // How many missions are booked: with the highest seq read, it tells a reader that keeps what it
+  // read whether any was removed since (seqs are never reused).
+  virtual std::size_t mission_count() = 0;
   // Within a write transaction.
   virtual std::int64_t insert(const StoreMission& m) = 0;  // its seq
   virtual bool remove(const std::string& id) = 0;           // whether it was there
