@@ -1,6 +1,7 @@
 #include "hangarplan/planning/layer_network.h"
 
 #include <algorithm>
+#include <functional>
 #include <limits>
 
 namespace hp {
@@ -75,68 +76,99 @@ const LegResult& NetworkLegs::leg(std::size_t edge) {
   return *known;
 }
 
+namespace {
+
+// Per thread, the arrays of the searches that ended there, for the next ones.
+thread_local std::vector<std::unique_ptr<TimeToGoal::Arrays>> spare_arrays;
+
+}  // namespace
+
 TimeToGoal::TimeToGoal(const LayerNetwork& net, int start, int goal, const FleetSearchConfig& config)
     : net_(net),
       goal_(goal),
       min_stop_s_(config.min_stop_s),
-      settled_(net.to.size(), kInf),
-      best_(net.to.size(), kInf),
-      node_(static_cast<std::size_t>(net.graph.size()), kInf),
-      toward_start_(static_cast<std::size_t>(net.graph.size())),
-      carried_potential_(static_cast<std::size_t>(net.graph.size())),
-      least_target_(static_cast<std::size_t>(net.graph.size()), kInf) {
-  const Vec2 from = net.graph.hangar(start).xy();
-  for (int v = 0; v < net.graph.size(); ++v) {
-    const double straight_m = distance(from, net.graph.hangar(v).xy());
-    toward_start_[static_cast<std::size_t>(v)] = straight_m / config.speed_mps * (1.0 - 1e-9);  // a hair below, for rounding
-    const double carried = std::clamp(config.energy.start_soc - straight_m / config.energy.range_m, 0.0, 1.0);
-    carried_potential_[static_cast<std::size_t>(v)] = config.strategy.profile.charge_time_s(0.0, carried);
+      start_soc_(config.energy.start_soc),
+      range_m_(config.energy.range_m),
+      start_xy_(net.graph.hangar(start).xy()),
+      profile_(config.strategy.profile) {
+  if (spare_arrays.empty()) {
+    a_ = std::make_unique<Arrays>();
+  } else {
+    a_ = std::move(spare_arrays.back());
+    spare_arrays.pop_back();
   }
-  node_[static_cast<std::size_t>(goal)] = 0.0;
+  const std::size_t hangars = static_cast<std::size_t>(net.graph.size());
+  a_->settled.assign(net.to.size(), kInf);
+  a_->best.assign(net.to.size(), kInf);
+  a_->node.assign(hangars, kInf);
+  a_->least_target.assign(hangars, kInf);
+  a_->carried_potential.assign(hangars, -1.0);  // not asked yet
+  a_->toward_start.resize(hangars);
+  a_->open.clear();
+  for (std::size_t v = 0; v < hangars; ++v)
+    a_->toward_start[v] = distance(start_xy_, net.graph.hangar(static_cast<int>(v)).xy()) / config.speed_mps * (1.0 - 1e-9);  // a hair below, for rounding
+  a_->node[static_cast<std::size_t>(goal)] = 0.0;
   for (std::size_t j = net.into_first[static_cast<std::size_t>(goal)]; j < net.into_first[static_cast<std::size_t>(goal) + 1]; ++j)
     push(net.into[j], net.flight_s[net.into[j]]);
 }
 
-double TimeToGoal::edge(std::size_t e) {
-  while (settled_[e] == kInf && step()) {
+TimeToGoal::~TimeToGoal() { spare_arrays.push_back(std::move(a_)); }
+
+// What a drone lands with at v carried from its start (what it started with less the straight flight),
+// as a charge time from empty; worked out the first time it is asked.
+double TimeToGoal::carried_potential(std::size_t v) {
+  double& p = a_->carried_potential[v];
+  if (p < 0.0) {
+    const double straight_m = distance(start_xy_, net_.graph.hangar(static_cast<int>(v)).xy());
+    p = profile_.charge_time_s(0.0, std::clamp(start_soc_ - straight_m / range_m_, 0.0, 1.0));
   }
-  return settled_[e];
+  return p;
+}
+
+double TimeToGoal::edge(std::size_t e) {
+  while (a_->settled[e] == kInf && step()) {
+  }
+  return a_->settled[e];
 }
 
 // The legs out of one hangar share the heuristic, so the first of them settled is the nearest.
 double TimeToGoal::node(int v) {
-  while (node_[static_cast<std::size_t>(v)] == kInf && step()) {
+  while (a_->node[static_cast<std::size_t>(v)] == kInf && step()) {
   }
-  return node_[static_cast<std::size_t>(v)];
+  return a_->node[static_cast<std::size_t>(v)];
 }
 
 void TimeToGoal::push(std::size_t e, double d) {
-  best_[e] = d;
-  open_.push({d + toward_start_[static_cast<std::size_t>(net_.from[e])], e});
+  a_->best[e] = d;
+  a_->open.emplace_back(d + a_->toward_start[static_cast<std::size_t>(net_.from[e])], e);
+  std::push_heap(a_->open.begin(), a_->open.end(), std::greater<>());
 }
 
 bool TimeToGoal::step() {
-  while (!open_.empty()) {
-    const std::size_t e = open_.top().second;
-    open_.pop();
-    if (settled_[e] != kInf) continue;
-    const double d = best_[e];
-    settled_[e] = d;
+  std::vector<std::pair<double, std::size_t>>& open = a_->open;
+  while (!open.empty()) {
+    std::pop_heap(open.begin(), open.end(), std::greater<>());
+    const std::size_t e = open.back().second;
+    open.pop_back();
+    if (a_->settled[e] != kInf) continue;
+    const double d = a_->best[e];
+    a_->settled[e] = d;
     const auto v = static_cast<std::size_t>(net_.from[e]);
-    node_[v] = std::min(node_[v], d);
+    a_->node[v] = std::min(a_->node[v], d);
     // The legs out of v are settled nearest first: one that needs no less charge than a nearer one
     // settled before offers no leg into v a shorter way.
-    if (net_.target_potential[e] >= least_target_[v]) return true;
-    least_target_[v] = net_.target_potential[e];
+    if (net_.target_potential[e] >= a_->least_target[v]) return true;
+    a_->least_target[v] = net_.target_potential[e];
     // The legs that land on v.
+    const double carried = carried_potential(v);
     for (std::size_t j = net_.into_first[v]; j < net_.into_first[v + 1]; ++j) {
       const std::size_t in = net_.into[j];
-      if (settled_[in] != kInf || net_.from[in] == goal_) continue;
+      if (a_->settled[in] != kInf || net_.from[in] == goal_) continue;
       // A bound below the exact charge time by a hair, for the rounding of the potentials' difference.
-      const double landed = std::max(net_.arrive_potential[in], carried_potential_[v]);
+      const double landed = std::max(net_.arrive_potential[in], carried);
       const double charge = std::max(0.0, (net_.target_potential[e] - landed) * (1.0 - 1e-9) - 1e-6);
       const double via = d + std::max(charge, min_stop_s_) + net_.flight_s[in];
-      if (via < best_[in]) push(in, via);
+      if (via < a_->best[in]) push(in, via);
     }
     return true;
   }

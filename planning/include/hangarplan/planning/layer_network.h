@@ -9,7 +9,6 @@
 #include <memory>
 #include <limits>
 #include <optional>
-#include <queue>
 #include <utility>
 #include <vector>
 
@@ -80,25 +79,38 @@ class NetworkLegs {
 class TimeToGoal {
  public:
   TimeToGoal(const LayerNetwork& net, int start, int goal, const FleetSearchConfig& config);
+  ~TimeToGoal();
+  TimeToGoal(const TimeToGoal&) = delete;
+  TimeToGoal& operator=(const TimeToGoal&) = delete;
   // From the take-off on edge e (an index into net's edges).
   double edge(std::size_t e);
   // From standing at the hangar, charged as it needs (0 at the goal; infinity: the goal is out of reach).
   double node(int hangar);
   // edge(e) if the backward search has settled it already (asking costs nothing then), else nothing.
   std::optional<double> settled(std::size_t e) const {
-    return settled_[e] < std::numeric_limits<double>::infinity() ? std::optional<double>(settled_[e]) : std::nullopt;
+    const double d = a_->settled[e];
+    return d < std::numeric_limits<double>::infinity() ? std::optional<double>(d) : std::nullopt;
   }
+
+  // A search's arrays, kept by its thread for the next search there (sized anew, not allocated anew).
+  struct Arrays {
+    std::vector<double> settled, best;                                  // per edge
+    std::vector<double> node, toward_start, carried_potential, least_target;  // per hangar
+    std::vector<std::pair<double, std::size_t>> open;                   // a min-heap (std::push_heap) of (bound, edge)
+  };
 
  private:
   void push(std::size_t e, double d);
   bool step();
+  double carried_potential(std::size_t v);
 
   const LayerNetwork& net_;
   int goal_;
   double min_stop_s_;
-  std::vector<double> settled_, best_;                          // per edge
-  std::vector<double> node_, toward_start_, carried_potential_, least_target_;  // per hangar
-  std::priority_queue<std::pair<double, std::size_t>, std::vector<std::pair<double, std::size_t>>, std::greater<>> open_;
+  double start_soc_, range_m_;
+  Vec2 start_xy_;
+  const ChargeProfile& profile_;
+  std::unique_ptr<Arrays> a_;
 };
 
 }  // namespace hp
