@@ -157,8 +157,10 @@ using LayerSearches = std::map<int, LayerSearch>;
 
 // Missions are searched kSearchAhead at a time, on every core, against the reservations before the
 // first of them; then, in order, each route found is kept if it still fits the reservations of those
-// kept before it in the window (it is then the earliest against them too: they only took room away),
-// else searched again. The window is fixed, so the plan does not depend on the number of cores.
+// kept before it in the window (it is then the earliest against them too: they only took room away,
+// but for the stretch of a parked drone's goal pad between the earliest landing its early hold
+// assumed and its landing, which is not looked at again), else searched again. The window is fixed,
+// so the plan does not depend on the number of cores.
 constexpr std::size_t kSearchAhead = 8;
 
 // One pass: every mission inserted in an order against those before it.
