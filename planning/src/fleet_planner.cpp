@@ -410,21 +410,20 @@ std::size_t planned_count(const FleetPlan& p) {
       std::count_if(p.plan.missions.begin(), p.plan.missions.end(), [](const MissionResult& m) { return m.outcome.plan.has_value(); }));
 }
 
-// The search's configuration from the scenario and its planner.
-FleetSearchConfig search_config(const Scenario& scenario, const FleetConfig& fleet, const ScenarioPlanner& planner) {
-  return {.rules = fleet.rules,
-          .goal_dwell_s = fleet.goal_dwell_s,
-          .speed_mps = scenario.drone.speed_mps,
-          .energy = planner.energy(),
-          .strategy = planner.strategy(),
-          .min_stop_s = scenario.charging.min_stop_s};
-}
-
-std::vector<FleetMission> fleet_missions(const Scenario& scenario, const std::vector<MissionEnds>& ends) {
-  std::vector<FleetMission> out;
+// The passes' inputs from the scenario, its planner and its isolated plan (fleet and isolated are
+// referred to, not copied).
+FleetInputs fleet_inputs(const Scenario& scenario, const World& world, const std::vector<MissionEnds>& ends, const FleetConfig& fleet,
+                         const MissionsPlan& isolated, const ScenarioPlanner& planner, const FleetPlanOptions& options) {
+  const FleetSearchConfig search{.rules = fleet.rules,
+                                 .goal_dwell_s = fleet.goal_dwell_s,
+                                 .speed_mps = scenario.drone.speed_mps,
+                                 .energy = planner.energy(),
+                                 .strategy = planner.strategy(),
+                                 .min_stop_s = scenario.charging.min_stop_s};
+  FleetInputs in{fleet, world.hangars(), {}, isolated, search, options, world.concurrent_queries() ? options.workers : 1u};
   for (std::size_t k = 0; k < scenario.missions.size(); ++k)
-    out.push_back({scenario.missions[k].id, ends[k].start, ends[k].goal, scenario.missions[k].release_s});
-  return out;
+    in.missions.push_back({scenario.missions[k].id, ends[k].start, ends[k].goal, scenario.missions[k].release_s});
+  return in;
 }
 
 // The fleet's order: the paper's priority P (or release time), ties by release, then id.
@@ -459,8 +458,7 @@ FleetPlan plan_fleet(const Scenario& scenario, const World& world, const std::ve
   ScenarioPlanner planner(scenario, world, ends, options.legs);
   const MissionsPlan isolated = planner.plan_isolated();
   const FleetConfig fleet = fleet_config(scenario);
-  const FleetInputs in{fleet,   world.hangars(), fleet_missions(scenario, ends), isolated, search_config(scenario, fleet, planner),
-                       options, world.concurrent_queries() ? options.workers : 1u};
+  const FleetInputs in = fleet_inputs(scenario, world, ends, fleet, isolated, planner, options);
   std::vector<std::size_t> order = fleet_order(in);
   LayerSearches layers;
   // Each pass from what is booked outside it.
@@ -510,14 +508,11 @@ void FleetSession::add_booked(const BookedMission& booked) { state_->reserved->a
 
 void FleetSession::clear_booked() { state_->reserved = std::make_unique<FleetReservations>(state_->world.hangars(), state_->rules); }
 
-NetworkPlanner& FleetSession::network() { return state_->network; }
-
 FleetPlan FleetSession::plan(const Scenario& orders, const std::vector<MissionEnds>& ends, const FleetPlanOptions& options) {
   ScenarioPlanner planner(orders, state_->world, ends, state_->network);
   const MissionsPlan isolated = planner.plan_isolated();
   const FleetConfig fleet = fleet_config(orders);
-  const FleetInputs in{fleet,   state_->world.hangars(), fleet_missions(orders, ends), isolated, search_config(orders, fleet, planner),
-                       options, state_->world.concurrent_queries() ? options.workers : 1u};
+  const FleetInputs in = fleet_inputs(orders, state_->world, ends, fleet, isolated, planner, options);
   for (const BookedMission& b : options.booked) state_->reserved->add(b);
   PassResult result = FleetPass(in, planner, *state_->reserved, state_->layers).run(fleet_order(in));
   // What was kept stays reserved for the calls after, as booked; the rest of the pass's holds go.

@@ -157,6 +157,7 @@ MissionResult ScenarioPlanner::route(std::size_t k, int layer_m) {
 MissionsPlan ScenarioPlanner::plan_isolated() {
   const Scenario& scenario = scenario_;
   const World& w = world_;
+  const MissionPlanner& planner = network_.mission_planner();
   MissionsPlan result{{}, network_.strategy(), network_.energy()};
 
   // Coarse plans and their priorities.
@@ -166,7 +167,7 @@ MissionsPlan ScenarioPlanner::plan_isolated() {
   std::vector<std::size_t> ranked;  // missions with a coarse plan
   std::vector<std::optional<std::vector<int>>> coarse(n);
   for (std::size_t k = 0; k < n; ++k) {
-    coarse[k] = network_.mission_planner().coarse_sequence(ends_[k].start, ends_[k].goal);
+    coarse[k] = planner.coarse_sequence(ends_[k].start, ends_[k].goal);
     if (!coarse[k]) continue;
     std::vector<Vec2> polyline;
     for (int h : *coarse[k]) polyline.push_back(w.hangars()[h].xy());
@@ -200,7 +201,7 @@ MissionsPlan ScenarioPlanner::plan_isolated() {
         for (std::size_t i = 0; i + 1 < coarse[k]->size(); ++i) {
           const int from = (*coarse[k])[i], to = (*coarse[k])[i + 1];
           // Legs whose climbs alone put them over the range are never asked for: not planned either.
-          if (network_.mission_planner().leg_lower_bound_m(layer_of[k], from, to) <= network_.mission_planner().max_leg_m()) wanted.emplace_back(layer_of[k], from, to);
+          if (planner.leg_lower_bound_m(layer_of[k], from, to) <= planner.max_leg_m()) wanted.emplace_back(layer_of[k], from, to);
         }
     network_.legs().plan_all(wanted);
   }

@@ -1,6 +1,9 @@
 #include "order_booking.h"
 
+#include <algorithm>
+
 #include "hangarplan/data/json_view.h"
+#include "hangarplan/data/plan_writer.h"
 #include "hangarplan/data/scenario_reader.h"
 #include "hangarplan/geometry/errors.h"
 
@@ -82,5 +85,95 @@ Json fresh_orders(ReservationStore& store, const Scenario& all, const Json& orde
 
 std::int64_t last_mission(const StoreContents& c) { return c.missions.empty() ? 0 : c.missions.back().seq; }
 std::int64_t last_outage(const StoreContents& c) { return c.outages.empty() ? 0 : c.outages.back().seq; }
+
+BookedReader::BookedReader(const std::vector<Hangar>& hangars, const std::string& store) : store_(store) {
+  for (std::size_t k = 0; k < hangars.size(); ++k) index_[hangars[k].id] = static_cast<int>(k);
+  pads_.reserve(hangars.size());
+  for (const Hangar& h : hangars) pads_.push_back(h.pads);
+}
+
+std::vector<BookedMission> BookedReader::convert(const StoreContents& c, const std::set<std::string>& left_out) const {
+  std::vector<BookedMission> out;
+  for (const StoreMission& m : c.missions) {
+    if (left_out.count(m.id)) continue;
+    BookedMission b{m.id, {}, m.flights};
+    for (const StoreHold& h : m.holds) b.holds.push_back({hangar(h.hangar), h.pad, h.from_s, h.to_s});
+    out.push_back(std::move(b));
+  }
+  for (const StoreOutage& o : c.outages) {
+    BookedMission b{"the outage of " + o.hangar + " (" + minutes_text(o.from_s) + " to " + minutes_text(o.to_s) + ")", {}, {}};
+    const int h = hangar(o.hangar);
+    for (int pad = 0; pad < pads_[static_cast<std::size_t>(h)]; ++pad) b.holds.push_back({h, pad, o.from_s, o.to_s});
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+int BookedReader::hangar(const std::string& id) const {
+  const auto it = index_.find(id);
+  if (it == index_.end()) throw InputError(store_, "", "a reservation names hangar \"" + id + "\", which the store's network does not have");
+  return it->second;
+}
+
+StoreLedger::StoreLedger(ReservationStore& store, const BookedReader& reader, const Scenario& scenario, const std::vector<Hangar>& hangars,
+                         const Json& orders, double window_from_s, std::int64_t seen_missions, std::int64_t seen_outages, bool replan)
+    : store_(store),
+      reader_(reader),
+      scenario_(scenario),
+      hangars_(hangars),
+      orders_(orders),
+      from_s_(window_from_s),
+      seen_missions_(seen_missions),
+      seen_outages_(seen_outages),
+      replan_(replan) {}
+
+StoreLedger::~StoreLedger() {
+  if (locked_) store_.rollback();
+}
+
+LedgerLock StoreLedger::lock(std::size_t index) {
+  store_.begin_write();
+  locked_ = true;
+  LedgerLock out;
+  const StoreContents changed = store_.read(from_s_, kInf, seen_missions_, seen_outages_);
+  seen_missions_ = std::max(seen_missions_, last_mission(changed));
+  seen_outages_ = std::max(seen_outages_, last_outage(changed));
+  missions_read_ += changed.missions.size();
+  out.booked = reader_.convert(changed);
+  const std::string& id = scenario_.missions[index].id;
+  const bool there = store_.contains(id);
+  if (!replan_ && there) out.refusal = "the id \"" + id + "\" was booked meanwhile (by another booker)";
+  if (replan_ && !there) out.refusal = "it was cancelled meanwhile";
+  return out;
+}
+
+void StoreLedger::commit(const KeptMission& kept) {
+  const MissionSpec& spec = scenario_.missions[kept.index];
+  StoreMission m;
+  m.id = spec.id;
+  m.order_json = orders_[kept.index].dump();
+  m.plan_json = mission_json_text(mission_document(kept.result, kept.timed, spec.release_s, kept.delay_s, hangars_));
+  m.takeoff_s = kept.timed.leg_times_s.front().front();
+  for (const PadBooking& b : kept.bookings) m.holds.push_back({b.hangar, b.pad, b.from_s, b.to_s});
+  any_flight_segment(kept.result.outcome.plan->legs, kept.timed, [&](const SegmentMotion& f) {
+    m.flights.push_back(f);
+    return false;
+  });
+  if (replan_) store_.remove(spec.id);
+  seen_missions_ = store_.insert(m);
+  store_.commit();
+  locked_ = false;
+  ++missions_read_;
+}
+
+void StoreLedger::refuse(std::size_t index) {
+  if (replan_) {
+    store_.remove(scenario_.missions[index].id);  // it cannot keep a route through the outage
+    store_.commit();
+  } else {
+    store_.rollback();
+  }
+  locked_ = false;
+}
 
 }  // namespace hp::booking

@@ -84,7 +84,6 @@ class FleetSession {
   // The scenario's missions planned as plan_fleet plans them with options (booked: added for good
   // first; repair_passes and legs are not read).
   FleetPlan plan(const Scenario& orders, const std::vector<MissionEnds>& ends, const FleetPlanOptions& options = {});
-  NetworkPlanner& network();
 
  private:
   struct State;

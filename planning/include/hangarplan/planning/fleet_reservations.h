@@ -30,6 +30,7 @@ class FleetReservations {
   FlightIndex flights;
 
  private:
+  std::size_t new_booked_owner(const std::string& id);
   std::vector<std::string> booked_ids_;
 };
 

@@ -123,7 +123,6 @@ class ScenarioPlanner {
   // re-checked, and its schedule (or why not).
   MissionResult route(std::size_t k, int layer_m);
 
-  NetworkPlanner& network() { return network_; }
   LegLibrary& legs() { return network_.legs(); }
   void save_legs() { network_.save_legs(); }
   const MissionPlanner& mission_planner() const { return network_.mission_planner(); }
