@@ -49,7 +49,9 @@ LayerNetwork::LayerNetwork(HangarGraph g, const FleetSearchConfig& config) : gra
     const double carried = fullest - flight_s[e] * config.speed_mps / config.energy.range_m;
     arrive_potential.push_back(profile.charge_time_s(0.0, std::clamp(std::max(at_target[e], carried), 0.0, 1.0)));
   }
-  back.assign(to.size(), kNone);
+  // Per edge, the edge the other way (the graph's edges come in pairs where both ways are in range).
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> back(to.size(), kNone);
   for (std::size_t e = 0; e < to.size(); ++e)
     for (std::size_t j = first[static_cast<std::size_t>(to[e])]; j < first[static_cast<std::size_t>(to[e]) + 1]; ++j)
       if (to[j] == from[e]) back[e] = j;

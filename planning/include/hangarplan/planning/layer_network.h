@@ -1,8 +1,7 @@
 #pragma once
 // A layer's hangar network as the fleet search reads it, and the search's bound on the time still to
-// go. LayerNetwork is built once per layer and read only (safe to share between threads), NetworkLegs
-// is safe for concurrent use; TimeToGoal
-// is one search's own (not for concurrent use).
+// go. LayerNetwork is built once per layer and read only (safe to share between threads);
+// NetworkLegs is safe for concurrent use; TimeToGoal is one search's own (not for concurrent use).
 
 #include <atomic>
 #include <cstddef>
@@ -34,12 +33,10 @@ struct FleetSearchConfig {
 // the order of graph.edges, what the bound needs.
 struct LayerNetwork {
   LayerNetwork(HangarGraph graph, const FleetSearchConfig& config);
-  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
   HangarGraph graph;
   std::vector<std::size_t> first;        // per hangar (and one past the last): its first edge's id
   std::vector<int> from, to;             // per edge
   std::vector<bool> usable;              // not removed
-  std::vector<std::size_t> back;         // the edge the other way, or kNone
   std::vector<double> flight_s;          // the lower-bound flight
   std::vector<double> arrive_potential;  // the charge time from empty to the fullest a drone lands after it, but for what it started with
   std::vector<double> target_potential;  // the charge time from empty to the least target before it
@@ -55,7 +52,6 @@ class NetworkLegs {
  public:
   NetworkLegs(const LayerNetwork& net, LegLibrary& legs, int layer_m);
   const LegResult& leg(std::size_t edge);
-  int layer_m() const { return layer_m_; }
 
  private:
   const LayerNetwork& net_;
