@@ -3,6 +3,8 @@
 #include <octomap/OcTree.h>
 
 #include <cmath>
+#include <memory>
+#include <vector>
 
 #include "hangarplan/geometry/city_generator.h"
 #include "hangarplan/geometry/mesh_distance.h"
@@ -130,6 +132,42 @@ TEST_CASE("FCL finds a segment through a building and clears one beside it", "[v
   CHECK(exact.segment_distance({-30, 14, 25}, {30, 14, 25}, 100) == Approx(4.0));
   CHECK(exact.top_at(0, 0) == Approx(50.0));
   CHECK_FALSE(exact.top_at(30, 30).has_value());
+}
+
+// The distance query opens only the tree's nodes that may hold a nearer triangle: it must still be
+// the least over every triangle, to the bit (each triangle asked alone is the brute force).
+TEST_CASE("the distance to the triangles is the least over every triangle, to the bit", "[voxels][collision]") {
+  CityConfig city;
+  city.blocks = 2;
+  const TriangleMesh m = generate_city(city);
+  const MeshDistance whole(m);
+  std::vector<std::unique_ptr<MeshDistance>> each;
+  for (std::size_t k = 0; k < m.triangles.size(); ++k) {
+    TriangleMesh one;
+    one.vertices = m.vertices;
+    one.add_triangle(m.triangles[k], 0);
+    each.push_back(std::make_unique<MeshDistance>(one));
+  }
+  const double extent_m = 2 * (city.block_m + city.street_m);
+  Rng rng(5);
+  int clear = 0, touching = 0, capped = 0;
+  for (double length : {0.0, 4.0, 30.0, 200.0})
+    for (int k = 0; k < 150; ++k) {
+      const Vec3 a{(rng.uniform() * 1.6 - 0.3) * extent_m, (rng.uniform() * 1.6 - 0.3) * extent_m, rng.uniform() * 120 - 10};
+      const double heading = 2 * M_PI * rng.uniform(), climb = (rng.uniform() - 0.5) * M_PI;
+      const Vec3 b{a.x + length * std::cos(climb) * std::cos(heading), a.y + length * std::cos(climb) * std::sin(heading),
+                   a.z + length * std::sin(climb)};
+      const double cutoff = k % 2 ? 100.0 : 8.0;
+      double brute = cutoff;
+      for (const auto& d : each) brute = std::min(brute, d->segment_distance(a, b, cutoff));
+      INFO("segment (" << a.x << ", " << a.y << ", " << a.z << ") - (" << b.x << ", " << b.y << ", " << b.z << "), cutoff " << cutoff);
+      REQUIRE(whole.segment_distance(a, b, cutoff) == brute);
+      (brute == 0.0 ? touching : brute == cutoff ? capped : clear) += 1;
+    }
+  // The cases are all there: through a wall, clear of every wall, and nothing within the cutoff.
+  CHECK(touching > 20);
+  CHECK(clear > 100);
+  CHECK(capped > 20);
 }
 
 TEST_CASE("the voxel index holds exactly the voxels FCL can touch", "[voxels][collision]") {

@@ -313,7 +313,7 @@ bool SceneTiles::fcl_capsule_hits(Vec3 a, Vec3 b, double radius) const {
 double SceneTiles::segment_distance(Vec3 a, Vec3 b, double cutoff) const {
   double nearest = cutoff;
   any_tile_meeting(a, b, cutoff, [&](TileId id) {
-    nearest = std::min(nearest, distance(id)->segment_distance(a, b, cutoff));
+    nearest = std::min(nearest, distance(id)->segment_distance(a, b, nearest));  // a tile need look no further than the nearest so far
     return false;
   });
   return nearest;

@@ -257,7 +257,7 @@ LegCheck MeshPlanWorld::check_leg(const std::vector<Vec3>& waypoints_m) const {
       check.min_clearance_m = tiles_->segment_distance(path[k], path[k + 1], 100.0);
       return check;
     }
-    clearance = std::min(clearance, tiles_->segment_distance(path[k], path[k + 1], 100.0));
+    clearance = std::min(clearance, tiles_->segment_distance(path[k], path[k + 1], std::min(clearance, 100.0)));
   }
   check.min_clearance_m = clearance;
   check.collision_free = clearance >= clearance_m;
