@@ -40,16 +40,26 @@ struct Takeoff {
 // A queue entry: a label to expand; an edge out of a label whose leg is not evaluated yet; or a
 // landing in one gap of one pad of an evaluated take-off, whose conflicts are not checked yet.
 // 32 bits a field (a search stops long before 2^32 entries): the queue's sifting moves these.
+//
+// f is the bound on the arrival, raised to the start of the goal's first gap that can hold the stay
+// there (no arrival is earlier). When the goal is held, many entries share that floor: the one with
+// the least time still to go comes out first, so that a route landing as the goal frees is found
+// before the detours that could not land earlier either are planned. Then first in, first out, so
+// that results do not depend on the heap.
 struct Entry {
   enum class Kind : std::uint8_t { expand, edge, landing };
   double f = 0.0;
-  std::uint32_t order = 0;  // ties: first in, first out, so that results do not depend on the heap
+  float to_go_s = 0.0f;     // the bound less the entry's own time (its rounding only orders ties)
+  std::uint32_t order = 0;
   std::uint32_t item = 0;   // expand, edge: the label; landing: the take-off
   std::uint32_t where = 0;  // edge: the edge's id; landing: the pad
   std::uint32_t gap = 0;    // landing: the gap's index
   Kind kind = Kind::expand;
   bool exact = true;  // edge: f is TimeToGoal's bound (else the cheap one expand puts it in with)
-  bool operator>(const Entry& o) const { return f != o.f ? f > o.f : order > o.order; }
+  bool operator>(const Entry& o) const {
+    if (f != o.f) return f > o.f;
+    return to_go_s != o.to_go_s ? to_go_s > o.to_go_s : order > o.order;
+  }
 };
 
 // Arrivals kept at one hangar, by until when their pad stays free; per such time, the (arrival, SOC)
@@ -130,9 +140,15 @@ class RouteSearch {
   std::vector<KeptAt> kept_;                              // per hangar
   std::vector<std::vector<std::vector<Gap>>> gaps_;       // per hangar, per pad (empty: not read yet)
   std::vector<double> straight_to_goal_s_;                // per hangar: the least stop there and the straight flight on (a hair below, for rounding)
-  void push(Entry::Kind kind, double f, std::size_t item, std::size_t where = 0, std::size_t gap = 0, bool exact = true) {
-    open_.push({f, order_++, static_cast<std::uint32_t>(item), static_cast<std::uint32_t>(where), static_cast<std::uint32_t>(gap), kind, exact});
+  // The entry's key from its time and the bound on its arrival; false (and nothing pushed) past the deadline.
+  bool push(Entry::Kind kind, double now_s, double bound_s, std::size_t item, std::size_t where = 0, std::size_t gap = 0, bool exact = true) {
+    const double f = std::max(bound_s, goal_free_from_s_);
+    if (f > q_.deadline_s) return false;
+    open_.push({f, static_cast<float>(bound_s - now_s), order_++, static_cast<std::uint32_t>(item), static_cast<std::uint32_t>(where),
+                static_cast<std::uint32_t>(gap), kind, exact});
+    return true;
   }
+  double goal_free_from_s_ = 0.0;  // the start of the goal's first gap that can hold the stay there
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_;
   std::uint32_t order_ = 0;
 };
@@ -150,7 +166,7 @@ void RouteSearch::add(const Label& l) {
   if (kept.dominates(start, l.arrive_s, l.soc, l.gap_until_s)) return;
   kept.keep(start, l.arrive_s, l.soc, l.gap_until_s);
   labels_.push_back(l);
-  push(Entry::Kind::expand, bound(l.hangar, l.arrive_s), labels_.size() - 1);
+  push(Entry::Kind::expand, l.arrive_s, bound(l.hangar, l.arrive_s), labels_.size() - 1);
 }
 
 // The landing in gap g of the take-off's pad (or the first later gap that can still hold it) into the
@@ -161,8 +177,8 @@ void RouteSearch::push_landing(std::size_t t, std::size_t pad, std::size_t g) {
   for (; g < free.size(); ++g) {
     if (free[g].until_s <= off.earliest_s + off.flight_s + turnaround_s_) continue;
     if (free[g].from_s > off.latest_s + off.flight_s) return;
-    const double f = bound(off.to, std::max(off.earliest_s + off.flight_s, free[g].from_s));
-    if (f <= q_.deadline_s) push(Entry::Kind::landing, f, t, pad, g);
+    const double now = std::max(off.earliest_s + off.flight_s, free[g].from_s);
+    push(Entry::Kind::landing, now, bound(off.to, now), t, pad, g);
     return;
   }
 }
@@ -205,7 +221,7 @@ void RouteSearch::expand(const Entry& e) {
     const double stop = stop_before(here, id);
     const std::optional<double> known = to_goal_.settled(id);
     const double f = here.arrive_s + stop + (known ? *known : net_.flight_s[id] + straight_to_goal_s_[static_cast<std::size_t>(net_.to[id])]);
-    if (f <= q_.deadline_s) push(Entry::Kind::edge, f, e.item, id, 0, known.has_value());
+    push(Entry::Kind::edge, here.arrive_s, f, e.item, id, 0, known.has_value());
   }
 }
 
@@ -249,13 +265,13 @@ TimedRoute RouteSearch::route_to(std::size_t label) const {
 SearchResult RouteSearch::run() {
   SearchResult result;
   // The goal must have a pad that stays free long enough after the release at all.
-  bool goal_open = false;
+  goal_free_from_s_ = kInf;
   for (const std::vector<Gap>& free : gaps(q_.goal))
     for (const Gap& g : free)
       if (g.until_s > q_.release_s && (config_.goal_dwell_s ? g.until_s - std::max(g.from_s, q_.release_s) >= *config_.goal_dwell_s + turnaround_s_
                                                             : g.until_s == kInf))
-        goal_open = true;
-  if (!goal_open) {
+        goal_free_from_s_ = std::min(goal_free_from_s_, g.from_s);
+  if (goal_free_from_s_ == kInf) {
     result.failure = SearchFailure::goal_pads_held;
     result.holders = pads_.holders(q_.goal, q_.release_s, kInf, q_.owner);
     return result;
@@ -282,9 +298,9 @@ SearchResult RouteSearch::run() {
           // Its exact bound now; back into the queue if that is later than what comes out next.
           const Label& from = labels_[e.item];
           const double f = from.arrive_s + stop_before(from, e.where) + to_goal_.edge(e.where);
-          if (f > q_.deadline_s) break;
-          if (f > e.f) {
-            push(Entry::Kind::edge, f, e.item, e.where);
+          if (std::max(f, goal_free_from_s_) > q_.deadline_s) break;
+          if (std::max(f, goal_free_from_s_) > e.f) {
+            push(Entry::Kind::edge, from.arrive_s, f, e.item, e.where);
             break;
           }
         }

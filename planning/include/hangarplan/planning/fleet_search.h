@@ -17,8 +17,11 @@
 // evaluated lazily: an edge is put into the queue with a lower bound (TimeToGoal's if settled, else
 // the straight flight on, with no charging still to come) and its leg planned only when that entry
 // comes out with its full bound; a landing in a later gap of a pad is only looked
-// at once the earlier gap is out of the queue. Ties are taken first in, first out, so the route does
-// not depend on the heap, nor on which legs were planned before.
+// at once the earlier gap is out of the queue. No bound is below the start of the goal's first gap
+// that can hold the stay there; of entries with the same bound the one with the least time still to
+// go comes out first (a route that lands as the goal frees is found before the detours that could
+// not land earlier either have their legs planned), then first in, first out, so the route does not
+// depend on the heap, nor on which legs were planned before.
 
 #include <cstddef>
 #include <optional>
