@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <set>
 
 #include "hangarplan/planning/fleet_planner.h"
 #include "hangarplan/planning/fleet_timeline.h"
@@ -269,28 +270,44 @@ TEST_CASE("the fleet plan is the same bytes with its searches on one thread or o
 namespace {
 
 // A ledger that books into memory, with what "another booker" committed meanwhile handed over at the
-// first lock, and one id refused.
+// first lock, and one id refused. Its lock reaches the hangars of the route it is given (all: none
+// given), and it checks that every mission it books stands only where its lock reaches.
 struct RecordingLedger final : FleetLedger {
   std::vector<BookedMission> meanwhile;
   std::string refuse_id;
   const Scenario* scenario = nullptr;
+  const std::vector<Hangar>* hangars = nullptr;
   std::vector<std::string> committed, refused, order;
-  int locks = 0;
+  int locks = 0, relocks = 0;
   bool locked = false;
-  LedgerLock lock(std::size_t index) override {
-    CHECK_FALSE(locked);
+  std::optional<std::set<int>> reach;  // none: everything
+  LedgerLock lock(std::size_t index, const RouteFootprint* route) override {
+    if (locked) ++relocks;
+    else order.push_back(scenario->missions[index].id);
     locked = true;
     ++locks;
-    order.push_back(scenario->missions[index].id);
+    if (route) {
+      std::set<int> more(route->hangars.begin(), route->hangars.end());
+      if (reach && relocks > 0) more.insert(reach->begin(), reach->end());
+      reach = more;
+    } else {
+      reach.reset();
+    }
     LedgerLock out;
     out.booked = std::move(meanwhile);
     meanwhile.clear();
     if (scenario->missions[index].id == refuse_id) out.refusal = "booked meanwhile";
     return out;
   }
+  bool covers(const RouteFootprint& route) const override {
+    return !reach || std::all_of(route.hangars.begin(), route.hangars.end(), [&](int h) { return reach->count(h) > 0; });
+  }
   void commit(const KeptMission& kept) override {
     CHECK(locked);
     locked = false;
+    for (const PadBooking& b : kept.bookings)
+      CHECK((!reach || reach->count(static_cast<int>(std::find_if(hangars->begin(), hangars->end(), [&](const Hangar& h) { return h.id == b.hangar; }) -
+                                                     hangars->begin())) > 0));
     committed.push_back(kept.result.outcome.plan->id);
   }
   void refuse(std::size_t index) override {
@@ -320,6 +337,7 @@ TEST_CASE("a pass booking through a ledger respects what was booked before and m
   options.booked = {{"b0", {{index("S"), 0, 50.0, std::nullopt}}, {}}};
   RecordingLedger ledger;
   ledger.scenario = &s;
+  ledger.hangars = &hangars;
   ledger.refuse_id = "m2";
   ledger.meanwhile = {{"b1", {{index("S2"), 0, 0.0, 3600.0}}, {}}};
   options.ledger = &ledger;
@@ -338,4 +356,32 @@ TEST_CASE("a pass booking through a ledger respects what was booked before and m
   CHECK(plan.failure[1] == FleetFailure::refused);
   CHECK_THAT(plan.plan.missions[1].outcome.failure, Catch::Contains("booked meanwhile"));
   CHECK_THAT(plan.plan.missions[2].outcome.failure, Catch::Contains("b0"));
+}
+
+TEST_CASE("a pass whose route found anew goes where its ledger lock does not reach locks there too before it books", "[fleet][planner][ledger]") {
+  // m1 (C to D) needs a stop at S or S2. Planned alone it takes one of them, X; booked with X held
+  // for an hour by another booker meanwhile (handed over at the lock, which reaches C, X and D), the
+  // pass finds the route through the other and must lock there too.
+  Scenario s = crossroads("S2", 2200);
+  add_mission(s, "m1", "C", "D", 0.0, 60);
+  const GridBuild built = build_grid_world(s, *s.grid());
+  const auto& hangars = built.world->hangars();
+  const FleetPlan alone = plan_fleet(s, *built.world, built.mission_ends, {});
+  REQUIRE(alone.plan.missions[0].outcome.plan);
+  const std::vector<int> first = alone.plan.missions[0].outcome.plan->hangar_sequence;
+  REQUIRE(first.size() == 3);
+  RecordingLedger ledger;
+  ledger.scenario = &s;
+  ledger.hangars = &hangars;
+  ledger.meanwhile = {{"b1", {{first[1], 0, 0.0, 3600.0}}, {}}};
+  FleetPlanOptions options;
+  options.ledger = &ledger;
+  const FleetPlan plan = plan_fleet(s, *built.world, built.mission_ends, options);
+  REQUIRE(plan.plan.missions[0].outcome.plan);
+  const std::vector<int> booked = plan.plan.missions[0].outcome.plan->hangar_sequence;
+  REQUIRE(booked.size() == 3);
+  CHECK(booked[1] != first[1]);
+  CHECK(ledger.relocks == 1);
+  CHECK(ledger.committed == std::vector<std::string>{"m1"});
+  CHECK(ledger.reach->count(booked[1]) == 1);
 }

@@ -468,13 +468,24 @@ void index_window(Backend& backend) {
   CHECK(ids(store->read(1000.0, 2000.0)) == std::vector<std::string>{"parked"});  // held to the end
   CHECK(ids(store->read(150.0, 160.0)) == std::vector<std::string>{"early", "parked"});
   CHECK(ids(store->read(3500.0, 5050.0)) == std::vector<std::string>{"late", "parked", "outage H3"});
-  CHECK(ids(store->read(0.0, 1e9, 2)) == std::vector<std::string>{"parked", "outage H3"});  // seq above 2
+  // A read from a mark: what was committed after the read that gave it.
+  const StoreMark mark = store->read_all().mark;
+  store->begin_write();
+  store->insert(mission("next", 200.0, 300.0, 400.0));
+  store->insert(StoreOutage{0, "H4", 3000.0, 4000.0});
+  store->commit();
+  CHECK(ids(store->read(0.0, 1e9, mark)) == std::vector<std::string>{"next", "outage H4"});
+  CHECK(ids(store->read(1000.0, 2000.0, mark)).empty());  // and in the window only
+  CHECK(store->read_all().missions_in_store == 4);
+  store->begin_write();
+  CHECK(store->remove("next"));
+  store->commit();
   // A booking read back is the booking written, to the bit.
   const StoreMission late = store->read(5050.0, 5060.0).missions.at(0);
   CHECK(late.flights.size() == 2);
   CHECK(late.flights[1].t1 == 5100.0);
   CHECK(late.holds[1].to_s == 5200.0);
-  CHECK(ids(store->read_all()).size() == 4);
+  CHECK(ids(store->read_all()).size() == 5);  // three missions, two outages
   store->begin_write();
   CHECK(store->remove("late"));
   CHECK_FALSE(store->remove("late"));
@@ -498,6 +509,22 @@ void index_window(Backend& backend) {
     store->begin_write();
     CHECK_THROWS(store->insert(after_early));
     store->rollback();
+    // Two writers in areas apart commit side by side, the one with the higher seq first: a reader
+    // that read between the two commits still gets the other from its mark.
+    auto other = open_store(path);
+    const StoreMark before = store->read_all().mark;
+    store->begin_write({{1, 2}});
+    store->insert(mission("slow", 600.0, 700.0, 800.0));
+    other->begin_write({{3, 4}});  // does not wait for the first
+    other->insert(mission("fast", 610.0, 710.0, 810.0));
+    other->commit();
+    auto reader = open_store(path);
+    const StoreContents between = reader->read(0.0, 1e9, before);
+    CHECK(ids(between) == std::vector<std::string>{"fast"});
+    store->commit();
+    // (and perhaps "fast" again: readers skip the seqs they have)
+    const std::vector<std::string> after = ids(reader->read(0.0, 1e9, between.mark));
+    CHECK(std::find(after.begin(), after.end(), "slow") != after.end());
   }
 }
 

@@ -319,6 +319,15 @@ FleetPass::Attempt FleetPass::insert(std::size_t k, bool ahead) {
   return attempt;
 }
 
+RouteFootprint footprint(const Inserted& placed) {
+  RouteFootprint out{placed.booking_hangars, {}};
+  any_segment(placed, [&](const SegmentMotion& m) {
+    out.flights.push_back(m);
+    return false;
+  });
+  return out;
+}
+
 bool FleetPass::fits(const Inserted& placed, std::size_t k) const {
   for (std::size_t b = 0; b < placed.bookings.size(); ++b)
     if (!reserved_.pads.pad_free(placed.booking_hangars[b], placed.bookings[b].pad, placed.bookings[b].from_s, placed.bookings[b].to_s, k))
@@ -371,16 +380,32 @@ PassResult FleetPass::run(const std::vector<std::size_t>& order) {
       out.plan.stats.expansions += ahead[j].expansions;
       // What others booked since: it only takes room away, as the missions kept before in the window do.
       LedgerLock lock;
-      if (ledger) lock = ledger->lock(k);
+      if (ledger) {
+        const std::optional<RouteFootprint> where = ahead[j].placed ? std::optional(footprint(*ahead[j].placed)) : std::nullopt;
+        lock = ledger->lock(k, where ? &*where : nullptr);
+      }
       const bool changed = add_booked(lock.booked);
       const bool final = !in_.options.ground_delay && ((j == 0 && !changed) || (ahead[j].placed && fits(*ahead[j].placed, k)));
       Attempt attempt;
-      if (lock.refusal) {
-        attempt.failure = FleetFailure::refused;
-        attempt.tried = {*lock.refusal};
-      } else {
+      if (!lock.refusal) {
         attempt = final ? std::move(ahead[j]) : insert(k);
         if (!final) out.plan.stats.expansions += attempt.expansions;
+      }
+      // A route found anew may go where the lock does not reach: locked there too (at the third time,
+      // the whole ledger), it is checked again against what that lock shows.
+      for (int round = 0; ledger && !lock.refusal && attempt.placed; ++round) {
+        const RouteFootprint where = footprint(*attempt.placed);
+        if (ledger->covers(where)) break;
+        lock = ledger->lock(k, round < 2 ? &where : nullptr);
+        if (add_booked(lock.booked) && !lock.refusal && !fits(*attempt.placed, k)) {
+          attempt = insert(k);
+          out.plan.stats.expansions += attempt.expansions;
+        }
+      }
+      if (lock.refusal) {
+        attempt = {};
+        attempt.failure = FleetFailure::refused;
+        attempt.tried = {*lock.refusal};
       }
       if (attempt.placed) {
         keep(k, *attempt.placed, out);

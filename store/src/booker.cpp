@@ -33,24 +33,22 @@ struct Booker::State {
     for (std::size_t k = 0; k < built.world->hangars().size(); ++k) hangar_index[built.world->hangars()[k].id] = static_cast<int>(k);
   }
 
-  // What the store gained since the last call, reserved; everything again if a mission went.
+  // What the store gained since the last call, reserved; everything again if a mission went (the
+  // store holds fewer than were seen and gained).
   void catch_up() {
-    const std::size_t count = store.mission_count();
-    const StoreContents gained = store.read(-kInf, kInf, seen_missions, seen_outages);
-    if (known_missions + gained.missions.size() == count) {
-      take(gained);
+    StoreContents gained = store.read(-kInf, kInf, seen.mark);
+    const std::size_t count = gained.missions_in_store;
+    const StoreContents fresh = seen.fresh(std::move(gained));
+    if (seen.missions.size() == count) {
+      take(fresh);
       return;
     }
     session.clear_booked();
-    known_missions = 0;
-    seen_missions = seen_outages = 0;
-    take(store.read_all());
+    seen = {};
+    take(seen.fresh(store.read_all()));
   }
   void take(const StoreContents& c) {
     for (const BookedMission& b : reader.convert(c)) session.add_booked(b);
-    known_missions += c.missions.size();
-    seen_missions = std::max(seen_missions, last_mission(c));
-    seen_outages = std::max(seen_outages, last_outage(c));
   }
 
   // The orders' ends as hangar indices: by id where every end names one, else placed as `book` does.
@@ -79,13 +77,12 @@ struct Booker::State {
   BookedReader reader;
   FleetSession session;
   std::map<std::string, int> hangar_index;
-  std::size_t known_missions = 0;
-  std::int64_t seen_missions = 0, seen_outages = 0;
+  SeenRows seen;
 };
 
 Booker::Booker(ReservationStore& store, const WorldBuildOptions& options, Diagnostics& diagnostics)
     : state_(std::make_unique<State>(store, options, diagnostics)) {
-  state_->take(store.read_all());
+  state_->take(state_->seen.fresh(store.read_all()));
 }
 
 Booker::~Booker() = default;
@@ -102,13 +99,10 @@ std::vector<OrderOutcome> Booker::book(const std::string& orders_text, const std
   const Scenario scenario = orders_scenario(s.header, fresh, where);
   const std::vector<MissionEnds> ends = s.ends_of(scenario);
   s.catch_up();
-  StoreLedger ledger(s.store, s.reader, scenario, s.built.world->hangars(), fresh, -kInf, s.seen_missions, s.seen_outages, false);
+  StoreLedger ledger(s.store, s.reader, scenario, s.built.world->hangars(), fresh, -kInf, s.seen, false);
   FleetPlanOptions options;
   options.ledger = &ledger;
   const FleetPlan plan = s.session.plan(scenario, ends, options);
-  s.seen_missions = ledger.seen_missions();
-  s.seen_outages = ledger.seen_outages();
-  s.known_missions += ledger.missions_read();
   std::vector<OrderOutcome> planned = order_outcomes(plan, scenario, s.built.world->hangars());
   out.insert(out.end(), planned.begin(), planned.end());
   return out;

@@ -1,6 +1,7 @@
 #include "order_booking.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "hangarplan/data/json_view.h"
 #include "hangarplan/data/plan_writer.h"
@@ -83,8 +84,28 @@ Json fresh_orders(ReservationStore& store, const Scenario& all, const Json& orde
   return fresh;
 }
 
-std::int64_t last_mission(const StoreContents& c) { return c.missions.empty() ? 0 : c.missions.back().seq; }
-std::int64_t last_outage(const StoreContents& c) { return c.outages.empty() ? 0 : c.outages.back().seq; }
+StoreContents SeenRows::fresh(StoreContents c) {
+  std::erase_if(c.missions, [&](const StoreMission& m) { return !missions.insert(m.seq).second; });
+  std::erase_if(c.outages, [&](const StoreOutage& o) { return !outages.insert(o.seq).second; });
+  mark = c.mark;
+  return c;
+}
+
+namespace {
+
+// Lock keys: an area's has bit 62 set, an id's bit 61 (FNV-1a, the same in every build); the whole
+// store's lock is a constant of the store. Far-apart areas that share a key only wait for each other.
+std::int64_t area_key(long long ix, long long iy) {
+  constexpr long long low30 = (1LL << 30) - 1;
+  return static_cast<std::int64_t>((1ULL << 62) | (static_cast<unsigned long long>(ix & low30) << 30) | static_cast<unsigned long long>(iy & low30));
+}
+std::int64_t id_key(const std::string& id) {
+  std::uint64_t h = 14695981039346656037ULL;
+  for (unsigned char c : id) h = (h ^ c) * 1099511628211ULL;
+  return static_cast<std::int64_t>((1ULL << 61) | (h & ((1ULL << 61) - 1)));
+}
+
+}  // namespace
 
 BookedReader::BookedReader(const std::vector<Hangar>& hangars, const std::string& store) : store_(store) {
   for (std::size_t k = 0; k < hangars.size(); ++k) index_[hangars[k].id] = static_cast<int>(k);
@@ -116,30 +137,52 @@ int BookedReader::hangar(const std::string& id) const {
 }
 
 StoreLedger::StoreLedger(ReservationStore& store, const BookedReader& reader, const Scenario& scenario, const std::vector<Hangar>& hangars,
-                         const Json& orders, double window_from_s, std::int64_t seen_missions, std::int64_t seen_outages, bool replan)
-    : store_(store),
-      reader_(reader),
-      scenario_(scenario),
-      hangars_(hangars),
-      orders_(orders),
-      from_s_(window_from_s),
-      seen_missions_(seen_missions),
-      seen_outages_(seen_outages),
-      replan_(replan) {}
+                         const Json& orders, double window_from_s, SeenRows& seen, bool replan)
+    : store_(store), reader_(reader), scenario_(scenario), hangars_(hangars), orders_(orders), from_s_(window_from_s), seen_(seen), replan_(replan) {}
 
 StoreLedger::~StoreLedger() {
   if (locked_) store_.rollback();
 }
 
-LedgerLock StoreLedger::lock(std::size_t index) {
-  store_.begin_write();
+WriteScope StoreLedger::scope_of(std::size_t index, const RouteFootprint* route) const {
+  WriteScope scope;
+  if (!route || replan_) return scope;
+  auto area = [](double v) { return static_cast<long long>(std::floor(v / kLockArea_m)); };
+  for (int h : route->hangars) {
+    const Vec3& at = hangars_[static_cast<std::size_t>(h)].position_m;
+    scope.keys.push_back(area_key(area(at.x), area(at.y)));
+  }
+  const double wide_m = scenario_.fleet.rules.separation_m;
+  for (const SegmentMotion& f : route->flights)
+    for (long long ix = area(std::min(f.a.x, f.b.x) - wide_m); ix <= area(std::max(f.a.x, f.b.x) + wide_m); ++ix)
+      for (long long iy = area(std::min(f.a.y, f.b.y) - wide_m); iy <= area(std::max(f.a.y, f.b.y) + wide_m); ++iy)
+        scope.keys.push_back(area_key(ix, iy));
+  scope.keys.push_back(id_key(scenario_.missions[index].id));
+  std::sort(scope.keys.begin(), scope.keys.end());
+  scope.keys.erase(std::unique(scope.keys.begin(), scope.keys.end()), scope.keys.end());
+  return scope;
+}
+
+bool StoreLedger::covers(const RouteFootprint& route) const { return locked_ && held_.covers(scope_of(index_, &route)); }
+
+LedgerLock StoreLedger::lock(std::size_t index, const RouteFootprint* route) {
+  WriteScope scope = scope_of(index, route);
+  if (locked_) {
+    // Locked again for a route that goes further: what was locked stays in (the pass has read it).
+    store_.rollback();
+    locked_ = false;
+    if (!scope.whole() && !held_.whole()) {
+      scope.keys.insert(scope.keys.end(), held_.keys.begin(), held_.keys.end());
+      std::sort(scope.keys.begin(), scope.keys.end());
+      scope.keys.erase(std::unique(scope.keys.begin(), scope.keys.end()), scope.keys.end());
+    }
+  }
+  store_.begin_write(scope);
   locked_ = true;
+  held_ = std::move(scope);
+  index_ = index;
   LedgerLock out;
-  const StoreContents changed = store_.read(from_s_, kInf, seen_missions_, seen_outages_);
-  seen_missions_ = std::max(seen_missions_, last_mission(changed));
-  seen_outages_ = std::max(seen_outages_, last_outage(changed));
-  missions_read_ += changed.missions.size();
-  out.booked = reader_.convert(changed);
+  out.booked = reader_.convert(seen_.fresh(store_.read(from_s_, kInf, seen_.mark)));
   const std::string& id = scenario_.missions[index].id;
   const bool there = store_.contains(id);
   if (!replan_ && there) out.refusal = "the id \"" + id + "\" was booked meanwhile (by another booker)";
@@ -160,10 +203,9 @@ void StoreLedger::commit(const KeptMission& kept) {
     return false;
   });
   if (replan_) store_.remove(spec.id);
-  seen_missions_ = store_.insert(m);
+  seen_.missions.insert(store_.insert(m));
   store_.commit();
   locked_ = false;
-  ++missions_read_;
 }
 
 void StoreLedger::refuse(std::size_t index) {

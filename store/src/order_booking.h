@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "hangarplan/planning/fleet_ledger.h"
@@ -35,8 +36,15 @@ std::vector<OrderOutcome> order_outcomes(const FleetPlan& plan, const Scenario& 
 const Json& orders_of(const Json& file, const std::string& where);
 // The orders whose ids the store has not booked yet; the outcomes of those it has are appended to out.
 Json fresh_orders(ReservationStore& store, const Scenario& all, const Json& orders, std::vector<OrderOutcome>& out);
-std::int64_t last_mission(const StoreContents& c);
-std::int64_t last_outage(const StoreContents& c);
+
+// What a reader has taken from the store: the seqs it has (a read may return some again) and where
+// to read on from.
+struct SeenRows {
+  std::unordered_set<std::int64_t> missions, outages;
+  StoreMark mark;
+  // The rows of c not seen before, now seen; the mark moved on to c's.
+  StoreContents fresh(StoreContents c);
+};
 
 // What the store holds, as the fleet pass must respect it.
 class BookedReader {
@@ -53,33 +61,36 @@ class BookedReader {
   std::vector<int> pads_;
 };
 
-// The ledger of a book call (or of an outage's re-plan): each mission kept is one transaction.
+// The ledger of a book call (or of an outage's re-plan): each mission kept is one transaction, whose
+// scope is where the mission's route stands and flies (and its id); a re-plan's is the whole store.
+// What it reads and books goes into `seen`.
 class StoreLedger final : public FleetLedger {
  public:
   StoreLedger(ReservationStore& store, const BookedReader& reader, const Scenario& scenario, const std::vector<Hangar>& hangars, const Json& orders,
-              double window_from_s, std::int64_t seen_missions, std::int64_t seen_outages, bool replan);
+              double window_from_s, SeenRows& seen, bool replan);
   ~StoreLedger() override;
 
-  LedgerLock lock(std::size_t index) override;
+  LedgerLock lock(std::size_t index, const RouteFootprint* route) override;
+  bool covers(const RouteFootprint& route) const override;
   void commit(const KeptMission& kept) override;
   void refuse(std::size_t index) override;
 
-  // The highest seqs seen, and how many missions it read or wrote (what others booked meanwhile, and its own).
-  std::int64_t seen_missions() const { return seen_missions_; }
-  std::int64_t seen_outages() const { return seen_outages_; }
-  std::size_t missions_read() const { return missions_read_; }
-
  private:
+  // The areas the route stands on and flies over (widened by the separation) and the mission's id;
+  // the whole store for a re-plan or without a route.
+  WriteScope scope_of(std::size_t index, const RouteFootprint* route) const;
+
   ReservationStore& store_;
   const BookedReader& reader_;
   const Scenario& scenario_;
   const std::vector<Hangar>& hangars_;
   const Json& orders_;
   double from_s_;
-  std::int64_t seen_missions_, seen_outages_;
+  SeenRows& seen_;
   bool replan_;
   bool locked_ = false;
-  std::size_t missions_read_ = 0;
+  std::size_t index_ = 0;  // the mission locked for
+  WriteScope held_;
 };
 
 }  // namespace hp::booking

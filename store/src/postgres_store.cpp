@@ -1,6 +1,11 @@
-// The PostgreSQL store (libpq). Writers are serialized by a transaction-scoped advisory lock taken
-// first in every write transaction (READ COMMITTED: each statement after it sees every commit before
-// it); pad holds are also guarded by an exclusion constraint (btree_gist: the same hangar and pad,
+// The PostgreSQL store (libpq). Writers take transaction-scoped advisory locks first in every write
+// transaction (READ COMMITTED: each statement after them sees every commit before): one on the whole
+// store, shared by the writers that book within a scope and exclusive for the others, and then, in
+// ascending order (so that no two writers wait for each other), one per key of the scope: writers
+// whose missions could meet wait for each other, the others commit side by side. Rows carry the
+// transaction that wrote them (xid8), and a read's mark is its snapshot's xmin: every transaction
+// before it had ended when the read saw the store, so whatever commits later has a later xid.
+// Pad holds are also guarded by an exclusion constraint (btree_gist: the same hangar and pad,
 // overlapping [from, to + turnaround) of two missions), so that even a writer that skipped the lock
 // could not double-book a pad. Times are float8 and ranges of float8 (floatrange, PostgreSQL's own
 // example of a range type), exact; flights are indexed by GiST over their extent (box) and time span.
@@ -8,6 +13,7 @@
 
 #include <libpq-fe.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
@@ -20,6 +26,7 @@ namespace {
 
 // Any constant will do: every hangarplan writer on the database takes the same one.
 constexpr const char* kWriteLock = "SELECT pg_advisory_xact_lock(7215937046233019341)";
+constexpr const char* kSharedWriteLock = "SELECT pg_advisory_xact_lock_shared(7215937046233019341)";
 
 const char* const kSchema = R"sql(
 CREATE EXTENSION IF NOT EXISTS btree_gist;
@@ -30,7 +37,8 @@ CREATE TABLE missions(
   id text NOT NULL UNIQUE,
   order_json text NOT NULL,
   plan_json text NOT NULL,
-  takeoff_s float8 NOT NULL);
+  takeoff_s float8 NOT NULL,
+  xid xid8 NOT NULL DEFAULT pg_current_xact_id());
 CREATE TABLE pad_holds(
   mission_seq bigint NOT NULL REFERENCES missions(seq) ON DELETE CASCADE,
   k int NOT NULL,
@@ -55,7 +63,18 @@ CREATE TABLE outages(
   seq bigserial PRIMARY KEY,
   hangar text NOT NULL,
   from_s float8 NOT NULL,
-  to_s float8 NOT NULL CHECK (to_s >= from_s));
+  to_s float8 NOT NULL CHECK (to_s >= from_s),
+  xid xid8 NOT NULL DEFAULT pg_current_xact_id());
+CREATE INDEX missions_xid ON missions(xid);
+)sql";
+
+// A store made before rows carried their transaction: its rows count as written before any read.
+const char* const kAddXids = R"sql(
+ALTER TABLE missions ADD COLUMN IF NOT EXISTS xid xid8 NOT NULL DEFAULT '0';
+ALTER TABLE missions ALTER COLUMN xid SET DEFAULT pg_current_xact_id();
+ALTER TABLE outages ADD COLUMN IF NOT EXISTS xid xid8 NOT NULL DEFAULT '0';
+ALTER TABLE outages ALTER COLUMN xid SET DEFAULT pg_current_xact_id();
+CREATE INDEX IF NOT EXISTS missions_xid ON missions(xid);
 )sql";
 
 std::string number(double v) {
@@ -119,6 +138,22 @@ class PostgresStore final : public ReservationStore {
     }
   }
 
+  // A store made before rows carried their transaction is given the columns once (under the whole
+  // store's lock: no writer is in the middle of a booking).
+  void add_xids_if_missing() {
+    if (!has_meta()) return;
+    const char* has_xid = "SELECT 1 FROM information_schema.columns WHERE table_schema = current_schema() AND table_name = 'missions' AND column_name = 'xid'";
+    if (run(has_xid).rows() > 0) return;
+    begin_write({});
+    try {
+      run(kAddXids);
+      commit();
+    } catch (...) {
+      rollback();
+      throw;
+    }
+  }
+
   StoreHeader header() override {
     if (!has_meta()) throw InputError(uri_, "", "not a hangarplan store (a database without its meta table)");
     StoreHeader h;
@@ -138,26 +173,76 @@ class PostgresStore final : public ReservationStore {
     return h;
   }
 
-  StoreContents read(double from_s, double to_s, std::int64_t after_mission_seq, std::int64_t after_outage_seq) override {
+  StoreContents read(double from_s, double to_s, StoreMark since) override {
+    // Outside a write, one snapshot for the mark, the rows and the count.
+    const bool own = !in_write_;
+    if (own) run("BEGIN ISOLATION LEVEL REPEATABLE READ READ ONLY");
+    try {
+      StoreContents out = read_rows(from_s, to_s, since);
+      if (own) run("COMMIT");
+      return out;
+    } catch (...) {
+      if (own) PQclear(PQexec(conn_, "ROLLBACK"));
+      throw;
+    }
+  }
+
+  StoreContents read_rows(double from_s, double to_s, StoreMark since) {
     StoreContents out;
-    const Params window{number(from_s), number(to_s), std::to_string(after_mission_seq)};
-    const Result which = run(
-        "SELECT seq FROM missions m WHERE seq > $3 AND (EXISTS (SELECT 1 FROM pad_holds h WHERE h.mission_seq = m.seq AND h.span && floatrange($1, $2, '[]')) "
-        "OR m.seq IN (SELECT f.mission_seq FROM flights f WHERE f.span && floatrange($1, $2, '[]'))) ORDER BY seq",
-        window);
-    std::vector<std::int64_t> seqs;
-    for (int i = 0; i < which.rows(); ++i) seqs.push_back(which.integer(i, 0));
-    out.missions = missions(seqs);
-    const Result outages = run("SELECT seq, hangar, from_s, to_s FROM outages WHERE seq > $3 AND to_s >= $1 AND from_s <= $2 ORDER BY seq",
-                               {number(from_s), number(to_s), std::to_string(after_outage_seq)});
+    // The mark first: inside a write each statement sees the store anew, so the rows read after it
+    // are at least those it promises.
+    const Result mark = run(in_write_ ? "SELECT pg_snapshot_xmin(pg_current_snapshot())::text, 0"
+                                      : "SELECT pg_snapshot_xmin(pg_current_snapshot())::text, (SELECT count(*) FROM missions)");
+    const std::int64_t xmin = mark.integer(0, 0);
+    out.mark = {xmin, xmin};
+    out.missions_in_store = static_cast<std::size_t>(mark.integer(0, 1));
+    if (since.missions == 0) {
+      // A first read goes through the space-time indexes.
+      const Result which = run(
+          "SELECT seq FROM missions m WHERE EXISTS (SELECT 1 FROM pad_holds h WHERE h.mission_seq = m.seq AND h.span && floatrange($1, $2, '[]')) "
+          "OR m.seq IN (SELECT f.mission_seq FROM flights f WHERE f.span && floatrange($1, $2, '[]')) ORDER BY seq",
+          {number(from_s), number(to_s)});
+      std::vector<std::int64_t> seqs;
+      for (int i = 0; i < which.rows(); ++i) seqs.push_back(which.integer(i, 0));
+      out.missions = missions(seqs);
+    } else {
+      // Later ones (what others committed since): the few missions from the mark on, read whole and
+      // tested against the window here, as the indexes' ranges would (a hold's span runs to its end
+      // and the turnaround, half open). The server's planner, asked the same in SQL, hashes every
+      // hold of the window first.
+      if (turnaround_s_ < 0.0) header();
+      const Result which = run("SELECT seq FROM missions WHERE xid >= $1::text::xid8 ORDER BY seq", {std::to_string(since.missions)});
+      std::vector<std::int64_t> seqs;
+      for (int i = 0; i < which.rows(); ++i) seqs.push_back(which.integer(i, 0));
+      out.missions = missions(seqs);
+      std::erase_if(out.missions, [&](const StoreMission& m) {
+        const bool holds = std::any_of(m.holds.begin(), m.holds.end(), [&](const StoreHold& h) {
+          return h.from_s <= to_s && (h.to_s ? *h.to_s + turnaround_s_ : std::numeric_limits<double>::infinity()) > from_s;
+        });
+        const bool flies = std::any_of(m.flights.begin(), m.flights.end(), [&](const SegmentMotion& f) {
+          return std::min(f.t0, f.t1) <= to_s && std::max(f.t0, f.t1) >= from_s;
+        });
+        return !holds && !flies;
+      });
+    }
+    const Result outages = run("SELECT seq, hangar, from_s, to_s FROM outages WHERE xid >= $3::text::xid8 AND to_s >= $1 AND from_s <= $2 ORDER BY seq",
+                               {number(from_s), number(to_s), std::to_string(since.outages)});
     for (int i = 0; i < outages.rows(); ++i) out.outages.push_back({outages.integer(i, 0), outages.text(i, 1), outages.real(i, 2), outages.real(i, 3)});
     return out;
   }
 
-  void begin_write() override {
-    run("BEGIN");
+  // One round trip: the statements are ours, the keys numbers.
+  void begin_write(const WriteScope& scope) override {
+    std::string sql = "BEGIN; ";
+    if (scope.whole()) {
+      sql += kWriteLock;
+    } else {
+      sql += std::string(kSharedWriteLock) + "; SELECT pg_advisory_xact_lock(k) FROM unnest('{";
+      for (std::size_t k = 0; k < scope.keys.size(); ++k) sql += (k ? "," : "") + std::to_string(scope.keys[k]);
+      sql += "}'::int8[]) AS k";  // in the array's order: ascending
+    }
     in_write_ = true;
-    run(kWriteLock);
+    run(sql.c_str());
   }
   void commit() override {
     run("COMMIT");
@@ -169,7 +254,6 @@ class PostgresStore final : public ReservationStore {
   }
 
   bool contains(const std::string& id) override { return run("SELECT 1 FROM missions WHERE id = $1", {id}).rows() > 0; }
-  std::size_t mission_count() override { return static_cast<std::size_t>(run("SELECT count(*) FROM missions", {}).integer(0, 0)); }
 
   std::int64_t insert(const StoreMission& m) override {
     if (turnaround_s_ < 0.0) header();
@@ -229,8 +313,19 @@ class PostgresStore final : public ReservationStore {
   Result run(const char* sql, const Params& params = {}) {
     std::vector<const char*> values;
     for (const auto& p : params) values.push_back(p ? p->c_str() : nullptr);
-    PGresult* r = params.empty() ? PQexec(conn_, sql)
-                                 : PQexecParams(conn_, sql, static_cast<int>(values.size()), nullptr, values.data(), nullptr, nullptr, 0);
+    if (params.empty()) return checked(PQexec(conn_, sql));
+    // A statement with parameters is prepared the first time on this connection (the server parses
+    // it once, not for every booking).
+    auto named = prepared_.find(sql);
+    if (named == prepared_.end()) {
+      const std::string name = "hp" + std::to_string(prepared_.size());
+      checked(PQprepare(conn_, name.c_str(), sql, static_cast<int>(values.size()), nullptr));
+      named = prepared_.emplace(sql, name).first;
+    }
+    return checked(PQexecPrepared(conn_, named->second.c_str(), static_cast<int>(values.size()), values.data(), nullptr, nullptr, 0));
+  }
+
+  Result checked(PGresult* r) {
     const ExecStatusType status = PQresultStatus(r);
     if (status != PGRES_COMMAND_OK && status != PGRES_TUPLES_OK) {
       const char* state = PQresultErrorField(r, PG_DIAG_SQLSTATE);
@@ -272,6 +367,7 @@ class PostgresStore final : public ReservationStore {
   std::string uri_;
   PGconn* conn_ = nullptr;
   bool in_write_ = false;
+  std::map<std::string, std::string> prepared_;  // statement text -> its name on this connection
   double turnaround_s_ = -1.0;  // read from meta with the header
 };
 
@@ -279,6 +375,10 @@ class PostgresStore final : public ReservationStore {
 
 void create_postgres_store(const std::string& uri, const StoreHeader& header) { PostgresStore(uri).create(header); }
 
-std::unique_ptr<ReservationStore> open_postgres_store(const std::string& uri) { return std::make_unique<PostgresStore>(uri); }
+std::unique_ptr<ReservationStore> open_postgres_store(const std::string& uri) {
+  auto store = std::make_unique<PostgresStore>(uri);
+  store->add_xids_if_missing();
+  return store;
+}
 
 }  // namespace hp

@@ -1,5 +1,7 @@
 #include "hangarplan/store/reservation_store.h"
 
+#include <algorithm>
+
 #include "hangarplan/geometry/errors.h"
 #include "postgres_store.h"
 #include "sqlite_store.h"
@@ -10,6 +12,10 @@ namespace {
 bool is_postgres_uri(const std::string& where) { return where.rfind("postgresql://", 0) == 0 || where.rfind("postgres://", 0) == 0; }
 
 }  // namespace
+
+bool WriteScope::covers(const WriteScope& other) const {
+  return whole() || (!other.whole() && std::includes(keys.begin(), keys.end(), other.keys.begin(), other.keys.end()));
+}
 
 bool is_store(const std::string& where) { return is_postgres_uri(where) || is_sqlite_file(where); }
 

@@ -171,8 +171,33 @@ class SqliteStore final : public ReservationStore {
     return h;
   }
 
-  StoreContents read(double from_s, double to_s, std::int64_t after_mission_seq, std::int64_t after_outage_seq) override {
+  // SQLite has one writer at a time, which gives the seqs in commit order: the mark is the highest
+  // seqs, taken before the rows in the same read transaction.
+  StoreContents read(double from_s, double to_s, StoreMark since) override {
+    const bool own = !in_write_;
+    if (own) exec("BEGIN");
+    try {
+      StoreContents out = read_rows(from_s, to_s, since);
+      if (own) exec("COMMIT");
+      return out;
+    } catch (...) {
+      if (own) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+      throw;
+    }
+  }
+
+  StoreContents read_rows(double from_s, double to_s, StoreMark since) {
+    const std::int64_t after_mission_seq = since.missions, after_outage_seq = since.outages;
     StoreContents out;
+    {
+      Statement last(db_,
+                     in_write_ ? "SELECT (SELECT coalesce(max(seq), 0) FROM missions), (SELECT coalesce(max(seq), 0) FROM outages), 0"
+                               : "SELECT (SELECT coalesce(max(seq), 0) FROM missions), (SELECT coalesce(max(seq), 0) FROM outages), (SELECT count(*) FROM missions)",
+                     path_);
+      last.step();
+      out.mark = {std::max(since.missions, last.integer(0)), std::max(since.outages, last.integer(1))};
+      out.missions_in_store = static_cast<std::size_t>(last.integer(2));
+    }
     // The first read of a booker goes through the index; later ones (what others committed since)
     // look at the few missions after the last seen, each tested against the window.
     Statement which(db_,
@@ -195,7 +220,7 @@ class SqliteStore final : public ReservationStore {
     return out;
   }
 
-  void begin_write() override {
+  void begin_write(const WriteScope&) override {
     exec("BEGIN IMMEDIATE");
     in_write_ = true;
   }
@@ -212,12 +237,6 @@ class SqliteStore final : public ReservationStore {
     Statement s(db_, "SELECT 1 FROM missions WHERE id = ?1", path_);
     s.bind(1, id);
     return s.step();
-  }
-
-  std::size_t mission_count() override {
-    Statement s(db_, "SELECT count(*) FROM missions", path_);
-    s.step();
-    return static_cast<std::size_t>(s.integer(0));
   }
 
   std::int64_t insert(const StoreMission& m) override {

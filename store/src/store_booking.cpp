@@ -46,11 +46,12 @@ std::vector<OrderOutcome> plan_into_store(ReservationStore& store, const Scenari
   for (const MissionSpec& m : scenario.missions) from_s = std::min(from_s, m.release_s);
   from_s -= scenario.fleet.rules.pad_turnaround_s + scenario.fleet.rules.time_buffer_s + 1.0;  // what ends before can hold nothing up
   const BookedReader reader(hangars, store_name);
-  const StoreContents now = store.read(from_s, kInf);
+  SeenRows seen;
+  const StoreContents now = seen.fresh(store.read(from_s, kInf));
   FleetPlanOptions fleet_options;
   fleet_options.legs = {options.cache_dir, &diagnostics};
   fleet_options.booked = reader.convert(now, left_out);
-  StoreLedger ledger(store, reader, scenario, hangars, orders, from_s, last_mission(now), last_outage(now), !left_out.empty());
+  StoreLedger ledger(store, reader, scenario, hangars, orders, from_s, seen, !left_out.empty());
   fleet_options.ledger = &ledger;
   const FleetPlan plan = plan_fleet(scenario, *built.world, built.mission_ends, fleet_options);
   return order_outcomes(plan, scenario, hangars);

@@ -7,7 +7,7 @@
 // (a postgresql:// URI).
 //
 // Threads: one ReservationStore per thread; several processes (and several stores opened on one
-// file or database) may book at once: begin_write() serializes the writers.
+// file or database) may book at once: begin_write() serializes the writers that could meet.
 
 #include <cstdint>
 #include <limits>
@@ -56,9 +56,28 @@ struct StoreOutage {
   double from_s = 0.0, to_s = 0.0;
 };
 
+// Where a reader is in the store's history: a read since a mark returns at least every mission and
+// outage committed after the read that gave the mark, and may return again some returned before
+// (PostgreSQL's writers commit side by side, not in seq order): readers skip the seqs they have.
+struct StoreMark {
+  std::int64_t missions = 0, outages = 0;
+};
+
 struct StoreContents {
   std::vector<StoreMission> missions;  // in booking order
   std::vector<StoreOutage> outages;    // in the order declared
+  StoreMark mark;                      // for the next read
+  std::size_t missions_in_store = 0;   // how many are booked, as the read saw the store (a read outside a write transaction only)
+};
+
+// What a write transaction locks. PostgreSQL's writers lock the areas they book in (squares of
+// kLockArea_m: where the mission stands, and where it flies widened by the separation) and its id,
+// so that writers far apart book at once; SQLite has one writer at a time whatever the scope.
+inline constexpr double kLockArea_m = 2000.0;
+struct WriteScope {
+  std::vector<std::int64_t> keys;  // sorted, each once; empty: the whole store
+  bool whole() const { return keys.empty(); }
+  bool covers(const WriteScope& other) const;  // every key of other is one of these (the whole store covers all)
 };
 
 class ReservationStore {
@@ -67,24 +86,22 @@ class ReservationStore {
 
   virtual StoreHeader header() = 0;
   // The missions and outages that hold a pad or fly at some time in [from_s, to_s] (found through
-  // the store's spatial-temporal index), those with seq above the given ones only. Outside a write
-  // transaction a read sees one committed state.
-  virtual StoreContents read(double from_s, double to_s, std::int64_t after_mission_seq = 0, std::int64_t after_outage_seq = 0) = 0;
+  // the store's spatial-temporal index), those committed after `since` only (a read with the default
+  // mark: all). Outside a write transaction a read sees one committed state.
+  virtual StoreContents read(double from_s, double to_s, StoreMark since = {}) = 0;
   // Everything the store holds.
   StoreContents read_all() {
     const double inf = std::numeric_limits<double>::infinity();
-    return read(-inf, inf, 0, 0);
+    return read(-inf, inf);
   }
 
-  // One write transaction at a time across every process on the store; begin waits for the others.
-  virtual void begin_write() = 0;
+  // Begins a write transaction, waiting for the writers whose scope meets this one (the whole store:
+  // every writer). A writer books only within its scope: one whose route leaves it begins again.
+  virtual void begin_write(const WriteScope& scope = {}) = 0;
   virtual void commit() = 0;
   virtual void rollback() = 0;
   // Whether a mission of that id is booked (in a write transaction: as the transaction sees it).
   virtual bool contains(const std::string& id) = 0;
-  // How many missions are booked: with the highest seq read, it tells a reader that keeps what it
-  // read whether any was removed since (seqs are never reused).
-  virtual std::size_t mission_count() = 0;
   // Within a write transaction.
   virtual std::int64_t insert(const StoreMission& m) = 0;  // its seq
   virtual bool remove(const std::string& id) = 0;           // whether it was there
