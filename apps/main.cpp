@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
   CLI::App* store = app.add_subcommand("store", "A reservation store for running a network through the day (README: \"Orders through the day\")");
   store->require_subcommand(1);
   CLI::App* store_init = store->add_subcommand("init", "Make a store from a scenario's network (its missions are not booked)");
-  store_init->add_option("store", store_path, "the store: a SQLite file to create")->required();
+  store_init->add_option("store", store_path, "the store to make: a SQLite file, or a postgresql:// URI to a database without one")->required();
   store_init->add_option("--scenario", store_scenario, "scenario.json: world, layers, drone, charging, hangars, fleet rules, epoch")->required();
   world_options(store_init);
   CLI::App* book = app.add_subcommand("book", "Book orders into a store, each planned against everything it holds and committed on its own");
