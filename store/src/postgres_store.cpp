@@ -20,6 +20,7 @@
 #include <map>
 
 #include "hangarplan/geometry/errors.h"
+#include "read_transaction.h"
 
 namespace hp {
 namespace {
@@ -173,18 +174,11 @@ class PostgresStore final : public ReservationStore {
     return h;
   }
 
+  // Outside a write, one snapshot for the mark, the rows and the count.
   StoreContents read(double from_s, double to_s, StoreMark since) override {
-    // Outside a write, one snapshot for the mark, the rows and the count.
-    const bool own = !in_write_;
-    if (own) run("BEGIN ISOLATION LEVEL REPEATABLE READ READ ONLY");
-    try {
-      StoreContents out = read_rows(from_s, to_s, since);
-      if (own) run("COMMIT");
-      return out;
-    } catch (...) {
-      if (own) PQclear(PQexec(conn_, "ROLLBACK"));
-      throw;
-    }
+    return in_read_transaction(
+        in_write_, [&] { run("BEGIN ISOLATION LEVEL REPEATABLE READ READ ONLY"); }, [&] { run("COMMIT"); },
+        [&] { PQclear(PQexec(conn_, "ROLLBACK")); }, [&] { return read_rows(from_s, to_s, since); });
   }
 
   StoreContents read_rows(double from_s, double to_s, StoreMark since) {

@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "hangarplan/geometry/errors.h"
+#include "read_transaction.h"
 
 namespace hp {
 namespace {
@@ -174,16 +175,9 @@ class SqliteStore final : public ReservationStore {
   // SQLite has one writer at a time, which gives the seqs in commit order: the mark is the highest
   // seqs, taken before the rows in the same read transaction.
   StoreContents read(double from_s, double to_s, StoreMark since) override {
-    const bool own = !in_write_;
-    if (own) exec("BEGIN");
-    try {
-      StoreContents out = read_rows(from_s, to_s, since);
-      if (own) exec("COMMIT");
-      return out;
-    } catch (...) {
-      if (own) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-      throw;
-    }
+    return in_read_transaction(
+        in_write_, [&] { exec("BEGIN"); }, [&] { exec("COMMIT"); }, [&] { sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr); },
+        [&] { return read_rows(from_s, to_s, since); });
   }
 
   StoreContents read_rows(double from_s, double to_s, StoreMark since) {
