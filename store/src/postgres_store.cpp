@@ -183,32 +183,44 @@ class PostgresStore final : public ReservationStore {
 
   StoreContents read_rows(double from_s, double to_s, StoreMark since) {
     StoreContents out;
-    // The mark first: inside a write each statement sees the store anew, so the rows read after it
-    // are at least those it promises.
-    const Result mark = run(in_write_ ? "SELECT pg_snapshot_xmin(pg_current_snapshot())::text, 0"
-                                      : "SELECT pg_snapshot_xmin(pg_current_snapshot())::text, (SELECT count(*) FROM missions)");
-    const std::int64_t xmin = mark.integer(0, 0);
-    out.mark = {xmin, xmin};
-    out.missions_in_store = static_cast<std::size_t>(mark.integer(0, 1));
+    const std::string count = in_write_ ? "0" : "(SELECT count(*) FROM missions)";
+    std::vector<std::int64_t> seqs;
+    bool outages_since = true;
     if (since.missions == 0) {
-      // A first read goes through the space-time indexes.
+      // A first read goes through the space-time indexes. The mark first: inside a write each
+      // statement sees the store anew, so the rows read after it are at least those it promises.
+      const Result mark = run(("SELECT pg_snapshot_xmin(pg_current_snapshot())::text, " + count).c_str());
+      out.mark = {mark.integer(0, 0), mark.integer(0, 0)};
+      out.missions_in_store = static_cast<std::size_t>(mark.integer(0, 1));
       const Result which = run(
           "SELECT seq FROM missions m WHERE EXISTS (SELECT 1 FROM pad_holds h WHERE h.mission_seq = m.seq AND h.span && floatrange($1, $2, '[]')) "
           "OR m.seq IN (SELECT f.mission_seq FROM flights f WHERE f.span && floatrange($1, $2, '[]')) ORDER BY seq",
           {number(from_s), number(to_s)});
-      std::vector<std::int64_t> seqs;
       for (int i = 0; i < which.rows(); ++i) seqs.push_back(which.integer(i, 0));
-      out.missions = missions(seqs);
     } else {
-      // Later ones (what others committed since): the few missions from the mark on, read whole and
-      // tested against the window here, as the indexes' ranges would (a hold's span runs to its end
-      // and the turnaround, half open). The server's planner, asked the same in SQL, hashes every
-      // hold of the window first.
+      // Later ones (what others committed since), in one statement with its mark: the few missions
+      // from the mark on, and whether any outage came.
+      const Result since_mark = run(("SELECT pg_snapshot_xmin(pg_current_snapshot())::text, " + count +
+                                     ", (SELECT string_agg(seq::text, ',' ORDER BY seq) FROM missions WHERE xid >= $1::text::xid8), "
+                                     "(SELECT count(*) FROM outages WHERE xid >= $1::text::xid8)")
+                                        .c_str(),
+                                    {std::to_string(since.missions)});
+      out.mark = {since_mark.integer(0, 0), since_mark.integer(0, 0)};
+      out.missions_in_store = static_cast<std::size_t>(since_mark.integer(0, 1));
+      const std::string list = since_mark.null(0, 2) ? "" : since_mark.text(0, 2);
+      for (std::size_t at = 0; at < list.size();) {
+        const std::size_t comma = std::min(list.find(',', at), list.size());
+        seqs.push_back(std::strtoll(list.substr(at, comma - at).c_str(), nullptr, 10));
+        at = comma + 1;
+      }
+      outages_since = since_mark.integer(0, 3) > 0;
+    }
+    out.missions = missions(seqs);
+    if (since.missions != 0) {
+      // Read whole and tested against the window here, as the indexes' ranges would (a hold's span
+      // runs to its end and the turnaround, half open). The server's planner, asked the same in SQL,
+      // hashes every hold of the window first.
       if (turnaround_s_ < 0.0) header();
-      const Result which = run("SELECT seq FROM missions WHERE xid >= $1::text::xid8 ORDER BY seq", {std::to_string(since.missions)});
-      std::vector<std::int64_t> seqs;
-      for (int i = 0; i < which.rows(); ++i) seqs.push_back(which.integer(i, 0));
-      out.missions = missions(seqs);
       std::erase_if(out.missions, [&](const StoreMission& m) {
         const bool holds = std::any_of(m.holds.begin(), m.holds.end(), [&](const StoreHold& h) {
           return h.from_s <= to_s && (h.to_s ? *h.to_s + turnaround_s_ : std::numeric_limits<double>::infinity()) > from_s;
@@ -219,6 +231,7 @@ class PostgresStore final : public ReservationStore {
         return !holds && !flies;
       });
     }
+    if (!outages_since) return out;
     const Result outages = run("SELECT seq, hangar, from_s, to_s FROM outages WHERE xid >= $3::text::xid8 AND to_s >= $1 AND from_s <= $2 ORDER BY seq",
                                {number(from_s), number(to_s), std::to_string(since.outages)});
     for (int i = 0; i < outages.rows(); ++i) out.outages.push_back({outages.integer(i, 0), outages.text(i, 1), outages.real(i, 2), outages.real(i, 3)});
@@ -249,44 +262,42 @@ class PostgresStore final : public ReservationStore {
 
   bool contains(const std::string& id) override { return run("SELECT 1 FROM missions WHERE id = $1", {id}).rows() > 0; }
 
+  // One statement, one round trip: the mission's row, its holds and its flights (data-modifying CTEs).
+  // Its text depends on how many rows it has, so it is not prepared.
   std::int64_t insert(const StoreMission& m) override {
     if (turnaround_s_ < 0.0) header();
-    const Result row = run("INSERT INTO missions(id, order_json, plan_json, takeoff_s) VALUES ($1, $2, $3, $4) RETURNING seq",
-                           {m.id, m.order_json, m.plan_json, number(m.takeoff_s)});
-    const std::string seq = row.text(0, 0);
-    // One statement per table, however many rows: a round trip each.
+    std::string sql = "WITH m AS (INSERT INTO missions(id, order_json, plan_json, takeoff_s) VALUES ($1, $2, $3, $4::float8) RETURNING seq)";
+    Params p{m.id, m.order_json, m.plan_json, number(m.takeoff_s)};
+    auto arg = [&](std::optional<std::string> v, const char* type) {
+      p.push_back(std::move(v));
+      return "$" + std::to_string(p.size()) + "::" + type;
+    };
     if (!m.holds.empty()) {
-      std::string sql = "INSERT INTO pad_holds(mission_seq, k, hangar, pad, from_s, to_s, span) VALUES ";
-      Params p{seq};
+      sql += ", h AS (INSERT INTO pad_holds(mission_seq, k, hangar, pad, from_s, to_s, span) "
+             "SELECT m.seq, v.k, v.hangar, v.pad, v.from_s, v.to_s, floatrange(v.from_s, v.span_to, '[)') FROM m, (VALUES ";
       for (std::size_t k = 0; k < m.holds.size(); ++k) {
         const StoreHold& h = m.holds[k];
-        auto arg = [&](int i) { return "$" + std::to_string(p.size() + static_cast<std::size_t>(i)); };
-        sql += (k ? ", " : "") + std::string("($1, ") + arg(1) + ", " + arg(2) + ", " + arg(3) + ", " + arg(4) + "::float8, " + arg(5) + "::float8, floatrange(" +
-               arg(4) + "::float8, " + arg(6) + "::float8, '[)'))";
-        p.push_back(std::to_string(k));
-        p.push_back(h.hangar);
-        p.push_back(std::to_string(h.pad));
-        p.push_back(number(h.from_s));
-        p.push_back(h.to_s ? std::optional<std::string>(number(*h.to_s)) : std::nullopt);
-        p.push_back(h.to_s ? number(*h.to_s + turnaround_s_) : "Infinity");
+        sql += (k ? ", (" : "(") + arg(std::to_string(k), "int") + ", " + arg(h.hangar, "text") + ", " + arg(std::to_string(h.pad), "int") + ", " +
+               arg(number(h.from_s), "float8") + ", " + arg(h.to_s ? std::optional<std::string>(number(*h.to_s)) : std::nullopt, "float8") + ", " +
+               arg(h.to_s ? number(*h.to_s + turnaround_s_) : "Infinity", "float8") + ")";
       }
-      run(sql.c_str(), p);
+      sql += ") AS v(k, hangar, pad, from_s, to_s, span_to))";
     }
     if (!m.flights.empty()) {
-      std::string sql = "INSERT INTO flights(mission_seq, ax, ay, az, at, bx, by, bz, bt, extent, span) VALUES ";
-      Params p{seq};
+      sql += ", f AS (INSERT INTO flights(mission_seq, ax, ay, az, at, bx, by, bz, bt, extent, span) "
+             "SELECT m.seq, v.ax, v.ay, v.az, v.at, v.bx, v.by, v.bz, v.bt, box(point(v.ax, v.ay), point(v.bx, v.by)), "
+             "floatrange(least(v.at, v.bt), greatest(v.at, v.bt), '[]') FROM m, (VALUES ";
       for (std::size_t k = 0; k < m.flights.size(); ++k) {
         const SegmentMotion& f = m.flights[k];
-        std::string a[8];
-        for (int i = 0; i < 8; ++i) a[i] = "$" + std::to_string(p.size() + 1 + static_cast<std::size_t>(i)) + "::float8";
-        sql += (k ? ", " : "") + std::string("($1, ") + a[0] + ", " + a[1] + ", " + a[2] + ", " + a[3] + ", " + a[4] + ", " + a[5] + ", " + a[6] + ", " + a[7] +
-               ", box(point(" + a[0] + ", " + a[1] + "), point(" + a[4] + ", " + a[5] + ")), floatrange(least(" + a[3] + ", " + a[7] + "), greatest(" + a[3] +
-               ", " + a[7] + "), '[]'))";
-        for (double v : {f.a.x, f.a.y, f.a.z, f.t0, f.b.x, f.b.y, f.b.z, f.t1}) p.push_back(number(v));
+        sql += k ? ", (" : "(";
+        int i = 0;
+        for (double v : {f.a.x, f.a.y, f.a.z, f.t0, f.b.x, f.b.y, f.b.z, f.t1}) sql += (i++ ? ", " : "") + arg(number(v), "float8");
+        sql += ")";
       }
-      run(sql.c_str(), p);
+      sql += ") AS v(ax, ay, az, at, bx, by, bz, bt))";
     }
-    return std::strtoll(seq.c_str(), nullptr, 10);
+    sql += " SELECT seq FROM m";
+    return run(sql.c_str(), p, false).integer(0, 0);
   }
 
   bool remove(const std::string& id) override { return run("DELETE FROM missions WHERE id = $1 RETURNING seq", {id}).rows() > 0; }
@@ -304,10 +315,12 @@ class PostgresStore final : public ReservationStore {
 
   bool has_meta() { return run("SELECT 1 FROM pg_catalog.pg_tables WHERE tablename = 'meta' AND schemaname = current_schema()").rows() > 0; }
 
-  Result run(const char* sql, const Params& params = {}) {
+  // prepare: keep the statement prepared on this connection (a text that recurs, not one built per call).
+  Result run(const char* sql, const Params& params = {}, bool prepare = true) {
     std::vector<const char*> values;
     for (const auto& p : params) values.push_back(p ? p->c_str() : nullptr);
     if (params.empty()) return checked(PQexec(conn_, sql));
+    if (!prepare) return checked(PQexecParams(conn_, sql, static_cast<int>(values.size()), nullptr, values.data(), nullptr, nullptr, 0));
     // A statement with parameters is prepared the first time on this connection (the server parses
     // it once, not for every booking).
     auto named = prepared_.find(sql);
