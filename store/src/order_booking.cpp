@@ -105,6 +105,11 @@ std::int64_t id_key(const std::string& id) {
   return static_cast<std::int64_t>((1ULL << 61) | (h & ((1ULL << 61) - 1)));
 }
 
+void sort_unique(std::vector<std::int64_t>& keys) {
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+}
+
 }  // namespace
 
 BookedReader::BookedReader(const std::vector<Hangar>& hangars, const std::string& store) : store_(store) {
@@ -158,8 +163,7 @@ WriteScope StoreLedger::scope_of(std::size_t index, const RouteFootprint* route)
       for (long long iy = area(std::min(f.a.y, f.b.y) - wide_m); iy <= area(std::max(f.a.y, f.b.y) + wide_m); ++iy)
         scope.keys.push_back(area_key(ix, iy));
   scope.keys.push_back(id_key(scenario_.missions[index].id));
-  std::sort(scope.keys.begin(), scope.keys.end());
-  scope.keys.erase(std::unique(scope.keys.begin(), scope.keys.end()), scope.keys.end());
+  sort_unique(scope.keys);
   return scope;
 }
 
@@ -173,8 +177,7 @@ LedgerLock StoreLedger::lock(std::size_t index, const RouteFootprint* route) {
     locked_ = false;
     if (!scope.whole() && !held_.whole()) {
       scope.keys.insert(scope.keys.end(), held_.keys.begin(), held_.keys.end());
-      std::sort(scope.keys.begin(), scope.keys.end());
-      scope.keys.erase(std::unique(scope.keys.begin(), scope.keys.end()), scope.keys.end());
+      sort_unique(scope.keys);
     }
   }
   store_.begin_write(scope);
