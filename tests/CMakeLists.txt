@@ -84,8 +84,10 @@ hangarplan_tests(cli_tests LIBS hp_data SOURCES
   test_cli_tiles.cpp
   test_export.cpp
   test_same_plans.cpp
+  test_terminal_diagnostics.cpp
   test_viewer.cpp
 )
+target_include_directories(cli_tests PRIVATE ${CMAKE_SOURCE_DIR}/apps)  # the CLI's own header-only pieces
 hangarplan_tests(store_tests LIBS hp_store SOURCES
   test_store.cpp
 )

@@ -319,6 +319,26 @@ struct RecordingLedger final : FleetLedger {
 
 }  // namespace
 
+TEST_CASE("a pass tells its progress: the share of missions inserted, window by window", "[fleet][planner]") {
+  struct Recorder final : Diagnostics {
+    std::vector<double> fractions;
+    void progress(std::string_view stage, double fraction) override {
+      if (stage == "fleet pass") fractions.push_back(fraction);
+    }
+  } recorder;
+  Scenario s = crossroads("S2", 2200);
+  for (int k = 0; k < 20; ++k) add_mission(s, "m" + std::to_string(k), k % 2 ? "C" : "A", k % 2 ? "D" : "S", 30.0 * k, 30);
+  const GridBuild built = build_grid_world(s, *s.grid());
+  FleetPlanOptions options;
+  options.progress = &recorder;
+  plan_fleet(s, *built.world, built.mission_ends, options);
+  // 20 missions, 8 a window: 0, 0.4, 0.8 (and again for a repair pass, if one ran).
+  REQUIRE(recorder.fractions.size() >= 3);
+  CHECK(recorder.fractions[0] == 0.0);
+  CHECK(recorder.fractions[1] == Approx(0.4));
+  CHECK(recorder.fractions[2] == Approx(0.8));
+}
+
 TEST_CASE("a pass booking through a ledger respects what was booked before and meanwhile, and names it", "[fleet][planner][ledger]") {
   // S's one pad is held by a booked mission "b0" from 50 s to the end; S2's by "b1" (committed by
   // another booker while m1 was searched) for an hour. m1 (C to D needs a stop at S or S2) waits

@@ -364,6 +364,7 @@ PassResult FleetPass::run(const std::vector<std::size_t>& order) {
       if (isolated.missions[k].coarse_sequence) hold_goal(k);
   for (int layer : in_.fleet.layers_m) network(layer);
   for (std::size_t first = 0; first < order.size(); first += kSearchAhead) {
+    if (in_.options.progress) in_.options.progress->progress("fleet pass", static_cast<double>(first) / static_cast<double>(order.size()));
     const std::size_t count = std::min(kSearchAhead, order.size() - first);
     std::vector<Attempt> ahead(count);
     if (!in_.options.ground_delay)

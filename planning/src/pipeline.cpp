@@ -76,6 +76,7 @@ ScenarioPlan plan_scenario(const Scenario& s, const WorldBuildOptions& options, 
   }
   FleetPlanOptions fleet_options;
   fleet_options.legs = {options.cache_dir, &diagnostics};
+  fleet_options.progress = &diagnostics;
   FleetPlan fleet = plan_fleet(s, *built.world, built.mission_ends, fleet_options);
   return {std::move(built), std::move(fleet.plan), mode, std::move(fleet.timeline), std::move(fleet.delay_s), fleet.stats};
 }

@@ -30,6 +30,7 @@ struct FleetPlanOptions {
   // free; no waits at stops, no other hangars, no other layer.
   bool ground_delay = false;
   LegStoreOptions legs;  // where legs are kept between runs
+  Diagnostics* progress = nullptr;  // told how far each pass is (stage "fleet pass": the missions inserted)
   // Threads for the missions searched ahead (0: one per core; a world that takes one query at a time,
   // World::concurrent_queries, gets one). The plan is the same bytes on any number.
   unsigned workers = 0;
