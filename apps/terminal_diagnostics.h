@@ -1,7 +1,8 @@
 #pragma once
 // The CLI's Diagnostics: warnings on stderr, a progress bar for long stages (voxelizing a city) drawn
 // on a terminal (a log gets a line a minute, once a run has taken a minute: a short run writes none),
-// and the stages' times kept for the summary line.
+// and the stages' times kept for the summary line. Not for concurrent calls (as Diagnostics says,
+// the libraries call it one call at a time).
 
 #include <chrono>
 #include <cstdio>

@@ -33,6 +33,9 @@ class StageSeconds {
   std::array<double, kBuildStages> seconds_{};
 };
 
+// Threads: the libraries call a Diagnostics one call at a time (workers through a lock, as the tiles'
+// SerialDiagnostics does; the fleet pass from its own thread), so an implementation need not be safe
+// for concurrent calls.
 class Diagnostics {
  public:
   virtual ~Diagnostics() = default;
