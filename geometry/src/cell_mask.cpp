@@ -1,6 +1,7 @@
 #include "hangarplan/geometry/cell_mask.h"
 
 #include <algorithm>
+#include <bit>
 #include <cstdlib>
 #include <utility>
 
@@ -203,9 +204,18 @@ int CellMask::count_blocked(int row_lo, int row_hi, int col_lo, int col_hi) cons
   col_lo = std::max(col_lo, 0);
   row_hi = std::min(row_hi, rows_ - 1);
   col_hi = std::min(col_hi, cols_ - 1);
+  if (col_lo > col_hi) return 0;
   int n = 0;
-  for (int r = row_lo; r <= row_hi; ++r)
-    for (int c = col_lo; c <= col_hi; ++c) n += bits_[index({r, c})];
+  for (int r = row_lo; r <= row_hi; ++r) {
+    // The bits first..last of the row, a word at a time.
+    const std::size_t first = index({r, col_lo}), last = index({r, col_hi});
+    for (std::size_t w = first / 64; w <= last / 64; ++w) {
+      std::uint64_t word = words_[w];
+      if (w == first / 64) word &= ~std::uint64_t{0} << (first % 64);
+      if (w == last / 64 && last % 64 != 63) word &= (std::uint64_t{1} << (last % 64 + 1)) - 1;
+      n += std::popcount(word);
+    }
+  }
   return n;
 }
 

@@ -23,24 +23,35 @@ struct GridPoint {
 };
 inline constexpr std::int64_t kGridUnitsPerCell = std::int64_t{1} << 20;
 
+// A bit per cell (row-major), so that a city's layer rasters at 1 m take 12.5 MB per 100 km2 each.
+// Writes to one mask are not safe from several threads at once, not even to different cells.
 class CellMask {
  public:
-  CellMask(int rows, int cols) : rows_(rows), cols_(cols), bits_(static_cast<std::size_t>(rows) * cols, 0) {}
+  CellMask(int rows, int cols) : rows_(rows), cols_(cols), words_((static_cast<std::size_t>(rows) * cols + 63) / 64, 0) {}
 
   int rows() const { return rows_; }
   int cols() const { return cols_; }
   bool in_map(Cell c) const { return c.row >= 0 && c.row < rows_ && c.col >= 0 && c.col < cols_; }
-  bool blocked(Cell c) const { return bits_[index(c)] != 0; }
-  void set_blocked(Cell c, bool b) { bits_[index(c)] = b ? 1 : 0; }
+  bool blocked(Cell c) const {
+    const std::size_t i = index(c);
+    return (words_[i / 64] >> (i % 64)) & 1u;
+  }
+  void set_blocked(Cell c, bool b) {
+    const std::size_t i = index(c);
+    const std::uint64_t bit = std::uint64_t{1} << (i % 64);
+    words_[i / 64] = b ? (words_[i / 64] | bit) : (words_[i / 64] & ~bit);
+  }
   // Blocked cells among those with row in [row_lo, row_hi] and col in [col_lo, col_hi] (clamped).
   int count_blocked(int row_lo, int row_hi, int col_lo, int col_hi) const;
   int count_blocked() const { return count_blocked(0, rows_ - 1, 0, cols_ - 1); }
+  std::size_t bytes() const { return words_.capacity() * sizeof(std::uint64_t); }
+  static std::size_t bytes(int rows, int cols) { return (static_cast<std::size_t>(rows) * cols + 63) / 64 * sizeof(std::uint64_t); }
 
  private:
   std::size_t index(Cell c) const { return static_cast<std::size_t>(c.row) * cols_ + c.col; }
   int rows_;
   int cols_;
-  std::vector<std::uint8_t> bits_;
+  std::vector<std::uint64_t> words_;
 };
 
 // True iff the closed segment a-b meets the open interior of a blocked cell. Touching a vertex,
