@@ -11,9 +11,10 @@ add_library(hp_commands STATIC
   table.cpp
   tiles_command.cpp
   validate_command.cpp
+  world_options.cpp
 )
 target_include_directories(hp_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hp_commands PUBLIC hp_store)
+target_link_libraries(hp_commands PUBLIC hp_store PRIVATE CLI11::CLI11)
 
 add_executable(hangarplan main.cpp)
 target_link_libraries(hangarplan PRIVATE hp_commands CLI11::CLI11)

@@ -36,8 +36,7 @@ int main(int argc, char** argv) {
   plan->add_flag("--compare-strategies", plan_options.compare_strategies, "print Table 6 (all four strategies) per mission");
   plan->add_flag("--isolated", plan_options.isolated, "plan every mission as if alone (the paper's tables), not as a fleet");
   plan->add_flag("--strict", plan_options.strict, "write no plan when a mission cannot be planned");
-  plan->add_option("--cache-dir", plan_options.cache_dir, "cache folder: mesh worlds' voxel tiles, and the legs of every world (default ~/.cache/hangarplan)");
-  plan->add_option("--max-memory", plan_options.max_memory_gib, "GiB: mesh worlds keep their resident voxel tiles under this (the least recently used are evicted)")->capture_default_str();
+  hp::add_world_options(*plan, plan_options.world, "cache folder: mesh worlds' voxel tiles, and the legs of every world (default ~/.cache/hangarplan)");
 
   hp::ChargeCommandOptions charge_options;
   CLI::App* charge = app.add_subcommand("charge", "Charging times of the four strategies for given leg lengths (Table 6)");
@@ -52,7 +51,7 @@ int main(int argc, char** argv) {
   demo->add_option("--seed", demo_options.seed, "seed of the city and the plan")->capture_default_str();
   demo->add_option("--size-m", demo_options.size_m, "the city's side (whole 90 m blocks; beyond 2 km flown by docked drones)")->capture_default_str();
   demo->add_option("--planner", demo_options.plan.overrides.planner, "local planner");
-  demo->add_option("--cache-dir", demo_options.plan.cache_dir, "voxel cache folder");
+  demo->add_option("--cache-dir", demo_options.plan.world.cache_dir, "voxel cache folder");
 
   hp::MosaicOptions mosaic_options;
   CLI::App* mosaic = app.add_subcommand("mosaic", "Lay the real NYC tiles on a street grid: a city-scale mesh scenario (docked drones)");
@@ -97,11 +96,10 @@ int main(int argc, char** argv) {
 
   std::string store_path, store_scenario, orders_file;
   std::vector<std::string> cancel_ids;
-  hp::StoreWorldOptions store_world;
+  hp::WorldOptions store_world;
   hp::OutageOptions outage_options;
   auto world_options = [&](CLI::App* c) {
-    c->add_option("--cache-dir", store_world.cache_dir, "voxel and leg cache folder (default ~/.cache/hangarplan)");
-    c->add_option("--max-memory", store_world.max_memory_gib, "GiB for the resident voxel tiles of mesh worlds")->capture_default_str();
+    hp::add_world_options(*c, store_world, "voxel and leg cache folder (default ~/.cache/hangarplan)");
   };
   CLI::App* store = app.add_subcommand("store", "A reservation store for running a network through the day (README: \"Orders through the day\")");
   store->require_subcommand(1);

@@ -9,6 +9,7 @@
 #include "hangarplan/data/plan_writer.h"
 #include "hangarplan/geometry/atomic_file.h"
 #include "hangarplan/geometry/errors.h"
+#include "hangarplan/geometry/memory_budget.h"
 #include "hangarplan/geometry/voxel_cache.h"
 #include "hangarplan/planning/grid_plan_world.h"
 #include "hangarplan/planning/mesh_plan_world.h"
@@ -32,12 +33,21 @@ std::string world_summary(const BuiltWorld& world, const TerminalDiagnostics& d)
   const bool cached = m.stats().from_cache;
   std::string out = formatted(
                 "mesh world: %zu file(s), %zu triangles (%zu degenerate and %zu non-triangle faces dropped), %.0f x %.0f x %.0f m; "
-                "octree of %zu nodes at %.2f m in %zu tiles of %g m, %s in %.2f s (%zu evicted, peak %.0f MB resident); import %.2f s, layers %.2f s, hangars %.2f s",
+                "octree of %zu nodes at %.2f m in %zu tiles of %g m, %s in %.2f s (%zu evicted); import %.2f s, layers %.2f s, hangars %.2f s",
                 r.files.size(), r.triangles, r.dropped_degenerate, r.dropped_non_triangle, r.bounds.max.x - r.bounds.min.x,
                 r.bounds.max.y - r.bounds.min.y, r.bounds.max.z - r.bounds.min.z, m.stats().octree_nodes, m.config().mesh.resolution_m,
                 m.stats().tiles, m.tiles().grid().tile_m(), cached ? "loaded from the cache" : "voxelized", d.seconds(cached ? BuildStage::voxel_cache_load : BuildStage::voxelize),
-                m.tiles().stats().evicted, m.tiles().stats().peak_resident_bytes / 1e6, d.seconds(BuildStage::import),
+                m.tiles().stats().evicted, d.seconds(BuildStage::import),
                 d.seconds(BuildStage::layers), d.seconds(BuildStage::hangars));
+  std::uint64_t whole = 0;
+  std::string parts;
+  for (const MemoryPart& p : m.stats().memory) {
+    whole += p.bytes;
+    parts += (parts.empty() ? "" : ", ") + p.name + " " + memory_size_text(p.bytes);
+  }
+  const SceneTilesStats tiles = m.tiles().stats();
+  out += "\nmemory: of the " + memory_size_text(m.stats().memory_budget_bytes) + " budget (--max-memory), " + memory_size_text(whole) +
+         " kept whole (" + parts + "); the resident tiles (octrees and CGAL trees) at most " + memory_size_text(tiles.peak_resident_bytes);
   const SelectedMesh& s = m.selected();
   const GroundModel& g = m.ground();
   const bool above_ground = m.config().mesh.layers_reference == LayersReference::ground;
@@ -93,10 +103,7 @@ int run_plan_command(const PlanCommandOptions& options, TerminalDiagnostics& dia
   const auto t0 = std::chrono::steady_clock::now();
   Scenario scenario = load_scenario(options.scenario);
   apply_overrides(scenario, options.overrides);
-  if (!(options.max_memory_gib > 0.0)) throw InputError("--max-memory", "", "expected a positive size in GiB");
-  WorldBuildOptions build;
-  build.cache_dir = options.cache_dir.value_or(default_voxel_cache_dir());
-  build.max_memory_bytes = static_cast<std::uint64_t>(options.max_memory_gib * (1 << 30));
+  const WorldBuildOptions build = options.world.build();
   const ScenarioPlan result = plan_scenario(scenario, build, diagnostics, options.isolated ? FleetMode::isolated : FleetMode::fleet);
   const MissionsPlan& plan = result.plan;
   const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "hangarplan/data/scenario_reader.h"
-#include "hangarplan/geometry/scene_tiles.h"
 #include "terminal_diagnostics.h"
+#include "world_options.h"
 
 namespace hp {
 
@@ -19,8 +19,7 @@ struct PlanCommandOptions {
   bool compare_strategies = false;
   bool isolated = false;  // plan every mission as if alone (the paper's tables), not as a fleet
   bool strict = false;    // all or nothing: write no plan when a mission cannot be planned
-  std::optional<std::string> cache_dir;  // mesh worlds: the voxel cache (default: default_voxel_cache_dir())
-  double max_memory_gib = static_cast<double>(kDefaultResidentTileBytes) / (1 << 30);  // mesh worlds: the resident voxel tiles' budget
+  WorldOptions world;  // the cache folder and the memory budget
 };
 
 // Returns the exit code: 0 every mission planned, 1 some mission not planned (the others are written,

@@ -20,15 +20,7 @@ void print(const OrderOutcome& o, std::ostream& out, const char* booked = "booke
 
 }  // namespace
 
-WorldBuildOptions StoreWorldOptions::build() const {
-  if (!(max_memory_gib > 0.0)) throw InputError("--max-memory", "", "expected a positive size in GiB");
-  WorldBuildOptions b;
-  b.cache_dir = cache_dir.value_or(default_voxel_cache_dir());
-  b.max_memory_bytes = static_cast<std::uint64_t>(max_memory_gib * (1 << 30));
-  return b;
-}
-
-int run_store_init(const std::string& store, const std::string& scenario, const StoreWorldOptions& world, Diagnostics& diagnostics, std::ostream& out) {
+int run_store_init(const std::string& store, const std::string& scenario, const WorldOptions& world, Diagnostics& diagnostics, std::ostream& out) {
   const StoreInit init = store_init(scenario, world.build(), diagnostics);
   create_store(store, init.header);
   out << "made the store " << store << " for the network of " << scenario;
@@ -38,7 +30,7 @@ int run_store_init(const std::string& store, const std::string& scenario, const 
   return 0;
 }
 
-int run_book(const std::string& store, const std::string& orders, const StoreWorldOptions& world, Diagnostics& diagnostics, std::ostream& out) {
+int run_book(const std::string& store, const std::string& orders, const WorldOptions& world, Diagnostics& diagnostics, std::ostream& out) {
   const auto opened = open_store(store);
   const std::vector<OrderOutcome> outcomes = book_orders(*opened, orders, world.build(), diagnostics);
   std::size_t booked = 0;
@@ -50,7 +42,7 @@ int run_book(const std::string& store, const std::string& orders, const StoreWor
   return booked == outcomes.size() ? 0 : 1;
 }
 
-int run_book_served(const std::string& store, const StoreWorldOptions& world, Diagnostics& diagnostics, std::istream& in, std::ostream& out,
+int run_book_served(const std::string& store, const WorldOptions& world, Diagnostics& diagnostics, std::istream& in, std::ostream& out,
                     std::ostream& err) {
   const auto opened = open_store(store);
   Booker booker(*opened, world.build(), diagnostics);
@@ -90,7 +82,7 @@ int run_cancel(const std::string& store, const std::vector<std::string>& ids, st
   return all ? 0 : 1;
 }
 
-int run_outage(const std::string& store, const OutageOptions& o, const StoreWorldOptions& world, Diagnostics& diagnostics, std::ostream& out) {
+int run_outage(const std::string& store, const OutageOptions& o, const WorldOptions& world, Diagnostics& diagnostics, std::ostream& out) {
   const auto opened = open_store(store);
   const OutageReport report = declare_outage(*opened, {o.hangar, o.from_s, o.to_s, o.now_s}, world.build(), diagnostics);
   out << o.hangar << " is out of service from " << minutes_text(o.from_s) << " to " << minutes_text(o.to_s) << "\n";

@@ -28,7 +28,7 @@ struct SceneAndTiles {
 
 SceneAndTiles scene_tiles(const MeshWorldConfig& config, Diagnostics& diagnostics) {
   SceneAndTiles out{load_mesh_scene(config, diagnostics), nullptr};
-  out.tiles = make_scene_tiles(config, out.scene.selected.solid, out.scene.cache_key);
+  out.tiles = make_scene_tiles(config, out.scene.selected.solid, out.scene.cache_key, config.max_memory_bytes);
   return out;
 }
 
@@ -51,7 +51,7 @@ std::optional<TileBuilt> build_from_manifest(const TilesOptions& options, const 
     return std::nullopt;
   }
   if (!manifest->has(id)) throw InputError("--tile", "", no_such_tile(options, manifest->tiles.size()));
-  const SceneTilesConfig tiles = scene_tiles_config(config, manifest->scene_key);
+  const SceneTilesConfig tiles = scene_tiles_config(config, manifest->scene_key, config.max_memory_bytes);
   const VoxelCache cache = tile_cache(tiles, id);
   const auto triangles = cache.load_mesh(*manifest->hash_of(id));
   if (!triangles) {

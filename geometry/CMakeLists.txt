@@ -23,6 +23,7 @@ add_library(hp_geometry
   src/grid_generator.cpp
   src/grid_route_check.cpp
   src/layer_raster.cpp
+  src/memory_budget.cpp
   src/parallel.cpp
   src/map_projection.cpp
   src/mesh_import.cpp

@@ -246,16 +246,16 @@ TEST_CASE("a mesh plan is the same bytes whatever the tile size and however few 
   CHECK(plan(small, "--cache-dir " + dir + "/a", dir + "/tiled.json", &log) == whole);
   CHECK_THAT(log, Catch::Contains("in 140 tiles of 64 m") && Catch::Contains("(0 evicted"));
   // About one tile's worth of memory: tiles come and go, from the cache and without one.
-  CHECK(plan(small, "--cache-dir " + dir + "/a --max-memory 0.0005", dir + "/evicted.json", &log) == whole);
+  CHECK(plan(small, "--cache-dir " + dir + "/a --tile-memory 0.0005", dir + "/evicted.json", &log) == whole);
   CHECK_THAT(log, Catch::Contains("loaded from the cache") && !Catch::Contains("(0 evicted"));
-  CHECK(plan(small, "--cache-dir '' --max-memory 0.0005", dir + "/rebuilt.json", &log) == whole);
+  CHECK(plan(small, "--cache-dir '' --tile-memory 0.0005", dir + "/rebuilt.json", &log) == whole);
   CHECK_THAT(log, Catch::Contains("voxelized") && !Catch::Contains("(0 evicted"));
 }
 
 TEST_CASE("a leg across four tiles is verified by FCL and CGAL tile by tile, as over the whole scene", "[cli][e2e][mesh][tiles]") {
   const Scenario s = load_scenario(with_tile_m(demo_scenario("tiles-leg"), 64.0));
   WorldBuildOptions options;
-  options.max_memory_bytes = 1 << 20;  // a few tiles resident at a time
+  options.tile_memory_bytes = 1 << 20;  // a few tiles resident at a time
   const ScenarioPlan result = plan_scenario(s, options, silent_diagnostics(), FleetMode::isolated);
   const auto& world = dynamic_cast<const MeshPlanWorld&>(result.world());
   const TileGrid& grid = world.tiles().grid();

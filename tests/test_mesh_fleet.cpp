@@ -1,9 +1,13 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <map>
+#include <thread>
 
 #include "hangarplan/geometry/city_generator.h"
 #include "hangarplan/geometry/diagnostics.h"
+#include "hangarplan/geometry/errors.h"
+#include "hangarplan/geometry/memory_budget.h"
 #include "hangarplan/planning/fleet_planner.h"
 #include "hangarplan/planning/mesh_plan_world.h"
 #include "hangarplan/planning/pipeline.h"
@@ -65,7 +69,7 @@ TEST_CASE("a fleet over a mesh world is the same bytes planned on one thread or 
   REQUIRE(write_binary_stl(generate_city(city), mesh_file));
   const Scenario s = mesh_fleet(mesh_file);
   WorldBuildOptions world_options;
-  world_options.max_memory_bytes = 1;  // one tile resident at a time: the threads evict what the others use
+  world_options.tile_memory_bytes = 1;  // one tile resident at a time: the threads evict what the others use
   const BuiltWorld built = build_world(s, world_options, silent_diagnostics());
   const auto& world = dynamic_cast<const MeshPlanWorld&>(*built.world);
   REQUIRE(world.concurrent_queries());
@@ -94,4 +98,66 @@ TEST_CASE("a fleet over a mesh world is the same bytes planned on one thread or 
   CHECK(planned >= 10);
   CHECK(stops >= planned);  // relays: the legs are the network's, not one hop each
   std::filesystem::remove(mesh_file);
+}
+
+TEST_CASE("a mesh world keeps to its memory budget: what stays whole counted first, a budget below it refused before the build, the tiles in the rest", "[fleet][mesh][memory]") {
+  CityConfig city;
+  city.seed = 3;
+  city.blocks = 4;
+  const std::string mesh_file = test::temp_path("mesh-budget.stl"), cache = test::temp_path("mesh-budget-cache");
+  std::filesystem::remove_all(cache);
+  REQUIRE(write_binary_stl(generate_city(city), mesh_file));
+  const Scenario s = mesh_fleet(mesh_file);
+  WorldBuildOptions roomy;
+  roomy.cache_dir = cache;
+  const BuiltWorld cold = build_world(s, roomy, silent_diagnostics());  // fills the cache
+  const MeshWorldStats& stats = cold.mesh->stats();
+  CHECK(stats.memory_budget_bytes == kDefaultMemoryBytes);
+  std::map<std::string, std::uint64_t> part;
+  std::uint64_t whole = 0;
+  for (const MemoryPart& p : stats.memory) {
+    part[p.name.substr(0, p.name.find(" ("))] = p.bytes;
+    whole += p.bytes;
+  }
+  CHECK(part.at("the process itself") == kProcessBytes);
+  for (const char* name : {"the triangles", "the ground model", "the layer rasters", "the triangles' lists by tile", "the voxel indexes", "the flight surfaces"}) {
+    INFO(name);
+    CHECK(part.at(name) > 0);
+  }
+  CHECK(part.at("the voxel indexes") == cold.mesh->tiles().index_bytes());
+  CHECK(part.at("the ground model") == cold.mesh->ground().height_m.size() * 7);
+
+  // Warm, the indexes are counted as cached before anything large is made: a byte less than the
+  // parts known then is refused, naming them and a budget that is enough.
+  CHECK(cold.mesh->tiles().expected_index_bytes() >= part.at("the voxel indexes"));  // the files hold a little more
+  const std::uint64_t before_build = whole - part.at("the flight surfaces") - part.at("the voxel indexes") + cold.mesh->tiles().expected_index_bytes();
+  WorldBuildOptions tight = roomy;
+  tight.max_memory_bytes = before_build - 1;
+  std::string message;
+  try {
+    build_world(s, tight, silent_diagnostics());
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  INFO(message);
+  CHECK_THAT(message, Catch::StartsWith("mesh-fleet.json: --max-memory: the budget of "));
+  for (const char* name : {"the process itself", "the triangles", "the ground model", "the layer rasters", "the voxel indexes (expected)"}) CHECK_THAT(message, Catch::Contains(name));
+  const std::size_t give = message.find("give --max-memory ");
+  REQUIRE(give != std::string::npos);
+  const double needed_gib = std::stod(message.substr(give + 18));
+  CHECK(needed_gib * (1 << 30) >= static_cast<double>(whole));
+
+  // Just enough for the whole parts and the tiles in use: the tiles are evicted to stay within
+  // their share while a fleet is planned, and the plan is the one with room to spare.
+  const std::uint64_t room = std::max(1u, std::thread::hardware_concurrency()) * cold.mesh->tiles().largest_tile_bytes();
+  tight.max_memory_bytes = whole + room + (64 << 10);
+  const BuiltWorld warm = build_world(s, tight, silent_diagnostics());
+  const SceneTiles& tiles = warm.mesh->tiles();
+  CHECK(tiles.max_bytes() == tight.max_memory_bytes - whole + part.at("the voxel indexes") + part.at("the triangles' lists by tile") + part.at("the flight surfaces"));
+  const FleetPlan fleet = plan_fleet(s, *warm.world, warm.mission_ends);
+  CHECK(tiles.stats().evicted > 0);
+  CHECK(tiles.stats().peak_held_bytes <= tiles.max_bytes());
+  CHECK(test::plan_text(fleet) == test::plan_text(plan_fleet(s, *cold.world, cold.mission_ends)));
+  std::filesystem::remove(mesh_file);
+  std::filesystem::remove_all(cache);
 }

@@ -9,6 +9,7 @@
 #include "hangarplan/geometry/grid_generator.h"
 #include "hangarplan/geometry/grid_world.h"
 #include "hangarplan/geometry/map_projection.h"
+#include "hangarplan/geometry/memory_budget.h"
 #include "hangarplan/geometry/mosaic.h"
 #include "hangarplan/geometry/tile_grid.h"
 #include "hangarplan/geometry/voxelizer.h"
@@ -77,6 +78,7 @@ TEST_CASE("each setting the libraries refuse names itself, and its key path is d
   MosaicConfig mosaic;
   mosaic.size_m = 2000.0;
   expect(Setting::mosaic_blocks, [&] { make_mosaic({box_at({0, 0}, 600)}, mosaic); });
+  expect(Setting::memory_budget, [] { MemoryBudget(std::uint64_t{1} << 20).check(); });  // below what the process itself takes
   CHECK(seen.size() == static_cast<std::size_t>(kSettingCount));  // every Setting has a case above
 
   // Every key is one the user can find: a scenario key in docs/FORMATS.md, or a command's option.

@@ -208,7 +208,9 @@ int main(int argc, char** argv) {
                "memory, capsule checks; JSON on stdout, a Markdown table on stderr");
   app.add_option("--sizes-km", o.scale.sizes_km, "with --mesh-scale: the mosaic's sides in km")->delimiter(',');
   app.add_option("--data", o.scale.data, "with --mesh-scale: the city data folder (default $HANGARPLAN_CITY_DATA, else ../shared/data/cities)");
-  app.add_option("--max-memory", o.scale.max_memory_gib, "with --mesh-scale: GiB for the resident tiles")->capture_default_str();
+  app.add_option("--max-memory", o.scale.max_memory_gib, "with --mesh-scale: the whole process's budgets in GiB, each size under each")
+      ->delimiter(',')
+      ->capture_default_str();
   app.add_option("--warm-runs", o.scale.warm_runs, "with --mesh-scale: warm plans per size (the median is reported)")->capture_default_str()->check(CLI::Range(1, 100));
   app.add_option("--mesh-scale-one", o.mesh_scale_one, "one size of --mesh-scale (what it runs in a child)")->group("");
   app.add_option("--tiles", o.tiles, "with --cityjson: copies side by side in the tiled file")->check(CLI::Range(1, 10000));

@@ -14,6 +14,8 @@
 
 #include "hangarplan/data/scenario_reader.h"
 #include "hangarplan/geometry/errors.h"
+#include "hangarplan/geometry/memory_budget.h"
+#include "hangarplan/geometry/text_format.h"
 #include "hangarplan/geometry/rng.h"
 #include "hangarplan/planning/mesh_plan_world.h"
 #include "hangarplan/planning/pipeline.h"
@@ -33,19 +35,28 @@ int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, s
   mosaic.data = options.data;
   const MosaicFiles files = write_mosaic(mosaic, silent_diagnostics());
   const Scenario scenario = load_scenario(files.scenario);
+  const double budget_gib = options.max_memory_gib.front();
   WorldBuildOptions build;
   build.cache_dir = (dir / "cache").string();
-  build.max_memory_bytes = static_cast<std::uint64_t>(options.max_memory_gib * (1 << 30));
+  build.max_memory_bytes = static_cast<std::uint64_t>(budget_gib * (1 << 30));
+  const double km2 = size_km * size_km;
 
   // Cold: every tile voxelized (both cores), the layers, the hangars.
   StageClock cold;
   double t0 = now_s();
   std::size_t nodes = 0, tiles = 0;
-  {
+  try {
     const BuiltWorld world = build_world(scenario, build, cold);
     const MeshPlanWorld& mesh = *world.mesh;
     nodes = mesh.stats().octree_nodes;
     tiles = mesh.stats().tiles;
+  } catch (const InputError& e) {
+    // The budget below what the world keeps whole: said before the world is built.
+    out << nlohmann::ordered_json{{"area_km2", km2}, {"max_memory_gib", budget_gib}, {"triangles", files.triangles}, {"refused", e.what()},
+                                  {"peak_rss_mb", peak_rss_mb()}}.dump()
+        << "\n";
+    std::filesystem::remove_all(dir);
+    return 0;
   }
   const double cold_s = now_s() - t0;
   const double cold_peak_mb = peak_rss_mb();
@@ -101,8 +112,15 @@ int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, s
   double hit_share = 0.0, local_hit_share = 0.0;
   const double local_per_s = checks_per_s({middle - Vec2{500.0, 500.0}, middle + Vec2{500.0, 500.0}}, true, &local_hit_share);
   const double city_per_s = checks_per_s(area, false, &hit_share);
-  const double km2 = size_km * size_km;
+  std::uint64_t whole_bytes = 0;
+  nlohmann::ordered_json whole_parts = nlohmann::ordered_json::object();
+  for (const MemoryPart& part : world.stats().memory) {
+    whole_bytes += part.bytes;
+    whole_parts[part.name] = part.bytes / 1e6;
+  }
+  const double budget_mb = budget_gib * (1 << 30) / 1e6;
   nlohmann::ordered_json j = {{"area_km2", km2},
+                              {"max_memory_gib", budget_gib},
                               {"triangles", files.triangles},
                               {"tiles", tiles},
                               {"octree_nodes", nodes},
@@ -129,7 +147,12 @@ int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, s
                               {"capsule_hit_share_in_1km2", local_hit_share},
                               {"voxel_index_mb", world.tiles().index_bytes() / 1e6},
                               {"resident_tiles_peak_mb", after_plan.peak_resident_bytes / 1e6},
+                              {"tiles_held_peak_mb", after_plan.peak_held_bytes / 1e6},
+                              {"kept_whole_mb", whole_bytes / 1e6},
+                              {"kept_whole_parts_mb", whole_parts},
                               {"peak_rss_mb", peak_rss_mb()},
+                              {"cold_peak_rss_over_budget", cold_peak_mb / budget_mb},
+                              {"peak_rss_over_budget", peak_rss_mb() / budget_mb},
                               {"per_km2", {{"triangles", files.triangles / km2}, {"octree_nodes", nodes / km2}, {"cold_build_s", cold_s / km2},
                                            {"warm_plan_s", warm_s / km2}}}};
   out << j.dump() << "\n";
@@ -139,40 +162,49 @@ int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, s
 
 int run_scale_benchmark(const std::string& argv0, const ScaleBenchmarkOptions& options, std::ostream& out, std::ostream& err) {
   nlohmann::ordered_json sizes = nlohmann::ordered_json::array();
-  for (int km : options.sizes_km) {
-    char memory[32];
-    std::snprintf(memory, sizeof memory, "%g", options.max_memory_gib);
-    std::string command = argv0 + " --mesh-scale-one " + std::to_string(km) + " --max-memory " + memory + " --warm-runs " + std::to_string(options.warm_runs);
-    if (!options.data.empty()) command += " --data '" + options.data + "'";
-    const std::string text = output_of(command);
-    try {
-      sizes.push_back(nlohmann::ordered_json::parse(text));
-    } catch (const nlohmann::json::exception&) {
-      throw std::runtime_error("the " + std::to_string(km) + " km run printed no figures: " + text);
+  for (int km : options.sizes_km)
+    for (double gib : options.max_memory_gib) {
+      std::string command = argv0 + " --mesh-scale-one " + std::to_string(km) + " --max-memory " + formatted("%g", gib) + " --warm-runs " +
+                            std::to_string(options.warm_runs);
+      if (!options.data.empty()) command += " --data '" + options.data + "'";
+      const std::string text = output_of(command);
+      try {
+        sizes.push_back(nlohmann::ordered_json::parse(text));
+      } catch (const nlohmann::json::exception&) {
+        throw std::runtime_error("the " + std::to_string(km) + " km run printed no figures: " + text);
+      }
     }
+  std::vector<const nlohmann::ordered_json*> planned;
+  for (const auto& s : sizes)
+    if (!s.contains("refused")) planned.push_back(&s);
+  nlohmann::ordered_json j = {{"benchmark", "mesh-scale"}, {"max_memory_gib", options.max_memory_gib}, {"sizes", sizes}};
+  if (!planned.empty()) {
+    const auto& first = planned.front()->at("per_km2");
+    const auto& last = planned.back()->at("per_km2");
+    j["growth_per_km2_largest_over_smallest"] = {{"cold_build_s", last.at("cold_build_s").get<double>() / first.at("cold_build_s").get<double>()},
+                                                 {"warm_plan_s", last.at("warm_plan_s").get<double>() / first.at("warm_plan_s").get<double>()},
+                                                 {"octree_nodes", last.at("octree_nodes").get<double>() / first.at("octree_nodes").get<double>()}};
   }
-  const auto& first = sizes.front().at("per_km2"), &last = sizes.back().at("per_km2");
-  nlohmann::ordered_json j = {{"benchmark", "mesh-scale"},
-                              {"max_memory_gib", options.max_memory_gib},
-                              {"sizes", sizes},
-                              {"growth_per_km2_largest_over_smallest",
-                               {{"cold_build_s", last.at("cold_build_s").get<double>() / first.at("cold_build_s").get<double>()},
-                                {"warm_plan_s", last.at("warm_plan_s").get<double>() / first.at("warm_plan_s").get<double>()},
-                                {"octree_nodes", last.at("octree_nodes").get<double>() / first.at("octree_nodes").get<double>()}}}};
   out << j.dump(1) << "\n";
-  err << "| km² | triangles | tiles | octree nodes | cold build s | peak RSS MB (cold / all) | warm plan 20 missions s (of it: tile indexes, hangars, missions) "
-         "| octrees loaded warm | capsule checks/s, 5 m: in 1 km² / over the city |\n"
-      << "|---|---|---|---|---|---|---|---|---|\n";
+  err << "| km² | --max-memory GiB | triangles | tiles | octree nodes | cold build s | kept whole MB | peak RSS MB (cold / all) | peak RSS / budget "
+         "| warm plan 20 missions s (of it: tile indexes, hangars, missions) | octrees loaded warm | capsule checks/s, 5 m: in 1 km² / over the city |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : sizes) {
-    char row[400];
+    if (s.contains("refused")) {
+      const std::string why = s.at("refused").get<std::string>();
+      const std::size_t give = why.find("give --max-memory");
+      err << formatted("| %.0f | %g | %zu | refused before the build: %s |\n", s.at("area_km2").get<double>(), s.at("max_memory_gib").get<double>(),
+                       s.at("triangles").get<std::size_t>(), give == std::string::npos ? why.c_str() : why.substr(give, why.find(' ', give + 18) - give).c_str());
+      continue;
+    }
     const auto& stages = s.at("warm_stages_s");
-    std::snprintf(row, sizeof row, "| %.0f | %zu | %zu | %zu | %.1f | %.0f / %.0f | %.1f (%.1f, %.1f, %.1f) | %zu | %.0f / %.0f |\n", s.at("area_km2").get<double>(),
-                  s.at("triangles").get<std::size_t>(), s.at("tiles").get<std::size_t>(), s.at("octree_nodes").get<std::size_t>(),
-                  s.at("cold_build_s").get<double>(), s.at("cold_peak_rss_mb").get<double>(), s.at("peak_rss_mb").get<double>(),
-                  s.at("warm_plan_20_missions_s").get<double>(), stages.at("tile_indexes").get<double>(), stages.at("hangars").get<double>(),
-                  stages.at("missions").get<double>(), s.at("octrees_loaded_warm").get<std::size_t>(), s.at("capsule_checks_5m_per_s_in_1km2").get<double>(),
-                  s.at("capsule_checks_5m_per_s").get<double>());
-    err << row;
+    err << formatted("| %.0f | %g | %zu | %zu | %zu | %.1f | %.0f | %.0f / %.0f | %.2f | %.1f (%.1f, %.1f, %.1f) | %zu | %.0f / %.0f |\n",
+                     s.at("area_km2").get<double>(), s.at("max_memory_gib").get<double>(), s.at("triangles").get<std::size_t>(),
+                     s.at("tiles").get<std::size_t>(), s.at("octree_nodes").get<std::size_t>(), s.at("cold_build_s").get<double>(),
+                     s.at("kept_whole_mb").get<double>(), s.at("cold_peak_rss_mb").get<double>(), s.at("peak_rss_mb").get<double>(),
+                     s.at("peak_rss_over_budget").get<double>(), s.at("warm_plan_20_missions_s").get<double>(), stages.at("tile_indexes").get<double>(),
+                     stages.at("hangars").get<double>(), stages.at("missions").get<double>(), s.at("octrees_loaded_warm").get<std::size_t>(),
+                     s.at("capsule_checks_5m_per_s_in_1km2").get<double>(), s.at("capsule_checks_5m_per_s").get<double>());
   }
   return 0;
 }

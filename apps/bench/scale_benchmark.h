@@ -3,7 +3,8 @@
 // sizes, each in a process of its own so that its peak memory is its own: triangles, a cold build
 // (import, voxelize every tile, layers, hangars), a warm plan of the mosaic's 20 missions as a
 // fleet (tiles loaded from the cache; the median of warm_runs), octree nodes, capsule checks per second on 5 m segments, and
-// the figures per km2, to say how the cost grows with the area.
+// the figures per km2, to say how the cost grows with the area; each size under every budget given
+// (--max-memory), with the process's peak RSS against it, or the budget's refusal.
 
 #include <ostream>
 #include <string>
@@ -14,14 +15,14 @@ namespace hp {
 struct ScaleBenchmarkOptions {
   std::vector<int> sizes_km{1, 2, 4, 10};  // sides: 1, 4, 16 and 100 km2
   std::string data;                        // the city data folder (empty: the mosaic's default)
-  double max_memory_gib = 2.0;             // the resident tiles' budget
+  std::vector<double> max_memory_gib{4.0};  // the whole process's budgets (--max-memory), each size under each
   int warm_runs = 3;                       // warm plans, each from a fresh start: their median is reported
 };
 
 // The parent: one child per size (argv0 --mesh-scale-one KM ...), then JSON on out and a Markdown
 // table on err.
 int run_scale_benchmark(const std::string& argv0, const ScaleBenchmarkOptions& options, std::ostream& out, std::ostream& err);
-// The child: one size, one JSON object on out.
+// The child: one size under the first budget, one JSON object on out.
 int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, std::ostream& out);
 
 }  // namespace hp

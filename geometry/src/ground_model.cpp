@@ -38,6 +38,11 @@ double GroundModel::share(GroundCover c) const {
   return cover.empty() ? 0.0 : static_cast<double>(std::count(cover.begin(), cover.end(), c)) / static_cast<double>(cover.size());
 }
 
+std::size_t ground_model_columns(const Rect& area, double cell_m) {
+  return static_cast<std::size_t>(std::max(1, static_cast<int>(std::ceil(area.width() / cell_m)))) *
+         static_cast<std::size_t>(std::max(1, static_cast<int>(std::ceil(area.height() / cell_m))));
+}
+
 GroundModel build_ground_model(const TriangleMesh& solid, const std::vector<bool>& ground_class, const std::vector<bool>& water_class,
                                const Rect& area, double cell_m) {
   GroundModel g;

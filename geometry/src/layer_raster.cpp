@@ -10,14 +10,28 @@ GridPoint LayerRaster::to_units(Vec2 p) const {
   return {std::llround((p.x - origin.x) * scale), std::llround((p.y - origin.y) * scale)};
 }
 
+namespace {
+
+std::pair<int, int> raster_shape(const Rect& bounds, double cell_m) {
+  return {std::max(1, static_cast<int>(std::ceil(bounds.height() / cell_m))), std::max(1, static_cast<int>(std::ceil(bounds.width() / cell_m)))};
+}
+
+}  // namespace
+
 LayerRaster empty_layer_raster(const Rect& bounds, double cell_m) {
   LayerRaster r;
   r.origin = bounds.min;
   r.cell_m = cell_m;
-  const int cols = std::max(1, static_cast<int>(std::ceil(bounds.width() / cell_m)));
-  const int rows = std::max(1, static_cast<int>(std::ceil(bounds.height() / cell_m)));
+  const auto [rows, cols] = raster_shape(bounds, cell_m);
   r.occupied = CellMask(rows, cols);
   return r;
+}
+
+std::uint64_t layer_raster_bytes(const Rect& bounds, double cell_m) { return 2 * layer_raster_grow_bytes(bounds, cell_m); }
+
+std::uint64_t layer_raster_grow_bytes(const Rect& bounds, double cell_m) {
+  const auto [rows, cols] = raster_shape(bounds, cell_m);
+  return CellMask::bytes(rows, cols);
 }
 
 // Grows the occupied cells by a square of grow_cells: a segment outside the grown cells' open

@@ -77,7 +77,10 @@ struct SceneTiles::TileOctree {
 
 SceneTiles::SceneTiles(const TriangleMesh& solid, const SceneTilesConfig& config)
     : solid_(solid), config_(config), grid_(solid.bounds(), config.tile_m, config.resolution_m), ray_z_(MeshDistance::vertical_extent(solid)) {
-  for (auto& [id, triangles] : grid_.bin(solid)) bins_.emplace(id, std::move(triangles));
+  for (auto& [id, triangles] : grid_.bin(solid)) {
+    bin_bytes_ += triangles.capacity() * sizeof(std::uint32_t);
+    bins_.emplace(id, std::move(triangles));
+  }
   stats_.tiles = bins_.size();
 }
 
@@ -151,7 +154,9 @@ bool build_tile_into_cache(const TriangleMesh& triangles, const TileGrid& grid, 
   return !(from_cache && indexed);
 }
 
-void SceneTiles::evict_beyond(std::uint64_t budget, TileId keep) const {
+void SceneTiles::evict_beyond_budget(TileId keep) const {
+  const std::uint64_t kept = bin_bytes_ + index_bytes_ + loads_ * largest_tile_bytes_;
+  const std::uint64_t budget = config_.max_resident_bytes > kept ? config_.max_resident_bytes - kept : 0;
   while (resident_bytes_ > budget && resident_.size() > 1) {
     auto oldest = resident_.end();
     for (auto it = resident_.begin(); it != resident_.end(); ++it)
@@ -163,6 +168,12 @@ void SceneTiles::evict_beyond(std::uint64_t budget, TileId keep) const {
   }
 }
 
+void SceneTiles::count_load(int change, TileId id) const {
+  loads_ += change;
+  // Room for the load before it grows the heap: others are evicted now, not after.
+  if (change > 0) evict_beyond_budget(id);
+}
+
 template <class T>
 void SceneTiles::install(TileId id, std::shared_ptr<const T> Tile::*part, std::shared_ptr<const T> made, std::uint64_t bytes) const {
   Tile& tile = resident_[id];
@@ -170,8 +181,10 @@ void SceneTiles::install(TileId id, std::shared_ptr<const T> Tile::*part, std::s
   tile.last_use = ++clock_;
   tile.bytes += bytes;
   resident_bytes_ += bytes;
-  evict_beyond(config_.max_resident_bytes, id);
+  largest_tile_bytes_ = std::max(largest_tile_bytes_, tile.bytes);
+  evict_beyond_budget(id);
   stats_.peak_resident_bytes = std::max(stats_.peak_resident_bytes, resident_bytes_);
+  stats_.peak_held_bytes = std::max(stats_.peak_held_bytes, resident_bytes_ + index_bytes_ + bin_bytes_);
 }
 
 template <class T, class Make>
@@ -187,6 +200,7 @@ std::shared_ptr<const T> SceneTiles::resident(TileId id, std::shared_ptr<const T
   }
   // Loaded outside the lock (a read or a voxelization takes long); the others that need it wait.
   loading_.insert({id, kind});
+  count_load(1, id);
   lock.unlock();
   std::shared_ptr<const T> made;
   std::uint64_t bytes = 0;
@@ -195,11 +209,13 @@ std::shared_ptr<const T> SceneTiles::resident(TileId id, std::shared_ptr<const T
   } catch (...) {
     lock.lock();
     loading_.erase({id, kind});
+    count_load(-1, id);
     loaded_.notify_all();
     throw;
   }
   lock.lock();
   loading_.erase({id, kind});
+  count_load(-1, id);
   install(id, part, made, bytes);
   loaded_.notify_all();
   return made;
@@ -241,12 +257,25 @@ void SceneTiles::prepare(const TileVisitor& visit, Diagnostics& diagnostics) {
     std::shared_ptr<const TileOctree> tile;
     std::optional<VoxelIndexEntry> entry = cache.load_index(config_.resolution_m);
     if (!entry) {
-      tile = make_octree(id, &from_cache, 0, warnings);
+      {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        count_load(1, id);
+      }
+      try {
+        tile = make_octree(id, &from_cache, 0, warnings);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        count_load(-1, id);
+        throw;
+      }
       entry = index_of(*tile);
       cache.store_index(*entry, warnings);
     }
     visit(id, entry->columns, tree_offset(id));
     const std::lock_guard<std::mutex> lock(mutex_);
+    if (tile) count_load(-1, id);
+    // The tile's size as it will be once resident (its CGAL tree counted as distance() counts it).
+    largest_tile_bytes_ = std::max(largest_tile_bytes_, entry->octree_bytes + bins_.at(id).size() * kDistanceBytesPerTriangle);
     index_bytes_ += entry->columns.bytes();
     stats_.octree_nodes += entry->octree_nodes;
     ++(from_cache ? stats_.loaded : stats_.built);
@@ -343,6 +372,35 @@ std::uint64_t SceneTiles::resident_bytes() const {
 std::uint64_t SceneTiles::index_bytes() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   return index_bytes_;
+}
+
+std::uint64_t SceneTiles::largest_tile_bytes() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return largest_tile_bytes_;
+}
+
+std::uint64_t SceneTiles::expected_index_bytes() const {
+  std::uint64_t sum = 0;
+  for (const auto& [id, triangles] : bins_) {
+    std::error_code error;
+    if (!config_.cache_dir.empty())
+      if (const std::uintmax_t size = std::filesystem::file_size(tile_cache(config_, id).index_file(), error); !error) {
+        sum += size;
+        continue;
+      }
+    // The columns of the footprint that the tile's triangles span.
+    const Rect f = grid_.footprint(id);
+    Rect span{f.max, f.min};
+    for (std::uint32_t t : triangles)
+      for (std::uint32_t v : solid_.triangles[t]) {
+        const Vec3& p = solid_.vertices[v];
+        span = {{std::min(span.min.x, p.x), std::min(span.min.y, p.y)}, {std::max(span.max.x, p.x), std::max(span.max.y, p.y)}};
+      }
+    const double w = std::min(span.max.x, f.max.x) - std::max(span.min.x, f.min.x), h = std::min(span.max.y, f.max.y) - std::max(span.min.y, f.min.y);
+    if (w > 0.0 && h > 0.0)
+      sum += kIndexBytesPerColumn * static_cast<std::uint64_t>(std::ceil(w / config_.resolution_m) * std::ceil(h / config_.resolution_m));
+  }
+  return sum;
 }
 
 }  // namespace hp

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <mutex>
+#include <thread>
 
 #include "hangarplan/geometry/text_format.h"
 #include "hangarplan/geometry/errors.h"
 #include "hangarplan/geometry/layer_raster.h"
+#include "hangarplan/geometry/memory_budget.h"
 #include "hangarplan/geometry/parallel.h"
 #include "hangarplan/geometry/rng.h"
 #include "hangarplan/geometry/voxel_cache.h"
@@ -61,6 +63,19 @@ std::string MeshPlanWorld::extent() const {
 }
 
 MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& place, Diagnostics& diagnostics) : config_(config) {
+  // What the world keeps whole is counted as it comes, each part before it is made where its size is
+  // known by then; the tiles get the rest (memory_budget.h).
+  MemoryBudget budget(config_.max_memory_bytes);
+  try {
+    build(budget, place, diagnostics);
+  } catch (const SettingError& e) {
+    throw_input_error(config_.file, e);  // a tile's voxel grid over the voxelizer's limit, a scene too far out, the budget
+  }
+  stats_.memory = budget.parts();
+  stats_.memory_budget_bytes = budget.total_bytes();
+}
+
+void MeshPlanWorld::build(MemoryBudget& budget, const HangarPlacer& place, Diagnostics& diagnostics) {
   const MeshSpec& m = config_.mesh;
   const double r = m.resolution_m;
 
@@ -69,19 +84,35 @@ MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& 
   MeshScene scene = load_mesh_scene(config_, diagnostics);
   imported_ = std::move(scene.imported);
   selected_ = std::move(scene.selected);
+  imported_.mesh = TriangleMesh{};  // only what was selected of it is used from here on
   diagnostics.timing(BuildStage::import, seconds_since(t0));
   const Box3 bounds = imported_.report.bounds;
+  budget.count(formatted("the triangles (%zu)", selected_.solid.triangles.size()), selected_.solid.bytes());
 
   // Stage 2: the ground, then the voxels tile by tile (built, or loaded from the cache), each tile
-  // marked into the layer rasters as it comes.
+  // marked into the layer rasters as it comes. What they keep whole is counted and checked first.
   const double clearance = config_.clearance_m;
   const Rect area = padded_xy(bounds, std::max(2.0 * m.lattice_m, 2.0 * clearance + r), m.lattice_m);
+  const std::size_t columns = ground_model_columns(area, r), raster_count = config_.layers_m.size() + 1;
+  const std::string column_count = formatted("%.1f M columns of %g m", columns / 1e6, r);
+  const unsigned threads = config_.workers ? config_.workers : std::max(1u, std::thread::hardware_concurrency());
+  budget.count("the ground model (" + column_count + ")", columns * kGroundBytesPerColumn);
+  budget.count(formatted("the layer rasters (%zu, a bit a column)", raster_count),
+               raster_count * layer_raster_bytes(area, r) + std::min<std::size_t>(threads, raster_count) * layer_raster_grow_bytes(area, r));
+  // The tiles' share is all that is left: their triangle lists and voxel indexes are held within it.
+  tiles_ = make_scene_tiles(config_, selected_.solid, scene.cache_key, budget.left_bytes());
+  budget.count("the triangles' lists by tile", tiles_->bin_bytes());
+  budget.count("the voxel indexes (expected)", tiles_->expected_index_bytes());
+  const MemoryPart scratch{"the ground model's scratch while it is built", columns * kGroundBuildBytesPerColumn};
+  budget.check(&scratch);
+
   t0 = std::chrono::steady_clock::now();
   ground_ = build_ground_model(selected_.solid, selected_.ground_class, selected_.water_class, area, r);
   diagnostics.timing(BuildStage::ground, seconds_since(t0));
   if (m.layers_reference == LayersReference::datum) check_datum_ceiling(ground_, config_.layers_m, config_.file, diagnostics);
   std::vector<ColumnBand> bands;
   std::vector<std::shared_ptr<const FlightSurface>> surfaces;
+  std::uint64_t surface_bytes = 0;
   for (int h : config_.layers_m) {
     if (m.layers_reference == LayersReference::datum) {
       surfaces.push_back(nullptr);
@@ -89,18 +120,22 @@ MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& 
       continue;
     }
     auto surface = std::make_shared<const FlightSurface>(ground_, m.ground_step_m, h, kCeilingM);
+    surface_bytes += surface->bytes();
     surfaces.push_back(surface);
     bands.push_back([surface, clearance](const Rect& near) {
       const auto [lo, hi] = surface->range(near);
       return std::pair<double, double>{lo - clearance, hi + clearance};
     });
   }
+  if (surface_bytes) {
+    budget.count(formatted("the flight surfaces (%zu)", surfaces.size()), surface_bytes);
+    budget.check();
+  }
   // For the priority's building share: footprints of anything over 2 m above the ground.
   bands.push_back([this](const Rect& near) { return std::pair<double, double>{ground_.range(near).first + 2.0, 1e6}; });
   std::vector<LayerRaster> rasters(bands.size(), empty_layer_raster(area, r));
 
   t0 = std::chrono::steady_clock::now();
-  tiles_ = make_scene_tiles(config_, selected_.solid, scene.cache_key);
   if (!scene.cache_key.empty()) {
     KeyHash key;
     key.add("mesh").add(scene.cache_key).add(config_.mesh.lattice_m).add(config_.clearance_m).add(config_.mesh.ground_step_m);
@@ -108,19 +143,19 @@ MeshPlanWorld::MeshPlanWorld(const MeshWorldConfig& config, const HangarPlacer& 
     for (int l : config_.layers_m) key.add(l);
     content_key_ = key.value();
   }
-  try {
-    std::mutex marking;
-    tiles_->prepare(
-        [&](TileId, const VoxelColumns& voxels, Vec3 offset) {
-          std::vector<std::vector<CellBlock>> marks;
-          for (std::size_t k = 0; k < bands.size(); ++k) marks.push_back(layer_raster_marks(rasters[k], voxels, offset, bands[k], clearance));
-          const std::lock_guard<std::mutex> lock(marking);
-          for (std::size_t k = 0; k < bands.size(); ++k) apply_layer_marks(rasters[k], marks[k]);
-        },
-        diagnostics);
-  } catch (const SettingError& e) {
-    throw_input_error(config_.file, e);  // a tile's voxel grid over the voxelizer's limit, a scene too far out
-  }
+  std::mutex marking;
+  tiles_->prepare(
+      [&](TileId, const VoxelColumns& voxels, Vec3 offset) {
+        std::vector<std::vector<CellBlock>> marks;
+        for (std::size_t k = 0; k < bands.size(); ++k) marks.push_back(layer_raster_marks(rasters[k], voxels, offset, bands[k], clearance));
+        const std::lock_guard<std::mutex> lock(marking);
+        for (std::size_t k = 0; k < bands.size(); ++k) apply_layer_marks(rasters[k], marks[k]);
+      },
+      diagnostics);
+  budget.recount("the voxel indexes (expected)", "the voxel indexes", tiles_->index_bytes());
+  // Each thread that checks a leg may hold a tile while the others are evicted.
+  budget.set_tile_room(threads * tiles_->largest_tile_bytes());
+  budget.check();
   const SceneTilesStats& built = tiles_->stats();
   stats_.from_cache = built.built == 0;
   stats_.tiles = built.tiles;

@@ -75,7 +75,7 @@ MeshScene load_mesh_scene(const MeshWorldConfig& config, Diagnostics& diagnostic
   return scene;
 }
 
-SceneTilesConfig scene_tiles_config(const MeshWorldConfig& config, const std::string& cache_key) {
+SceneTilesConfig scene_tiles_config(const MeshWorldConfig& config, const std::string& cache_key, std::uint64_t share_bytes) {
   const MeshSpec& m = config.mesh;
   SceneTilesConfig tiles;
   tiles.tile_m = m.tile_m > 0.0 ? m.tile_m : kDefaultTileVoxels * m.resolution_m;
@@ -83,14 +83,15 @@ SceneTilesConfig scene_tiles_config(const MeshWorldConfig& config, const std::st
   tiles.fill_interior = m.fill_interior;
   tiles.cache_dir = config.cache_dir;
   tiles.cache_key = cache_key;
-  tiles.max_resident_bytes = config.max_memory_bytes;
+  tiles.max_resident_bytes = config.tile_memory_bytes ? std::min(share_bytes, config.tile_memory_bytes) : share_bytes;
   tiles.workers = config.workers;
   return tiles;
 }
 
-std::unique_ptr<SceneTiles> make_scene_tiles(const MeshWorldConfig& config, const TriangleMesh& solid, const std::string& cache_key) {
+std::unique_ptr<SceneTiles> make_scene_tiles(const MeshWorldConfig& config, const TriangleMesh& solid, const std::string& cache_key,
+                                             std::uint64_t share_bytes) {
   try {
-    return std::make_unique<SceneTiles>(solid, scene_tiles_config(config, cache_key));
+    return std::make_unique<SceneTiles>(solid, scene_tiles_config(config, cache_key, share_bytes));
   } catch (const SettingError& e) {
     throw_input_error(config.file, e);
   }

@@ -34,6 +34,7 @@ MeshWorldConfig mesh_world_config(const Scenario& s, const WorldBuildOptions& op
   config.cache_dir = options.cache_dir;
   config.origin = s.origin;
   config.max_memory_bytes = options.max_memory_bytes;
+  config.tile_memory_bytes = options.tile_memory_bytes;
   config.workers = options.workers;
   return config;
 }

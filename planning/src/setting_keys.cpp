@@ -14,6 +14,7 @@ const char* setting_key(Setting setting) {
     case Setting::grid_shape: return "world";
     case Setting::mission_distance: return "missions.random.min_distance_m";
     case Setting::mosaic_blocks: return "--data";  // hangarplan mosaic's blocks
+    case Setting::memory_budget: return "--max-memory";
   }
   return "";
 }

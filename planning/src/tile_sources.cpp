@@ -24,7 +24,7 @@ std::optional<VoxelCache> tile_manifest_cache(const MeshWorldConfig& config) {
   const MeshSpec& m = config.mesh;
   const auto stamp = voxel_source_stamp(mesh_import_config(m.source, config.origin), m.classes, m.resolution_m, m.fill_interior);
   if (!stamp) return std::nullopt;
-  return VoxelCache(config.cache_dir, *stamp + tile_size_name(scene_tiles_config(config, "").tile_m));
+  return VoxelCache(config.cache_dir, *stamp + tile_size_name(scene_tiles_config(config, "", config.max_memory_bytes).tile_m));
 }
 
 // Each tile's triangles, file by file, appended to a part of its own in the cache folder (named for
@@ -104,7 +104,7 @@ TileManifest list_tile_sources(const MeshWorldConfig& config, Diagnostics& diagn
   const MeshSpec& m = config.mesh;
   const MeshImportConfig import = mesh_import_config(m.source, config.origin);
   const std::string key = voxel_cache_key(import, m.classes, m.resolution_m, m.fill_interior);
-  const SceneTilesConfig tiles = scene_tiles_config(config, key);
+  const SceneTilesConfig tiles = scene_tiles_config(config, key, config.max_memory_bytes);
   const auto manifest_cache = tile_manifest_cache(config);
   if (manifest_cache)
     if (auto there = manifest_cache->load_manifest(); there && there->scene_key == key) return *there;
@@ -173,7 +173,7 @@ std::optional<TileManifest> load_tile_manifest(const MeshWorldConfig& config, Di
   std::error_code ec;
   if (!manifest && std::filesystem::exists(cache->manifest_file(), ec))
     diagnostics.warning(cache->manifest_file() + ": the tile manifest is damaged or was edited (its form or its content hash is not what `tiles list` wrote): not used");
-  const SceneTilesConfig c = scene_tiles_config(config, "");
+  const SceneTilesConfig c = scene_tiles_config(config, "", config.max_memory_bytes);
   if (!manifest || manifest->tile_m != c.tile_m || manifest->resolution_m != c.resolution_m) return std::nullopt;
   return manifest;
 }

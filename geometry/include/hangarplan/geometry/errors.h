@@ -37,8 +37,9 @@ enum class Setting {
   grid_shape,        // a grid's rows, columns, cell side and heights
   mission_distance,  // random missions' least distance
   mosaic_blocks,     // blocks too wide for a mosaic's cells
+  memory_budget,     // a memory budget below what a world keeps whole
 };
-inline constexpr int kSettingCount = static_cast<int>(Setting::mosaic_blocks) + 1;
+inline constexpr int kSettingCount = static_cast<int>(Setting::memory_budget) + 1;
 
 class SettingError : public std::invalid_argument {
  public:

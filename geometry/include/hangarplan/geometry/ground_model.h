@@ -41,6 +41,11 @@ struct GroundModel {
   std::size_t index(Vec2 p) const;
 };
 
+// The columns a model over area has, and what it takes: 7 bytes a column kept, 4 more while it is built.
+std::size_t ground_model_columns(const Rect& area, double cell_m);
+inline constexpr std::size_t kGroundBytesPerColumn = sizeof(float) + sizeof(GroundCover) + sizeof(std::uint16_t);
+inline constexpr std::size_t kGroundBuildBytesPerColumn = sizeof(float);
+
 // area: the planning-frame rectangle to cover. ground_class / water_class: per class of solid.
 GroundModel build_ground_model(const TriangleMesh& solid, const std::vector<bool>& ground_class, const std::vector<bool>& water_class,
                                const Rect& area, double cell_m);

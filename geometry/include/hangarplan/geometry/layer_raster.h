@@ -31,6 +31,9 @@ struct LayerRaster {
 // and one band (z_lo to z_hi) everywhere.
 using ColumnBand = std::function<std::pair<double, double>(const Rect&)>;
 LayerRaster empty_layer_raster(const Rect& bounds, double cell_m);
+// What a raster over bounds takes once grown (both masks), and one more mask while it grows.
+std::uint64_t layer_raster_bytes(const Rect& bounds, double cell_m);
+std::uint64_t layer_raster_grow_bytes(const Rect& bounds, double cell_m);
 // Marks the cells that a column holding an occupied voxel within its band meets; band(r) gives z_lo,
 // z_hi (planning frame) for a column whose footprint, grown by the clearance, is r.
 void mark_layer_raster(LayerRaster& raster, const VoxelColumns& voxels, Vec3 tree_offset_m, const ColumnBand& band, double clearance_m);

@@ -49,10 +49,11 @@ class VoxelCache;
 class VoxelColumns;
 struct VoxelIndexEntry;
 
-// --max-memory's default. At 100 km2 of the NYC mosaic on a 24 GB machine, 2 GiB plans cold with a
-// 6.5 GB peak and warm in 67 s, where 8 GiB peaks at 14.8 GB cold and plans warm in 72 s (the
-// octrees a leg passes are loaded once either way; what else grows with the area stays outside it).
-inline constexpr std::uint64_t kDefaultResidentTileBytes = std::uint64_t{2} << 30;
+// --max-memory's default: the whole process's budget (memory_budget.h). At 100 km2 of the NYC
+// mosaic the parts kept whole take some 1.9 GB, so 4 GiB leaves the tiles 2 GiB.
+inline constexpr std::uint64_t kDefaultMemoryBytes = std::uint64_t{4} << 30;
+// A voxel index's bytes per column: a run's start and one run (VoxelColumns).
+inline constexpr std::uint64_t kIndexBytesPerColumn = 8;
 
 struct SceneTilesConfig {
   double tile_m = 512.0;       // a whole number of voxels a side
@@ -60,7 +61,10 @@ struct SceneTilesConfig {
   bool fill_interior = true;
   std::string cache_dir;       // empty: no cache (an evicted tile is voxelized again)
   std::string cache_key;       // the scene's voxel cache key (voxel_cache_key); each tile's entry is named from it
-  std::uint64_t max_resident_bytes = kDefaultResidentTileBytes;  // the budget of the resident tiles (--max-memory)
+  // What the tiles may hold in all: their triangle lists, every tile's voxel index, the resident
+  // octrees and CGAL trees, and room for the tiles being loaded (each counted at the largest tile's
+  // size); the least recently used tiles are evicted to stay within it (but the one in use).
+  std::uint64_t max_resident_bytes = kDefaultMemoryBytes;
   unsigned workers = 0;        // tiles built at once by prepare(); 0: one per core
 };
 
@@ -70,7 +74,8 @@ struct SceneTilesStats {
   std::size_t loaded = 0;          // read from the cache
   std::size_t evicted = 0;
   std::size_t octree_nodes = 0;    // over all tiles, as prepare() found them
-  std::uint64_t peak_resident_bytes = 0;
+  std::uint64_t peak_resident_bytes = 0;  // the resident tiles' most
+  std::uint64_t peak_held_bytes = 0;      // the most held in all (as max_resident_bytes counts)
 };
 
 class SceneTiles {
@@ -114,10 +119,17 @@ class SceneTiles {
 
   SceneTilesStats stats() const;
   std::uint64_t fcl_queries() const { return fcl_queries_.load(std::memory_order_relaxed); }  // FCL collision queries so far, by both checks
-  // The resident tiles (octrees, CGAL trees): what --max-memory bounds; and the voxel indexes of
-  // every tile, which stay.
+  // The resident tiles (octrees, CGAL trees); the voxel indexes of every tile and the tiles'
+  // triangle lists, which stay; the largest tile (octree and CGAL tree) seen so far.
   std::uint64_t resident_bytes() const;
   std::uint64_t index_bytes() const;
+  std::uint64_t bin_bytes() const { return bin_bytes_; }
+  std::uint64_t max_bytes() const { return config_.max_resident_bytes; }  // what the tiles may hold in all
+  std::uint64_t largest_tile_bytes() const;
+  // What the voxel indexes will hold before they are made: a cached one's file size, else
+  // kIndexBytesPerColumn for each column under the tile's triangles (the NYC mosaic's indexes hold
+  // 8.8 bytes a column).
+  std::uint64_t expected_index_bytes() const;
 
  private:
   struct TileOctree;
@@ -143,7 +155,10 @@ class SceneTiles {
   // With mutex_ held: the part into the tile's entry, its bytes taken from the budget.
   template <class T>
   void install(TileId id, std::shared_ptr<const T> Tile::*part, std::shared_ptr<const T> made, std::uint64_t bytes) const;
-  void evict_beyond(std::uint64_t budget, TileId keep) const;  // with mutex_ held
+  // With mutex_ held: evicts the least recently used tiles but keep until what is held fits the budget.
+  void evict_beyond_budget(TileId keep) const;
+  // With mutex_ held: a load of tile id starts or ends (given room at the largest tile's size).
+  void count_load(int change, TileId id) const;
   const VoxelColumns& index(TileId id) const;  // kept from prepare(), else made from the tile's octree
   template <class F>
   bool any_tile_meeting(Vec3 a, Vec3 b, double grow, F&& f) const;
@@ -153,6 +168,7 @@ class SceneTiles {
   SceneTilesConfig config_;
   TileGrid grid_;
   std::map<TileId, std::vector<std::uint32_t>> bins_;
+  std::uint64_t bin_bytes_ = 0;
   std::pair<double, double> ray_z_;  // MeshDistance::vertical_extent of the whole scene
   // Guarded by mutex_: the resident tiles, what is being loaded, the indexes (every tile's, never
   // evicted: a reference to one stays valid), the counters.
@@ -164,6 +180,8 @@ class SceneTiles {
   mutable std::uint64_t clock_ = 0;
   mutable std::map<TileId, std::unique_ptr<VoxelIndexEntry>> indexes_;
   mutable std::uint64_t index_bytes_ = 0;
+  mutable std::size_t loads_ = 0;  // tiles being loaded or built
+  mutable std::uint64_t largest_tile_bytes_ = 0;
   mutable SceneTilesStats stats_;
   mutable std::atomic<std::uint64_t> fcl_queries_{0};
 };

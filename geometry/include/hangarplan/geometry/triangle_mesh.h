@@ -32,6 +32,10 @@ struct TriangleMesh {
 
   Box3 bounds() const;
   const std::string& class_of(std::size_t triangle) const;
+  // What the mesh takes of the heap (its arrays, not the class names).
+  std::size_t bytes() const {
+    return vertices.capacity() * sizeof(Vec3) + triangles.capacity() * sizeof(triangles[0]) + triangle_class.capacity() * sizeof(std::uint16_t);
+  }
   // The index of a class name, added if new; throws std::length_error past 65535 classes.
   std::uint16_t class_index(const std::string& name);
   // Appends a triangle of the given class.

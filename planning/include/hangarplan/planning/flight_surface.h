@@ -31,6 +31,7 @@ class FlightSurface {
   // where the surface bends under it (over flat ground the path keeps its own points).
   std::vector<Vec3> lift(const std::vector<Vec2>& path) const;
   double step_m() const { return step_; }
+  std::size_t bytes() const { return z_.capacity() * sizeof(double); }
 
  private:
   double node(int i, int j) const { return z_[static_cast<std::size_t>(j) * nx_ + i]; }

@@ -15,6 +15,7 @@
 
 #include "hangarplan/geometry/diagnostics.h"
 #include "hangarplan/geometry/ground_model.h"
+#include "hangarplan/geometry/memory_budget.h"
 #include "hangarplan/geometry/mesh_classes.h"
 #include "hangarplan/geometry/scene_tiles.h"
 #include "hangarplan/planning/hangar_placement.h"
@@ -30,6 +31,8 @@ struct MeshWorldStats {
   bool from_cache = false;      // every tile loaded from the cache
   std::size_t tiles = 0;
   std::size_t octree_nodes = 0;  // over all tiles
+  std::uint64_t memory_budget_bytes = 0;  // --max-memory
+  std::vector<MemoryPart> memory;         // what the world keeps whole, counted against it (the tiles have the rest)
 };
 
 // Given where pads can stand, the hangars (the pipeline passes place_hangars over the scenario).
@@ -88,6 +91,8 @@ class MeshPlanWorld final : public World, private PadSites {
   std::string roof_of(const Vec3& pad) const;
 
   std::vector<Vec3> checked_path(const std::vector<Vec3>& waypoints) const;
+  // The stages, each part counted against the budget before it is made (throws SettingError).
+  void build(MemoryBudget& budget, const HangarPlacer& place, Diagnostics& diagnostics);
 
   MeshWorldConfig config_;
   ImportedMesh imported_;

@@ -26,7 +26,8 @@ struct MeshWorldConfig {
   double clearance_m = 1.5;         // the drone's radius + safety margin
   double hangar_spacing_m = 12000.0;  // a generated layout's spacing: its candidate sites are a sixth of it apart
   std::string cache_dir;            // empty: no voxel cache
-  std::uint64_t max_memory_bytes = kDefaultResidentTileBytes;  // the resident tiles' budget (--max-memory)
+  std::uint64_t max_memory_bytes = kDefaultMemoryBytes;  // the whole process's budget (--max-memory, memory_budget.h)
+  std::uint64_t tile_memory_bytes = 0;  // the tiles' own cap within it (--tile-memory); 0: what the budget leaves them
   unsigned workers = 0;             // tiles built at once; 0: one per core
   std::optional<GeoOrigin> origin;  // world.origin; with a CRS and none, the middle of the model
 };
@@ -60,9 +61,11 @@ void report_selection(std::size_t solid_triangles, const std::vector<std::string
                       const std::string& file, Diagnostics& diagnostics);
 void warn_unused_vertices(const ImportedFile& file, Diagnostics& diagnostics);
 
-SceneTilesConfig scene_tiles_config(const MeshWorldConfig& config, const std::string& cache_key);
+// The tiles hold at most share_bytes (the budget's share left them), or tile_memory_bytes if less.
+SceneTilesConfig scene_tiles_config(const MeshWorldConfig& config, const std::string& cache_key, std::uint64_t share_bytes);
 // The tiles of a scene's selected triangles (kept by reference); throws InputError at world.tile_m
 // on a size that is no whole number of voxels.
-std::unique_ptr<SceneTiles> make_scene_tiles(const MeshWorldConfig& config, const TriangleMesh& solid, const std::string& cache_key);
+std::unique_ptr<SceneTiles> make_scene_tiles(const MeshWorldConfig& config, const TriangleMesh& solid, const std::string& cache_key,
+                                             std::uint64_t share_bytes);
 
 }  // namespace hp

@@ -26,7 +26,8 @@ namespace hp {
 // How a world is built beyond what the scenario says (mesh worlds only).
 struct WorldBuildOptions {
   std::string cache_dir;  // the voxel cache; empty: none
-  std::uint64_t max_memory_bytes = kDefaultResidentTileBytes;  // mesh worlds: the resident tiles' budget
+  std::uint64_t max_memory_bytes = kDefaultMemoryBytes;  // mesh worlds: the whole process's budget (memory_budget.h)
+  std::uint64_t tile_memory_bytes = 0;  // mesh worlds: the tiles' own cap within it; 0: what the budget leaves them
   unsigned workers = 0;   // mesh worlds: tiles built at once; 0: one per core
 };
 
