@@ -47,7 +47,9 @@ std::string world_summary(const BuiltWorld& world, const TerminalDiagnostics& d)
   }
   const SceneTilesStats tiles = m.tiles().stats();
   out += "\nmemory: of the " + memory_size_text(m.stats().memory_budget_bytes) + " budget (--max-memory), " + memory_size_text(whole) +
-         " kept whole (" + parts + "); the resident tiles (octrees and CGAL trees) at most " + memory_size_text(tiles.peak_resident_bytes);
+         " kept whole (" + parts + "); the tiles' share " + memory_size_text(m.tiles().max_bytes()) +
+         " (their lists and indexes in it), the resident tiles (octrees and CGAL trees) at most " + memory_size_text(tiles.peak_resident_bytes) +
+         ", all the tiles held at most " + memory_size_text(tiles.peak_held_bytes);
   const SelectedMesh& s = m.selected();
   const GroundModel& g = m.ground();
   const bool above_ground = m.config().mesh.layers_reference == LayersReference::ground;

@@ -130,7 +130,7 @@ TEST_CASE("a mesh world keeps to its memory budget: what stays whole counted fir
   // Warm, the indexes are counted as cached before anything large is made: a byte less than the
   // parts known then is refused, naming them and a budget that is enough.
   CHECK(cold.mesh->tiles().expected_index_bytes() >= part.at("the voxel indexes"));  // the files hold a little more
-  const std::uint64_t before_build = whole - part.at("the flight surfaces") - part.at("the voxel indexes") + cold.mesh->tiles().expected_index_bytes();
+  const std::uint64_t before_build = whole - part.at("the voxel indexes") + cold.mesh->tiles().expected_index_bytes();
   WorldBuildOptions tight = roomy;
   tight.max_memory_bytes = before_build - 1;
   std::string message;
@@ -153,7 +153,7 @@ TEST_CASE("a mesh world keeps to its memory budget: what stays whole counted fir
   tight.max_memory_bytes = whole + room + (64 << 10);
   const BuiltWorld warm = build_world(s, tight, silent_diagnostics());
   const SceneTiles& tiles = warm.mesh->tiles();
-  CHECK(tiles.max_bytes() == tight.max_memory_bytes - whole + part.at("the voxel indexes") + part.at("the triangles' lists by tile") + part.at("the flight surfaces"));
+  CHECK(tiles.max_bytes() == tight.max_memory_bytes - whole + part.at("the voxel indexes") + part.at("the triangles' lists by tile"));
   const FleetPlan fleet = plan_fleet(s, *warm.world, warm.mission_ends);
   CHECK(tiles.stats().evicted > 0);
   CHECK(tiles.stats().peak_held_bytes <= tiles.max_bytes());

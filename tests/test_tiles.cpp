@@ -435,3 +435,28 @@ TEST_CASE("a voxel index entry reads back to itself, and a damaged one is refuse
   other[3] = 'X';  // not our magic
   CHECK_FALSE(deserialize_index(other));
 }
+
+TEST_CASE("the tiles hold their triangle lists, indexes and resident trees within their budget, and expect their indexes' size before they are made", "[tiles][memory]") {
+  const TriangleMesh m = border_scene();
+  SceneTilesConfig config;
+  config.tile_m = 16.0;
+  std::uint64_t held_whole = 0, largest = 0;
+  {
+    SceneTiles roomy(m, config);
+    const std::uint64_t expected = roomy.expected_index_bytes();
+    roomy.prepare([](TileId, const VoxelColumns&, Vec3) {}, silent_diagnostics());
+    CAPTURE(expected, roomy.index_bytes());
+    CHECK(roomy.index_bytes() <= expected);
+    CHECK(roomy.index_bytes() * 3 >= expected);
+    held_whole = roomy.bin_bytes() + roomy.index_bytes();
+    largest = roomy.largest_tile_bytes();
+  }
+  // Room for the lists, the indexes and three tiles: queries over the scene evict to stay within it.
+  config.max_resident_bytes = held_whole + 3 * largest;
+  SceneTiles tiles(m, config);
+  tiles.prepare([](TileId, const VoxelColumns&, Vec3) {}, silent_diagnostics());
+  for (const CapsuleQuery& q : random_capsules(1500, 13)) ask(tiles, q);
+  CHECK(tiles.stats().evicted > 100);
+  CHECK(tiles.stats().peak_held_bytes <= tiles.max_bytes());
+  CHECK(tiles.stats().peak_resident_bytes >= largest);
+}

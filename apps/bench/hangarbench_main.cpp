@@ -213,6 +213,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--warm-runs", o.scale.warm_runs, "with --mesh-scale: warm plans per size (the median is reported)")->capture_default_str()->check(CLI::Range(1, 100));
   app.add_option("--mesh-scale-one", o.mesh_scale_one, "one size of --mesh-scale (what it runs in a child)")->group("");
+  app.add_option("--mosaic-dir", o.scale.mosaic_dir, "with --mesh-scale-one: the folder its parent wrote the mosaic in")->group("");
   app.add_option("--tiles", o.tiles, "with --cityjson: copies side by side in the tiled file")->check(CLI::Range(1, 10000));
   try {
     app.parse(argc, argv);

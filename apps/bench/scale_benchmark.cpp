@@ -25,36 +25,30 @@
 namespace hp {
 
 int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, std::ostream& out) {
-  // This process's own folder (two benchmarks at once must not share one), removed after.
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("hangarplan-scale-" + std::to_string(size_km) + "-" + std::to_string(::getpid()));
+  const std::filesystem::path mosaic = options.mosaic_dir;
+  const Scenario scenario = load_scenario((mosaic / "mosaic.json").string());
+  // This process's own cache (the budgets' runs of one mosaic must not share one), removed after.
+  const std::filesystem::path dir = mosaic / ("cache-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
-  MosaicOptions mosaic;
-  mosaic.size_m = size_km * 1000.0;
-  mosaic.dir = dir.string();
-  mosaic.data = options.data;
-  const MosaicFiles files = write_mosaic(mosaic, silent_diagnostics());
-  const Scenario scenario = load_scenario(files.scenario);
   const double budget_gib = options.max_memory_gib.front();
   WorldBuildOptions build;
-  build.cache_dir = (dir / "cache").string();
+  build.cache_dir = dir.string();
   build.max_memory_bytes = static_cast<std::uint64_t>(budget_gib * (1 << 30));
   const double km2 = size_km * size_km;
 
   // Cold: every tile voxelized (both cores), the layers, the hangars.
   StageClock cold;
   double t0 = now_s();
-  std::size_t nodes = 0, tiles = 0;
+  std::size_t nodes = 0, tiles = 0, triangles = 0;
   try {
     const BuiltWorld world = build_world(scenario, build, cold);
     const MeshPlanWorld& mesh = *world.mesh;
     nodes = mesh.stats().octree_nodes;
     tiles = mesh.stats().tiles;
+    triangles = mesh.imported().report.triangles;
   } catch (const InputError& e) {
     // The budget below what the world keeps whole: said before the world is built.
-    out << nlohmann::ordered_json{{"area_km2", km2}, {"max_memory_gib", budget_gib}, {"triangles", files.triangles}, {"refused", e.what()},
-                                  {"peak_rss_mb", peak_rss_mb()}}.dump()
-        << "\n";
+    out << nlohmann::ordered_json{{"area_km2", km2}, {"max_memory_gib", budget_gib}, {"refused", e.what()}, {"peak_rss_mb", peak_rss_mb()}}.dump() << "\n";
     std::filesystem::remove_all(dir);
     return 0;
   }
@@ -121,7 +115,7 @@ int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, s
   const double budget_mb = budget_gib * (1 << 30) / 1e6;
   nlohmann::ordered_json j = {{"area_km2", km2},
                               {"max_memory_gib", budget_gib},
-                              {"triangles", files.triangles},
+                              {"triangles", triangles},
                               {"tiles", tiles},
                               {"octree_nodes", nodes},
                               {"cold_build_s", cold_s},
@@ -153,7 +147,7 @@ int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, s
                               {"peak_rss_mb", peak_rss_mb()},
                               {"cold_peak_rss_over_budget", cold_peak_mb / budget_mb},
                               {"peak_rss_over_budget", peak_rss_mb() / budget_mb},
-                              {"per_km2", {{"triangles", files.triangles / km2}, {"octree_nodes", nodes / km2}, {"cold_build_s", cold_s / km2},
+                              {"per_km2", {{"triangles", triangles / km2}, {"octree_nodes", nodes / km2}, {"cold_build_s", cold_s / km2},
                                            {"warm_plan_s", warm_s / km2}}}};
   out << j.dump() << "\n";
   std::filesystem::remove_all(dir);
@@ -162,18 +156,29 @@ int run_scale_benchmark_one(int size_km, const ScaleBenchmarkOptions& options, s
 
 int run_scale_benchmark(const std::string& argv0, const ScaleBenchmarkOptions& options, std::ostream& out, std::ostream& err) {
   nlohmann::ordered_json sizes = nlohmann::ordered_json::array();
-  for (int km : options.sizes_km)
+  for (int km : options.sizes_km) {
+    // This process's own folder (two benchmarks at once must not share one), removed after.
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("hangarplan-scale-" + std::to_string(km) + "-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    MosaicOptions mosaic;
+    mosaic.size_m = km * 1000.0;
+    mosaic.dir = dir.string();
+    mosaic.data = options.data;
+    write_mosaic(mosaic, silent_diagnostics());
     for (double gib : options.max_memory_gib) {
-      std::string command = argv0 + " --mesh-scale-one " + std::to_string(km) + " --max-memory " + formatted("%g", gib) + " --warm-runs " +
-                            std::to_string(options.warm_runs);
-      if (!options.data.empty()) command += " --data '" + options.data + "'";
+      const std::string command = argv0 + " --mesh-scale-one " + std::to_string(km) + " --mosaic-dir '" + dir.string() + "' --max-memory " +
+                                  formatted("%g", gib) + " --warm-runs " + std::to_string(options.warm_runs);
       const std::string text = output_of(command);
       try {
         sizes.push_back(nlohmann::ordered_json::parse(text));
       } catch (const nlohmann::json::exception&) {
+        std::filesystem::remove_all(dir);
         throw std::runtime_error("the " + std::to_string(km) + " km run printed no figures: " + text);
       }
     }
+    std::filesystem::remove_all(dir);
+  }
   std::vector<const nlohmann::ordered_json*> planned;
   for (const auto& s : sizes)
     if (!s.contains("refused")) planned.push_back(&s);
@@ -193,8 +198,8 @@ int run_scale_benchmark(const std::string& argv0, const ScaleBenchmarkOptions& o
     if (s.contains("refused")) {
       const std::string why = s.at("refused").get<std::string>();
       const std::size_t give = why.find("give --max-memory");
-      err << formatted("| %.0f | %g | %zu | refused before the build: %s |\n", s.at("area_km2").get<double>(), s.at("max_memory_gib").get<double>(),
-                       s.at("triangles").get<std::size_t>(), give == std::string::npos ? why.c_str() : why.substr(give, why.find(' ', give + 18) - give).c_str());
+      err << formatted("| %.0f | %g | refused before the build: %s |\n", s.at("area_km2").get<double>(), s.at("max_memory_gib").get<double>(),
+                       give == std::string::npos ? why.c_str() : why.substr(give, why.find(' ', give + 18) - give).c_str());
       continue;
     }
     const auto& stages = s.at("warm_stages_s");

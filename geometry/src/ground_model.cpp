@@ -38,18 +38,18 @@ double GroundModel::share(GroundCover c) const {
   return cover.empty() ? 0.0 : static_cast<double>(std::count(cover.begin(), cover.end(), c)) / static_cast<double>(cover.size());
 }
 
-std::size_t ground_model_columns(const Rect& area, double cell_m) {
-  return static_cast<std::size_t>(std::max(1, static_cast<int>(std::ceil(area.width() / cell_m)))) *
-         static_cast<std::size_t>(std::max(1, static_cast<int>(std::ceil(area.height() / cell_m))));
-}
-
-GroundModel build_ground_model(const TriangleMesh& solid, const std::vector<bool>& ground_class, const std::vector<bool>& water_class,
-                               const Rect& area, double cell_m) {
+GroundModel ground_model_shape(const Rect& area, double cell_m) {
   GroundModel g;
   g.origin = area.min;
   g.cell_m = cell_m;
   g.cols = std::max(1, static_cast<int>(std::ceil(area.width() / cell_m)));
   g.rows = std::max(1, static_cast<int>(std::ceil(area.height() / cell_m)));
+  return g;
+}
+
+GroundModel build_ground_model(const TriangleMesh& solid, const std::vector<bool>& ground_class, const std::vector<bool>& water_class,
+                               const Rect& area, double cell_m) {
+  GroundModel g = ground_model_shape(area, cell_m);
   const std::size_t n = static_cast<std::size_t>(g.cols) * g.rows;
   const float unset = -std::numeric_limits<float>::infinity();
   std::vector<float> ground(n, unset), top(n, unset);

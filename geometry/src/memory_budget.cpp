@@ -1,5 +1,6 @@
 #include "hangarplan/geometry/memory_budget.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "hangarplan/geometry/errors.h"
@@ -33,13 +34,22 @@ std::uint64_t MemoryBudget::left_bytes() const {
   return whole < total_ ? total_ - whole : 0;
 }
 
-void MemoryBudget::check(const MemoryPart* transient) const {
-  const std::uint64_t needed = whole_bytes() + tile_room_ + (transient ? transient->bytes : 0);
+void MemoryBudget::count_transient(const std::string& name, std::uint64_t bytes) {
+  const std::uint64_t peak = whole_bytes() + bytes;
+  if (peak <= transient_peak_) return;
+  transient_ = {name, bytes};
+  transient_peak_ = peak;
+}
+
+std::uint64_t MemoryBudget::needed_bytes() const { return std::max(whole_bytes() + tile_room_, transient_peak_); }
+
+void MemoryBudget::check() const {
+  const std::uint64_t needed = needed_bytes();
   if (needed <= total_) return;
   std::string parts;
   for (const MemoryPart& p : parts_) parts += (parts.empty() ? "" : ", ") + p.name + " " + memory_size_text(p.bytes);
-  if (transient) parts += ", " + transient->name + " " + memory_size_text(transient->bytes);
   if (tile_room_) parts += ", room for the tiles in use " + memory_size_text(tile_room_);
+  if (transient_peak_) parts += "; and for a while " + transient_.name + " " + memory_size_text(transient_.bytes);
   // Rounded up to a tenth of a GiB, so that the figure given is enough.
   const double gib = std::ceil(static_cast<double>(needed) / (1 << 30) * 10.0) / 10.0;
   throw SettingError(Setting::memory_budget,

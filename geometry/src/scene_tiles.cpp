@@ -1,5 +1,6 @@
 #include "hangarplan/geometry/scene_tiles.h"
 
+#include <malloc.h>
 #include <octomap/OcTree.h>
 
 #include <algorithm>
@@ -24,8 +25,9 @@ namespace {
 constexpr std::uint64_t kDistanceBytesPerTriangle = 200;
 // What an octree takes of the heap for each byte OctoMap's memoryUsage() counts: every node is
 // allocated on its own, and the allocator's headers and rounding are not in that count (measured on
-// the NYC mosaic: the process grew by about 1.5 bytes per byte counted).
-constexpr double kOctreeHeapFactor = 1.5;
+// 100 tiles of the NYC mosaic read from the cache: 1.64 bytes per byte counted, 1.71 with the heap
+// in huge pages).
+constexpr double kOctreeHeapFactor = 1.75;
 
 // The rectangle grown by d on every side, and a micrometre more against rounding: it holds every
 // point within d of the rectangle.
@@ -155,7 +157,9 @@ bool build_tile_into_cache(const TriangleMesh& triangles, const TileGrid& grid, 
 }
 
 void SceneTiles::evict_beyond_budget(TileId keep) const {
-  const std::uint64_t kept = bin_bytes_ + index_bytes_ + loads_ * largest_tile_bytes_;
+  // The indexes as they will be once all are in, from the start: resident trees that the indexes
+  // later need the room of would be freed, but a freed heap is not given back to the system.
+  const std::uint64_t kept = bin_bytes_ + std::max(index_bytes_, expected_index_bytes_) + loads_ * largest_tile_bytes_;
   const std::uint64_t budget = config_.max_resident_bytes > kept ? config_.max_resident_bytes - kept : 0;
   while (resident_bytes_ > budget && resident_.size() > 1) {
     auto oldest = resident_.end();
@@ -163,8 +167,16 @@ void SceneTiles::evict_beyond_budget(TileId keep) const {
       if (!(it->first == keep) && (oldest == resident_.end() || it->second.last_use < oldest->second.last_use)) oldest = it;
     if (oldest == resident_.end()) return;
     resident_bytes_ -= oldest->second.bytes;
+    evicted_since_trim_ += oldest->second.bytes;
     resident_.erase(oldest);
     ++stats_.evicted;
+  }
+  // A tile's heap, freed, stays with the process (and with the arena of the thread that loaded it,
+  // where the next tile, loaded by another thread, cannot use it): given back to the system each
+  // time a sixteenth of the tiles' share has been evicted.
+  if (evicted_since_trim_ > config_.max_resident_bytes / 16) {
+    evicted_since_trim_ = 0;
+    ::malloc_trim(0);
   }
 }
 
@@ -246,6 +258,11 @@ std::shared_ptr<const MeshDistance> SceneTiles::distance(TileId id) const {
 
 void SceneTiles::prepare(const TileVisitor& visit, Diagnostics& diagnostics) {
   const std::vector<TileId> ids = tiles();
+  {
+    const std::uint64_t expected = expected_index_bytes();
+    const std::lock_guard<std::mutex> lock(mutex_);
+    expected_index_bytes_ = expected;
+  }
   SerialDiagnostics warnings(diagnostics, mutex_);
   std::size_t done = 0;
   parallel_for(ids.size(), config_.workers, [&](std::size_t k) {

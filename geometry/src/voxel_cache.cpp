@@ -21,7 +21,8 @@ namespace {
 constexpr const char* kCacheVersion = "hangarplan-voxels/1";
 constexpr const char* kStampVersion = "hangarplan-sources/1";
 constexpr const char* kBtHeader = "# Octomap OcTree binary file";
-constexpr std::string_view kIndexMagic = "hangarplan-tile-index/1";
+// /2: the heap bytes at 1.75 times OctoMap's count (/1 had 1.5, too few: a /1 entry is rebuilt).
+constexpr std::string_view kIndexMagic = "hangarplan-tile-index/2";
 constexpr const char* kManifestMagic = "hangarplan-tile-manifest/2";
 
 std::string hex16(std::uint64_t v) {

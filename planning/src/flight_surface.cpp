@@ -1,14 +1,28 @@
 #include "hangarplan/planning/flight_surface.h"
 
+#include <tuple>
+
 #include <algorithm>
 #include <cmath>
 
 namespace hp {
 
+namespace {
+
+std::pair<int, int> node_counts(const GroundModel& ground, double step_m) {
+  return {static_cast<int>(std::ceil(ground.cols * ground.cell_m / step_m)) + 1, static_cast<int>(std::ceil(ground.rows * ground.cell_m / step_m)) + 1};
+}
+
+}  // namespace
+
+std::size_t FlightSurface::bytes_over(const GroundModel& ground, double step_m) {
+  const auto [nx, ny] = node_counts(ground, step_m);
+  return static_cast<std::size_t>(nx) * ny * sizeof(double);
+}
+
 FlightSurface::FlightSurface(const GroundModel& ground, double step_m, double altitude_m, double ceiling_m)
     : origin_(ground.origin), step_(step_m) {
-  nx_ = static_cast<int>(std::ceil(ground.cols * ground.cell_m / step_m)) + 1;
-  ny_ = static_cast<int>(std::ceil(ground.rows * ground.cell_m / step_m)) + 1;
+  std::tie(nx_, ny_) = node_counts(ground, step_m);
   z_.resize(static_cast<std::size_t>(nx_) * ny_);
   for (int j = 0; j < ny_; ++j)
     for (int i = 0; i < nx_; ++i) {

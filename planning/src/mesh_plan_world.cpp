@@ -85,7 +85,6 @@ void MeshPlanWorld::build(MemoryBudget& budget, const HangarPlacer& place, Diagn
   imported_ = std::move(scene.imported);
   selected_ = std::move(scene.selected);
   imported_.mesh = TriangleMesh{};  // only what was selected of it is used from here on
-  diagnostics.timing(BuildStage::import, seconds_since(t0));
   const Box3 bounds = imported_.report.bounds;
   budget.count(formatted("the triangles (%zu)", selected_.solid.triangles.size()), selected_.solid.bytes());
 
@@ -93,18 +92,23 @@ void MeshPlanWorld::build(MemoryBudget& budget, const HangarPlacer& place, Diagn
   // marked into the layer rasters as it comes. What they keep whole is counted and checked first.
   const double clearance = config_.clearance_m;
   const Rect area = padded_xy(bounds, std::max(2.0 * m.lattice_m, 2.0 * clearance + r), m.lattice_m);
-  const std::size_t columns = ground_model_columns(area, r), raster_count = config_.layers_m.size() + 1;
+  const GroundModel shape = ground_model_shape(area, r);
+  const std::size_t columns = static_cast<std::size_t>(shape.cols) * shape.rows, raster_count = config_.layers_m.size() + 1;
   const std::string column_count = formatted("%.1f M columns of %g m", columns / 1e6, r);
   const unsigned threads = config_.workers ? config_.workers : std::max(1u, std::thread::hardware_concurrency());
   budget.count("the ground model (" + column_count + ")", columns * kGroundBytesPerColumn);
+  // While the ground is built, it and what came before are all there is besides its scratch.
+  budget.count_transient("the ground model's scratch while it is built", columns * kGroundBuildBytesPerColumn);
+  if (m.layers_reference == LayersReference::ground)
+    budget.count(formatted("the flight surfaces (%zu)", config_.layers_m.size()), config_.layers_m.size() * FlightSurface::bytes_over(shape, m.ground_step_m));
   budget.count(formatted("the layer rasters (%zu, a bit a column)", raster_count),
                raster_count * layer_raster_bytes(area, r) + std::min<std::size_t>(threads, raster_count) * layer_raster_grow_bytes(area, r));
   // The tiles' share is all that is left: their triangle lists and voxel indexes are held within it.
   tiles_ = make_scene_tiles(config_, selected_.solid, scene.cache_key, budget.left_bytes());
+  diagnostics.timing(BuildStage::import, seconds_since(t0));  // with the triangles binned by tile
   budget.count("the triangles' lists by tile", tiles_->bin_bytes());
   budget.count("the voxel indexes (expected)", tiles_->expected_index_bytes());
-  const MemoryPart scratch{"the ground model's scratch while it is built", columns * kGroundBuildBytesPerColumn};
-  budget.check(&scratch);
+  budget.check();
 
   t0 = std::chrono::steady_clock::now();
   ground_ = build_ground_model(selected_.solid, selected_.ground_class, selected_.water_class, area, r);
@@ -112,7 +116,6 @@ void MeshPlanWorld::build(MemoryBudget& budget, const HangarPlacer& place, Diagn
   if (m.layers_reference == LayersReference::datum) check_datum_ceiling(ground_, config_.layers_m, config_.file, diagnostics);
   std::vector<ColumnBand> bands;
   std::vector<std::shared_ptr<const FlightSurface>> surfaces;
-  std::uint64_t surface_bytes = 0;
   for (int h : config_.layers_m) {
     if (m.layers_reference == LayersReference::datum) {
       surfaces.push_back(nullptr);
@@ -120,16 +123,11 @@ void MeshPlanWorld::build(MemoryBudget& budget, const HangarPlacer& place, Diagn
       continue;
     }
     auto surface = std::make_shared<const FlightSurface>(ground_, m.ground_step_m, h, kCeilingM);
-    surface_bytes += surface->bytes();
     surfaces.push_back(surface);
     bands.push_back([surface, clearance](const Rect& near) {
       const auto [lo, hi] = surface->range(near);
       return std::pair<double, double>{lo - clearance, hi + clearance};
     });
-  }
-  if (surface_bytes) {
-    budget.count(formatted("the flight surfaces (%zu)", surfaces.size()), surface_bytes);
-    budget.check();
   }
   // For the priority's building share: footprints of anything over 2 m above the ground.
   bands.push_back([this](const Rect& near) { return std::pair<double, double>{ground_.range(near).first + 2.0, 1e6}; });

@@ -41,8 +41,9 @@ struct GroundModel {
   std::size_t index(Vec2 p) const;
 };
 
-// The columns a model over area has, and what it takes: 7 bytes a column kept, 4 more while it is built.
-std::size_t ground_model_columns(const Rect& area, double cell_m);
+// A model over area without its columns' contents: its origin, cell and shape, known before it is
+// built. A model takes 7 bytes a column, and 4 more while it is built.
+GroundModel ground_model_shape(const Rect& area, double cell_m);
 inline constexpr std::size_t kGroundBytesPerColumn = sizeof(float) + sizeof(GroundCover) + sizeof(std::uint16_t);
 inline constexpr std::size_t kGroundBuildBytesPerColumn = sizeof(float);
 

@@ -35,11 +35,16 @@ class MemoryBudget {
   void count(const std::string& name, std::uint64_t bytes);
   // The part counted as `name` (an estimate) counted again as new_name, its bytes now known.
   void recount(const std::string& name, const std::string& new_name, std::uint64_t bytes);
+  // A part held only for a while, beside the parts counted so far (and not those counted after).
+  void count_transient(const std::string& name, std::uint64_t bytes);
   // The least the resident tiles need: the tiles in use at once.
   void set_tile_room(std::uint64_t bytes) { tile_room_ = bytes; }
-  // Throws SettingError (memory_budget), naming every part and the budget needed, if the parts, the
-  // tiles' room and a part held only for a while (if any) exceed the total.
-  void check(const MemoryPart* transient = nullptr) const;
+  // What the run needs: the parts and the tiles' room, or the parts at a transient's time and it,
+  // whichever is more.
+  std::uint64_t needed_bytes() const;
+  // Throws SettingError (memory_budget), naming every part and the budget needed, if that exceeds
+  // the total.
+  void check() const;
 
   std::uint64_t whole_bytes() const;
   // What the resident tiles may take: the total less the whole parts (0 if none is left).
@@ -50,6 +55,8 @@ class MemoryBudget {
   std::uint64_t total_;
   std::uint64_t tile_room_ = 0;
   std::vector<MemoryPart> parts_;
+  MemoryPart transient_;              // the transient that needed the most
+  std::uint64_t transient_peak_ = 0;  // the parts at its time and it
 };
 
 // Bytes as people read them: "1.50 GiB", "12.0 MiB".

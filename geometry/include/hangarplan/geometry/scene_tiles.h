@@ -53,7 +53,7 @@ struct VoxelIndexEntry;
 // mosaic the parts kept whole take some 1.9 GB, so 4 GiB leaves the tiles 2 GiB.
 inline constexpr std::uint64_t kDefaultMemoryBytes = std::uint64_t{4} << 30;
 // A voxel index's bytes per column: a run's start and one run (VoxelColumns).
-inline constexpr std::uint64_t kIndexBytesPerColumn = 8;
+inline constexpr std::uint64_t kIndexBytesPerColumn = 9;
 
 struct SceneTilesConfig {
   double tile_m = 512.0;       // a whole number of voxels a side
@@ -180,8 +180,10 @@ class SceneTiles {
   mutable std::uint64_t clock_ = 0;
   mutable std::map<TileId, std::unique_ptr<VoxelIndexEntry>> indexes_;
   mutable std::uint64_t index_bytes_ = 0;
+  std::uint64_t expected_index_bytes_ = 0;  // set by prepare(): room kept for the indexes while they come in
   mutable std::size_t loads_ = 0;  // tiles being loaded or built
   mutable std::uint64_t largest_tile_bytes_ = 0;
+  mutable std::uint64_t evicted_since_trim_ = 0;
   mutable SceneTilesStats stats_;
   mutable std::atomic<std::uint64_t> fcl_queries_{0};
 };

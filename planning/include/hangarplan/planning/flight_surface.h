@@ -32,6 +32,8 @@ class FlightSurface {
   std::vector<Vec3> lift(const std::vector<Vec2>& path) const;
   double step_m() const { return step_; }
   std::size_t bytes() const { return z_.capacity() * sizeof(double); }
+  // What a surface over that ground will take, before it is made.
+  static std::size_t bytes_over(const GroundModel& ground_shape, double step_m);
 
  private:
   double node(int i, int j) const { return z_[static_cast<std::size_t>(j) * nx_ + i]; }
