@@ -152,8 +152,17 @@ TEST_CASE("hangarbench --mesh-scale measures the mosaic size by size, each in a 
     CHECK(s.at("warm_plan_20_missions_s").get<double>() == runs[1]);  // the median
     CHECK(s.at("capsule_checks_5m_per_s_in_1km2").get<double>() > 0.0);
     CHECK(s.at("peak_rss_mb").get<double>() >= s.at("cold_peak_rss_mb").get<double>());
+    CHECK(s.at("max_memory_gib") == 1.0);
+    CHECK(s.at("kept_whole_parts_mb").contains("the voxel indexes"));
+    CHECK(s.at("peak_rss_over_budget").get<double>() == Approx(s.at("peak_rss_mb").get<double>() / (1024.0 * 1.048576)));
   }
   CHECK(j.at("growth_per_km2_largest_over_smallest").contains("cold_build_s"));
+  // A budget below what 4 km2 keeps whole: that size's run says so, with the budget it needs.
+  const std::string refused = hp::test::run_command("(" + kBench + " --mesh-scale --sizes-km 2 --max-memory 0.3 --warm-runs 1 --data " + *data + "/.. 2>/dev/null)", &code);
+  INFO(refused);
+  REQUIRE(code == 0);
+  const auto r = nlohmann::json::parse(refused).at("sizes").at(0);
+  CHECK_THAT(r.at("refused").get<std::string>(), Catch::Contains("--max-memory") && Catch::Contains("give --max-memory 0.4"));
 }
 
 TEST_CASE("hangarbench --store books the orders in one call, one at a time and by two bookers, and reports it in JSON", "[bench][cli][store]") {

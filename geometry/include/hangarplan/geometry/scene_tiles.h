@@ -50,7 +50,8 @@ class VoxelColumns;
 struct VoxelIndexEntry;
 
 // --max-memory's default: the whole process's budget (memory_budget.h). At 100 km2 of the NYC
-// mosaic the parts kept whole take some 1.9 GB, so 4 GiB leaves the tiles 2 GiB.
+// mosaic the parts kept whole take 2.2 GiB, so 4 GiB leaves the tiles 1.8 GiB; that plans 20
+// missions warm in 18 s, and 2.5 GiB (0.3 GiB of tiles) in 20 s.
 inline constexpr std::uint64_t kDefaultMemoryBytes = std::uint64_t{4} << 30;
 // A voxel index's bytes per column: a run's start and one run (VoxelColumns).
 inline constexpr std::uint64_t kIndexBytesPerColumn = 9;
