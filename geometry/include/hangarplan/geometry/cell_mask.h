@@ -44,7 +44,7 @@ class CellMask {
   // Blocked cells among those with row in [row_lo, row_hi] and col in [col_lo, col_hi] (clamped).
   int count_blocked(int row_lo, int row_hi, int col_lo, int col_hi) const;
   int count_blocked() const { return count_blocked(0, rows_ - 1, 0, cols_ - 1); }
-  std::size_t bytes() const { return words_.capacity() * sizeof(std::uint64_t); }
+  // What a mask of that shape takes.
   static std::size_t bytes(int rows, int cols) { return (static_cast<std::size_t>(rows) * cols + 63) / 64 * sizeof(std::uint64_t); }
 
  private:

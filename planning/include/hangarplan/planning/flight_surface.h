@@ -31,8 +31,7 @@ class FlightSurface {
   // where the surface bends under it (over flat ground the path keeps its own points).
   std::vector<Vec3> lift(const std::vector<Vec2>& path) const;
   double step_m() const { return step_; }
-  std::size_t bytes() const { return z_.capacity() * sizeof(double); }
-  // What a surface over that ground will take, before it is made.
+  // What a surface over that ground takes (known before it is made).
   static std::size_t bytes_over(const GroundModel& ground_shape, double step_m);
 
  private:
