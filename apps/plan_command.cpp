@@ -40,14 +40,10 @@ std::string world_summary(const BuiltWorld& world, const TerminalDiagnostics& d)
                 m.tiles().stats().evicted, d.seconds(BuildStage::import),
                 d.seconds(BuildStage::layers), d.seconds(BuildStage::hangars));
   std::uint64_t whole = 0;
-  std::string parts;
-  for (const MemoryPart& p : m.stats().memory) {
-    whole += p.bytes;
-    parts += (parts.empty() ? "" : ", ") + p.name + " " + memory_size_text(p.bytes);
-  }
+  for (const MemoryPart& p : m.stats().memory) whole += p.bytes;
   const SceneTilesStats tiles = m.tiles().stats();
   out += "\nmemory: of the " + memory_size_text(m.stats().memory_budget_bytes) + " budget (--max-memory), " + memory_size_text(whole) +
-         " kept whole (" + parts + "); the tiles' share " + memory_size_text(m.tiles().max_bytes()) +
+         " kept whole (" + memory_parts_text(m.stats().memory) + "); the tiles' share " + memory_size_text(m.tiles().max_bytes()) +
          " (their lists and indexes in it), the resident tiles (octrees and CGAL trees) at most " + memory_size_text(tiles.peak_resident_bytes) +
          ", all the tiles held at most " + memory_size_text(tiles.peak_held_bytes);
   const SelectedMesh& s = m.selected();

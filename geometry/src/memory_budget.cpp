@@ -46,8 +46,7 @@ std::uint64_t MemoryBudget::needed_bytes() const { return std::max(whole_bytes()
 void MemoryBudget::check() const {
   const std::uint64_t needed = needed_bytes();
   if (needed <= total_) return;
-  std::string parts;
-  for (const MemoryPart& p : parts_) parts += (parts.empty() ? "" : ", ") + p.name + " " + memory_size_text(p.bytes);
+  std::string parts = memory_parts_text(parts_);
   if (tile_room_) parts += ", room for the tiles in use " + memory_size_text(tile_room_);
   if (transient_peak_) parts += "; and for a while " + transient_.name + " " + memory_size_text(transient_.bytes);
   // Rounded up to a tenth of a GiB, so that the figure given is enough.
@@ -56,6 +55,12 @@ void MemoryBudget::check() const {
                      formatted("the budget of %s is less than what this world keeps in memory for the whole run: %s; give --max-memory %.1f (GiB) "
                                "or more, or plan a smaller area or at a coarser world.resolution_m",
                                memory_size_text(total_).c_str(), parts.c_str(), gib));
+}
+
+std::string memory_parts_text(const std::vector<MemoryPart>& parts) {
+  std::string out;
+  for (const MemoryPart& p : parts) out += (out.empty() ? "" : ", ") + p.name + " " + memory_size_text(p.bytes);
+  return out;
 }
 
 std::string memory_size_text(std::uint64_t bytes) {

@@ -159,7 +159,7 @@ bool build_tile_into_cache(const TriangleMesh& triangles, const TileGrid& grid, 
 void SceneTiles::evict_beyond_budget(TileId keep) const {
   // The indexes as they will be once all are in, from the start: resident trees that the indexes
   // later need the room of would be freed, but a freed heap is not given back to the system.
-  const std::uint64_t kept = bin_bytes_ + std::max(index_bytes_, expected_index_bytes_) + loads_ * largest_tile_bytes_;
+  const std::uint64_t kept = bin_bytes_ + std::max(index_bytes_, index_room_.value_or(0)) + loads_ * largest_tile_bytes_;
   const std::uint64_t budget = config_.max_resident_bytes > kept ? config_.max_resident_bytes - kept : 0;
   while (resident_bytes_ > budget && resident_.size() > 1) {
     auto oldest = resident_.end();
@@ -258,11 +258,7 @@ std::shared_ptr<const MeshDistance> SceneTiles::distance(TileId id) const {
 
 void SceneTiles::prepare(const TileVisitor& visit, Diagnostics& diagnostics) {
   const std::vector<TileId> ids = tiles();
-  {
-    const std::uint64_t expected = expected_index_bytes();
-    const std::lock_guard<std::mutex> lock(mutex_);
-    expected_index_bytes_ = expected;
-  }
+  if (!index_room_) keep_index_room(expected_index_bytes());
   SerialDiagnostics warnings(diagnostics, mutex_);
   std::size_t done = 0;
   parallel_for(ids.size(), config_.workers, [&](std::size_t k) {
@@ -394,6 +390,11 @@ std::uint64_t SceneTiles::index_bytes() const {
 std::uint64_t SceneTiles::largest_tile_bytes() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   return largest_tile_bytes_;
+}
+
+void SceneTiles::keep_index_room(std::uint64_t bytes) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  index_room_ = bytes;
 }
 
 std::uint64_t SceneTiles::expected_index_bytes() const {

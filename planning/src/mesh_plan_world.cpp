@@ -107,7 +107,9 @@ void MeshPlanWorld::build(MemoryBudget& budget, const HangarPlacer& place, Diagn
   tiles_ = make_scene_tiles(config_, selected_.solid, scene.cache_key, budget.left_bytes());
   diagnostics.timing(BuildStage::import, seconds_since(t0));  // with the triangles binned by tile
   budget.count("the triangles' lists by tile", tiles_->bin_bytes());
-  budget.count("the voxel indexes (expected)", tiles_->expected_index_bytes());
+  const std::uint64_t index_room = tiles_->expected_index_bytes();
+  tiles_->keep_index_room(index_room);
+  budget.count("the voxel indexes (expected)", index_room);
   budget.check();
 
   t0 = std::chrono::steady_clock::now();

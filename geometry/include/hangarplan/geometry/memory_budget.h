@@ -61,5 +61,7 @@ class MemoryBudget {
 
 // Bytes as people read them: "1.50 GiB", "12.0 MiB".
 std::string memory_size_text(std::uint64_t bytes);
+// "the triangles (2400) 202 kiB, the ground model (...) 3.5 MiB".
+std::string memory_parts_text(const std::vector<MemoryPart>& parts);
 
 }  // namespace hp

@@ -131,6 +131,9 @@ class SceneTiles {
   // kIndexBytesPerColumn for each column under the tile's triangles (the NYC mosaic's indexes hold
   // 8.8 bytes a column).
   std::uint64_t expected_index_bytes() const;
+  // The room prepare() keeps for the indexes while they come in, if the caller has it already
+  // (expected_index_bytes() walks every triangle); else prepare() asks expected_index_bytes().
+  void keep_index_room(std::uint64_t bytes);
 
  private:
   struct TileOctree;
@@ -181,7 +184,7 @@ class SceneTiles {
   mutable std::uint64_t clock_ = 0;
   mutable std::map<TileId, std::unique_ptr<VoxelIndexEntry>> indexes_;
   mutable std::uint64_t index_bytes_ = 0;
-  std::uint64_t expected_index_bytes_ = 0;  // set by prepare(): room kept for the indexes while they come in
+  std::optional<std::uint64_t> index_room_;  // room kept for the indexes while they come in (keep_index_room, or prepare)
   mutable std::size_t loads_ = 0;  // tiles being loaded or built
   mutable std::uint64_t largest_tile_bytes_ = 0;
   mutable std::uint64_t evicted_since_trim_ = 0;
