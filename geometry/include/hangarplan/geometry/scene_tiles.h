@@ -17,8 +17,9 @@
 // segment_distance, top_at, for_each_octree, index) and the counters may be called from several
 // threads at once; their answers do not depend on which tiles are resident. A tile is loaded by one
 // thread while those that need it too wait for it; a tile evicted while another thread still
-// queries it stays alive until that query ends (so the budget may be exceeded by what the threads
-// hold at that moment). prepare() and build_into_cache() are not for use beside the queries.
+// queries it stays alive until that query ends (the budget keeps room for it: one tile per thread
+// that plans, counted by the world). prepare(), keep_index_room() and build_into_cache() are not for
+// use beside the queries.
 
 #include <cstdint>
 #include <functional>
