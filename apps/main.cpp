@@ -13,6 +13,7 @@
 #include "demo_command.h"
 #include "export_command.h"
 #include "hangarplan/geometry/errors.h"
+#include "hangarplan/planning/planner_registry.h"
 #include "hangarplan/planning/setting_keys.h"
 #include "huge_page_heap.h"
 #include "mosaic_command.h"
@@ -32,7 +33,7 @@ int main(int argc, char** argv) {
   plan->add_option("-o,--output", plan_options.output, "write plan.json here");
   plan->add_option("--seed", plan_options.overrides.seed, "random seed (overrides the scenario's)");
   plan->add_option("--strategy", plan_options.overrides.strategy, "charging strategy: CC100, DCC, MCC100, DMCC or <cc|mcc>+<full|dynamic>");
-  plan->add_option("--planner", plan_options.overrides.planner, "local planner: irrt, irrt-paper, rrt, rrtstar or optimal");
+  plan->add_option("--planner", plan_options.overrides.planner, "local planner: " + hp::planner_list());
   plan->add_flag("--compare-strategies", plan_options.compare_strategies, "print Table 6 (all four strategies) per mission");
   plan->add_flag("--isolated", plan_options.isolated, "plan every mission as if alone (the paper's tables), not as a fleet");
   plan->add_flag("--strict", plan_options.strict, "write no plan when a mission cannot be planned");
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
   mosaic->add_option("--goal-dwell-s", mosaic_options.goal_dwell_s, "with --docks: how long a drone holds its goal dock's pad")->capture_default_str();
   mosaic->add_option("--min-stop-s", mosaic_options.min_stop_s, "with --docks: the least time a drone stands on a dock it stops at, landing to take-off")
       ->capture_default_str();
+  mosaic->add_option("--planner", mosaic_options.planner, "the scenario's leg planner (planner.name)")->capture_default_str();
 
   hp::ValidateOptions validate_options;
   CLI::App* validate = app.add_subcommand("validate", "Check the paper's grid abstraction of a mesh scenario against the real geometry");

@@ -12,6 +12,7 @@
 #include "hangarplan/geometry/mesh_import.h"
 #include "hangarplan/geometry/mosaic.h"
 #include "hangarplan/geometry/rng.h"
+#include "hangarplan/planning/planner_registry.h"
 
 namespace hp {
 namespace {
@@ -99,6 +100,7 @@ MosaicFiles write_mosaic(const MosaicOptions& options, Diagnostics& diagnostics)
   if (!(options.goal_dwell_s >= 0.0) || options.goal_dwell_s > 7.0 * 86400.0)
     throw InputError("--goal-dwell-s", "", "expected 0 to 604800 s (a week)");
   if (!(options.min_stop_s >= 0.0) || options.min_stop_s > 86400.0) throw InputError("--min-stop-s", "", "expected 0 to 86400 s (a day)");
+  if (!parse_planner(options.planner)) throw InputError("--planner", "", "expected " + planner_list());
   if (!(options.release_over_s >= 0.0) || options.release_over_s > 7.0 * 86400.0)
     throw InputError("--release-over-s", "", "expected 0 (every mission released at 0) to 604800 s (a week)");
   const std::string data = city_data_folder(options);
@@ -133,6 +135,7 @@ MosaicFiles write_mosaic(const MosaicOptions& options, Diagnostics& diagnostics)
       {"layers_m", {30, 60, 90, 120}},
       {"drone", {{"preset", "docked"}, {"radius_m", 0.5}, {"safety_margin_m", 1.0}}},
       {"charging", {{"strategy", "DMCC"}}},
+      {"planner", {{"name", options.planner}}},
       {"hangars", {{"spacing_m", std::max(1000.0, side / 4.0)}, {"pads", options.pads}}}};
   StreetPoints streets(cells, config.cell_m, options.seed ^ 0x6d6f73616963ULL);
   const std::vector<Vec2> docks = dock_sites(streets, options.docks);

@@ -24,6 +24,7 @@ struct MosaicOptions {
   int pads = 2;                 // of every hangar
   double goal_dwell_s = 600.0;  // with docks: how long a drone holds its goal dock's pad
   double min_stop_s = 60.0;     // with docks: the least time a drone stands on a dock it stops at (charging.min_stop_s)
+  std::string planner = "irrt";  // the scenario's leg planner (planner.name)
 };
 
 struct MosaicFiles {

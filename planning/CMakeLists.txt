@@ -19,6 +19,8 @@ add_library(hp_planning
   src/flight_index.cpp
   src/hangar_placement.cpp
   src/irrt.cpp
+  src/lattice_moves.cpp
+  src/lattice_planner.cpp
   src/leg_path.cpp
   src/mesh_layer_space.cpp
   src/mesh_plan_world.cpp

@@ -61,6 +61,7 @@ hangarplan_tests(planning_tests LIBS hp_planning SOURCES
   test_hangar_layout.cpp
   test_hangar_placement.cpp
   test_irrt.cpp
+  test_lattice_planner.cpp
   test_leg_library.cpp
   test_leg_path.cpp
   test_mesh_fleet.cpp

@@ -384,9 +384,13 @@ TEST_CASE("mosaic lays the real NYC tiles over 2 km x 2 km, and its 20 missions 
   test::run_command(kCli + " mosaic --release-over-s -1 --dir " + hour, &code);
   CHECK(code == 2);
 
-  // A dock network: 12 docks with 3 pads, the missions between them, and it plans clean.
+  CHECK(nlohmann::json::parse(test::read_text(dir + "/mosaic.json")).at("planner").at("name") == "irrt");
+
+  // A dock network: 12 docks with 3 pads, the missions between them, its legs by the lattice
+  // planner, and it plans clean.
   const std::string docks = test::temp_path("mosaic-docks");
-  test::run_command(kCli + " mosaic --size-m 2000 --missions 10 --docks 12 --pads 3 --release-over-s 600 --dir " + docks + " --data " + *data + "/..",
+  test::run_command(kCli + " mosaic --size-m 2000 --missions 10 --docks 12 --pads 3 --release-over-s 600 --planner lattice --dir " + docks +
+                        " --data " + *data + "/..",
                     &code);
   REQUIRE(code == 0);
   const auto network = nlohmann::json::parse(test::read_text(docks + "/mosaic.json"));
@@ -407,7 +411,19 @@ TEST_CASE("mosaic lays the real NYC tiles over 2 km x 2 km, and its 20 missions 
   INFO(planned);
   CHECK(code == 0);
   CHECK_THAT(planned, Catch::Contains("10 of 10 missions planned"));
-  for (const char* bad : {"--docks 1", "--docks -3", "--pads 0", "--goal-dwell-s -1", "--min-stop-s -1"}) {
+  CHECK(network.at("planner").at("name") == "lattice");
+  // Flown by the lattice planner, or by the exact one where it found a shorter way than a lattice
+  // path more than 2 % over the straight line: never by IRRT.
+  int dock_legs = 0;
+  const auto dock_plan = nlohmann::json::parse(test::read_text(docks + "/plan.json"));
+  for (const auto& m : dock_plan.at("missions"))
+    for (const auto& leg : m.at("legs")) {
+      const std::string by = leg.at("planner");
+      CHECK((by == "lattice" || by == "optimal"));
+      ++dock_legs;
+    }
+  CHECK(dock_legs >= 10);
+  for (const char* bad : {"--docks 1", "--docks -3", "--pads 0", "--goal-dwell-s -1", "--min-stop-s -1", "--planner nope"}) {
     test::run_command(kCli + " mosaic " + bad + " --dir " + docks + "-bad", &code);
     CHECK(code == 2);
   }

@@ -10,6 +10,7 @@
 #include "hangarplan/charging/strategy.h"
 #include "hangarplan/data/json_view.h"
 #include "hangarplan/geometry/map_projection.h"
+#include "hangarplan/planning/planner_registry.h"
 #include "hangarplan/planning/random_missions.h"
 #include "mesh_world_keys.h"
 
@@ -34,7 +35,7 @@ StrategyChoice strategy_named(const std::string& name, Fail fail) {
 template <class Fail>
 PlannerKind planner_named(const std::string& name, Fail fail) {
   const auto kind = parse_planner(name);
-  if (!kind) fail("unknown planner \"" + name + "\" (expected irrt, irrt-paper, rrt, rrtstar or optimal)");
+  if (!kind) fail("unknown planner \"" + name + "\" (expected " + planner_list() + ")");
   return *kind;
 }
 

@@ -127,9 +127,14 @@ LegResult LegLibrary::plan(int layer_m, int from, int to) const {
   // The exact planner's own clock starts when it starts.
   const auto exact_termination = [&] { return Termination(std::max(config_.leg_iterations, kExactIterations), config_.leg_time_s); };
   auto planner = factory_(space);
-  LegSolution solution = planner->solve(query, termination);
   std::string name(planner->name());
-  if (!solution.solved && config_.exact_fallback && name != "optimal") {
+  // A lattice search counts expansions, not tree samples: it gets the exact planner's budget.
+  const bool searches_lattice = name == "optimal" || name == "lattice";
+  LegSolution solution = planner->solve(query, searches_lattice ? exact_termination() : termination);
+  // The lattice planner's search is complete on the lattice the exact planner bends on: where it ran
+  // to the end and found nothing, the exact planner finds nothing either.
+  const bool exhausted = name == "lattice" && solution.stopped_by == StopReason::completed;
+  if (!solution.solved && config_.exact_fallback && name != "optimal" && !exhausted) {
     OptimalPlanner exact(space);
     solution = exact.solve(query, exact_termination());
     name = "optimal";

@@ -14,6 +14,8 @@
 #include "hangarplan/geometry/parallel.h"
 #include "hangarplan/geometry/rng.h"
 #include "hangarplan/geometry/voxel_cache.h"
+#include "hangarplan/planning/lattice_moves.h"
+#include "hangarplan/planning/lattice_planner.h"
 #include "hangarplan/planning/setting_keys.h"
 
 namespace hp {
@@ -103,6 +105,11 @@ void MeshPlanWorld::build(MemoryBudget& budget, const HangarPlacer& place, Diagn
     budget.count(formatted("the flight surfaces (%zu)", config_.layers_m.size()), config_.layers_m.size() * FlightSurface::bytes_over(shape, m.ground_step_m));
   budget.count(formatted("the layer rasters (%zu, a bit a column)", raster_count),
                raster_count * layer_raster_bytes(area, r) + std::min<std::size_t>(threads, raster_count) * layer_raster_grow_bytes(area, r));
+  if (config_.lattice_planner) {
+    const std::int64_t points = static_cast<std::int64_t>(std::floor(area.width() / m.lattice_m) + 2) * static_cast<std::int64_t>(std::floor(area.height() / m.lattice_m) + 2);
+    budget.count(formatted("the lattice planner's move tables (%zu, a byte a lattice point) and searches (%u at once)", config_.layers_m.size(), threads),
+                 config_.layers_m.size() * LatticeMoves::bytes(points) + threads * LatticePlanner::solve_bytes(points));
+  }
   // The tiles' share is all that is left: their triangle lists and voxel indexes are held within it.
   tiles_ = make_scene_tiles(config_, selected_.solid, scene.cache_key, budget.left_bytes());
   diagnostics.timing(BuildStage::import, seconds_since(t0));  // with the triangles binned by tile

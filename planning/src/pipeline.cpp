@@ -36,6 +36,7 @@ MeshWorldConfig mesh_world_config(const Scenario& s, const WorldBuildOptions& op
   config.max_memory_bytes = options.max_memory_bytes;
   config.tile_memory_bytes = options.tile_memory_bytes;
   config.workers = options.workers;
+  config.lattice_planner = s.planner.kind == PlannerKind::lattice;
   return config;
 }
 

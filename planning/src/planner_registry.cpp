@@ -3,11 +3,12 @@
 #include "hangarplan/geometry/rng.h"
 
 #include "hangarplan/planning/optimal_planner.h"
+#include "hangarplan/planning/lattice_planner.h"
 
 namespace hp {
 namespace {
 
-constexpr PlannerKind kKinds[] = {PlannerKind::irrt, PlannerKind::irrt_paper, PlannerKind::rrt, PlannerKind::rrtstar, PlannerKind::optimal};
+constexpr PlannerKind kKinds[] = {PlannerKind::irrt, PlannerKind::irrt_paper, PlannerKind::rrt, PlannerKind::rrtstar, PlannerKind::optimal, PlannerKind::lattice};
 
 }  // namespace
 
@@ -18,6 +19,7 @@ const char* planner_name(PlannerKind kind) {
     case PlannerKind::rrt: return "rrt";
     case PlannerKind::rrtstar: return "rrtstar";
     case PlannerKind::optimal: return "optimal";
+    case PlannerKind::lattice: return "lattice";
   }
   return "irrt";
 }
@@ -29,6 +31,13 @@ const std::vector<std::string>& planner_names() {
     return out;
   }();
   return names;
+}
+
+std::string planner_list() {
+  const std::vector<std::string>& names = planner_names();
+  std::string out;
+  for (std::size_t k = 0; k < names.size(); ++k) out += (k == 0 ? "" : k + 1 == names.size() ? " or " : ", ") + names[k];
+  return out;
 }
 
 std::optional<PlannerKind> parse_planner(const std::string& name) {
@@ -48,6 +57,7 @@ std::unique_ptr<LocalPlanner> make_planner(PlannerKind kind, const LayerSpace& s
     case PlannerKind::rrt:
     case PlannerKind::rrtstar: return std::make_unique<Rrt>(space, kind == PlannerKind::rrtstar, params.rrt);
     case PlannerKind::optimal: return std::make_unique<OptimalPlanner>(space);
+    case PlannerKind::lattice: return std::make_unique<LatticePlanner>(space);
   }
   return std::make_unique<OptimalPlanner>(space);
 }

@@ -3,12 +3,16 @@
 // (as OMPL planners see only a validity checker): bounds, the lattice to move on, the segment test and
 // the obstacle density of a rectangle. Grid and mesh worlds each implement it.
 
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include "hangarplan/geometry/vec.h"
 #include "hangarplan/planning/lattice.h"
 
 namespace hp {
+
+class LatticeMoves;
 
 class LayerSpace {
  public:
@@ -27,6 +31,21 @@ class LayerSpace {
   // Whether the lattice cell with lower-left corner `cell` holds any obstacle (its corners are then
   // the points where a shortest path may bend).
   virtual bool lattice_cell_blocked(LatticeIndex cell) const = 0;
+
+  // The lattice's free unit moves (lattice_moves.h), built from segment_free when first asked for and
+  // kept while the space lives. May be called from several threads at once: one builds it, the others
+  // wait for it.
+  const LatticeMoves& lattice_moves() const;
+
+ private:
+  struct MovesCache {
+    std::once_flag built;
+    std::unique_ptr<const LatticeMoves> moves;
+    MovesCache();
+    ~MovesCache();
+  };
+  // Shared by copies of the space, which answer the same.
+  std::shared_ptr<MovesCache> moves_ = std::make_shared<MovesCache>();
 };
 
 }  // namespace hp

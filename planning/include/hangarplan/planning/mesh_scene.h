@@ -29,6 +29,7 @@ struct MeshWorldConfig {
   std::uint64_t max_memory_bytes = kDefaultMemoryBytes;  // the whole process's budget (--max-memory, memory_budget.h)
   std::uint64_t tile_memory_bytes = 0;  // the tiles' own cap within it (--tile-memory); 0: what the budget leaves them
   unsigned workers = 0;             // tiles built at once; 0: one per core
+  bool lattice_planner = false;     // legs are planned by the lattice planner: its move tables and searches count
   std::optional<GeoOrigin> origin;  // world.origin; with a CRS and none, the middle of the model
 };
 

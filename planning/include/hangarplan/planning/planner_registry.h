@@ -14,15 +14,17 @@
 
 namespace hp {
 
-enum class PlannerKind { irrt, irrt_paper, rrt, rrtstar, optimal };
+enum class PlannerKind { irrt, irrt_paper, rrt, rrtstar, optimal, lattice };
 
 struct PlannerParams {
   IrrtParams irrt;
   RrtParams rrt;
 };
 
-// irrt, irrt-paper, rrt, rrtstar, optimal.
+// irrt, irrt-paper, rrt, rrtstar, optimal, lattice.
 const std::vector<std::string>& planner_names();
+// The names for people: "irrt, irrt-paper, ..., optimal or lattice".
+std::string planner_list();
 std::optional<PlannerKind> parse_planner(const std::string& name);
 const char* planner_name(PlannerKind kind);
 std::unique_ptr<LocalPlanner> make_planner(PlannerKind kind, const LayerSpace& space, const PlannerParams& params);
