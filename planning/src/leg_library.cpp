@@ -138,10 +138,13 @@ LegResult LegLibrary::plan(int layer_m, int from, int to) const {
     OptimalPlanner exact(space);
     solution = exact.solve(query, exact_termination());
     name = "optimal";
-  } else if (solution.solved && config_.refine_detour > 0.0 && name != "optimal" &&
+  } else if (solution.solved && config_.refine_detour > 0.0 && !searches_lattice &&
              solution.length_m > config_.refine_detour * distance(query.start, query.goal)) {
-    // A detour this long may have gone round the wrong side of something: the exact planner looks for
-    // a shorter path inside the ellipse of this one's length, where that ellipse is small enough.
+    // A sampling planner's detour this long may have gone round the wrong side of something: the
+    // exact planner looks for a shorter path inside the ellipse of this one's length, where that
+    // ellipse is small enough. A lattice search went round the side its lattice path is shortest on:
+    // the exact search within an ellipse of 100 000 points, each step a scan of it, took up to its
+    // 30 s clock a leg on the 100 km² mosaic, where the lattice planner takes 50 ms.
     const OptimalPlanner exact(space);
     const double found_m = solution.length_m;
     if (exact.ellipse_points(query, found_m) <= config_.refine_max_points) {

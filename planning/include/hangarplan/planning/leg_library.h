@@ -8,8 +8,9 @@
 //
 // A leg the configured planner cannot fly is planned again by the exact planner (OptimalPlanner, with
 // a budget of at least 10 million steps and the same wall-clock cap) before it is declared to have no
-// path, and a path with a detour over refine_detour is handed to it to be made shortest; the leg
-// records which planner flew it. Every leg handed out
+// path, and a sampling planner's path with a detour over refine_detour is handed to it to be made
+// shortest; the leg records which planner flew it. The lattice planner (complete on the same lattice)
+// is neither planned again nor refined, and gets the exact planner's budget, as `optimal` does. Every leg handed out
 // has passed the world's check (LegChecker) and is within max_leg_m.
 //
 // Thread safety: leg() and plan_all() may be called from several threads at once; the LayerSpaces,
@@ -57,7 +58,7 @@ struct LegLibraryConfig {
   double leg_time_s = 30.0;             // wall-clock cap of one leg, per planner
   std::uint64_t seed = 0;
   bool exact_fallback = true;  // plan a leg the configured planner missed again with the exact planner
-  // A path the configured planner found longer than this times the straight line between its hangars
+  // A path a sampling planner found longer than this times the straight line between its hangars
   // is handed to the exact planner, which keeps it or finds the shortest path no longer (0: never),
   // if the ellipse of its length holds at most refine_max_points lattice points (the exact search
   // visits up to that many a step: 100 000 is a 2.6 km leg with a 5 % detour on a 5 m lattice). Such

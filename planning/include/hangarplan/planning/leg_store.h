@@ -18,7 +18,7 @@ namespace hp {
 
 // Part of every store's key: raise it with any change to how a leg is planned or checked for the same
 // settings (a planner's code, leg_waypoints, the exact fallback), so that no store of older legs is read.
-inline constexpr int kLegPlanningVersion = 3;  // 2: IRRT's paths pulled tight (path_shortcut.h); 3: detours handed to the exact planner
+inline constexpr int kLegPlanningVersion = 4;  // 2: IRRT's paths pulled tight (path_shortcut.h); 3: detours handed to the exact planner; 4: not the lattice planner's
 
 std::string encode_legs(std::uint64_t key, const std::vector<StoredLeg>& legs);
 // Nothing if the bytes are not a whole store of that key (damaged, cut short, another key or format).
