@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "hangarplan/planning/leg_path.h"
+#include "hangarplan/planning/planner_registry.h"
 
 namespace hp {
 
@@ -41,7 +42,7 @@ std::vector<MissionRun> run_planner(const LayerSpace& space, const std::vector<B
       const BenchLeg& leg = legs[k];
       auto planner = make(space);
       const auto t0 = std::chrono::steady_clock::now();
-      const LegSolution s = planner->solve({leg.start, leg.goal, run.seed * 1000003ULL + k}, Termination(iterations, time_cap_s));
+      const LegSolution s = planner->solve({leg.start, leg.goal, run.seed * 1000003ULL + k}, Termination(leg_iterations_for(planner->name(), iterations), time_cap_s));
       LegRun l;
       l.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       l.found = s.solved;

@@ -53,6 +53,17 @@ std::vector<Vec2> turns(const std::vector<Vec2>& path) {
   return out;
 }
 
+// From each point, on to the last of the points after it that the next one on still sees: one
+// segment test a point. The farthest visible point (shortcut_path) costs a test of every later point
+// from each one, and a lattice path of kilometres turns at hundreds of them.
+std::vector<Vec2> pull_forward(const LayerSpace& space, const std::vector<Vec2>& path) {
+  std::vector<Vec2> out{path.front()};
+  for (std::size_t j = 1; j + 1 < path.size(); ++j)
+    if (!space.segment_free(out.back(), path[j + 1])) out.push_back(path[j]);
+  out.push_back(path.back());
+  return out;
+}
+
 }  // namespace
 
 LegSolution LatticePlanner::solve(const LegQuery& query, const Termination& termination) {
@@ -132,7 +143,7 @@ LegSolution LatticePlanner::solve(const LegQuery& query, const Termination& term
   path.push_back(query.start);
   std::reverse(path.begin(), path.end());
   path.erase(std::unique(path.begin(), path.end()), path.end());  // an end that is a lattice point
-  out.path = path.size() > 2 ? tighten_path(space_, turns(path)) : path;
+  out.path = path.size() > 2 ? tighten_path(space_, pull_forward(space_, turns(path))) : path;
   out.length_m = polyline_length(out.path);
   out.solved = true;
   out.paths_found = 1;

@@ -11,13 +11,10 @@
 #include "hangarplan/planning/leg_path.h"
 #include "hangarplan/planning/leg_store.h"
 #include "hangarplan/planning/optimal_planner.h"
+#include "hangarplan/planning/planner_registry.h"
 
 namespace hp {
 namespace {
-
-// The exact planner's budget behind a sampling planner: its own (A* steps are not tree samples), the
-// wall-clock cap the same.
-constexpr std::size_t kExactIterations = 10000000;
 
 std::string metres(double m) { return std::to_string(static_cast<long long>(std::llround(m))) + " m"; }
 
@@ -123,14 +120,11 @@ LegResult LegLibrary::plan(int layer_m, int from, int to) const {
   const Hangar& a = hangars_[static_cast<std::size_t>(from)];
   const Hangar& b = hangars_[static_cast<std::size_t>(to)];
   const LegQuery query{a.xy(), b.xy(), leg_seed(config_.seed, a.id, b.id, layer_m)};
-  const Termination termination(config_.leg_iterations, config_.leg_time_s);
   // The exact planner's own clock starts when it starts.
-  const auto exact_termination = [&] { return Termination(std::max(config_.leg_iterations, kExactIterations), config_.leg_time_s); };
+  const auto exact_termination = [&] { return Termination(leg_iterations_for("optimal", config_.leg_iterations), config_.leg_time_s); };
   auto planner = factory_(space);
   std::string name(planner->name());
-  // A lattice search counts expansions, not tree samples: it gets the exact planner's budget.
-  const bool searches_lattice = name == "optimal" || name == "lattice";
-  LegSolution solution = planner->solve(query, searches_lattice ? exact_termination() : termination);
+  LegSolution solution = planner->solve(query, Termination(leg_iterations_for(name, config_.leg_iterations), config_.leg_time_s));
   // The lattice planner's search is complete on the lattice the exact planner bends on: where it ran
   // to the end and found nothing, the exact planner finds nothing either.
   const bool exhausted = name == "lattice" && solution.stopped_by == StopReason::completed;
@@ -138,7 +132,7 @@ LegResult LegLibrary::plan(int layer_m, int from, int to) const {
     OptimalPlanner exact(space);
     solution = exact.solve(query, exact_termination());
     name = "optimal";
-  } else if (solution.solved && config_.refine_detour > 0.0 && !searches_lattice &&
+  } else if (solution.solved && config_.refine_detour > 0.0 && !searches_lattice(name) &&
              solution.length_m > config_.refine_detour * distance(query.start, query.goal)) {
     // A sampling planner's detour this long may have gone round the wrong side of something: the
     // exact planner looks for a shorter path inside the ellipse of this one's length, where that

@@ -1,5 +1,7 @@
 #include "hangarplan/planning/planner_registry.h"
 
+#include <algorithm>
+
 #include "hangarplan/geometry/rng.h"
 
 #include "hangarplan/planning/optimal_planner.h"
@@ -38,6 +40,12 @@ std::string planner_list() {
   std::string out;
   for (std::size_t k = 0; k < names.size(); ++k) out += (k == 0 ? "" : k + 1 == names.size() ? " or " : ", ") + names[k];
   return out;
+}
+
+bool searches_lattice(std::string_view planner) { return planner == "optimal" || planner == "lattice"; }
+
+std::size_t leg_iterations_for(std::string_view planner, std::size_t configured) {
+  return searches_lattice(planner) ? std::max(configured, kSearchIterations) : configured;
 }
 
 std::optional<PlannerKind> parse_planner(const std::string& name) {
