@@ -53,6 +53,35 @@ std::vector<Vec2> turns(const std::vector<Vec2>& path) {
   return out;
 }
 
+// A search's arrays, kept by the thread between its searches and given back as they were (every
+// point unreached) by resetting only the points a search reached: a relay leg of a kilometre visits
+// a few thousand points of a lattice of millions, and filling the arrays anew took most of its time.
+struct Scratch {
+  std::vector<std::uint32_t> g;
+  std::vector<std::uint8_t> via;
+  std::vector<std::uint32_t> touched;  // a lattice of 2^32 points would take 40 GB of these arrays
+};
+
+Scratch& thread_scratch(std::int64_t points) {
+  thread_local Scratch scratch;
+  if (scratch.g.size() < static_cast<std::size_t>(points)) {
+    scratch.g.assign(static_cast<std::size_t>(points), kUnreached);
+    scratch.via.assign(static_cast<std::size_t>(points), kNone);
+  }
+  return scratch;
+}
+
+struct ScratchReset {
+  Scratch& scratch;
+  ~ScratchReset() {
+    for (std::uint32_t k : scratch.touched) {
+      scratch.g[static_cast<std::size_t>(k)] = kUnreached;
+      scratch.via[static_cast<std::size_t>(k)] = kNone;
+    }
+    scratch.touched.clear();
+  }
+};
+
 // From each point, on to the last of the points after it that the next one on still sees: one
 // segment test a point. The farthest visible point (shortcut_path) costs a test of every later point
 // from each one, and a lattice path of kilometres turns at hundreds of them.
@@ -74,8 +103,11 @@ LegSolution LatticePlanner::solve(const LegQuery& query, const Termination& term
   if (from.empty() || to.empty()) return out;
   const LatticeMoves& moves = space_.lattice_moves();
 
-  std::vector<std::uint32_t> g(static_cast<std::size_t>(n), kUnreached);
-  std::vector<std::uint8_t> via(static_cast<std::size_t>(n), kNone);  // the move that reached a point
+  Scratch& scratch = thread_scratch(n);
+  const ScratchReset reset{scratch};
+  std::vector<std::uint32_t>& g = scratch.g;
+  std::vector<std::uint8_t>& via = scratch.via;  // the move that reached a point
+  std::vector<std::uint32_t>& touched = scratch.touched;
   auto h = [&](LatticeIndex k) {
     std::uint64_t best = std::numeric_limits<std::uint64_t>::max();
     for (const Attachment& a : to) best = std::min(best, octile(k, a.point) + a.cost);
@@ -93,6 +125,7 @@ LegSolution LatticePlanner::solve(const LegQuery& query, const Termination& term
   for (const Attachment& a : from) {
     const std::int64_t k = lattice.key(a.point);
     if (a.cost >= g[static_cast<std::size_t>(k)]) continue;
+    if (g[static_cast<std::size_t>(k)] == kUnreached) touched.push_back(static_cast<std::uint32_t>(k));
     g[static_cast<std::size_t>(k)] = a.cost;
     via[static_cast<std::size_t>(k)] = kFromStart;
     push(k, a.cost, a.point);
@@ -126,6 +159,7 @@ LegSolution LatticePlanner::solve(const LegQuery& query, const Termination& term
       const std::int64_t v = lattice.key(m);
       const std::uint64_t next = static_cast<std::uint64_t>(cost) + ((d & 1) ? kDiagonal : kAxis);
       if (next >= g[static_cast<std::size_t>(v)]) continue;  // also: a cost past 32 bits is never kept
+      if (g[static_cast<std::size_t>(v)] == kUnreached) touched.push_back(static_cast<std::uint32_t>(v));
       g[static_cast<std::size_t>(v)] = static_cast<std::uint32_t>(next);
       via[static_cast<std::size_t>(v)] = static_cast<std::uint8_t>(d);
       push(v, next, m);

@@ -14,7 +14,9 @@
 //
 // Its iteration is one expansion (as the exact planner's): a search that visits every point of a
 // lattice of N points needs a budget of N, and the leg library gives it the exact planner's budget.
-// A solve takes 5 bytes per lattice point while it runs.
+// A thread that has solved keeps 5 bytes per lattice point (of the largest lattice it searched) for
+// its next solve, and 4 more per point a search reached; solves on several threads at once each use
+// their own.
 
 #include "hangarplan/planning/local_planner.h"
 
@@ -26,8 +28,8 @@ class LatticePlanner final : public LocalPlanner {
   std::string_view name() const override { return "lattice"; }
   LegSolution solve(const LegQuery& query, const Termination& termination) override;
   void clear() override {}
-  // What a solve holds while it runs, over a lattice of that many points.
-  static std::size_t solve_bytes(std::int64_t points) { return 5 * static_cast<std::size_t>(points); }
+  // What a thread keeps for its solves, over a lattice of that many points.
+  static std::size_t solve_bytes(std::int64_t points) { return 9 * static_cast<std::size_t>(points); }
 
  private:
   const LayerSpace& space_;
