@@ -37,6 +37,8 @@ int main(int argc, char** argv) {
   plan->add_flag("--compare-strategies", plan_options.compare_strategies, "print Table 6 (all four strategies) per mission");
   plan->add_flag("--isolated", plan_options.isolated, "plan every mission as if alone (the paper's tables), not as a fleet");
   plan->add_flag("--strict", plan_options.strict, "write no plan when a mission cannot be planned");
+  plan->add_flag("--every-leg", plan_options.every_leg,
+                 "plan every leg between the hangars at every layer first, on every core, into the leg store (for dense networks; the same plan)");
   hp::add_world_options(*plan, plan_options.world, "cache folder: mesh worlds' voxel tiles, and the legs of every world (default ~/.cache/hangarplan)");
 
   hp::ChargeCommandOptions charge_options;

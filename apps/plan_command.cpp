@@ -102,7 +102,7 @@ int run_plan_command(const PlanCommandOptions& options, TerminalDiagnostics& dia
   Scenario scenario = load_scenario(options.scenario);
   apply_overrides(scenario, options.overrides);
   const WorldBuildOptions build = options.world.build();
-  const ScenarioPlan result = plan_scenario(scenario, build, diagnostics, options.isolated ? FleetMode::isolated : FleetMode::fleet);
+  const ScenarioPlan result = plan_scenario(scenario, build, diagnostics, options.isolated ? FleetMode::isolated : FleetMode::fleet, options.every_leg);
   const MissionsPlan& plan = result.plan;
   const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const auto& hangars = result.world().hangars();

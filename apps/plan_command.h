@@ -19,6 +19,7 @@ struct PlanCommandOptions {
   bool compare_strategies = false;
   bool isolated = false;  // plan every mission as if alone (the paper's tables), not as a fleet
   bool strict = false;    // all or nothing: write no plan when a mission cannot be planned
+  bool every_leg = false;  // plan every leg of the network first, on every core (LegStoreOptions::every_leg)
   WorldOptions world;  // the cache folder and the memory budget
 };
 

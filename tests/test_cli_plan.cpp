@@ -364,3 +364,28 @@ TEST_CASE("plan -o into a pipe writes into it and leaves the pipe, and -o onto a
   CHECK_THAT(refused, Catch::Contains("is a folder"));
   CHECK(std::filesystem::is_directory(folder));
 }
+
+TEST_CASE("plan --every-leg plans every leg of the network first, into the store, and writes the same plan", "[cli][e2e][legs]") {
+  const std::string cache = test::temp_path("every-leg-cache"), plain_cache = test::temp_path("every-leg-plain");
+  int code = -1;
+  const std::string plain = test::run_command(kCli + " plan " + kPaper + " -o " + test::temp_path("plain.json") + " --cache-dir " + plain_cache, &code);
+  REQUIRE(code == 0);
+  const std::string every = test::run_command(kCli + " plan " + kPaper + " -o " + test::temp_path("every.json") + " --every-leg --cache-dir " + cache, &code);
+  INFO(every);
+  REQUIRE(code == 0);
+  CHECK(test::read_text(test::temp_path("every.json")) == test::read_text(test::temp_path("plain.json")));
+  const auto planned = [](const std::string& log) {
+    const std::size_t at = log.find("legs: ");
+    REQUIRE(at != std::string::npos);
+    return std::stoi(log.substr(at + 6));
+  };
+  // The paper's generated hangars at 4 layers, every ordered pair within the range: far more than the
+  // 40 legs its missions ask for.
+  CHECK(planned(plain) == 40);
+  CHECK(planned(every) > 1000);
+  // The store then holds them all: a run of the missions alone plans none.
+  const std::string warm = test::run_command(kCli + " plan " + kPaper + " -o " + test::temp_path("warm.json") + " --cache-dir " + cache, &code);
+  REQUIRE(code == 0);
+  CHECK(planned(warm) == 0);
+  CHECK(test::read_text(test::temp_path("warm.json")) == test::read_text(test::temp_path("plain.json")));
+}

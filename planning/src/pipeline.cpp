@@ -69,15 +69,15 @@ BuiltWorld build_world(const Scenario& s, const WorldBuildOptions& options, Diag
   return {.world = std::move(world), .mission_ends = std::move(ends), .mesh = kind};
 }
 
-ScenarioPlan plan_scenario(const Scenario& s, const WorldBuildOptions& options, Diagnostics& diagnostics, FleetMode mode) {
+ScenarioPlan plan_scenario(const Scenario& s, const WorldBuildOptions& options, Diagnostics& diagnostics, FleetMode mode, bool every_leg) {
   BuiltWorld built = build_world(s, options, diagnostics);
   if (mode == FleetMode::isolated) {
-    MissionsPlan plan = plan_missions(s, *built.world, built.mission_ends, {options.cache_dir, &diagnostics});
+    MissionsPlan plan = plan_missions(s, *built.world, built.mission_ends, {options.cache_dir, &diagnostics, every_leg});
     FleetTimeline timeline = isolated_timeline(s, *built.world, plan);
     return {std::move(built), std::move(plan), mode, std::move(timeline), std::vector<double>(s.missions.size(), 0.0), {}};
   }
   FleetPlanOptions fleet_options;
-  fleet_options.legs = {options.cache_dir, &diagnostics};
+  fleet_options.legs = {options.cache_dir, &diagnostics, every_leg};
   fleet_options.progress = &diagnostics;
   FleetPlan fleet = plan_fleet(s, *built.world, built.mission_ends, fleet_options);
   return {std::move(built), std::move(fleet.plan), mode, std::move(fleet.timeline), std::move(fleet.delay_s), fleet.stats};
@@ -116,7 +116,20 @@ NetworkPlanner::NetworkPlanner(const Scenario& scenario, const World& world, con
             [params = scenario.planner.params, kind = scenario.planner.kind](const LayerSpace& s) { return make_planner(kind, s, params); },
             leg_library_config(scenario, world, energy_.max_leg_m(), store)),
       planner_(graph_, legs_, {energy_.max_leg_m(), scenario.planner.max_replans}),
-      diagnostics_(store.diagnostics) {}
+      diagnostics_(store.diagnostics) {
+  if (store.every_leg) plan_every_leg(scenario.layers_m, world);
+}
+
+void NetworkPlanner::plan_every_leg(const std::vector<int>& layers_m, const World& world) {
+  std::vector<std::tuple<int, int, int>> wanted;
+  const int n = static_cast<int>(world.hangars().size());
+  for (int layer : layers_m)
+    for (int from = 0; from < n; ++from)
+      for (int to = 0; to < n; ++to)
+        if (from != to && planner_.leg_lower_bound_m(layer, from, to) <= planner_.max_leg_m()) wanted.emplace_back(layer, from, to);
+  legs_.plan_all(wanted, world.concurrent_queries() ? 0u : 1u);
+  save_legs();
+}
 
 void NetworkPlanner::save_legs() {
   try {

@@ -76,6 +76,10 @@ struct MissionsPlan {
 struct LegStoreOptions {
   std::string cache_dir;
   Diagnostics* diagnostics = nullptr;
+  // Plan every leg of the network first (every layer, every ordered pair of hangars within range),
+  // on every core where the world allows it, and write them to the store: for a dense network whose
+  // searches end up asking for most of its legs one at a time. The plan is the same either way.
+  bool every_leg = false;
 };
 
 // What planning needs of a hangar network whatever its missions, from a scenario's drone, charging
@@ -103,6 +107,8 @@ class NetworkPlanner {
   LegLibrary legs_;
   MissionPlanner planner_;
   Diagnostics* diagnostics_;
+
+  void plan_every_leg(const std::vector<int>& layers_m, const World& world);
 };
 
 // The missions of a scenario in a world, with its drone, charging, planner and priority settings
@@ -154,8 +160,9 @@ struct ScenarioPlan {
   const World& world() const { return *built.world; }
 };
 
+// every_leg: LegStoreOptions::every_leg.
 ScenarioPlan plan_scenario(const Scenario& scenario, const WorldBuildOptions& options, Diagnostics& diagnostics,
-                           FleetMode mode = FleetMode::fleet);
+                           FleetMode mode = FleetMode::fleet, bool every_leg = false);
 
 // The layers a mission may fly at: its own first, then the others, nearest first (lower on a tie);
 // a pinned mission its own only.
