@@ -27,10 +27,6 @@ LatticeMoves::LatticeMoves(const LayerSpace& space) {
     });
 }
 
-}  // namespace hp
-
-namespace hp {
-
 LayerSpace::MovesCache::MovesCache() = default;
 LayerSpace::MovesCache::~MovesCache() = default;
 
