@@ -20,12 +20,31 @@ SegmentMotion random_segment(Rng& rng) {
   return {a, b, t0, t0 + distance(a, b) / 10.0};
 }
 
-std::optional<Encounter> scan(const std::vector<SegmentMotion>& all, const SegmentMotion& m, const FleetRules& rules) {
+// Traffic on the layers 30, 60, 90 and 120 m (two vertical separations apart), with climbs between
+// them and at the hangars, long straight legs and short lattice steps, and drones hovering.
+SegmentMotion layered_segment(Rng& rng) {
+  const double layer = 30.0 * static_cast<double>(1 + static_cast<int>(rng.uniform() * 4.0));
+  const Vec3 a{rng.uniform() * 3000.0, rng.uniform() * 3000.0, layer};
+  const double kind = rng.uniform();
+  const double t0 = rng.uniform() * 2000.0;
+  if (kind < 0.15) return {a, {a.x, a.y, rng.uniform() < 0.5 ? 0.0 : 30.0 * static_cast<double>(1 + static_cast<int>(rng.uniform() * 4.0))}, t0, t0 + 6.0};
+  if (kind < 0.25) return {a, a, t0, t0 + rng.uniform() * 120.0};
+  const double heading = rng.uniform() * 6.283185307179586;
+  const double length = kind < 0.6 ? 5.0 + rng.uniform() * 20.0 : rng.uniform() * 2500.0;
+  const Vec3 b{a.x + length * std::cos(heading), a.y + length * std::sin(heading), layer};
+  return {a, b, t0, t0 + length / 15.0};
+}
+
+// The first reserved segment a query conflicts with, by the buffered rule (which is segment_conflict's
+// with no buffer), scanning all of them in order.
+std::optional<FlightIndex::Conflict> scan(const std::vector<SegmentMotion>& all, const SegmentMotion& m, const FleetRules& rules) {
   for (const SegmentMotion& r : all)
-    if (r.t0 <= m.t1 && m.t0 <= r.t1)
-      if (auto e = segment_conflict(m, r, rules)) return e;
+    if (r.t0 <= m.t1 + rules.time_buffer_s && m.t0 - rules.time_buffer_s <= r.t1)
+      if (auto c = conflict_within_buffer(m, r, rules)) return FlightIndex::Conflict{r, c->encounter};
   return std::nullopt;
 }
+
+bool same_segment(const SegmentMotion& p, const SegmentMotion& q) { return p.a == q.a && p.b == q.b && p.t0 == q.t0 && p.t1 == q.t1; }
 
 }  // namespace
 
@@ -48,10 +67,52 @@ TEST_CASE("the flight index finds the same first conflict as a scan of every res
       REQUIRE(found.has_value() == expected.has_value());
       if (!expected) continue;
       ++conflicts;
-      CHECK(found->encounter.from_s == expected->from_s);
-      CHECK(found->encounter.to_s == expected->to_s);
-      CHECK(found->encounter.horizontal_m == expected->horizontal_m);
+      CHECK(same_segment(found->reserved, expected->reserved));
+      CHECK(found->encounter.from_s == expected->encounter.from_s);
+      CHECK(found->encounter.to_s == expected->encounter.to_s);
+      CHECK(found->encounter.horizontal_m == expected->encounter.horizontal_m);
     }
     CHECK(conflicts > 30);  // the traffic is dense enough to test something
   }
+}
+
+TEST_CASE("the flight index agrees with the scan on layered traffic, with and without a time buffer", "[fleet][index]") {
+  for (const double buffer_s : {0.0, 20.0}) {
+    const FleetRules rules{30.0, 15.0, 60.0, buffer_s};
+    for (const auto& [bin_s, cell_m] : {std::pair{30.0, 400.0}, std::pair{5.0, 40.0}, std::pair{900.0, 20000.0}}) {
+      Rng rng(7);
+      FlightIndex index(rules, bin_s, cell_m);
+      std::vector<SegmentMotion> all;
+      for (int k = 0; k < 3000; ++k) {
+        const SegmentMotion m = layered_segment(rng);
+        all.push_back(m);
+        index.add(m);
+      }
+      int conflicts = 0;
+      for (int q = 0; q < 3000; ++q) {
+        const SegmentMotion m = layered_segment(rng);
+        const auto expected = scan(all, m, rules);
+        const auto found = index.first_conflict(m);
+        REQUIRE(found.has_value() == expected.has_value());
+        if (!expected) continue;
+        ++conflicts;
+        CHECK(same_segment(found->reserved, expected->reserved));
+        CHECK(found->encounter.from_s == expected->encounter.from_s);
+        CHECK(found->encounter.to_s == expected->encounter.to_s);
+      }
+      CHECK(conflicts > 100);
+    }
+  }
+}
+
+TEST_CASE("the flight index keeps drones one layer apart out of each other's lists but not a climb", "[fleet][index]") {
+  // Two drones crossing at 30 m and 60 m are separated (30 m apart, the separation 15 m); a third
+  // climbing from 30 m to 60 m through the crossing is not.
+  const FleetRules rules{30.0, 15.0, 60.0, 0.0};
+  FlightIndex index(rules);
+  index.add({{0.0, 500.0, 30.0}, {1000.0, 500.0, 30.0}, 0.0, 100.0});
+  CHECK_FALSE(index.first_conflict({{500.0, 0.0, 60.0}, {500.0, 1000.0, 60.0}, 0.0, 100.0}));
+  CHECK_FALSE(index.first_conflict({{500.0, 0.0, 45.0}, {500.0, 1000.0, 45.0}, 0.0, 100.0}));  // exactly the vertical separation
+  CHECK(index.first_conflict({{500.0, 0.0, 44.9}, {500.0, 1000.0, 44.9}, 0.0, 100.0}));
+  CHECK(index.first_conflict({{500.0, 500.0, 0.0}, {500.0, 500.0, 60.0}, 45.0, 55.0}));
 }

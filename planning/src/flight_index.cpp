@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hangarplan/geometry/rng.h"
+
 namespace hp {
 namespace {
 
@@ -11,73 +13,102 @@ Vec3 at(const SegmentMotion& m, double t) {
   return m.a + ((t - m.t0) / (m.t1 - m.t0)) * (m.b - m.a);
 }
 
-std::uint64_t key_of(std::int64_t bin, std::int64_t cx, std::int64_t cy) {
-  // 21 bits a field: bins of a minute span 4 years, cells of a km 2 000 km; wrapping only merges buckets.
-  const auto field = [](std::int64_t v) { return static_cast<std::uint64_t>(v) & ((std::uint64_t{1} << 21) - 1); };
-  return (field(bin) << 42) | (field(cx) << 21) | field(cy);
+std::uint64_t key_of(std::int64_t bin, std::int64_t cx, std::int64_t cy, std::int64_t band) {
+  // Two keys that hash alike only share a bucket: more candidates, the same answer.
+  const auto u = [](std::int64_t v) { return static_cast<std::uint64_t>(v); };
+  return mix64(u(bin) * 0x9E3779B97F4A7C15ULL ^ mix64(u(cx) * 0xC2B2AE3D27D4EB4FULL ^ mix64(u(cy) * 0x165667B19E3779F9ULL ^ u(band))));
 }
+
+std::int64_t floor_of(double v) { return static_cast<std::int64_t>(std::floor(v)); }
+
+double hair(double d) { return d * (1.0 + 1e-9) + 1e-6; }
 
 }  // namespace
 
-FlightIndex::FlightIndex(const FleetRules& rules, double bin_s, double cell_m) : rules_(rules), bin_s_(bin_s), cell_m_(cell_m) {}
+FlightIndex::FlightIndex(const FleetRules& rules, double bin_s, double cell_m)
+    : rules_(rules), bin_s_(bin_s), cell_m_(cell_m), band_m_(std::max(rules.vertical_separation_m, 1.0)) {}
 
 template <class F>
-void FlightIndex::for_each_key(const SegmentMotion& m, double grow_m, F f) const {
-  const auto first_bin = static_cast<std::int64_t>(std::floor(m.t0 / bin_s_));
-  const auto last_bin = static_cast<std::int64_t>(std::floor(m.t1 / bin_s_));
-  for (std::int64_t bin = first_bin; bin <= last_bin; ++bin) {
-    Vec3 p = m.a, q = m.b;
-    if (m.t1 > m.t0) {
-      p = at(m, std::max(m.t0, static_cast<double>(bin) * bin_s_));
-      q = at(m, std::min(m.t1, static_cast<double>(bin + 1) * bin_s_));
-    }
-    const auto lo_x = static_cast<std::int64_t>(std::floor((std::min(p.x, q.x) - grow_m) / cell_m_));
-    const auto hi_x = static_cast<std::int64_t>(std::floor((std::max(p.x, q.x) + grow_m) / cell_m_));
-    const auto lo_y = static_cast<std::int64_t>(std::floor((std::min(p.y, q.y) - grow_m) / cell_m_));
-    const auto hi_y = static_cast<std::int64_t>(std::floor((std::max(p.y, q.y) + grow_m) / cell_m_));
+void FlightIndex::for_each_key_of_part(Vec3 p, Vec3 q, std::int64_t bin, double grow_m, double grow_z_m, F f) const {
+  const double across = std::sqrt((q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y));  // a count of pieces: no need of hypot's care
+  const auto pieces = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(across / cell_m_)));
+  Vec3 u = p;
+  for (std::int64_t i = 1; i <= pieces; ++i) {
+    const Vec3 v = i == pieces ? q : p + (static_cast<double>(i) / static_cast<double>(pieces)) * (q - p);
+    const auto lo_x = floor_of((std::min(u.x, v.x) - grow_m) / cell_m_), hi_x = floor_of((std::max(u.x, v.x) + grow_m) / cell_m_);
+    const auto lo_y = floor_of((std::min(u.y, v.y) - grow_m) / cell_m_), hi_y = floor_of((std::max(u.y, v.y) + grow_m) / cell_m_);
+    const auto lo_z = floor_of((std::min(u.z, v.z) - grow_z_m) / band_m_ + 0.5), hi_z = floor_of((std::max(u.z, v.z) + grow_z_m) / band_m_ + 0.5);
     for (std::int64_t cx = lo_x; cx <= hi_x; ++cx)
-      for (std::int64_t cy = lo_y; cy <= hi_y; ++cy) f(key_of(bin, cx, cy));
+      for (std::int64_t cy = lo_y; cy <= hi_y; ++cy)
+        for (std::int64_t cz = lo_z; cz <= hi_z; ++cz) f(key_of(bin, cx, cy, cz));
+    u = v;
+  }
+}
+
+template <class F>
+void FlightIndex::for_each_key(const SegmentMotion& m, double grow_m, double grow_z_m, F f) const {
+  const auto first_bin = floor_of(m.t0 / bin_s_);
+  const auto last_bin = floor_of(m.t1 / bin_s_);
+  for (std::int64_t bin = first_bin; bin <= last_bin; ++bin) {
+    if (!(m.t1 > m.t0)) {
+      for_each_key_of_part(m.a, m.b, bin, grow_m, grow_z_m, f);
+      continue;
+    }
+    const Vec3 p = at(m, std::max(m.t0, static_cast<double>(bin) * bin_s_));
+    const Vec3 q = at(m, std::min(m.t1, static_cast<double>(bin + 1) * bin_s_));
+    for_each_key_of_part(p, q, bin, grow_m, grow_z_m, f);
   }
 }
 
 void FlightIndex::add(const SegmentMotion& m) {
   const auto id = static_cast<std::uint32_t>(segments_.size());
   segments_.push_back(m);
-  // The grown box is a hair wider than the separation, so that rounding never drops a neighbour.
-  for_each_key(m, rules_.separation_m * (1.0 + 1e-9) + 1e-6, [&](std::uint64_t key) {
+  // The grown boxes are a hair wider than the separations, so that rounding never drops a neighbour.
+  for_each_key(m, hair(rules_.separation_m), hair(rules_.vertical_separation_m), [&](std::uint64_t key) {
     auto& list = buckets_[key];
-    if (list.empty() || list.back() != id) list.push_back(id);
+    if (list.empty() || list.back().id != id) list.push_back({m.t0, m.t1, id});
   });
 }
 
 std::optional<FlightIndex::Conflict> FlightIndex::first_conflict(const SegmentMotion& m) const {
   // The candidates of every key, each once, tested in the order added: the first that conflicts is
-  // the answer. The list is this thread's own, so that queries may run on several threads at once.
+  // the answer. The lists are this thread's own, so that queries may run on several threads at once.
+  thread_local std::vector<std::uint64_t> keys;
   thread_local std::vector<std::uint32_t> candidates;
+  keys.clear();
   candidates.clear();
-  auto collect = [&](std::uint64_t key) {
-    const auto b = buckets_.find(key);
-    if (b != buckets_.end()) candidates.insert(candidates.end(), b->second.begin(), b->second.end());
-  };
+  auto note = [&](std::uint64_t key) { keys.push_back(key); };
   const double buffer = rules_.time_buffer_s;
   if (buffer > 0.0) {
     // Flown up to the buffer early or late, the motion may be anywhere on its segment at any time of
-    // [t0 - buffer, t1 + buffer]: every key of that, a stationary motion over the segment's box.
-    const auto first_bin = static_cast<std::int64_t>(std::floor((m.t0 - buffer) / bin_s_));
-    const auto last_bin = static_cast<std::int64_t>(std::floor((m.t1 + buffer) / bin_s_));
-    for (std::int64_t bin = first_bin; bin <= last_bin; ++bin) {
-      const double mid = (static_cast<double>(bin) + 0.5) * bin_s_;  // a motion standing still is keyed by its box
-      for_each_key({m.a, m.b, mid, mid}, 0.0, collect);
-    }
+    // [t0 - buffer, t1 + buffer]: every key of that, a motion standing still over the whole segment.
+    const auto first_bin = floor_of((m.t0 - buffer) / bin_s_);
+    const auto last_bin = floor_of((m.t1 + buffer) / bin_s_);
+    for (std::int64_t bin = first_bin; bin <= last_bin; ++bin) for_each_key_of_part(m.a, m.b, bin, 0.0, 0.0, note);
   } else {
-    for_each_key(m, 0.0, collect);
+    for_each_key(m, 0.0, 0.0, note);
+  }
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  for (std::uint64_t key : keys) {
+    const auto b = buckets_.find(key);
+    if (b == buckets_.end()) continue;
+    for (const Listed& e : b->second)
+      if (e.t0 <= m.t1 + buffer && m.t0 - buffer <= e.t1) candidates.push_back(e.id);
   }
   std::sort(candidates.begin(), candidates.end());
   candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  // Boxes a separation apart never conflict, at any time or delay (as conflict_delays tests first;
+  // a hair more, so that rounding never drops a pair the exact test would find).
+  const double S = hair(rules_.separation_m), V = hair(rules_.vertical_separation_m);
+  const Vec3 lo{std::min(m.a.x, m.b.x) - S, std::min(m.a.y, m.b.y) - S, std::min(m.a.z, m.b.z) - V};
+  const Vec3 hi{std::max(m.a.x, m.b.x) + S, std::max(m.a.y, m.b.y) + S, std::max(m.a.z, m.b.z) + V};
   for (std::uint32_t id : candidates) {
     const SegmentMotion& r = segments_[id];
-    if (r.t0 <= m.t1 + buffer && m.t0 - buffer <= r.t1)
-      if (auto c = conflict_within_buffer(m, r, rules_)) return Conflict{r, c->encounter};
+    if (std::max(r.a.x, r.b.x) <= lo.x || std::min(r.a.x, r.b.x) >= hi.x || std::max(r.a.y, r.b.y) <= lo.y || std::min(r.a.y, r.b.y) >= hi.y ||
+        std::max(r.a.z, r.b.z) <= lo.z || std::min(r.a.z, r.b.z) >= hi.z)
+      continue;
+    if (auto c = conflict_within_buffer(m, r, rules_)) return Conflict{r, c->encounter};
   }
   return std::nullopt;
 }

@@ -1,13 +1,17 @@
 #pragma once
 // The reserved flights of a fleet plan, indexed in space and time so that a new flight segment is
 // checked against the few reserved segments near it rather than against all of them. Time is cut
-// into bins of bin_s and the plane into square cells of cell_m; a reserved segment is listed, per
-// bin it spans, in every cell that the part of it flown in that bin comes within separation_m of.
-// A segment that conflicts with the query therefore shares a (bin, cell) with it: the index only
-// narrows the candidates, and segment_conflict (exact) decides. With a time buffer in the rules, a
-// query is a conflict if flown by any delay within the buffer it would be one (conflict_within_buffer):
-// it is looked up over its segment's box in every bin of its times widened by the buffer. bin_s and
-// cell_m change speed, never the answer. first_conflict may be called from several threads at once (not while add is).
+// into bins of bin_s, the plane into square cells of cell_m and height into bands of the vertical
+// separation (centred on its multiples, so that layers two separations apart share none). A reserved
+// segment is listed, per bin it spans, in every (cell, band) that the part of it flown in that bin
+// comes within the separations of: that part is cut into pieces no longer than a cell, each keyed by
+// its box, so a long diagonal is not listed over the whole square it spans. A segment that conflicts
+// with the query therefore shares a key with it: the index only narrows the candidates, and
+// segment_conflict (exact) decides. With a time buffer in the rules, a query is a conflict if flown by
+// any delay within the buffer it would be one (conflict_within_buffer): it is looked up over its
+// segment in every bin of its times widened by the buffer. bin_s and cell_m change speed, never the
+// answer (the defaults suit drones at 10-20 m/s: a bin is about the time to cross a cell).
+// first_conflict may be called from several threads at once (not while add is).
 
 #include <cstdint>
 #include <optional>
@@ -20,7 +24,7 @@ namespace hp {
 
 class FlightIndex {
  public:
-  explicit FlightIndex(const FleetRules& rules, double bin_s = 300.0, double cell_m = 3000.0);
+  explicit FlightIndex(const FleetRules& rules, double bin_s = 30.0, double cell_m = 400.0);
 
   void add(const SegmentMotion& m);
   // The first reserved segment (in the order added) the motion conflicts with, and the conflict.
@@ -32,14 +36,24 @@ class FlightIndex {
   std::size_t size() const { return segments_.size(); }
 
  private:
-  // Calls f(key) for every (bin, cell) the motion's flown part touches, its box grown by grow_m.
+  // Calls f(key) for every (bin, cell, band) the motion's flown part touches, its pieces' boxes grown
+  // by grow_m across and grow_z_m up and down (a key may come more than once).
   template <class F>
-  void for_each_key(const SegmentMotion& m, double grow_m, F f) const;
+  void for_each_key(const SegmentMotion& m, double grow_m, double grow_z_m, F f) const;
+  template <class F>
+  void for_each_key_of_part(Vec3 p, Vec3 q, std::int64_t bin, double grow_m, double grow_z_m, F f) const;
+
+  // A segment in a bucket, with its times, so that a query passes over those of other times without
+  // reading the segment.
+  struct Listed {
+    double t0, t1;
+    std::uint32_t id;
+  };
 
   FleetRules rules_;
-  double bin_s_, cell_m_;
+  double bin_s_, cell_m_, band_m_;
   std::vector<SegmentMotion> segments_;
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> buckets_;
+  std::unordered_map<std::uint64_t, std::vector<Listed>> buckets_;
 };
 
 }  // namespace hp
