@@ -2,11 +2,15 @@
 
 #include <filesystem>
 
+#include "hangarplan/geometry/atomic_file.h"
+#include "hangarplan/geometry/grid_route_check.h"
 #include "hangarplan/geometry/grid_world.h"
+#include "hangarplan/geometry/vec.h"
 #include "hangarplan/planning/fleet_planner.h"
 #include "hangarplan/planning/grid_layer_space.h"
 #include "hangarplan/planning/grid_plan_world.h"
 #include "hangarplan/planning/leg_library.h"
+#include "hangarplan/planning/leg_path.h"
 #include "hangarplan/planning/leg_store.h"
 #include "hangarplan/planning/planner_registry.h"
 #include "support/grid_fleet.h"
@@ -254,6 +258,66 @@ TEST_CASE("a run that plans for long writes the leg store on the way, and a new 
   std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("a stored leg is checked when a route flies it, and one the world rejects now is dropped from the store", "[legs][store]") {
+  const GridWorld w = walled();
+  const GridRouteCheck route_check(w);
+  const GridLayerSpace space(w, 30);
+  const std::vector<Hangar> hangars{{"SW", {500, 500, 0}, 1}, {"NW", {500, 10500, 0}, 1}};
+  auto lattice = [](const LayerSpace& s) { return make_planner(PlannerKind::lattice, s, {}); };
+  const std::string dir = test::temp_path("leg-stale");
+  std::filesystem::remove_all(dir);
+  LegLibraryConfig c = config(200000, true);
+  c.check_leg = [&](const std::vector<Vec3>& waypoints) {
+    const auto hit = route_check(waypoints);
+    return LegCheck{!hit, "grid", hit ? hit->description : "", std::nullopt};
+  };
+  c.store_file = leg_store_file(dir, 9);
+  c.store_key = 9;
+  LegLibrary first(hangars, {{30, &space}}, lattice, c);
+  REQUIRE(first.leg(30, 0, 1).ok());
+  const std::vector<Vec3> round_the_wall = first.leg(30, 0, 1).leg->waypoints_m;
+  CHECK(first.flown_check(30, 0, 1).collision_free);  // checked when planned
+  first.save();
+
+  // A reader that flies nothing checks nothing; one that flies the leg checks it once.
+  {
+    LegLibrary reader(hangars, {{30, &space}}, lattice, c);
+    REQUIRE(reader.leg(30, 0, 1).ok());
+    CHECK(reader.from_store() == 1);
+    CHECK(reader.store_checked() == 0);
+    CHECK(reader.flown_check(30, 0, 1).collision_free);
+    CHECK(reader.flown_check(30, 0, 1).collision_free);
+    CHECK(reader.store_checked() == 1);
+    CHECK(reader.store_rejected() == 0);
+  }
+
+  // The store edited: the leg straight through the wall, its sum made good.
+  std::string bytes;
+  REQUIRE(read_file(c.store_file, bytes));
+  auto legs = decode_legs(bytes, 9);
+  REQUIRE(legs);
+  REQUIRE(legs->size() == 1);
+  (*legs)[0].leg.waypoints_m = {{500, 500, 0}, {500, 500, 30}, {500, 10500, 30}, {500, 10500, 0}};
+  (*legs)[0].leg.length_m = polyline_length((*legs)[0].leg.waypoints_m);
+  write_file_atomically(c.store_file, encode_legs(9, *legs));
+  {
+    LegLibrary stale(hangars, {{30, &space}}, lattice, c);
+    REQUIRE(stale.leg(30, 0, 1).ok());  // on its stored verdict
+    const LegCheck check = stale.flown_check(30, 0, 1);
+    CHECK_FALSE(check.collision_free);
+    CHECK_THAT(check.problem, Catch::Contains(c.store_file) && Catch::Contains("out of date") && Catch::Contains("dropped"));
+    CHECK(stale.store_rejected() == 1);
+    stale.save();
+  }
+  // The next run plans it again, round the wall.
+  LegLibrary next(hangars, {{30, &space}}, lattice, c);
+  REQUIRE(next.leg(30, 0, 1).ok());
+  CHECK(next.planned() == 1);
+  CHECK(next.leg(30, 0, 1).leg->waypoints_m == round_the_wall);
+  CHECK(next.flown_check(30, 0, 1).collision_free);
+  std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("the leg store's bytes round-trip, and anything but a whole store of its key is refused", "[legs][store]") {
   StoredLeg a;
   a.layer_m = 60;
@@ -283,4 +347,10 @@ TEST_CASE("the leg store's bytes round-trip, and anything but a whole store of i
   CHECK_FALSE(decode_legs(bytes, 43));
   for (std::size_t cut = 0; cut < bytes.size(); cut += 7) CHECK_FALSE(decode_legs(bytes.substr(0, cut), 42));
   CHECK_FALSE(decode_legs(bytes + "x", 42));
+  // Any byte changed fails the store's sum.
+  for (std::size_t at = 0; at < bytes.size(); at += 5) {
+    std::string damaged = bytes;
+    damaged[at] = static_cast<char>(damaged[at] ^ 0x10);
+    CHECK_FALSE(decode_legs(damaged, 42));
+  }
 }

@@ -188,6 +188,8 @@ class FleetPass {
   // The mission's route at the first layer that has one. ahead: searched beside others (on another
   // thread), its failures not explained (insert is called again for those).
   Attempt insert(std::size_t k, bool ahead = false);
+  // The world's check of every leg the route flies (leg.check set); why not, if one fails it.
+  std::optional<std::string> check_flown(Inserted& placed, int layer);
   // Whether the route still fits what is reserved now.
   bool fits(const Inserted& placed, std::size_t k) const;
   void keep(std::size_t k, Inserted& placed, PassResult& out);
@@ -307,9 +309,17 @@ FleetPass::Attempt FleetPass::insert(std::size_t k, bool ahead) {
     attempt.expansions += found.expansions;
     if (found.route) {
       attempt.placed = insert_route(*found.route, m, layer, in_.hangars, in_.search);
-      if (attempt.placed) return attempt;
-      attempt.tried.push_back(at + "internal error: the route found fails its schedule");
-      continue;
+      if (!attempt.placed) {
+        attempt.tried.push_back(at + "internal error: the route found fails its schedule");
+        continue;
+      }
+      if (const std::optional<std::string> problem = check_flown(*attempt.placed, layer)) {
+        attempt.placed.reset();
+        attempt.tried.push_back(at + *problem);
+        attempt.failure = attempt.failure.value_or(FleetFailure::no_route);
+        continue;
+      }
+      return attempt;
     }
     if (ahead) continue;
     const auto [kind, why] = why_not(k, layer, found, attempt);
@@ -317,6 +327,14 @@ FleetPass::Attempt FleetPass::insert(std::size_t k, bool ahead) {
     attempt.tried.push_back(at + why);
   }
   return attempt;
+}
+
+std::optional<std::string> FleetPass::check_flown(Inserted& placed, int layer) {
+  for (PlannedLeg& leg : placed.result.outcome.plan->legs) {
+    leg.check = planner_.legs().flown_check(layer, leg.from, leg.to);
+    if (!leg.check.collision_free) return in_.hangars[static_cast<std::size_t>(leg.from)].id + "->" + in_.hangars[static_cast<std::size_t>(leg.to)].id + ": " + leg.check.problem;
+  }
+  return std::nullopt;
 }
 
 RouteFootprint footprint(const Inserted& placed) {

@@ -61,18 +61,49 @@ std::optional<LegResult> LegLibrary::from_store(int layer_m, int from, int to) c
   PlannedLeg leg = s->second.leg;
   leg.from = from;
   leg.to = to;
-  if (config_.check_leg) leg.check = config_.check_leg(leg.waypoints_m);
   leg.within_range = leg.length_m <= config_.max_leg_m;
-  out.verdict = config_.check_leg && !leg.check.collision_free ? LegVerdict::fails_check
-                : !leg.within_range                          ? LegVerdict::over_range
-                                                             : LegVerdict::flown;
-  if (out.verdict != s->second.verdict) return std::nullopt;  // the world says otherwise now: plan it again
+  if (out.verdict == LegVerdict::fails_check) {
+    if (config_.check_leg) leg.check = config_.check_leg(leg.waypoints_m);
+    if (!config_.check_leg || leg.check.collision_free) return std::nullopt;  // the world says otherwise now: plan it again
+  } else if ((out.verdict == LegVerdict::flown) != leg.within_range) {
+    return std::nullopt;
+  }
   out.leg = std::move(leg);
   return out;
 }
 
+LegCheck LegLibrary::flown_check(int layer_m, int from, int to) {
+  const LegResult& result = leg(layer_m, from, to);
+  const auto key = std::make_tuple(layer_m, from, to);
+  {
+    std::lock_guard lock(mutex_);
+    const Entry& entry = entries_.at(key);
+    if (!entry.stored || !result.leg) return result.leg ? result.leg->check : LegCheck{};
+    if (entry.check) return *entry.check;
+  }
+  LegCheck check = result.leg->check;
+  if (config_.check_leg && result.ok()) {
+    check = config_.check_leg(result.leg->waypoints_m);
+    ++store_checked_;
+  }
+  const Hangar& a = hangars_[static_cast<std::size_t>(from)];
+  const Hangar& b = hangars_[static_cast<std::size_t>(to)];
+  std::lock_guard lock(mutex_);
+  Entry& entry = entries_.at(key);
+  if (entry.check) return *entry.check;  // another thread checked it meanwhile
+  if (config_.check_leg && result.ok() && !check.collision_free) {
+    check.problem = "read from the leg store " + config_.store_file + " as flown, it fails the world's check now (" + check.problem +
+                    "): the store is out of date (made by a build that checks otherwise, or edited); the leg is dropped from it, so the "
+                    "next run plans it again";
+    rejected_.insert({layer_m, a.id, b.id});
+    ++store_rejected_;
+  }
+  entry.check = std::move(check);
+  return *entry.check;
+}
+
 void LegLibrary::save() {
-  if (config_.store_file.empty() || planned_ == 0) return;
+  if (config_.store_file.empty() || (planned_ == 0 && store_rejected_ == 0)) return;
   std::lock_guard writing(save_mutex_);
   last_save_ = std::chrono::steady_clock::now();
   std::map<std::tuple<int, std::string, std::string>, StoredLeg> all;
@@ -93,6 +124,7 @@ void LegLibrary::save() {
       s.leg.check = {};
       all.insert_or_assign({layer, a.id, b.id}, std::move(s));
     }
+    for (const auto& key : rejected_) all.erase(key);
   }
   std::vector<StoredLeg> legs;
   for (auto& [key, s] : all) legs.push_back(std::move(s));
@@ -181,6 +213,7 @@ const LegResult& LegLibrary::leg(int layer_m, int from, int to) {
   LegResult result = stored ? std::move(*stored) : plan(layer_m, from, to);
   lock.lock();
   entry.result = std::move(result);
+  entry.stored = !planned_now;
   entry.ready = true;
   ++(planned_now ? planned_ : from_store_);
   planned_one_.notify_all();

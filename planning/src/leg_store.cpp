@@ -3,11 +3,15 @@
 #include <cstdio>
 
 #include "hangarplan/geometry/byte_codec.h"
+#include "hangarplan/geometry/rng.h"
 
 namespace hp {
 namespace {
 
-constexpr std::string_view kMagic = "hangarplan.legs/1";
+constexpr std::string_view kMagic = "hangarplan.legs/2";
+// The store's own bytes vouch for its legs' verdicts (a stored leg is not checked again until it is
+// flown): a damaged byte anywhere fails the sum.
+std::uint64_t sum_of(std::string_view bytes) { return hash_name(bytes); }
 // Bounds a damaged count must not get past before anything is allocated.
 constexpr std::uint64_t kMaxLegs = 100000000, kMaxWaypoints = 1000000, kMaxText = 4096;
 
@@ -52,11 +56,17 @@ std::string encode_legs(std::uint64_t key, const std::vector<StoredLeg>& legs) {
     bytes::put(out, static_cast<std::uint64_t>(s.leg.waypoints_m.size()));
     for (const Vec3& w : s.leg.waypoints_m) put_vec(out, w);
   }
+  bytes::put(out, sum_of(out));
   return out;
 }
 
 std::optional<std::vector<StoredLeg>> decode_legs(std::string_view in, std::uint64_t key) {
-  if (in.substr(0, kMagic.size()) != kMagic) return std::nullopt;
+  if (in.substr(0, kMagic.size()) != kMagic || in.size() < kMagic.size() + sizeof(std::uint64_t)) return std::nullopt;
+  std::uint64_t sum = 0;
+  std::size_t sum_at = in.size() - sizeof sum;
+  if (!bytes::get(in, sum_at, sum)) return std::nullopt;
+  in.remove_suffix(sizeof sum);
+  if (sum != sum_of(in)) return std::nullopt;
   std::size_t at = kMagic.size();
   std::uint64_t stored_key = 0, count = 0;
   if (!bytes::get(in, at, stored_key) || stored_key != key || !bytes::get(in, at, count) || count > kMaxLegs) return std::nullopt;

@@ -153,9 +153,10 @@ MissionResult ScenarioPlanner::route(std::size_t k, int layer_m) {
   if (!r.outcome.plan) return r;
   // Every leg re-checked: collision-free by the world's own check, and within range.
   for (PlannedLeg& leg : r.outcome.plan->legs) {
+    leg.check = network_.legs().flown_check(layer_m, leg.from, leg.to);
     leg.within_range = polyline_length(leg.waypoints_m) <= network_.energy().max_leg_m();
     if (!leg.check.collision_free || !leg.within_range) {
-      r.outcome.failure = "mission " + m.id + ": internal error, a planned leg fails its re-check";
+      r.outcome.failure = "mission " + m.id + ": a planned leg fails its re-check" + (leg.check.problem.empty() ? "" : ": " + leg.check.problem);
       r.outcome.plan.reset();
       return r;
     }

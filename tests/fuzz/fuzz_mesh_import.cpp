@@ -13,6 +13,7 @@
 #include <string>
 
 #include "hangarplan/geometry/mesh_import.h"
+#include "hangarplan/geometry/rng.h"
 #include "hangarplan/geometry/tile_grid.h"
 #include "hangarplan/geometry/voxel_cache.h"
 #include "hangarplan/planning/leg_store.h"
@@ -22,11 +23,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
   const int mode = data[0] % 6;
   if (mode == 5) {
-    // The key a store names itself by follows the 17 bytes of its format name.
+    // The key a store names itself by follows the 17 bytes of its format name. The input is a store
+    // without its sum (FNV-1a of the bytes before it), which is made good here so that what follows
+    // the sum's test is fuzzed; the input as it is tests the sum.
     std::uint64_t key = 0;
     if (bytes.size() >= 25) std::memcpy(&key, bytes.data() + 17, sizeof key);
-    const auto legs = hp::decode_legs(bytes, key);
-    if (legs && hp::encode_legs(key, *legs) != bytes) std::abort();
+    const std::uint64_t sum = hp::hash_name(bytes);
+    std::string summed = bytes;
+    summed.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+    for (const std::string* store : {&summed, &bytes}) {
+      const auto legs = hp::decode_legs(*store, key);
+      if (legs && hp::encode_legs(key, *legs) != *store) std::abort();
+    }
   } else if (mode == 2) {
     const auto entry = hp::deserialize_index(bytes);
     if (!entry) return 0;

@@ -11,7 +11,10 @@
 // path, and a sampling planner's path with a detour over refine_detour is handed to it to be made
 // shortest; the leg records which planner flew it. The lattice planner (complete on the same lattice)
 // is neither planned again nor refined, and gets the exact planner's budget, as `optimal` does. Every leg handed out
-// has passed the world's check (LegChecker) and is within max_leg_m.
+// is within max_leg_m. A leg planned in this run has passed the world's check (LegChecker) before it
+// is handed out; a leg read from the store is handed out on the verdict it was stored with and checked
+// by flown_check when a route is to fly it: a search asks for many more legs than its routes fly (on
+// the 100 km² dock network, 225 000 legs for the first 1 000 missions, each check a millisecond).
 //
 // Thread safety: leg() and plan_all() may be called from several threads at once; the LayerSpaces,
 // the planner factory and the checker must then be safe for concurrent calls (as World's are,
@@ -24,6 +27,7 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -84,6 +88,11 @@ class LegLibrary {
 
   // The leg from hangar `from` to `to` at the layer, planned on the first call.
   const LegResult& leg(int layer_m, int from, int to);
+  // The world's check of that leg, for a route that is to fly it: the check it was planned with, or,
+  // read from the store, the world's check now (once). A stored leg the world rejects now is out of
+  // date in the store (made by a build whose check differs, or edited): the check says so, and the
+  // leg is dropped from the store, which save() then writes without it.
+  LegCheck flown_check(int layer_m, int from, int to);
   // Plans every leg in the list that is not planned yet, on up to `workers` threads (0: one per core).
   void plan_all(const std::vector<std::tuple<int, int, int>>& legs, unsigned workers = 0);
 
@@ -99,15 +108,20 @@ class LegLibrary {
   std::size_t planned() const { return planned_.load(); }
   std::size_t from_store() const { return from_store_.load(); }
   std::size_t reused() const { return reused_.load(); }
+  // How many legs read from the store flown_check has checked, and how many of them it rejected.
+  std::size_t store_checked() const { return store_checked_.load(); }
+  std::size_t store_rejected() const { return store_rejected_.load(); }
 
  private:
   struct Entry {
     bool ready = false;
+    bool stored = false;            // read from the store: checked by flown_check
+    std::optional<LegCheck> check;  // a stored leg's check, once flown_check made it
     LegResult result;
   };
   LegResult plan(int layer_m, int from, int to) const;
-  // The stored leg, checked again by the world (a store is a cache, not a verdict); nothing if there
-  // is none for these hangars or it fails the check now.
+  // The stored leg on its stored verdict (one that failed the check is checked again, for its
+  // problem); nothing if there is none for these hangars or the range says otherwise now.
   std::optional<LegResult> from_store(int layer_m, int from, int to) const;
   void read_store();
   // save() when save_every_s has passed since the last write and no other thread is writing; an
@@ -131,7 +145,8 @@ class LegLibrary {
   };
   std::unordered_map<std::tuple<int, int, int>, Entry, KeyHash> entries_;  // node-based: references stay valid
   std::map<std::tuple<int, std::string, std::string>, StoredLeg> stored_;  // by layer and ids
-  std::atomic<std::size_t> planned_{0}, from_store_{0}, reused_{0};
+  std::set<std::tuple<int, std::string, std::string>> rejected_;          // stored legs flown_check rejected (under mutex_)
+  std::atomic<std::size_t> planned_{0}, from_store_{0}, reused_{0}, store_checked_{0}, store_rejected_{0};
 };
 
 // "A->B (no path exists at 30 m: ...)": why a leg cannot be flown, for people.

@@ -3,8 +3,9 @@
 // plans no leg twice. A store is named by a key of the world (World::content_key) and of the planner
 // settings that decide a leg (leg_settings_key); each leg in it by its layer and its two hangars' ids
 // and positions. Doubles are kept as their bytes, so a leg read back is the leg planned, to the bit.
-// Format (docs/FORMATS.md, "The leg store"): "hangarplan.legs/1", the key, the count, then per leg
-// its layer, ids, positions, verdict, planner, iterations, what stopped it and its waypoints.
+// Format (docs/FORMATS.md, "The leg store"): "hangarplan.legs/2", the key, the count, then per leg
+// its layer, ids, positions, verdict, planner, iterations, what stopped it and its waypoints, and last
+// a sum of the bytes before it (a stored verdict is taken as it is, so a damaged byte must show).
 
 #include <cstdint>
 #include <optional>
