@@ -109,8 +109,11 @@ TEST_CASE("the fleet search finds the earliest arrival that brute force finds, o
   // start that cannot fly far on what it has: every term of the search's bound in play).
   // And a least stop of 150 s on every pad of a stop (most charges are shorter), which must weigh
   // against a relay.
+  // And the goal's pad held in pieces, most of them too short for the stay there from the earliest
+  // landing (the search's floor must rise past them, never past a landing that fits).
   const bool reserve = GENERATE(false, true);
   const double min_stop_s = GENERATE(0.0, 600.0);
+  const bool goal_held = GENERATE(false, true);
   Network n = reserve ? Network({2000.0, 10.0, 0.1, 0.75}, 1500.0) : Network();
   n.config.min_stop_s = min_stop_s;
   Rng rng(2026);
@@ -124,6 +127,12 @@ TEST_CASE("the fleet search finds the earliest arrival that brute force finds, o
         const double length = 100.0 + rng.uniform() * 1200.0;
         if (rng.uniform() < 0.7) r.pads.hold(hangar, p, from, from + length, 1);
       }
+    if (goal_held)
+      for (double from = rng.uniform() * 200.0; from < 2500.0; from += 60.0 + rng.uniform() * 150.0) {
+        const double length = 5.0 + rng.uniform() * 40.0;
+        r.pads.hold(4, 0, from, from + length, 1);
+        from += length;
+      }
     for (int f = 0; f < 2; ++f) {
       const Vec3 a{rng.uniform() * 3000.0, rng.uniform() * 3000.0, 30.0};
       const Vec3 b{rng.uniform() * 3000.0, rng.uniform() * 3000.0, 30.0};
@@ -133,7 +142,8 @@ TEST_CASE("the fleet search finds the earliest arrival that brute force finds, o
     const RouteQuery q{0, 0, 4, 0.0, 1e9};
     const SearchResult found = earliest_route(q, n.net, n.net_legs, r.pads, r.flights, n.config);
     const double brute = brute_force(n, r, 0, 4, 0.0, 4.0, 1600.0);
-    INFO((reserve ? "with a reserve, " : "") << "least stop " << min_stop_s << " s, round " << round << ": brute force " << brute);
+    INFO((reserve ? "with a reserve, " : "") << (goal_held ? "the goal held in pieces, " : "") << "least stop " << min_stop_s << " s, round " << round
+                                             << ": brute force " << brute);
     if (brute < kInf) {
       REQUIRE(found.route);
       ++compared;

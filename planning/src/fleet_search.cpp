@@ -41,11 +41,14 @@ struct Takeoff {
 // landing in one gap of one pad of an evaluated take-off, whose conflicts are not checked yet.
 // 32 bits a field (a search stops long before 2^32 entries): the queue's sifting moves these.
 //
-// f is the bound on the arrival, raised to the start of the goal's first gap that can hold the stay
-// there (no arrival is earlier). When the goal is held, many entries share that floor: the one with
+// f is the bound on the arrival, raised to the first time at or after it at which a drone may land on
+// the goal and stay there (a pad free from then for its dwell and the turnaround): no arrival through
+// the entry is earlier. Where the goal's pads are held, many entries share such a floor: the one with
 // the least time still to go comes out first, so that a route landing as the goal frees is found
-// before the detours that could not land earlier either are planned. Then first in, first out, so
-// that results do not depend on the heap.
+// before the detours that could not land earlier either are planned (raised only to the start of the
+// goal's first gap long enough from the release, a gap the drone could not reach in time, the search
+// went through every detour shorter than the wait and gave up on one in eight of 2 000 missions of the
+// 100 km² dock network). Then first in, first out, so that results do not depend on the heap.
 struct Entry {
   enum class Kind : std::uint8_t { expand, edge, landing };
   double f = 0.0;
@@ -142,13 +145,19 @@ class RouteSearch {
   std::vector<double> straight_to_goal_s_;                // per hangar: the least stop there and the straight flight on (a hair below, for rounding)
   // The entry's key from its time and the bound on its arrival; false (and nothing pushed) past the deadline.
   bool push(Entry::Kind kind, double now_s, double bound_s, std::size_t item, std::size_t where = 0, std::size_t gap = 0, bool exact = true) {
-    const double f = std::max(bound_s, goal_free_from_s_);
+    const double f = goal_floor(bound_s);
     if (f > q_.deadline_s) return false;
     open_.push({f, static_cast<float>(bound_s - now_s), order_++, static_cast<std::uint32_t>(item), static_cast<std::uint32_t>(where),
                 static_cast<std::uint32_t>(gap), kind, exact});
     return true;
   }
-  double goal_free_from_s_ = 0.0;  // the start of the goal's first gap that can hold the stay there
+  // The times a drone may land on the goal and stay there (its dwell and the turnaround) on one pad,
+  // as closed windows in order, merged; the first such time at or after t (infinity: none).
+  std::vector<std::pair<double, double>> goal_windows_;
+  double goal_floor(double t) const {
+    const auto w = std::lower_bound(goal_windows_.begin(), goal_windows_.end(), t, [](const auto& window, double v) { return window.second < v; });
+    return w == goal_windows_.end() ? kInf : std::max(t, w->first);
+  }
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_;
   std::uint32_t order_ = 0;
 };
@@ -174,10 +183,16 @@ void RouteSearch::add(const Label& l) {
 void RouteSearch::push_landing(std::size_t t, std::size_t pad, std::size_t g) {
   const Takeoff& off = takeoffs_[t];
   const std::vector<Gap>& free = gaps(off.to)[pad];
+  // The stay it lands for: a gap that cannot hold it from the earliest landing in it is passed over
+  // here, not after its flight is cleared (land() would refuse it then; a hair for the sums' rounding).
+  const double stay_s = (off.to == q_.goal ? (config_.goal_dwell_s ? *config_.goal_dwell_s : kInf) : config_.min_stop_s) + turnaround_s_;
   for (; g < free.size(); ++g) {
     if (free[g].until_s <= off.earliest_s + off.flight_s + turnaround_s_) continue;
     if (free[g].from_s > off.latest_s + off.flight_s) return;
     const double now = std::max(off.earliest_s + off.flight_s, free[g].from_s);
+    if (now + stay_s > free[g].until_s + 1e-6) continue;
+    // Dominated now, dominated when it comes out (what is kept only grows): land() would pass it by.
+    if (kept_[static_cast<std::size_t>(off.to)].dominates(false, now, off.soc_land, free[g].until_s)) continue;
     push(Entry::Kind::landing, now, bound(off.to, now), t, pad, g);
     return;
   }
@@ -265,13 +280,18 @@ TimedRoute RouteSearch::route_to(std::size_t label) const {
 SearchResult RouteSearch::run() {
   SearchResult result;
   // The goal must have a pad that stays free long enough after the release at all.
-  goal_free_from_s_ = kInf;
+  const double stay_s = config_.goal_dwell_s ? *config_.goal_dwell_s + turnaround_s_ : kInf;
   for (const std::vector<Gap>& free : gaps(q_.goal))
     for (const Gap& g : free)
-      if (g.until_s > q_.release_s && (config_.goal_dwell_s ? g.until_s - std::max(g.from_s, q_.release_s) >= *config_.goal_dwell_s + turnaround_s_
-                                                            : g.until_s == kInf))
-        goal_free_from_s_ = std::min(goal_free_from_s_, g.from_s);
-  if (goal_free_from_s_ == kInf) {
+      if (g.until_s == kInf) goal_windows_.emplace_back(g.from_s, kInf);
+      else if (stay_s < kInf && g.until_s - stay_s + 1e-6 >= g.from_s) goal_windows_.emplace_back(g.from_s, g.until_s - stay_s + 1e-6);  // a hair for the sums' rounding
+  std::sort(goal_windows_.begin(), goal_windows_.end());
+  std::vector<std::pair<double, double>> merged;
+  for (const auto& w : goal_windows_)
+    if (!merged.empty() && w.first <= merged.back().second) merged.back().second = std::max(merged.back().second, w.second);
+    else merged.push_back(w);
+  goal_windows_ = std::move(merged);
+  if (goal_floor(q_.release_s) == kInf) {
     result.failure = SearchFailure::goal_pads_held;
     result.holders = pads_.holders(q_.goal, q_.release_s, kInf, q_.owner);
     return result;
@@ -298,8 +318,8 @@ SearchResult RouteSearch::run() {
           // Its exact bound now; back into the queue if that is later than what comes out next.
           const Label& from = labels_[e.item];
           const double f = from.arrive_s + stop_before(from, e.where) + to_goal_.edge(e.where);
-          if (std::max(f, goal_free_from_s_) > q_.deadline_s) break;
-          if (std::max(f, goal_free_from_s_) > e.f) {
+          if (goal_floor(f) > q_.deadline_s) break;
+          if (goal_floor(f) > e.f) {
             push(Entry::Kind::edge, from.arrive_s, f, e.item, e.where);
             break;
           }
