@@ -43,16 +43,19 @@ struct Takeoff {
 //
 // f is the bound on the arrival, raised to the first time at or after it at which a drone may land on
 // the goal and stay there (a pad free from then for its dwell and the turnaround): no arrival through
-// the entry is earlier. Where the goal's pads are held, many entries share such a floor: the one with
-// the least time still to go comes out first, so that a route landing as the goal frees is found
-// before the detours that could not land earlier either are planned (raised only to the start of the
-// goal's first gap long enough from the release, a gap the drone could not reach in time, the search
-// went through every detour shorter than the wait and gave up on one in eight of 2 000 missions of the
-// 100 km² dock network). Then first in, first out, so that results do not depend on the heap.
+// the entry is earlier (raised only to the start of the goal's first gap long enough from the
+// release, a gap the drone could not reach in time, the search went through every detour shorter than
+// the wait and gave up on one in eight of 2 000 missions of the 100 km² dock network). Of entries with
+// the same key, one whose key is its own bound comes out by the least time still to go. Where the goal
+// is held, many entries share a raised key (a plateau): there the drone that can stand nearest that
+// time (its pad's gap, then the straight flight to the goal) comes out first, so that a route that
+// waits for the goal is found before the hops round the city that cannot wait either (by the least
+// time to go, 47 searches of those 2 000 missions still gave up on such plateaus; 3 now). Then first
+// in, first out, so that results do not depend on the heap.
 struct Entry {
   enum class Kind : std::uint8_t { expand, edge, landing };
   double f = 0.0;
-  float to_go_s = 0.0f;     // the bound less the entry's own time (its rounding only orders ties)
+  float to_go_s = 0.0f;     // what orders equal keys (see push; its rounding only orders ties)
   std::uint32_t order = 0;
   std::uint32_t item = 0;   // expand, edge: the label; landing: the take-off
   std::uint32_t where = 0;  // edge: the edge's id; landing: the pad
@@ -118,6 +121,8 @@ class RouteSearch {
  private:
   // The bound on the arrival of a drone standing at a hangar.
   double bound(int hangar, double t) { return t + to_goal_.node(hangar); }
+  // The latest landing on the goal of a drone standing at the hangar until a pad's gap ends.
+  double reach(double gap_until_s, int hangar) const { return gap_until_s - turnaround_s_ + straight_to_goal_s_[static_cast<std::size_t>(hangar)]; }
   // The free gaps of the hangar's pads (the mission's own holds not counted), per pad; read once.
   const std::vector<std::vector<Gap>>& gaps(int hangar);
   void add(const Label& l);
@@ -144,10 +149,16 @@ class RouteSearch {
   std::vector<std::vector<std::vector<Gap>>> gaps_;       // per hangar, per pad (empty: not read yet)
   std::vector<double> straight_to_goal_s_;                // per hangar: the least stop there and the straight flight on (a hair below, for rounding)
   // The entry's key from its time and the bound on its arrival; false (and nothing pushed) past the deadline.
-  bool push(Entry::Kind kind, double now_s, double bound_s, std::size_t item, std::size_t where = 0, std::size_t gap = 0, bool exact = true) {
+  // reach_s: the latest the drone could land on the goal, flying on straight from the latest it may
+  // stand where the entry leaves it (only to order entries that share a raised key).
+  bool push(Entry::Kind kind, double now_s, double bound_s, double reach_s, std::size_t item, std::size_t where = 0, std::size_t gap = 0,
+            bool exact = true) {
     const double f = goal_floor(bound_s);
     if (f > q_.deadline_s) return false;
-    open_.push({f, static_cast<float>(bound_s - now_s), order_++, static_cast<std::uint32_t>(item), static_cast<std::uint32_t>(where),
+    // Off a plateau, the least time still to go first; on one (f raised above the bound), the entry
+    // whose drone can stand nearest f: the one that can wait until it may land comes out first.
+    const double to_go = f > bound_s ? f - std::min(f, std::max(now_s, reach_s)) : bound_s - now_s;
+    open_.push({f, static_cast<float>(to_go), order_++, static_cast<std::uint32_t>(item), static_cast<std::uint32_t>(where),
                 static_cast<std::uint32_t>(gap), kind, exact});
     return true;
   }
@@ -175,7 +186,7 @@ void RouteSearch::add(const Label& l) {
   if (kept.dominates(start, l.arrive_s, l.soc, l.gap_until_s)) return;
   kept.keep(start, l.arrive_s, l.soc, l.gap_until_s);
   labels_.push_back(l);
-  push(Entry::Kind::expand, l.arrive_s, bound(l.hangar, l.arrive_s), labels_.size() - 1);
+  push(Entry::Kind::expand, l.arrive_s, bound(l.hangar, l.arrive_s), reach(l.gap_until_s, l.hangar), labels_.size() - 1);
 }
 
 // The landing in gap g of the take-off's pad (or the first later gap that can still hold it) into the
@@ -193,7 +204,7 @@ void RouteSearch::push_landing(std::size_t t, std::size_t pad, std::size_t g) {
     if (now + stay_s > free[g].until_s + 1e-6) continue;
     // Dominated now, dominated when it comes out (what is kept only grows): land() would pass it by.
     if (kept_[static_cast<std::size_t>(off.to)].dominates(false, now, off.soc_land, free[g].until_s)) continue;
-    push(Entry::Kind::landing, now, bound(off.to, now), t, pad, g);
+    push(Entry::Kind::landing, now, bound(off.to, now), reach(free[g].until_s, off.to), t, pad, g);
     return;
   }
 }
@@ -236,7 +247,7 @@ void RouteSearch::expand(const Entry& e) {
     const double stop = stop_before(here, id);
     const std::optional<double> known = to_goal_.settled(id);
     const double f = here.arrive_s + stop + (known ? *known : net_.flight_s[id] + straight_to_goal_s_[static_cast<std::size_t>(net_.to[id])]);
-    push(Entry::Kind::edge, here.arrive_s, f, e.item, id, 0, known.has_value());
+    push(Entry::Kind::edge, here.arrive_s, f, reach(here.gap_until_s, net_.to[id]) + net_.flight_s[id], e.item, id, 0, known.has_value());
   }
 }
 
@@ -320,7 +331,7 @@ SearchResult RouteSearch::run() {
           const double f = from.arrive_s + stop_before(from, e.where) + to_goal_.edge(e.where);
           if (goal_floor(f) > q_.deadline_s) break;
           if (goal_floor(f) > e.f) {
-            push(Entry::Kind::edge, from.arrive_s, f, e.item, e.where);
+            push(Entry::Kind::edge, from.arrive_s, f, reach(from.gap_until_s, net_.to[e.where]) + net_.flight_s[e.where], e.item, e.where);
             break;
           }
         }
