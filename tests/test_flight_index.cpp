@@ -46,63 +46,46 @@ std::optional<FlightIndex::Conflict> scan(const std::vector<SegmentMotion>& all,
 
 bool same_segment(const SegmentMotion& p, const SegmentMotion& q) { return p.a == q.a && p.b == q.b && p.t0 == q.t0 && p.t1 == q.t1; }
 
+// Reserves `reserved` segments of the traffic, then asks `queries` more of the index and of the scan:
+// the same answer every time. How many queries met a conflict.
+int compare_with_scan(const FleetRules& rules, double bin_s, double cell_m, SegmentMotion (*traffic)(Rng&), std::uint64_t seed, int reserved,
+                      int queries) {
+  Rng rng(seed);
+  FlightIndex index(rules, bin_s, cell_m);
+  std::vector<SegmentMotion> all;
+  for (int k = 0; k < reserved; ++k) {
+    const SegmentMotion m = traffic(rng);
+    all.push_back(m);
+    index.add(m);
+  }
+  int conflicts = 0;
+  for (int q = 0; q < queries; ++q) {
+    const SegmentMotion m = traffic(rng);
+    const auto expected = scan(all, m, rules);
+    const auto found = index.first_conflict(m);
+    REQUIRE(found.has_value() == expected.has_value());
+    if (!expected) continue;
+    ++conflicts;
+    CHECK(same_segment(found->reserved, expected->reserved));
+    CHECK(found->encounter.from_s == expected->encounter.from_s);
+    CHECK(found->encounter.to_s == expected->encounter.to_s);
+    CHECK(found->encounter.horizontal_m == expected->encounter.horizontal_m);
+  }
+  return conflicts;
+}
+
 }  // namespace
 
 TEST_CASE("the flight index finds the same first conflict as a scan of every reserved segment", "[fleet][index]") {
   const FleetRules rules{100.0, 15.0, 60.0};
-  for (const auto& [bin_s, cell_m] : {std::pair{60.0, 1000.0}, std::pair{7.0, 90.0}, std::pair{1000.0, 50000.0}}) {
-    Rng rng(42);
-    FlightIndex index(rules, bin_s, cell_m);
-    std::vector<SegmentMotion> all;
-    for (int k = 0; k < 400; ++k) {
-      const SegmentMotion m = random_segment(rng);
-      all.push_back(m);
-      index.add(m);
-    }
-    int conflicts = 0;
-    for (int q = 0; q < 2000; ++q) {
-      const SegmentMotion m = random_segment(rng);
-      const auto expected = scan(all, m, rules);
-      const auto found = index.first_conflict(m);
-      REQUIRE(found.has_value() == expected.has_value());
-      if (!expected) continue;
-      ++conflicts;
-      CHECK(same_segment(found->reserved, expected->reserved));
-      CHECK(found->encounter.from_s == expected->encounter.from_s);
-      CHECK(found->encounter.to_s == expected->encounter.to_s);
-      CHECK(found->encounter.horizontal_m == expected->encounter.horizontal_m);
-    }
-    CHECK(conflicts > 30);  // the traffic is dense enough to test something
-  }
+  for (const auto& [bin_s, cell_m] : {std::pair{60.0, 1000.0}, std::pair{7.0, 90.0}, std::pair{1000.0, 50000.0}})
+    CHECK(compare_with_scan(rules, bin_s, cell_m, random_segment, 42, 400, 2000) > 30);  // the traffic is dense enough to test something
 }
 
 TEST_CASE("the flight index agrees with the scan on layered traffic, with and without a time buffer", "[fleet][index]") {
-  for (const double buffer_s : {0.0, 20.0}) {
-    const FleetRules rules{30.0, 15.0, 60.0, buffer_s};
-    for (const auto& [bin_s, cell_m] : {std::pair{30.0, 400.0}, std::pair{5.0, 40.0}, std::pair{900.0, 20000.0}}) {
-      Rng rng(7);
-      FlightIndex index(rules, bin_s, cell_m);
-      std::vector<SegmentMotion> all;
-      for (int k = 0; k < 3000; ++k) {
-        const SegmentMotion m = layered_segment(rng);
-        all.push_back(m);
-        index.add(m);
-      }
-      int conflicts = 0;
-      for (int q = 0; q < 3000; ++q) {
-        const SegmentMotion m = layered_segment(rng);
-        const auto expected = scan(all, m, rules);
-        const auto found = index.first_conflict(m);
-        REQUIRE(found.has_value() == expected.has_value());
-        if (!expected) continue;
-        ++conflicts;
-        CHECK(same_segment(found->reserved, expected->reserved));
-        CHECK(found->encounter.from_s == expected->encounter.from_s);
-        CHECK(found->encounter.to_s == expected->encounter.to_s);
-      }
-      CHECK(conflicts > 100);
-    }
-  }
+  for (const double buffer_s : {0.0, 20.0})
+    for (const auto& [bin_s, cell_m] : {std::pair{30.0, 400.0}, std::pair{5.0, 40.0}, std::pair{900.0, 20000.0}})
+      CHECK(compare_with_scan({30.0, 15.0, 60.0, buffer_s}, bin_s, cell_m, layered_segment, 7, 3000, 3000) > 100);
 }
 
 TEST_CASE("the flight index keeps drones one layer apart out of each other's lists but not a climb", "[fleet][index]") {
