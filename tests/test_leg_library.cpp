@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <atomic>
 #include <filesystem>
+#include <thread>
 
 #include "hangarplan/geometry/atomic_file.h"
 #include "hangarplan/geometry/grid_route_check.h"
@@ -315,6 +317,48 @@ TEST_CASE("a stored leg is checked when a route flies it, and one the world reje
   CHECK(next.planned() == 1);
   CHECK(next.leg(30, 0, 1).leg->waypoints_m == round_the_wall);
   CHECK(next.flown_check(30, 0, 1).collision_free);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("stored legs checked when flown from several threads at once are checked once each", "[legs][store][threads]") {
+  const GridWorld w = walled();
+  const GridRouteCheck route_check(w);
+  const GridLayerSpace space(w, 30);
+  const std::vector<Hangar> hangars{{"SW", {500, 500, 0}, 1}, {"NW", {500, 10500, 0}, 1}, {"SE", {10500, 500, 0}, 1}};
+  auto lattice = [](const LayerSpace& s) { return make_planner(PlannerKind::lattice, s, {}); };
+  const std::string dir = test::temp_path("leg-flown-threads");
+  std::filesystem::remove_all(dir);
+  LegLibraryConfig c = config(200000, true);
+  std::atomic<int> checks{0};
+  c.check_leg = [&](const std::vector<Vec3>& waypoints) {
+    ++checks;
+    const auto hit = route_check(waypoints);
+    return LegCheck{!hit, "grid", hit ? hit->description : "", std::nullopt};
+  };
+  c.store_file = leg_store_file(dir, 11);
+  c.store_key = 11;
+  std::vector<std::tuple<int, int, int>> all;
+  for (int from = 0; from < 3; ++from)
+    for (int to = 0; to < 3; ++to)
+      if (from != to) all.emplace_back(30, from, to);
+  {
+    LegLibrary first(hangars, {{30, &space}}, lattice, c);
+    first.plan_all(all, 2);
+    first.save();
+  }
+  checks = 0;
+  LegLibrary stored(hangars, {{30, &space}}, lattice, c);
+  std::vector<std::thread> threads;
+  std::atomic<int> clear{0};
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&] {
+      for (const auto& [layer, from, to] : all) clear += stored.flown_check(layer, from, to).collision_free;
+    });
+  for (std::thread& t : threads) t.join();
+  CHECK(stored.planned() == 0);
+  CHECK(clear == 4 * static_cast<int>(all.size()));
+  CHECK(stored.store_checked() == all.size());  // each once, whoever asked first
+  CHECK(checks >= static_cast<int>(all.size()));  // two threads may check one leg at once; one answer is kept
   std::filesystem::remove_all(dir);
 }
 
