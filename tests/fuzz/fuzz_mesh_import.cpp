@@ -29,8 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::uint64_t key = 0;
     if (bytes.size() >= 25) std::memcpy(&key, bytes.data() + 17, sizeof key);
     const std::uint64_t sum = hp::hash_name(bytes);
-    std::string summed = bytes;
-    summed.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+    const std::string summed = bytes + std::string(reinterpret_cast<const char*>(&sum), sizeof sum);
     for (const std::string* store : {&summed, &bytes}) {
       const auto legs = hp::decode_legs(*store, key);
       if (legs && hp::encode_legs(key, *legs) != *store) std::abort();
