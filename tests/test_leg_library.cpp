@@ -33,6 +33,15 @@ GridWorld walled() {
   return GridWorld(11, 11, 1000.0, h);
 }
 
+// The grid's exact rule as a leg checker, counting its calls if asked.
+LegChecker grid_checker(const GridRouteCheck& route_check, std::atomic<int>* calls = nullptr) {
+  return [&route_check, calls](const std::vector<Vec3>& waypoints) {
+    if (calls) ++*calls;
+    const auto hit = route_check(waypoints);
+    return LegCheck{!hit, "grid", hit ? hit->description : "", std::nullopt};
+  };
+}
+
 LegLibraryConfig config(std::size_t iterations, bool fallback) {
   LegLibraryConfig c;
   c.max_leg_m = 100000.0;
@@ -269,10 +278,7 @@ TEST_CASE("a stored leg is checked when a route flies it, and one the world reje
   const std::string dir = test::temp_path("leg-stale");
   std::filesystem::remove_all(dir);
   LegLibraryConfig c = config(200000, true);
-  c.check_leg = [&](const std::vector<Vec3>& waypoints) {
-    const auto hit = route_check(waypoints);
-    return LegCheck{!hit, "grid", hit ? hit->description : "", std::nullopt};
-  };
+  c.check_leg = grid_checker(route_check);
   c.store_file = leg_store_file(dir, 9);
   c.store_key = 9;
   LegLibrary first(hangars, {{30, &space}}, lattice, c);
@@ -330,11 +336,7 @@ TEST_CASE("stored legs checked when flown from several threads at once are check
   std::filesystem::remove_all(dir);
   LegLibraryConfig c = config(200000, true);
   std::atomic<int> checks{0};
-  c.check_leg = [&](const std::vector<Vec3>& waypoints) {
-    ++checks;
-    const auto hit = route_check(waypoints);
-    return LegCheck{!hit, "grid", hit ? hit->description : "", std::nullopt};
-  };
+  c.check_leg = grid_checker(route_check, &checks);
   c.store_file = leg_store_file(dir, 11);
   c.store_key = 11;
   std::vector<std::tuple<int, int, int>> all;
