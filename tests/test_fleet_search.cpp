@@ -150,7 +150,21 @@ TEST_CASE("the fleet search finds the earliest arrival that brute force finds, o
       CHECK(found.route->arrive_s.back() <= brute + 1e-6);
       if (found.route->arrive_s.back() >= brute - 3 * 4.0) ++close;
     }
-    if (found.route) check_route(n, r, *found.route, 0.0);
+    if (found.route) {
+      CHECK(found.proven_earliest);
+      check_route(n, r, *found.route, 0.0);
+    }
+    // Past its exact bound (here at once), the search takes the first arrival it finds: a route
+    // whenever there is one, never earlier than the earliest, and said to be unproven.
+    FleetSearchConfig hasty = n.config;
+    hasty.exact_expansions = 0;
+    const SearchResult first = earliest_route(q, n.net, n.net_legs, r.pads, r.flights, hasty);
+    CHECK(first.route.has_value() == found.route.has_value());
+    if (first.route && found.route) {
+      CHECK_FALSE(first.proven_earliest);
+      CHECK(first.route->arrive_s.back() >= found.route->arrive_s.back() - 1e-9);
+      check_route(n, r, *first.route, 0.0);
+    }
   }
   // The comparison meant something: most rounds had a route, and brute force on its grid of waits
   // came within a step per stay of the search's exact answer.
@@ -182,4 +196,28 @@ TEST_CASE("the fleet search waits on a pad for a stop to free up, and names who 
     CHECK(goal.failure == SearchFailure::goal_pads_held);
     CHECK(goal.holders == std::vector<std::size_t>{7});
   }
+}
+
+TEST_CASE("past its exact bound the fleet search takes the first arrival it found, not proven the earliest", "[fleet][search]") {
+  // B to E by C or by D, 2 km either way, charging some 770 s at either. A drone hovers on C -> E at
+  // (2500, 1000) until 1 000 s: the landing by C, looked at first, must wait for it; by D the drone
+  // lands some 70 s sooner.
+  Network n;
+  Reservations r(n);
+  const Vec3 hover{2500.0, 1000.0, 30.0};
+  r.flights.add({hover, hover, 0.0, 1000.0});
+  const RouteQuery q{0, 1, 4, 0.0, 1e9};
+  const SearchResult exact = earliest_route(q, n.net, n.net_legs, r.pads, r.flights, n.config);
+  REQUIRE(exact.route);
+  CHECK(exact.proven_earliest);
+  CHECK(exact.route->hangars == std::vector<int>{1, 3, 4});
+  FleetSearchConfig hasty = n.config;
+  hasty.exact_expansions = 0;
+  const SearchResult first = earliest_route(q, n.net, n.net_legs, r.pads, r.flights, hasty);
+  REQUIRE(first.route);
+  CHECK_FALSE(first.proven_earliest);
+  CHECK(first.route->hangars == std::vector<int>{1, 2, 4});
+  CHECK(exact.route->arrive_s.back() == Approx(brute_force(n, r, 1, 4, 0.0, 4.0, 1600.0)));
+  CHECK(first.route->arrive_s.back() > exact.route->arrive_s.back() + 50.0);
+  check_route(n, r, *first.route, 0.0);
 }

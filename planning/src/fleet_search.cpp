@@ -158,9 +158,19 @@ class RouteSearch {
     // Off a plateau, the least time still to go first; on one (f raised above the bound), the entry
     // whose drone can stand nearest f: the one that can wait until it may land comes out first.
     const double to_go = f > bound_s ? f - std::min(f, std::max(now_s, reach_s)) : bound_s - now_s;
-    open_.push({f, static_cast<float>(to_go), order_++, static_cast<std::uint32_t>(item), static_cast<std::uint32_t>(where),
-                static_cast<std::uint32_t>(gap), kind, exact});
+    const bool to_goal = (kind == Entry::Kind::edge ? net_.to[where] : kind == Entry::Kind::landing ? takeoffs_[item].to : -1) == q_.goal;
+    (to_goal ? to_goal_open_ : open_)
+        .push({f, static_cast<float>(to_go), order_++, static_cast<std::uint32_t>(item), static_cast<std::uint32_t>(where),
+               static_cast<std::uint32_t>(gap), kind, exact});
     return true;
+  }
+  // The next entry: the least of both queues (one order: they are one queue split in two); past the
+  // exact bound, those that fly to the goal first.
+  Entry pop(bool hurry) {
+    auto& from = !to_goal_open_.empty() && (open_.empty() || hurry || open_.top() > to_goal_open_.top()) ? to_goal_open_ : open_;
+    const Entry e = from.top();
+    from.pop();
+    return e;
   }
   // The times a drone may land on the goal and stay there (its dwell and the turnaround) on one pad,
   // as closed windows in order, merged; the first such time at or after t (infinity: none).
@@ -169,8 +179,10 @@ class RouteSearch {
     const auto w = std::lower_bound(goal_windows_.begin(), goal_windows_.end(), t, [](const auto& window, double v) { return window.second < v; });
     return w == goal_windows_.end() ? kInf : std::max(t, w->first);
   }
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_;
+  // The queue, as two: the edges into the goal and the landings on it, and the rest.
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_, to_goal_open_;
   std::uint32_t order_ = 0;
+  std::ptrdiff_t earliest_at_goal_ = -1;  // the label of the earliest arrival at the goal added (-1: none)
 };
 
 const std::vector<std::vector<Gap>>& RouteSearch::gaps(int hangar) {
@@ -186,6 +198,8 @@ void RouteSearch::add(const Label& l) {
   if (kept.dominates(start, l.arrive_s, l.soc, l.gap_until_s)) return;
   kept.keep(start, l.arrive_s, l.soc, l.gap_until_s);
   labels_.push_back(l);
+  if (l.hangar == q_.goal && (earliest_at_goal_ < 0 || l.arrive_s < labels_[static_cast<std::size_t>(earliest_at_goal_)].arrive_s))
+    earliest_at_goal_ = static_cast<std::ptrdiff_t>(labels_.size() - 1);
   push(Entry::Kind::expand, l.arrive_s, bound(l.hangar, l.arrive_s), reach(l.gap_until_s, l.hangar), labels_.size() - 1);
 }
 
@@ -315,13 +329,17 @@ SearchResult RouteSearch::run() {
     result.holders = pads_.holders(q_.start, q_.release_s, q_.release_s + turnaround_s_, q_.owner);
     return result;
   }
-  while (!open_.empty()) {
-    if (++result.expansions > config_.max_expansions) {
+  while (!open_.empty() || !to_goal_open_.empty()) {
+    if (++result.expansions > config_.exact_expansions && earliest_at_goal_ >= 0) {
+      result.route = route_to(static_cast<std::size_t>(earliest_at_goal_));
+      result.proven_earliest = false;
+      return result;
+    }
+    if (result.expansions > config_.max_expansions) {
       result.failure = SearchFailure::effort;
       return result;
     }
-    const Entry e = open_.top();
-    open_.pop();
+    const Entry e = pop(result.expansions > config_.exact_expansions);
     switch (e.kind) {
       case Entry::Kind::landing: land(e); break;
       case Entry::Kind::edge:

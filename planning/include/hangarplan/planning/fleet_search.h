@@ -22,6 +22,15 @@
 // go comes out first (a route that lands as the goal frees is found before the detours that could
 // not land earlier either have their legs planned), then first in, first out, so the route does not
 // depend on the heap, nor on which legs were planned before.
+//
+// Where the goal frees at a time no drone can land at (the one leaving it is still within the
+// separation), every entry whose bound is below it shares its key, and the search must look at all of
+// them (in a dense network, every hop round the city that the wait allows) before a later arrival
+// comes out. Past exact_expansions such a search takes the earliest arrival at the goal it has found
+// so far, if it has one (on 2 000 missions of the 100 km² dock network, 58 searches went past 50 000
+// entries with one found: in 49 it was the earliest, in the others 14 s later on average and 60 s at
+// most; one of them had given up at 500 000), and until it has one, the entries that fly to the goal
+// (edges into it, landings on it) come out before the others.
 
 #include <cstddef>
 #include <optional>
@@ -57,6 +66,7 @@ enum class SearchFailure { none, start_pads_held, goal_pads_held, too_late, effo
 
 struct SearchResult {
   std::optional<TimedRoute> route;
+  bool proven_earliest = true;  // route: false where the search took it past FleetSearchConfig::exact_expansions
   SearchFailure failure = SearchFailure::none;
   std::vector<std::size_t> holders;  // start_pads_held, goal_pads_held: the missions holding those pads
   std::size_t expansions = 0;

@@ -27,6 +27,9 @@ struct FleetSearchConfig {
   ChargingStrategy strategy;
   double min_stop_s = 0.0;  // the least time on a stop's pad, landing to take-off (charging meanwhile)
   std::size_t max_expansions = 500000;  // queue entries taken out, per search: the effort bound
+  // Entries taken out within which an arrival is proven the earliest; past them, a search that has
+  // found an arrival at the goal takes the earliest so far (SearchResult::proven_earliest false).
+  std::size_t exact_expansions = 50000;
 };
 
 // A layer's hangar graph (MissionPlanner::layer_graph: lower-bound costs) and, per directed edge in
