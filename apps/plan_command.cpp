@@ -140,7 +140,8 @@ int run_plan_command(const PlanCommandOptions& options, TerminalDiagnostics& dia
   if (result.mode == FleetMode::fleet)
     out << "fleet: " << plan.missions.size() - unplanned << " of " << plan.missions.size() << " missions planned, delay against each alone "
         << fixed(doc.fleet.total_delay_s / 60.0, 1) << " min in all; legs: " << result.stats.legs_planned << " planned, "
-        << result.stats.legs_from_store << " read from the leg store\n";
+        << result.stats.legs_from_store << " read from the leg store; " << result.stats.passes << " pass(es), "
+        << result.stats.searches << " searches (" << result.stats.searches_unproven << " not proven the earliest), " << result.stats.routes_kept << " routes kept by a repair pass\n";
   if (doc.fleet.violations > 0)
     err << (result.mode == FleetMode::isolated ? "warning: the missions were planned each as if alone: " : "internal error: ")
         << "the fleet check finds " << doc.fleet.violations << " violation(s) of pad capacity or separation"

@@ -210,8 +210,20 @@ TEST_CASE("a mission that fits nowhere is left unplanned with its reason, the ot
   CHECK_THAT(left.outcome.failure, Catch::Contains("start hangar A") && Catch::Contains("held at its release"));
   CHECK(violations(s, r).empty());
   // Two pads at A: both fly.
-  for (HangarEntry& h : s.hangars.list) h.pads = 2;
-  CHECK(run(s).plan.plan.all_planned());
+  Scenario two_pads = s;
+  for (HangarEntry& h : two_pads.hangars.list) h.pads = 2;
+  CHECK(run(two_pads).plan.plan.all_planned());
+  // Searched side by side, the one found nowhere against the reservations before both is not searched
+  // again after the other is kept: they only took room away. One search each (one pass, each pinned).
+  FleetPlanOptions one_pass;
+  one_pass.repair_passes = 0;
+  const Run once = run(s, one_pass);
+  CHECK(once.plan.stats.searches == 2);
+  CHECK(once.plan.plan.missions[0].outcome.failure == r.plan.plan.missions[0].outcome.failure);
+  // Where drones park at their goal, what is reserved shrinks as one lands (its early hold gives way):
+  // the one left out is searched again.
+  s.fleet.goal_dwell_s.reset();
+  CHECK(run(s, one_pass).plan.stats.searches == 3);
 }
 
 TEST_CASE("a mission whose start pad is taken before it can leave is inserted first in a repair pass", "[fleet][planner]") {
@@ -227,17 +239,23 @@ TEST_CASE("a mission whose start pad is taken before it can leave is inserted fi
   add_hangar(s, "S2", 1500, 2200);
   add_mission(s, "m1", "A", "B", 0.0, 30);
   add_mission(s, "x", "S", "C", 0.0, 30);
+  // Long after both, late flies where m1 flew: the repair pass takes its route over, unsearched.
+  add_mission(s, "late", "A", "B", 3000.0, 30);
   const Run r = run(s);
   REQUIRE(r.plan.plan.all_planned());
   REQUIRE(r.plan.plan.missions[0].priority->P > r.plan.plan.missions[1].priority->P);  // m1 is fitted first
   CHECK(r.plan.stats.passes == 2);
   CHECK(r.plan.timeline.missions[1]->start_wait_s == 0.0);
+  CHECK(r.plan.stats.routes_kept == 1);
   // Without the repair pass, x is left unplanned with its reason.
   FleetPlanOptions one_pass;
   one_pass.repair_passes = 0;
   const Run first = run(s, one_pass);
   REQUIRE_FALSE(first.plan.plan.missions[1].outcome.plan);
   CHECK(first.plan.failure[1] != FleetFailure::no_route);
+  CHECK(first.plan.stats.routes_kept == 0);
+  REQUIRE(first.plan.timeline.missions[2]);
+  CHECK(r.plan.timeline.missions[2]->leg_times_s == first.plan.timeline.missions[2]->leg_times_s);
   CHECK(violations(s, r).empty());
 }
 

@@ -215,7 +215,10 @@ int run_fleet_benchmark(const std::string& file, int repeats, const std::string&
                             {"legs_planned", f.stats.legs_planned},
                             {"legs_reused", f.stats.legs_reused},
                             {"passes", f.stats.passes},
-                            {"search_expansions", f.stats.expansions}});
+                            {"search_expansions", f.stats.expansions},
+                            {"searches", f.stats.searches},
+                            {"searches_unproven", f.stats.searches_unproven},
+                            {"routes_kept", f.stats.routes_kept}});
   }
   out << "Fleet of " << scenario.missions.size() << " missions in " << file << " (" << world.hangars().size() << " hangars, world built in "
       << fixed(world_s, 2) << " s), " << repeats << " run(s) each; delays against each mission planned alone\n\n"

@@ -131,6 +131,7 @@ std::optional<Inserted> ground_delay_fit(std::size_t owner, const MissionResult&
 struct PassResult {
   FleetPlan plan;
   std::vector<bool> repairable;  // unplanned for want of room (not for want of a route, nor for a goal another drone parks on)
+  std::vector<std::optional<Inserted>> placed;  // per mission: what was kept, for the repair pass after
 };
 
 // What the passes read, and nothing else of the scenario: the fleet's rules and layers, the missions,
@@ -141,6 +142,9 @@ struct FleetInputs {
   std::vector<FleetMission> missions;
   const MissionsPlan& isolated;
   FleetSearchConfig search;
+  // The search's at the layers after one whose search gave up: the gap it could not get past is most
+  // often the goal's pads, which every layer shares, so the others get only the exact bound's effort.
+  FleetSearchConfig search_after_effort;
   const FleetPlanOptions& options;
   unsigned workers = 0;  // threads for the searches ahead (0: one per core; 1 where the world takes one query at a time)
 };
@@ -167,16 +171,30 @@ constexpr std::size_t kSearchAhead = 8;
 class FleetPass {
  public:
   // Plans against what `reserved` holds, and leaves in it what it plans (owned by the missions' indices).
-  FleetPass(const FleetInputs& in, ScenarioPlanner& planner, FleetReservations& reserved, LayerSearches& layers)
-      : in_(in), planner_(planner), reserved_(reserved), layers_(layers) {}
+  // before: a repair pass's, the pass it repairs; a mission whose route there still fits keeps it.
+  FleetPass(const FleetInputs& in, ScenarioPlanner& planner, FleetReservations& reserved, LayerSearches& layers, const PassResult* before = nullptr)
+      : in_(in), planner_(planner), reserved_(reserved), layers_(layers), before_(before) {}
   PassResult run(const std::vector<std::size_t>& order);
 
  private:
+  // A layer that has no route for the mission: the search's answer, explained when the attempt is
+  // kept (against what is reserved then), or why not already.
+  struct Miss {
+    int layer = 0;
+    std::optional<SearchResult> found;
+    std::optional<FleetFailure> kind;
+    std::string why;
+  };
   struct Attempt {
     std::size_t expansions = 0;  // the searches' steps
+    std::size_t searches = 0;
+    std::size_t unproven = 0;  // searches whose route is not proven the earliest
+    bool kept_before = false;  // placed: the route of the pass before
     std::optional<Inserted> placed;
+    std::vector<Miss> misses;
+    // By explain, from the misses:
     std::vector<std::string> tried;  // per layer tried: why not
-    std::optional<FleetFailure> failure;
+    std::optional<FleetFailure> failure;  // the first layer's kind that is not no_route, else no_route
     bool shared_goal = false;  // its goal is one another drone parks on to the end
   };
   void hold_start(std::size_t k);
@@ -185,14 +203,20 @@ class FleetPass {
   bool add_booked(const std::vector<BookedMission>& booked);
   // Up to five owners' ids, for reasons.
   std::string names_of(const std::vector<std::size_t>& owners) const;
-  // The mission's route at the first layer that has one. ahead: searched beside others (on another
-  // thread), its failures not explained (insert is called again for those).
-  Attempt insert(std::size_t k, bool ahead = false);
+  // The mission's route at the first layer that has one (the misses unexplained).
+  Attempt insert(std::size_t k);
+  // Why the attempt placed nothing: its misses explained against what is reserved now.
+  void explain(std::size_t k, Attempt& attempt);
   // The world's check of every leg the route flies (leg.check set); why not, if one fails it.
   std::optional<std::string> check_flown(Inserted& placed, int layer);
   // Whether the route still fits what is reserved now.
   bool fits(const Inserted& placed, std::size_t k) const;
   void keep(std::size_t k, Inserted& placed, PassResult& out);
+  static void tally(const Attempt& attempt, FleetStats& stats) {
+    stats.expansions += attempt.expansions;
+    stats.searches += attempt.searches;
+    stats.searches_unproven += attempt.unproven;
+  }
   // Why the search found no route at the layer, typed and for people.
   std::pair<FleetFailure, std::string> why_not(std::size_t k, int layer, const SearchResult& found, Attempt& attempt);
   LayerSearch& network(int layer);
@@ -204,6 +228,7 @@ class FleetPass {
   ScenarioPlanner& planner_;
   FleetReservations& reserved_;
   LayerSearches& layers_;  // every layer's, built before the searches ahead
+  const PassResult* before_;
 };
 
 bool FleetPass::add_booked(const std::vector<BookedMission>& booked) {
@@ -284,7 +309,7 @@ std::pair<FleetFailure, std::string> FleetPass::why_not(std::size_t k, int layer
   return {FleetFailure::too_late, why};
 }
 
-FleetPass::Attempt FleetPass::insert(std::size_t k, bool ahead) {
+FleetPass::Attempt FleetPass::insert(std::size_t k) {
   const MissionResult& alone = in_.isolated.missions[k];
   const FleetMission& m = in_.missions[k];
   const FleetPlanOptions& options = in_.options;
@@ -295,38 +320,46 @@ FleetPass::Attempt FleetPass::insert(std::size_t k, bool ahead) {
   const std::vector<int> layers = options.ground_delay ? std::vector<int>{alone.outcome.plan ? alone.outcome.plan->layer_m : alone.assigned_layer_m}
                                                        : layers_to_try(in_.fleet.layers_m, alone.assigned_layer_m, alone.layer_pinned);
   for (int layer : layers) {
-    const std::string at = std::to_string(layer) + " m: ";
     if (options.ground_delay) {
       if (alone.outcome.plan) attempt.placed = ground_delay_fit(k, alone, m, reserved_, in_.hangars, in_.search, deadline);
       if (attempt.placed) return attempt;
-      attempt.tried.push_back(at + (alone.outcome.plan ? "no start within a delay of " + minutes_text(options.max_delay_s) : alone.outcome.failure));
-      attempt.failure = attempt.failure.value_or(alone.outcome.plan ? FleetFailure::too_late : FleetFailure::no_route);
+      attempt.misses.push_back({layer, std::nullopt, alone.outcome.plan ? FleetFailure::too_late : FleetFailure::no_route,
+                                alone.outcome.plan ? "no start within a delay of " + minutes_text(options.max_delay_s) : alone.outcome.failure});
       continue;
     }
     LayerSearch& at_layer = network(layer);
-    const SearchResult found =
-        earliest_route({k, m.start, m.goal, m.release_s, deadline}, at_layer.net, at_layer.legs, reserved_.pads, reserved_.flights, in_.search);
+    const bool gave_up = std::any_of(attempt.misses.begin(), attempt.misses.end(),
+                                     [](const Miss& miss) { return miss.found && miss.found->failure == SearchFailure::effort; });
+    SearchResult found = earliest_route({k, m.start, m.goal, m.release_s, deadline}, at_layer.net, at_layer.legs, reserved_.pads, reserved_.flights,
+                                        gave_up ? in_.search_after_effort : in_.search);
     attempt.expansions += found.expansions;
-    if (found.route) {
-      attempt.placed = insert_route(*found.route, m, layer, in_.hangars, in_.search);
-      if (!attempt.placed) {
-        attempt.tried.push_back(at + "internal error: the route found fails its schedule");
-        continue;
-      }
-      if (const std::optional<std::string> problem = check_flown(*attempt.placed, layer)) {
-        attempt.placed.reset();
-        attempt.tried.push_back(at + *problem);
-        attempt.failure = attempt.failure.value_or(FleetFailure::no_route);
-        continue;
-      }
-      return attempt;
+    ++attempt.searches;
+    attempt.unproven += found.route && !found.proven_earliest ? 1 : 0;
+    if (!found.route) {
+      attempt.misses.push_back({layer, std::move(found), std::nullopt, {}});
+      continue;
     }
-    if (ahead) continue;
-    const auto [kind, why] = why_not(k, layer, found, attempt);
-    if (!attempt.failure || *attempt.failure == FleetFailure::no_route) attempt.failure = kind;
-    attempt.tried.push_back(at + why);
+    attempt.placed = insert_route(*found.route, m, layer, in_.hangars, in_.search);
+    if (!attempt.placed) {
+      attempt.misses.push_back({layer, std::nullopt, std::nullopt, "internal error: the route found fails its schedule"});
+      continue;
+    }
+    if (std::optional<std::string> problem = check_flown(*attempt.placed, layer)) {
+      attempt.placed.reset();
+      attempt.misses.push_back({layer, std::nullopt, FleetFailure::no_route, std::move(*problem)});
+      continue;
+    }
+    return attempt;
   }
   return attempt;
+}
+
+void FleetPass::explain(std::size_t k, Attempt& attempt) {
+  for (Miss& miss : attempt.misses) {
+    if (miss.found) std::tie(miss.kind, miss.why) = why_not(k, miss.layer, *miss.found, attempt);
+    if (miss.kind && (!attempt.failure || *attempt.failure == FleetFailure::no_route)) attempt.failure = miss.kind;
+    attempt.tried.push_back(std::to_string(miss.layer) + " m: " + miss.why);
+  }
 }
 
 std::optional<std::string> FleetPass::check_flown(Inserted& placed, int layer) {
@@ -361,6 +394,7 @@ void FleetPass::keep(std::size_t k, Inserted& placed, PassResult& out) {
   placed.result.assigned_layer_m = alone.assigned_layer_m;
   if (alone.outcome.plan) placed.result.alone = AloneRoute{alone.outcome.plan->layer_m, alone.outcome.plan->hangar_sequence};
   reserve(reserved_, k, placed);
+  out.placed[k] = placed;
   const double delay = alone.schedule ? placed.result.schedule->arrive_goal_s - alone.schedule->arrive_goal_s : 0.0;
   out.plan.delay_s[k] = std::fabs(delay) < 1e-6 ? 0.0 : delay;  // the same arrival summed in another order
   if (FleetLedger* ledger = in_.options.ledger) ledger->commit({k, placed.result, placed.timed, placed.bookings, out.plan.delay_s[k]});
@@ -374,7 +408,11 @@ PassResult FleetPass::run(const std::vector<std::size_t>& order) {
   FleetLedger* const ledger = in_.options.ledger;
   const MissionsPlan& isolated = in_.isolated;
   PassResult out{{isolated, {std::vector<std::optional<TimedMission>>(n), {}}, std::vector<double>(n, 0.0), std::vector<FleetFailure>(n, FleetFailure::none), {}},
-                 std::vector<bool>(n, false)};
+                 std::vector<bool>(n, false), std::vector<std::optional<Inserted>>(n)};
+  // Where a drone parks at its goal, its early hold there gives way to its landing: what is reserved
+  // may shrink as a mission is kept. Else it only grows in a pass, and a mission found nowhere ahead
+  // is found nowhere after those kept before it in the window either (but for a search's effort).
+  const bool only_grows = in_.fleet.goal_dwell_s.has_value();
   for (std::size_t k : order)
     if (isolated.missions[k].coarse_sequence) hold_start(k);
   if (!in_.fleet.goal_dwell_s)
@@ -388,7 +426,14 @@ PassResult FleetPass::run(const std::vector<std::size_t>& order) {
     if (!in_.options.ground_delay)
       parallel_for(count, in_.workers, [&](std::size_t j) {
         // The first of the window is searched against what is reserved now: its result is final.
-        if (isolated.missions[order[first + j]].coarse_sequence) ahead[j] = insert(order[first + j], j > 0);
+        const std::size_t k = order[first + j];
+        if (!isolated.missions[k].coarse_sequence) return;
+        if (before_ && before_->placed[k] && fits(*before_->placed[k], k)) {
+          ahead[j].placed = before_->placed[k];
+          ahead[j].kept_before = true;
+        } else {
+          ahead[j] = insert(k);
+        }
       });
     for (std::size_t j = 0; j < count; ++j) {
       const std::size_t k = order[first + j];
@@ -396,7 +441,7 @@ PassResult FleetPass::run(const std::vector<std::size_t>& order) {
         out.plan.failure[k] = FleetFailure::no_route;
         continue;  // unreachable: its failure stands
       }
-      out.plan.stats.expansions += ahead[j].expansions;
+      tally(ahead[j], out.plan.stats);
       // What others booked since: it only takes room away, as the missions kept before in the window do.
       LedgerLock lock;
       if (ledger) {
@@ -404,11 +449,12 @@ PassResult FleetPass::run(const std::vector<std::size_t>& order) {
         lock = ledger->lock(k, where ? &*where : nullptr);
       }
       const bool changed = add_booked(lock.booked);
-      const bool final = !in_.options.ground_delay && ((j == 0 && !changed) || (ahead[j].placed && fits(*ahead[j].placed, k)));
+      const bool final = !in_.options.ground_delay &&
+                         ((j == 0 && !changed) || (ahead[j].placed ? fits(*ahead[j].placed, k) : only_grows));
       Attempt attempt;
       if (!lock.refusal) {
         attempt = final ? std::move(ahead[j]) : insert(k);
-        if (!final) out.plan.stats.expansions += attempt.expansions;
+        if (!final) tally(attempt, out.plan.stats);
       }
       // A route found anew may go where the lock does not reach: locked there too (at the third time,
       // the whole ledger), it is checked again against what that lock shows.
@@ -418,7 +464,7 @@ PassResult FleetPass::run(const std::vector<std::size_t>& order) {
         lock = ledger->lock(k, round < 2 ? &where : nullptr);
         if (add_booked(lock.booked) && !lock.refusal && !fits(*attempt.placed, k)) {
           attempt = insert(k);
-          out.plan.stats.expansions += attempt.expansions;
+          tally(attempt, out.plan.stats);
         }
       }
       if (lock.refusal) {
@@ -427,14 +473,18 @@ PassResult FleetPass::run(const std::vector<std::size_t>& order) {
         attempt.tried = {*lock.refusal};
       }
       if (attempt.placed) {
+        out.plan.stats.routes_kept += attempt.kept_before ? 1 : 0;
         keep(k, *attempt.placed, out);
         continue;
       }
+      if (!lock.refusal) explain(k, attempt);
       if (ledger) ledger->refuse(k);
       out.plan.failure[k] = attempt.failure.value_or(FleetFailure::too_late);
       // Its drone stays at its start; no pad waits for it at its goal.
-      reserved_.pads.release(k);
-      hold_start(k);
+      if (!only_grows) {
+        reserved_.pads.release(k);
+        hold_start(k);
+      }
       out.repairable[k] = out.plan.failure[k] != FleetFailure::no_route && out.plan.failure[k] != FleetFailure::refused && !attempt.shared_goal;
       MissionResult& result = out.plan.plan.missions[k];
       result.outcome.plan.reset();
@@ -464,7 +514,9 @@ FleetInputs fleet_inputs(const Scenario& scenario, const World& world, const std
                                  .energy = planner.energy(),
                                  .strategy = planner.strategy(),
                                  .min_stop_s = scenario.charging.min_stop_s};
-  FleetInputs in{fleet, world.hangars(), {}, isolated, search, options, world.concurrent_queries() ? options.workers : 1u};
+  FleetSearchConfig after_effort = search;
+  after_effort.max_expansions = std::min(search.max_expansions, search.exact_expansions);
+  FleetInputs in{fleet, world.hangars(), {}, isolated, search, after_effort, options, world.concurrent_queries() ? options.workers : 1u};
   for (std::size_t k = 0; k < scenario.missions.size(); ++k)
     in.missions.push_back({scenario.missions[k].id, ends[k].start, ends[k].goal, scenario.missions[k].release_s});
   return in;
@@ -485,8 +537,16 @@ std::vector<std::size_t> fleet_order(const FleetInputs& in) {
   return order;
 }
 
-FleetStats run_stats(std::size_t passes, LegLibrary& legs, std::size_t expansions) {
-  return {passes, legs.planned(), legs.from_store(), legs.reused(), expansions};
+void add_search_counts(FleetStats& to, const FleetStats& pass) {
+  to.expansions += pass.expansions;
+  to.searches += pass.searches;
+  to.searches_unproven += pass.searches_unproven;
+  to.routes_kept += pass.routes_kept;
+}
+
+// The passes' search counts with the leg library's.
+FleetStats run_stats(std::size_t passes, LegLibrary& legs, const FleetStats& searched) {
+  return {passes, legs.planned(), legs.from_store(), legs.reused(), searched.expansions, searched.searches, searched.searches_unproven, searched.routes_kept};
 }
 
 }  // namespace
@@ -506,29 +566,31 @@ FleetPlan plan_fleet(const Scenario& scenario, const World& world, const std::ve
   std::vector<std::size_t> order = fleet_order(in);
   LayerSearches layers;
   // Each pass from what is booked outside it.
-  auto pass = [&](const std::vector<std::size_t>& in_order) {
+  auto pass = [&](const std::vector<std::size_t>& in_order, const PassResult* before) {
     FleetReservations reserved(world.hangars(), fleet.rules);
     for (const BookedMission& b : options.booked) reserved.add(b);
-    return FleetPass(in, planner, reserved, layers).run(in_order);
+    return FleetPass(in, planner, reserved, layers, before).run(in_order);
   };
 
-  // Repair: the missions that found no room go first in another pass; a pass is kept only if it plans
-  // more missions than the best before it.
-  PassResult best = pass(order);
-  std::size_t passes = 1, expansions = best.plan.stats.expansions;
+  // Repair: the missions that found no room go first in another pass, where the others keep their
+  // routes of the pass before where those still fit; a pass is kept only if it plans more missions
+  // than the best before it.
+  PassResult best = pass(order, nullptr);
+  std::size_t passes = 1;
+  FleetStats searched = best.plan.stats;
   for (std::size_t round = 0; round < options.repair_passes && !options.ground_delay && !options.ledger; ++round) {
     std::vector<std::size_t> first, rest;
     for (std::size_t k : order) (best.repairable[k] ? first : rest).push_back(k);
     if (first.empty()) break;
     first.insert(first.end(), rest.begin(), rest.end());
-    PassResult again = pass(first);
+    PassResult again = pass(first, &best);
     ++passes;
-    expansions += again.plan.stats.expansions;
+    add_search_counts(searched, again.plan.stats);
     if (planned_count(again.plan) <= planned_count(best.plan)) break;
     best = std::move(again);
     order = std::move(first);
   }
-  best.plan.stats = run_stats(passes, planner.legs(), expansions);
+  best.plan.stats = run_stats(passes, planner.legs(), searched);
   planner.save_legs();
   return std::move(best.plan);
 }
@@ -564,7 +626,7 @@ FleetPlan FleetSession::plan(const Scenario& orders, const std::vector<MissionEn
     if (result.plan.plan.missions[k].outcome.plan) state_->reserved->rebook(k, in.missions[k].id);
     else state_->reserved->pads.release(k);
   }
-  result.plan.stats = run_stats(1, planner.legs(), result.plan.stats.expansions);
+  result.plan.stats = run_stats(1, planner.legs(), result.plan.stats);
   return std::move(result.plan);
 }
 

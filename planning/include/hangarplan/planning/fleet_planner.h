@@ -5,8 +5,9 @@
 // time), each at the earliest arrival that the missions before it leave room for: the search of
 // fleet_search.h over (hangar, pad, free gap), at its own layer first, then the others, nearest first
 // (a pinned mission at its own only). Missions that fit nowhere get a repair step: another pass with
-// them first in the order, kept only if it plans more missions (a bounded number of passes, so the
-// result never plans fewer missions than one pass). What fits nowhere is left unplanned with the
+// them first in the order, in which every other mission whose route of the pass before still fits
+// keeps it, kept only if it plans more missions (a bounded number of passes, so the result never
+// plans fewer missions than one pass). What fits nowhere is left unplanned with the
 // reason, typed (FleetFailure) and for people (the pad and the missions holding it, or the leg with
 // no path). The result passes check_fleet by construction.
 
