@@ -72,6 +72,9 @@ int main(int argc, char** argv) {
   mosaic->add_option("--min-stop-s", mosaic_options.min_stop_s, "with --docks: the least time a drone stands on a dock it stops at, landing to take-off")
       ->capture_default_str();
   mosaic->add_option("--planner", mosaic_options.planner, "the scenario's leg planner (planner.name)")->capture_default_str();
+  mosaic->add_option("--order", mosaic_options.order, "fleet.order: the order the fleet planner inserts missions in, priority (the paper's P) or release (time)")
+      ->check(CLI::IsMember({"priority", "release"}))
+      ->capture_default_str();
 
   hp::ValidateOptions validate_options;
   CLI::App* validate = app.add_subcommand("validate", "Check the paper's grid abstraction of a mesh scenario against the real geometry");

@@ -149,6 +149,7 @@ MosaicFiles write_mosaic(const MosaicOptions& options, Diagnostics& diagnostics)
     s["fleet"] = {{"goal_dwell_s", options.goal_dwell_s}};
     s["charging"]["min_stop_s"] = options.min_stop_s;
   }
+  if (options.order != "priority") s["fleet"]["order"] = options.order;
   s["missions"] = missions(streets, docks, options);
   const std::string scenario = options.dir + "/mosaic.json";
   write_file_atomically(scenario, s.dump(1) + "\n");

@@ -25,6 +25,7 @@ struct MosaicOptions {
   double goal_dwell_s = 600.0;  // with docks: how long a drone holds its goal dock's pad
   double min_stop_s = 60.0;     // with docks: the least time a drone stands on a dock it stops at (charging.min_stop_s)
   std::string planner = "irrt";  // the scenario's leg planner (planner.name)
+  std::string order = "priority";  // fleet.order: priority (the paper's P) or release
 };
 
 struct MosaicFiles {

@@ -383,14 +383,17 @@ TEST_CASE("mosaic lays the real NYC tiles over 2 km x 2 km, and its 20 missions 
   }
   test::run_command(kCli + " mosaic --release-over-s -1 --dir " + hour, &code);
   CHECK(code == 2);
+  CHECK_FALSE(nlohmann::json::parse(test::read_text(hour + "/mosaic.json")).contains("fleet"));
+  test::run_command(kCli + " mosaic --order soonest --dir " + hour, &code);
+  CHECK(code != 0);
 
   CHECK(nlohmann::json::parse(test::read_text(dir + "/mosaic.json")).at("planner").at("name") == "irrt");
 
   // A dock network: 12 docks with 3 pads, the missions between them, its legs by the lattice
   // planner, and it plans clean.
   const std::string docks = test::temp_path("mosaic-docks");
-  test::run_command(kCli + " mosaic --size-m 2000 --missions 10 --docks 12 --pads 3 --release-over-s 600 --planner lattice --dir " + docks +
-                        " --data " + *data + "/..",
+  test::run_command(kCli + " mosaic --size-m 2000 --missions 10 --docks 12 --pads 3 --release-over-s 600 --planner lattice --order release --dir " +
+                        docks + " --data " + *data + "/..",
                     &code);
   REQUIRE(code == 0);
   const auto network = nlohmann::json::parse(test::read_text(docks + "/mosaic.json"));
@@ -402,6 +405,7 @@ TEST_CASE("mosaic lays the real NYC tiles over 2 km x 2 km, and its 20 missions 
   }
   CHECK(at.count("D1") == 1);
   CHECK(network.at("fleet").at("goal_dwell_s") == 600.0);
+  CHECK(network.at("fleet").at("order") == "release");
   CHECK(network.at("charging").at("min_stop_s") == 60.0);
   for (const auto& m : network.at("missions")) {
     const std::string from = m.at("start").at("hangar"), to = m.at("goal").at("hangar");
