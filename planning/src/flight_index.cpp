@@ -26,7 +26,36 @@ double hair(double d) { return d * (1.0 + 1e-9) + 1e-6; }
 }  // namespace
 
 FlightIndex::FlightIndex(const FleetRules& rules, double bin_s, double cell_m)
-    : rules_(rules), bin_s_(bin_s), cell_m_(cell_m), band_m_(std::max(rules.vertical_separation_m, 1.0)) {}
+    : rules_(rules), bin_s_(bin_s), cell_m_(cell_m), band_m_(std::max(rules.vertical_separation_m, 1.0)), slots_(1024) {}
+
+std::uint32_t* FlightIndex::last_of(std::uint64_t key) {
+  if (2 * (used_ + 1) > slots_.size()) {
+    std::vector<Slot> old(2 * slots_.size());
+    old.swap(slots_);
+    for (const Slot& s : old)
+      if (s.last != kNone) {
+        std::size_t i = s.key & (slots_.size() - 1);
+        while (slots_[i].last != kNone) i = (i + 1) & (slots_.size() - 1);
+        slots_[i] = s;
+      }
+  }
+  std::size_t i = key & (slots_.size() - 1);  // keys are mixed already
+  while (slots_[i].last != kNone && slots_[i].key != key) i = (i + 1) & (slots_.size() - 1);
+  if (slots_[i].last == kNone) {
+    slots_[i].key = key;
+    ++used_;
+  }
+  return &slots_[i].last;
+}
+
+std::uint32_t FlightIndex::last_listed(std::uint64_t key) const {
+  std::size_t i = key & (slots_.size() - 1);
+  while (slots_[i].last != kNone) {
+    if (slots_[i].key == key) return slots_[i].last;
+    i = (i + 1) & (slots_.size() - 1);
+  }
+  return kNone;
+}
 
 template <class F>
 void FlightIndex::for_each_key_of_part(Vec3 p, Vec3 q, std::int64_t bin, double grow_m, double grow_z_m, F f) const {
@@ -65,8 +94,10 @@ void FlightIndex::add(const SegmentMotion& m) {
   segments_.push_back(m);
   // The grown boxes are a hair wider than the separations, so that rounding never drops a neighbour.
   for_each_key(m, hair(rules_.separation_m), hair(rules_.vertical_separation_m), [&](std::uint64_t key) {
-    auto& list = buckets_[key];
-    if (list.empty() || list.back().id != id) list.push_back({m.t0, m.t1, id});
+    std::uint32_t* last = last_of(key);
+    if (*last != kNone && listed_[*last].id == id) return;
+    listed_.push_back({m.t0, m.t1, id, *last});
+    *last = static_cast<std::uint32_t>(listed_.size() - 1);
   });
 }
 
@@ -90,12 +121,11 @@ std::optional<FlightIndex::Conflict> FlightIndex::first_conflict(const SegmentMo
   }
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-  for (std::uint64_t key : keys) {
-    const auto b = buckets_.find(key);
-    if (b == buckets_.end()) continue;
-    for (const Listed& e : b->second)
+  for (std::uint64_t key : keys)
+    for (std::uint32_t at = last_listed(key); at != kNone; at = listed_[at].next) {
+      const Listed& e = listed_[at];
       if (e.t0 <= m.t1 + buffer && m.t0 - buffer <= e.t1) candidates.push_back(e.id);
-  }
+    }
   std::sort(candidates.begin(), candidates.end());
   candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
   // Boxes a separation apart never conflict, at any time or delay (as conflict_delays tests first;

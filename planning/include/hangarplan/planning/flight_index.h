@@ -15,7 +15,6 @@
 
 #include <cstdint>
 #include <optional>
-#include <unordered_map>
 #include <vector>
 
 #include "hangarplan/planning/fleet_check.h"
@@ -44,16 +43,29 @@ class FlightIndex {
   void for_each_key_of_part(Vec3 p, Vec3 q, std::int64_t bin, double grow_m, double grow_z_m, F f) const;
 
   // A segment in a bucket, with its times, so that a query passes over those of other times without
-  // reading the segment.
+  // reading the segment; the bucket's entries are a list through next, the last listed first.
   struct Listed {
     double t0, t1;
     std::uint32_t id;
+    std::uint32_t next;  // kNone: the bucket's first
   };
+  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+  // The buckets: an open-addressing table (linear probing) of key to its last entry. A sparse plan
+  // (1 000 missions over 400 km x 400 km) lists six million (key, segment) pairs, nearly each in a
+  // bucket of its own: a node and a vector per bucket cost more than the searches.
+  struct Slot {
+    std::uint64_t key = 0;
+    std::uint32_t last = kNone;  // kNone: empty
+  };
+  std::uint32_t* last_of(std::uint64_t key);  // the slot's list head, made if absent
+  std::uint32_t last_listed(std::uint64_t key) const;
 
   FleetRules rules_;
   double bin_s_, cell_m_, band_m_;
   std::vector<SegmentMotion> segments_;
-  std::unordered_map<std::uint64_t, std::vector<Listed>> buckets_;
+  std::vector<Listed> listed_;
+  std::vector<Slot> slots_;  // a power of two long, at most half full
+  std::size_t used_ = 0;
 };
 
 }  // namespace hp
