@@ -16,6 +16,7 @@
 namespace {
 
 const std::string kBench = HANGARPLAN_BENCH;
+const std::string kCli = HANGARPLAN_CLI;
 const std::string kSource = HANGARPLAN_SOURCE_DIR;
 
 }  // namespace
@@ -96,6 +97,26 @@ TEST_CASE("hangarbench --fleet: isolated plans conflict, the baseline and the fl
   }
   CHECK(fleet.at("total_delay_s").get<double>() < baseline.at("total_delay_s").get<double>());
   CHECK(fleet.at("max_delay_s").get<double>() <= baseline.at("max_delay_s").get<double>());
+}
+
+TEST_CASE("hangarbench --fleet --fleet-warm reads every method's legs from a plan's leg store and plans none", "[bench][cli][fleet]") {
+  const std::string cache = hp::test::temp_path("fleet-warm-cache");
+  const std::string scenario = kSource + "/data/scenarios/paper_fleet40.json";
+  int code = -1;
+  hp::test::run_command(kCli + " plan " + scenario + " --cache-dir " + cache, &code);
+  REQUIRE(code == 0);
+  const std::string json = hp::test::temp_path("fleet-warm-bench.json");
+  const std::string log = hp::test::run_command(kBench + " --fleet " + scenario + " --fleet-warm " + cache + " --runs 1 --json " + json, &code);
+  INFO(log);
+  REQUIRE(code == 0);
+  const auto methods = nlohmann::json::parse(hp::test::read_text(json)).at("methods");
+  REQUIRE(methods.size() == 3);
+  CHECK(methods[0].at("method") == "isolated");
+  CHECK(methods[1].at("method") == "ground-delay");
+  CHECK(methods[2].at("method") == "fleet, legs stored");
+  for (const auto& m : methods) CHECK(m.at("legs_planned") == 0);
+  CHECK(methods[2].at("missions_planned") == 40);
+  CHECK(methods[2].at("separation_conflicts") == 0);
 }
 
 TEST_CASE("hangarbench --cityjson times the import of a file and of a tiled copy of it", "[bench][cli][cityjson]") {

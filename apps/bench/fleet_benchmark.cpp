@@ -131,7 +131,7 @@ class LegStoreFolder {
 
 }  // namespace
 
-int run_fleet_benchmark(const std::string& file, int repeats, const std::string& json_file, std::ostream& out) {
+int run_fleet_benchmark(const std::string& file, int repeats, const std::string& json_file, const std::string& warm_cache_dir, std::ostream& out) {
   const Scenario scenario = load_scenario(file);
   WorldBuildOptions build;
   build.cache_dir = default_voxel_cache_dir();
@@ -140,11 +140,14 @@ int run_fleet_benchmark(const std::string& file, int repeats, const std::string&
   const double world_s = now_s() - t0;
   const World& world = *built.world;
   const LegStoreFolder leg_store;
+  const bool warm = !warm_cache_dir.empty();
+  LegStoreOptions warm_legs;
+  warm_legs.cache_dir = warm_cache_dir;
 
-  const std::vector<std::pair<std::string, std::function<Outcome()>>> methods{
+  std::vector<std::pair<std::string, std::function<Outcome()>>> methods{
       {"isolated",
        [&] {
-         MissionsPlan plan = plan_missions(scenario, world, built.mission_ends);
+         MissionsPlan plan = plan_missions(scenario, world, built.mission_ends, warm_legs);
          FleetTimeline timeline = isolated_timeline(scenario, world, plan);
          return Outcome{std::move(plan), std::move(timeline), std::vector<double>(scenario.missions.size(), 0.0), {}};
        }},
@@ -152,19 +155,21 @@ int run_fleet_benchmark(const std::string& file, int repeats, const std::string&
        [&] {
          FleetPlanOptions options;
          options.ground_delay = true;
-         FleetPlan p = plan_fleet(scenario, world, built.mission_ends, options);
-         return Outcome{std::move(p.plan), std::move(p.timeline), std::move(p.delay_s), p.stats};
-       }},
-      {"fleet", [&] {
-         FleetPlan p = plan_fleet(scenario, world, built.mission_ends);
-         return Outcome{std::move(p.plan), std::move(p.timeline), std::move(p.delay_s), p.stats};
-       }},
-      {"fleet, legs stored", [&] {
-         FleetPlanOptions options;
-         options.legs.cache_dir = leg_store.path().string();
+         options.legs = warm_legs;
          FleetPlan p = plan_fleet(scenario, world, built.mission_ends, options);
          return Outcome{std::move(p.plan), std::move(p.timeline), std::move(p.delay_s), p.stats};
        }}};
+  if (!warm)
+    methods.emplace_back("fleet", [&] {
+      FleetPlan p = plan_fleet(scenario, world, built.mission_ends);
+      return Outcome{std::move(p.plan), std::move(p.timeline), std::move(p.delay_s), p.stats};
+    });
+  methods.emplace_back("fleet, legs stored", [&] {
+    FleetPlanOptions options;
+    options.legs = warm ? warm_legs : LegStoreOptions{leg_store.path().string()};
+    FleetPlan p = plan_fleet(scenario, world, built.mission_ends, options);
+    return Outcome{std::move(p.plan), std::move(p.timeline), std::move(p.delay_s), p.stats};
+  });
 
   std::vector<MethodFigures> results;
   std::vector<Outcome> outcomes;
@@ -173,7 +178,7 @@ int run_fleet_benchmark(const std::string& file, int repeats, const std::string&
     std::optional<Outcome> last;
     // Warm: the leg store filled by a run before the timed ones (a world without a content key, as a
     // mesh world without a voxel cache, has no store: those runs are cold too).
-    if (name == "fleet, legs stored") plan();
+    if (name == "fleet, legs stored" && !warm) plan();
     for (int r = 0; r < repeats; ++r) {
       const double start = now_s();
       last = plan();
@@ -223,19 +228,22 @@ int run_fleet_benchmark(const std::string& file, int repeats, const std::string&
   out << "Fleet of " << scenario.missions.size() << " missions in " << file << " (" << world.hangars().size() << " hangars, world built in "
       << fixed(world_s, 2) << " s), " << repeats << " run(s) each; delays against each mission planned alone\n\n"
       << table.markdown();
-  // The fleet's routes (planned by the scenario's planner) against the exact optimum.
-  const auto fleet = std::find_if(results.begin(), results.end(), [](const MethodFigures& f) { return f.method == "fleet"; });
-  const AgainstOptimum optimum = against_optimum(world, outcomes[static_cast<std::size_t>(fleet - results.begin())].plan);
-  out << "\nfleet legs against the exact optimum (horizontal length): " << optimum.legs << " legs, median " << fixed(optimum.median_ratio, 4)
-      << ", max " << fixed(optimum.max_ratio, 4) << (optimum.worst.empty() ? "" : " (" + optimum.worst + ")") << "\n";
+  // The fleet's routes (planned by the scenario's planner; the last row's, the same plan warm or cold)
+  // against the exact optimum; not for a network run warm, whose legs would be planned exactly anew.
+  std::optional<AgainstOptimum> optimum;
+  if (!warm) optimum = against_optimum(world, outcomes.back().plan);
+  if (optimum)
+    out << "\nfleet legs against the exact optimum (horizontal length): " << optimum->legs << " legs, median " << fixed(optimum->median_ratio, 4)
+        << ", max " << fixed(optimum->max_ratio, 4) << (optimum->worst.empty() ? "" : " (" + optimum->worst + ")") << "\n";
   if (!json_file.empty()) {
     nlohmann::ordered_json doc;
     doc["experiment"] = {{"scenario", file},           {"missions", scenario.missions.size()}, {"hangars", world.hangars().size()},
                          {"runs", repeats},            {"world_build_s", world_s},
                          {"separation_m", scenario.fleet.rules.separation_m}, {"vertical_separation_m", scenario.fleet.rules.vertical_separation_m}};
     doc["methods"] = methods_json;
-    doc["fleet_legs_against_optimum"] = {{"legs", optimum.legs}, {"median_ratio", optimum.median_ratio}, {"max_ratio", optimum.max_ratio},
-                                         {"worst", optimum.worst}};
+    if (optimum)
+      doc["fleet_legs_against_optimum"] = {{"legs", optimum->legs}, {"median_ratio", optimum->median_ratio}, {"max_ratio", optimum->max_ratio},
+                                           {"worst", optimum->worst}};
     write_file_atomically(json_file, doc.dump(1) + "\n");
     out << "wrote " << json_file << "\n";
   }

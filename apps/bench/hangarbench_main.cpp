@@ -51,6 +51,7 @@ struct Options {
   std::size_t iterations = 200000;
   bool mesh_timings = false;
   std::string fleet;  // a scenario: the fleet comparison
+  std::string fleet_warm;  // with fleet: the cache folder whose leg store every method reads
   StoreBenchmarkOptions store;  // --store SCENARIO: booking into a reservation store
   std::string cityjson;  // a CityJSON file: the import's timings
   std::string viewer;    // a plan.json: its HTML viewer's size and first frame in Chromium
@@ -196,6 +197,9 @@ int main(int argc, char** argv) {
   app.add_option("--fleet", o.fleet,
                  "SCENARIO: its missions planned alone, with the ground-delay baseline and as a fleet, side by side (--runs, at most 5, "
                  "repeats; --json writes the figures)");
+  app.add_option("--fleet-warm", o.fleet_warm,
+                 "with --fleet: every method reads its legs from this cache folder's leg store (a plan of the scenario filled it), none "
+                 "plans legs anew: no cold fleet row");
   app.add_option("--store", o.store.scenario,
                  "SCENARIO: its missions as orders booked into a reservation store: in one call, one more at a time (in process and by the "
                  "CLI), by one booker and by two at once (--runs, at most 5; --json writes the figures)");
@@ -226,7 +230,7 @@ int main(int argc, char** argv) {
     if (o.mesh_timings) return run_mesh_benchmark(o.scenario, std::min(o.runs, 5), std::cout);
     if (!o.cityjson.empty()) return run_cityjson_benchmark(o.cityjson, o.tiles, std::min(o.runs, 5), std::cout);
     if (!o.viewer.empty()) return run_viewer_benchmark(o.viewer, std::min(o.runs, 10), std::cout);
-    if (!o.fleet.empty()) return run_fleet_benchmark(o.fleet, std::min(o.runs, 5), o.json, std::cout);
+    if (!o.fleet.empty()) return run_fleet_benchmark(o.fleet, std::min(o.runs, 5), o.json, o.fleet_warm, std::cout);
     if (!o.store.scenario.empty()) {
       o.store.runs = std::min(o.runs, 5);
       o.store.json = o.json;
