@@ -283,6 +283,9 @@ TEST_CASE("the fleet plan is the same bytes with its searches on one thread or o
   CHECK(violations(s, a).empty());
   // Missions waited for others: the searches ahead had something to get wrong.
   CHECK(std::count_if(a.plan.delay_s.begin(), a.plan.delay_s.end(), [](double d) { return d > 1.0; }) >= 5);
+  // A repair pass ran, its routes of the first pass tested on every thread.
+  CHECK(a.plan.stats.passes >= 2);
+  CHECK(a.plan.stats.routes_kept > 0);
 }
 
 namespace {
