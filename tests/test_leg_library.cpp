@@ -33,6 +33,9 @@ GridWorld walled() {
   return GridWorld(11, 11, 1000.0, h);
 }
 
+// Three hangars at the corners of walled(), 10 km apart.
+std::vector<Hangar> corner_hangars() { return {{"SW", {500, 500, 0}, 1}, {"NW", {500, 10500, 0}, 1}, {"SE", {10500, 500, 0}, 1}}; }
+
 // The grid's exact rule as a leg checker, counting its calls if asked.
 LegChecker grid_checker(const GridRouteCheck& route_check, std::atomic<int>* calls = nullptr) {
   return [&route_check, calls](const std::vector<Vec3>& waypoints) {
@@ -239,7 +242,7 @@ TEST_CASE("the leg store: a warm run plans no leg and gives the same fleet plan,
 TEST_CASE("a run that plans for long writes the leg store on the way, and a new library reads what it wrote", "[legs][store][threads]") {
   const GridWorld w = walled();
   const GridLayerSpace space(w, 30);
-  const std::vector<Hangar> hangars{{"SW", {500, 500, 0}, 1}, {"NW", {500, 10500, 0}, 1}, {"SE", {10500, 500, 0}, 1}};
+  const std::vector<Hangar> hangars = corner_hangars();
   auto irrt = [](const LayerSpace& s) { return make_planner(PlannerKind::irrt, s, {}); };
   const std::string dir = test::temp_path("leg-checkpoint");
   std::filesystem::remove_all(dir);
@@ -330,7 +333,7 @@ TEST_CASE("stored legs checked when flown from several threads at once are check
   const GridWorld w = walled();
   const GridRouteCheck route_check(w);
   const GridLayerSpace space(w, 30);
-  const std::vector<Hangar> hangars{{"SW", {500, 500, 0}, 1}, {"NW", {500, 10500, 0}, 1}, {"SE", {10500, 500, 0}, 1}};
+  const std::vector<Hangar> hangars = corner_hangars();
   auto lattice = [](const LayerSpace& s) { return make_planner(PlannerKind::lattice, s, {}); };
   const std::string dir = test::temp_path("leg-flown-threads");
   std::filesystem::remove_all(dir);

@@ -81,15 +81,16 @@ LegCheck LegLibrary::flown_check(int layer_m, int from, int to) {
     if (!entry.stored || !result.leg) return result.leg ? result.leg->check : LegCheck{};
     if (entry.check) return *entry.check;
   }
+  const bool checks = config_.check_leg && result.ok();
   LegCheck check = result.leg->check;
-  if (config_.check_leg && result.ok()) check = config_.check_leg(result.leg->waypoints_m);
+  if (checks) check = config_.check_leg(result.leg->waypoints_m);
   const Hangar& a = hangars_[static_cast<std::size_t>(from)];
   const Hangar& b = hangars_[static_cast<std::size_t>(to)];
   std::lock_guard lock(mutex_);
   Entry& entry = entries_.at(key);
   if (entry.check) return *entry.check;  // another thread checked it meanwhile
-  if (config_.check_leg && result.ok()) ++store_checked_;
-  if (config_.check_leg && result.ok() && !check.collision_free) {
+  if (checks) ++store_checked_;
+  if (checks && !check.collision_free) {
     check.problem = "read from the leg store " + config_.store_file + " as flown, it fails the world's check now (" + check.problem +
                     "): the store is out of date (made by a build that checks otherwise, or edited); the leg is dropped from it, so the "
                     "next run plans it again";

@@ -16,7 +16,7 @@
 // by flown_check when a route is to fly it: a search asks for many more legs than its routes fly (on
 // the 100 km² dock network, 225 000 legs for the first 1 000 missions, each check a millisecond).
 //
-// Thread safety: leg() and plan_all() may be called from several threads at once; the LayerSpaces,
+// Thread safety: leg(), flown_check() and plan_all() may be called from several threads at once; the LayerSpaces,
 // the planner factory and the checker must then be safe for concurrent calls (as World's are,
 // world.h). A leg is planned by one thread; others asking for it wait for it.
 
