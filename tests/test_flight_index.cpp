@@ -99,3 +99,60 @@ TEST_CASE("the flight index keeps drones one layer apart out of each other's lis
   CHECK(index.first_conflict({{500.0, 0.0, 44.9}, {500.0, 1000.0, 44.9}, 0.0, 100.0}));
   CHECK(index.first_conflict({{500.0, 500.0, 0.0}, {500.0, 500.0, 60.0}, 45.0, 55.0}));
 }
+
+namespace {
+
+// Sparse traffic: segments over 200 km x 200 km and 8 h, a few kilometres long, on the layers.
+SegmentMotion sparse_segment(Rng& rng) {
+  const double layer = 30.0 * static_cast<double>(1 + static_cast<int>(rng.uniform() * 4.0));
+  const Vec3 a{rng.uniform() * 200000.0, rng.uniform() * 200000.0, layer};
+  const double heading = rng.uniform() * 6.283185307179586;
+  const double length = rng.uniform() * 4000.0;
+  const double t0 = rng.uniform() * 28800.0;
+  return {a, {a.x + length * std::cos(heading), a.y + length * std::sin(heading), layer}, t0, t0 + length / 10.0};
+}
+
+// A query near a reserved segment: shifted by up to the separation across and half a minute, so
+// that many of them conflict.
+SegmentMotion near(const SegmentMotion& r, Rng& rng) {
+  const Vec3 d{(rng.uniform() - 0.5) * 60.0, (rng.uniform() - 0.5) * 60.0, 0.0};
+  const double dt = (rng.uniform() - 0.5) * 60.0;
+  return {r.a + d, r.b + d, r.t0 + dt, r.t1 + dt};
+}
+
+}  // namespace
+
+TEST_CASE("the flight index coarsens its keys on sparse traffic, finer again where it crowds, and answers as the scan does", "[fleet][index]") {
+  const FleetRules rules{30.0, 15.0, 60.0, 10.0};
+  Rng rng(5);
+  FlightIndex index(rules);
+  std::vector<SegmentMotion> all;
+  auto reserve = [&](const SegmentMotion& m) {
+    all.push_back(m);
+    index.add(m);
+  };
+  auto agree = [&] {
+    int conflicts = 0;
+    for (int q = 0; q < 1500; ++q) {
+      const SegmentMotion m = q % 2 ? sparse_segment(rng) : near(all[static_cast<std::size_t>(rng.uniform() * static_cast<double>(all.size()))], rng);
+      const auto expected = scan(all, m, rules);
+      const auto found = index.first_conflict(m);
+      REQUIRE(found.has_value() == expected.has_value());
+      if (!expected) continue;
+      ++conflicts;
+      CHECK(same_segment(found->reserved, expected->reserved));
+      CHECK(found->encounter.from_s == expected->encounter.from_s);
+    }
+    return conflicts;
+  };
+  for (int k = 0; k < 9000; ++k) reserve(sparse_segment(rng));
+  CHECK(index.bin_s() > 30.0);  // looked at after 4 096 and 8 192 segments: nearly every key was a bucket of its own
+  CHECK(index.cell_m() / index.bin_s() == 400.0 / 30.0);
+  const double sparse_bin_s = index.bin_s();
+  CHECK(agree() > 200);
+  // A rush in 3 km x 3 km over half an hour: the buckets crowd, and the next review makes them finer.
+  while (all.size() < 16384) reserve(layered_segment(rng));
+  CHECK(index.bin_s() < sparse_bin_s);
+  CHECK(index.bin_s() >= 30.0);
+  CHECK(agree() > 200);
+}

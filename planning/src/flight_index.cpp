@@ -26,9 +26,9 @@ double hair(double d) { return d * (1.0 + 1e-9) + 1e-6; }
 }  // namespace
 
 FlightIndex::FlightIndex(const FleetRules& rules, double bin_s, double cell_m)
-    : rules_(rules), bin_s_(bin_s), cell_m_(cell_m), band_m_(std::max(rules.vertical_separation_m, 1.0)), slots_(1024) {}
+    : rules_(rules), first_bin_s_(bin_s), bin_s_(bin_s), cell_m_(cell_m), band_m_(std::max(rules.vertical_separation_m, 1.0)), slots_(1024) {}
 
-std::uint32_t* FlightIndex::last_of(std::uint64_t key) {
+FlightIndex::Slot& FlightIndex::slot_of(std::uint64_t key) {
   if (2 * (used_ + 1) > slots_.size()) {
     std::vector<Slot> old(2 * slots_.size());
     old.swap(slots_);
@@ -45,7 +45,7 @@ std::uint32_t* FlightIndex::last_of(std::uint64_t key) {
     slots_[i].key = key;
     ++used_;
   }
-  return &slots_[i].last;
+  return slots_[i];
 }
 
 std::uint32_t FlightIndex::last_listed(std::uint64_t key) const {
@@ -90,14 +90,44 @@ void FlightIndex::for_each_key(const SegmentMotion& m, double grow_m, double gro
 }
 
 void FlightIndex::add(const SegmentMotion& m) {
-  const auto id = static_cast<std::uint32_t>(segments_.size());
   segments_.push_back(m);
+  list(static_cast<std::uint32_t>(segments_.size() - 1));
+  if (segments_.size() < next_review_) return;
+  next_review_ *= 2;
+  // Sparse traffic lists nearly every (key, segment) in a bucket of its own: its many keys cost time
+  // and memory and narrow nothing more, and coarser keys (a bucket twice the time and four times the
+  // area) cost less. Dense traffic crowds the buckets, and finer keys (down to the constructor's)
+  // narrow more. Every review may go either way, so early traffic does not decide the sizes for good.
+  // How crowded is the bucket of an entry, on average (so that a rush among sparse traffic counts
+  // for what its queries meet, not for its few buckets).
+  const auto crowding = [&] { return static_cast<double>(squares_) / static_cast<double>(listed_.size()); };
+  if (crowding() < kCoarsenBelow) {
+    while (crowding() < kCoarsenBelow && bin_s_ < kMaxCoarsening * first_bin_s_) relist(2.0);
+  } else {
+    while (crowding() > kRefineAbove && bin_s_ > first_bin_s_) relist(0.5);
+  }
+}
+
+void FlightIndex::relist(double scale) {
+  bin_s_ *= scale;
+  cell_m_ *= scale;
+  listed_.clear();
+  slots_.assign(1024, Slot{});
+  used_ = 0;
+  squares_ = 0;
+  for (std::size_t id = 0; id < segments_.size(); ++id) list(static_cast<std::uint32_t>(id));
+}
+
+void FlightIndex::list(std::uint32_t id) {
   // The grown boxes are a hair wider than the separations, so that rounding never drops a neighbour.
+  const SegmentMotion& m = segments_[id];
   for_each_key(m, hair(rules_.separation_m), hair(rules_.vertical_separation_m), [&](std::uint64_t key) {
-    std::uint32_t* last = last_of(key);
-    if (*last != kNone && listed_[*last].id == id) return;
-    listed_.push_back({m.t0, m.t1, id, *last});
-    *last = static_cast<std::uint32_t>(listed_.size() - 1);
+    Slot& slot = slot_of(key);
+    if (slot.last != kNone && listed_[slot.last].id == id) return;
+    listed_.push_back({m.t0, m.t1, id, slot.last});
+    slot.last = static_cast<std::uint32_t>(listed_.size() - 1);
+    squares_ += 2 * std::uint64_t{slot.entries} + 1;  // (n + 1)^2 - n^2
+    ++slot.entries;
   });
 }
 

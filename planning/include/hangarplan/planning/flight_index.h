@@ -10,7 +10,9 @@
 // segment_conflict (exact) decides. With a time buffer in the rules, a query is a conflict if flown by
 // any delay within the buffer it would be one (conflict_within_buffer): it is looked up over its
 // segment in every bin of its times widened by the buffer. bin_s and cell_m change speed, never the
-// answer (the defaults suit drones at 10-20 m/s: a bin is about the time to cross a cell).
+// answer: the constructor's (the defaults suit dense traffic of drones at 10-20 m/s: a bin is about
+// the time to cross a cell) are where the index starts and its finest; as segments are added it
+// makes them coarser where the traffic is sparse and back finer where it crowds (see add).
 // first_conflict may be called from several threads at once (not while add is).
 
 #include <cstdint>
@@ -33,6 +35,9 @@ class FlightIndex {
   };
   std::optional<Conflict> first_conflict(const SegmentMotion& m) const;
   std::size_t size() const { return segments_.size(); }
+  // The key sizes now (the constructor's, or coarser: see add).
+  double bin_s() const { return bin_s_; }
+  double cell_m() const { return cell_m_; }
 
  private:
   // Calls f(key) for every (bin, cell, band) the motion's flown part touches, its pieces' boxes grown
@@ -56,16 +61,27 @@ class FlightIndex {
   struct Slot {
     std::uint64_t key = 0;
     std::uint32_t last = kNone;  // kNone: empty
+    std::uint32_t entries = 0;
   };
-  std::uint32_t* last_of(std::uint64_t key);  // the slot's list head, made if absent
+  void list(std::uint32_t id);  // the segment's entries, under every key it touches
+  void relist(double scale);    // every segment listed anew with the bin and the cell scaled
+  Slot& slot_of(std::uint64_t key);  // made if absent
   std::uint32_t last_listed(std::uint64_t key) const;
 
   FleetRules rules_;
-  double bin_s_, cell_m_, band_m_;
+  double first_bin_s_, bin_s_, cell_m_, band_m_;
+  // add looks at the buckets every time the count of segments doubles from kFirstReview.
+  static constexpr std::size_t kFirstReview = 4096;
+  // Their crowding: the entries in an entry's bucket, on average over the entries.
+  static constexpr double kCoarsenBelow = 2.0;
+  static constexpr double kRefineAbove = 16.0;  // a step coarser crowds dense traffic about four times as much
+  static constexpr double kMaxCoarsening = 64.0;
+  std::size_t next_review_ = kFirstReview;
   std::vector<SegmentMotion> segments_;
   std::vector<Listed> listed_;
   std::vector<Slot> slots_;  // a power of two long, at most half full
   std::size_t used_ = 0;
+  std::uint64_t squares_ = 0;  // the sum over the buckets of their entries squared
 };
 
 }  // namespace hp
