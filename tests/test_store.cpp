@@ -491,6 +491,41 @@ void index_window(Backend& backend) {
   CHECK_FALSE(store->remove("late"));
   store->commit();
   CHECK(ids(store->read(5050.0, 5060.0)) == std::vector<std::string>{"parked"});
+  // Hangar ids that PostgreSQL's array literals must quote, numbers that only 17 digits give back,
+  // and flights read back in their flight order.
+  StoreMission odd = mission("odd", 7000.0, 7100.0, 7200.0);
+  odd.holds = {{"H \"1\", {2}\\", 1, 7000.1, std::nullopt}, {"NULL", 0, 0.1 + 0.2, 7000.0 / 3.0}};
+  odd.flights.clear();
+  for (int k = 0; k < 7; ++k) {
+    const double d = k;
+    odd.flights.push_back({{d * 0.1, -d / 3.0, 30.0}, {(d + 1.0) * 0.1, -(d + 1.0) / 3.0, 30.0}, 7000.0 + d / 7.0, 7000.0 + (d + 1.0) / 7.0});
+  }
+  store->begin_write();
+  store->insert(odd);
+  store->commit();
+  bool found = false;
+  for (const StoreMission& m : store->read(7000.5, 7000.6).missions) {
+    if (m.id != "odd") continue;
+    found = true;
+    REQUIRE(m.holds.size() == odd.holds.size());
+    for (std::size_t k = 0; k < m.holds.size(); ++k) {
+      CHECK(m.holds[k].hangar == odd.holds[k].hangar);
+      CHECK(m.holds[k].pad == odd.holds[k].pad);
+      CHECK(m.holds[k].from_s == odd.holds[k].from_s);
+      CHECK(m.holds[k].to_s == odd.holds[k].to_s);
+    }
+    REQUIRE(m.flights.size() == odd.flights.size());
+    for (std::size_t k = 0; k < m.flights.size(); ++k) {
+      CHECK(m.flights[k].a == odd.flights[k].a);
+      CHECK(m.flights[k].b == odd.flights[k].b);
+      CHECK(m.flights[k].t0 == odd.flights[k].t0);
+      CHECK(m.flights[k].t1 == odd.flights[k].t1);
+    }
+  }
+  CHECK(found);
+  store->begin_write();
+  CHECK(store->remove("odd"));
+  store->commit();
   if (backend.postgres) {
     // The exclusion constraint: a second mission on a held pad, overlapping its hold (with the
     // turnaround), is refused by the database itself; one a turnaround after it is not.

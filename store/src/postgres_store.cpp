@@ -89,6 +89,24 @@ std::string number(double v) {
 // Parameters as text; nullopt is SQL NULL.
 using Params = std::vector<std::optional<std::string>>;
 
+// An array parameter in PostgreSQL's text form ({a,b,...}); numbers and NULL as they are, text quoted.
+class ArrayText {
+ public:
+  void add(const std::string& v) { (body_.empty() ? body_ : body_ += ',') += v; }
+  void add_quoted(const std::string& v) {
+    std::string q = "\"";
+    for (char c : v) {
+      if (c == '"' || c == '\\') q += '\\';
+      q += c;
+    }
+    add(q + "\"");
+  }
+  std::string text() const { return "{" + body_ + "}"; }
+
+ private:
+  std::string body_;
+};
+
 class Result {
  public:
   explicit Result(PGresult* r) : r_(r) {}
@@ -262,42 +280,38 @@ class PostgresStore final : public ReservationStore {
 
   bool contains(const std::string& id) override { return run("SELECT 1 FROM missions WHERE id = $1", {id}).rows() > 0; }
 
-  // One statement, one round trip: the mission's row, its holds and its flights (data-modifying CTEs).
-  // Its text depends on how many rows it has, so it is not prepared.
+  // One statement, one round trip: the mission's row, its holds and its flights (data-modifying CTEs
+  // over arrays, one text whatever the mission, so it is prepared once per connection: parsing and
+  // planning a VALUES list of every segment cost the server more than the inserts). Flights go in
+  // their flight order (ORDER BY the array position: ids follow it, and reads order by id).
   std::int64_t insert(const StoreMission& m) override {
     if (turnaround_s_ < 0.0) header();
-    std::string sql = "WITH m AS (INSERT INTO missions(id, order_json, plan_json, takeoff_s) VALUES ($1, $2, $3, $4::float8) RETURNING seq)";
-    Params p{m.id, m.order_json, m.plan_json, number(m.takeoff_s)};
-    auto arg = [&](std::optional<std::string> v, const char* type) {
-      p.push_back(std::move(v));
-      return "$" + std::to_string(p.size()) + "::" + type;
-    };
-    if (!m.holds.empty()) {
-      sql += ", h AS (INSERT INTO pad_holds(mission_seq, k, hangar, pad, from_s, to_s, span) "
-             "SELECT m.seq, v.k, v.hangar, v.pad, v.from_s, v.to_s, floatrange(v.from_s, v.span_to, '[)') FROM m, (VALUES ";
-      for (std::size_t k = 0; k < m.holds.size(); ++k) {
-        const StoreHold& h = m.holds[k];
-        sql += (k ? ", (" : "(") + arg(std::to_string(k), "int") + ", " + arg(h.hangar, "text") + ", " + arg(std::to_string(h.pad), "int") + ", " +
-               arg(number(h.from_s), "float8") + ", " + arg(h.to_s ? std::optional<std::string>(number(*h.to_s)) : std::nullopt, "float8") + ", " +
-               arg(h.to_s ? number(*h.to_s + turnaround_s_) : "Infinity", "float8") + ")";
-      }
-      sql += ") AS v(k, hangar, pad, from_s, to_s, span_to))";
+    static const char* const kInsertMission =
+        "WITH m AS (INSERT INTO missions(id, order_json, plan_json, takeoff_s) VALUES ($1, $2, $3, $4::float8) RETURNING seq), "
+        "h AS (INSERT INTO pad_holds(mission_seq, k, hangar, pad, from_s, to_s, span) "
+        "SELECT m.seq, v.k - 1, v.hangar, v.pad, v.from_s, v.to_s, floatrange(v.from_s, coalesce(v.to_s + $9::float8, 'Infinity'), '[)') "
+        "FROM m, unnest($5::text[], $6::int[], $7::float8[], $8::float8[]) WITH ORDINALITY AS v(hangar, pad, from_s, to_s, k)), "
+        "f AS (INSERT INTO flights(mission_seq, ax, ay, az, at, bx, by, bz, bt, extent, span) "
+        "SELECT m.seq, v.ax, v.ay, v.az, v.at, v.bx, v.by, v.bz, v.bt, box(point(v.ax, v.ay), point(v.bx, v.by)), "
+        "floatrange(least(v.at, v.bt), greatest(v.at, v.bt), '[]') "
+        "FROM m, unnest($10::float8[], $11::float8[], $12::float8[], $13::float8[], $14::float8[], $15::float8[], $16::float8[], $17::float8[]) "
+        "WITH ORDINALITY AS v(ax, ay, az, at, bx, by, bz, bt, k) ORDER BY v.k) "
+        "SELECT seq FROM m";
+    ArrayText hangar, pad, from_s, to_s;
+    for (const StoreHold& h : m.holds) {
+      hangar.add_quoted(h.hangar);
+      pad.add(std::to_string(h.pad));
+      from_s.add(number(h.from_s));
+      to_s.add(h.to_s ? number(*h.to_s) : "NULL");
     }
-    if (!m.flights.empty()) {
-      sql += ", f AS (INSERT INTO flights(mission_seq, ax, ay, az, at, bx, by, bz, bt, extent, span) "
-             "SELECT m.seq, v.ax, v.ay, v.az, v.at, v.bx, v.by, v.bz, v.bt, box(point(v.ax, v.ay), point(v.bx, v.by)), "
-             "floatrange(least(v.at, v.bt), greatest(v.at, v.bt), '[]') FROM m, (VALUES ";
-      for (std::size_t k = 0; k < m.flights.size(); ++k) {
-        const SegmentMotion& f = m.flights[k];
-        sql += k ? ", (" : "(";
-        int i = 0;
-        for (double v : {f.a.x, f.a.y, f.a.z, f.t0, f.b.x, f.b.y, f.b.z, f.t1}) sql += (i++ ? ", " : "") + arg(number(v), "float8");
-        sql += ")";
-      }
-      sql += ") AS v(ax, ay, az, at, bx, by, bz, bt))";
+    ArrayText f[8];
+    for (const SegmentMotion& s : m.flights) {
+      int i = 0;
+      for (double v : {s.a.x, s.a.y, s.a.z, s.t0, s.b.x, s.b.y, s.b.z, s.t1}) f[i++].add(number(v));
     }
-    sql += " SELECT seq FROM m";
-    return run(sql.c_str(), p, false).integer(0, 0);
+    Params p{m.id, m.order_json, m.plan_json, number(m.takeoff_s), hangar.text(), pad.text(), from_s.text(), to_s.text(), number(turnaround_s_)};
+    for (ArrayText& a : f) p.push_back(a.text());
+    return run(kInsertMission, p).integer(0, 0);
   }
 
   bool remove(const std::string& id) override { return run("DELETE FROM missions WHERE id = $1 RETURNING seq", {id}).rows() > 0; }
