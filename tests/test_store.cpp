@@ -162,6 +162,32 @@ void same_answers(Backend& backend) {
   run("check " + q(store), 0);
 }
 
+// A PostgreSQL store as the hangarplan before made it (no xid columns; pads excluded by hangar text,
+// with an index of their spans of its own): opened, it is given what it lacks and books on, and the
+// database still refuses a double-booked pad.
+void older_postgres_store(Backend& backend) {
+  const std::string store = new_store(backend, "older.db");
+  run(book_args(store, orders_file("older-first.json", [](std::size_t k) { return k < 20; })), 0);
+  backend.sql(store,
+              "ALTER TABLE pad_holds DROP CONSTRAINT pad_holds_no_overlap; ALTER TABLE pad_holds DROP COLUMN hangar_no; DROP TABLE hangars; "
+              "ALTER TABLE pad_holds ADD CONSTRAINT pad_holds_hangar_pad_span_mission_seq_excl EXCLUDE USING gist "
+              "(hangar WITH =, pad WITH =, span WITH &&, mission_seq WITH <>); CREATE INDEX pad_holds_span ON pad_holds USING gist (span); "
+              "DROP INDEX missions_xid; ALTER TABLE missions DROP COLUMN xid; ALTER TABLE outages DROP COLUMN xid");
+  const std::string log = run(book_args(store, orders_file("older-rest.json", [](std::size_t k) { return k >= 20; })), 0);
+  CHECK(log.find("20 of 20 orders booked") != std::string::npos);
+  const Json stored = store_plan(store);
+  CHECK(stored.at("missions").size() == 40);
+  CHECK(stored.at("fleet").at("violations") == 0);
+  run("check " + q(store), 0);
+  // Every hold numbered; a second mission on a held pad refused by the exclusion constraint.
+  CHECK(test::PostgresCluster::query(store, "SELECT count(*) FROM pad_holds WHERE hangar_no IS NULL") == "0");
+  CHECK_THROWS_WITH(test::PostgresCluster::query(store, "INSERT INTO missions(id, order_json, plan_json, takeoff_s) VALUES ('twin', '{}', '{}', 0); "
+                                                        "INSERT INTO pad_holds(mission_seq, k, hangar, hangar_no, pad, from_s, to_s, span) "
+                                                        "SELECT (SELECT seq FROM missions WHERE id = 'twin'), 0, hangar, hangar_no, pad, from_s, to_s, span "
+                                                        "FROM pad_holds LIMIT 1"),
+                    Catch::Contains("pad_holds_no_overlap"));
+}
+
 void duplicates_and_cancel(Backend& backend) {
   const std::string store = new_store(backend, "cancel.db");
   run(book_args(store, all_orders()), 0);
@@ -441,7 +467,11 @@ void served_booker(Backend& backend) {
 
 void index_window(Backend& backend) {
   const std::string path = backend.place("index.db");
-  create_store(path, StoreHeader{kStoreFormat, "{}", "{}", "2026-01-01T00:00:00Z", "test", 60.0});
+  // The network's hangars: the ones the holds below name.
+  nlohmann::json hangars = nlohmann::json::array({{{"id", "H \"1\", {2}\\"}}, {{"id", "NULL"}}});
+  for (const char* id : {"early", "late", "parked", "next", "odd", "second", "after-early", "slow", "fast"})
+    for (const char* side : {"A-", "B-"}) hangars.push_back({{"id", side + std::string(id)}});
+  create_store(path, StoreHeader{kStoreFormat, nlohmann::json{{"hangars", hangars}}.dump(), "{}", "2026-01-01T00:00:00Z", "test", 60.0});
   auto store = open_store(path);
   auto mission = [](const std::string& id, double t0, double t1, std::optional<double> hold_to) {
     StoreMission m;
@@ -485,6 +515,15 @@ void index_window(Backend& backend) {
   CHECK(late.flights.size() == 2);
   CHECK(late.flights[1].t1 == 5100.0);
   CHECK(late.holds[1].to_s == 5200.0);
+  CHECK(late.plan_json == "{}");
+  // What a booking reads of the others: their reservations, not their documents.
+  const StoreMission bare = store->read(5050.0, 5060.0, {}, MissionRows::reservations).missions.at(0);
+  CHECK(bare.id == "late");
+  CHECK(bare.plan_json.empty());
+  CHECK(bare.order_json.empty());
+  CHECK(bare.takeoff_s == late.takeoff_s);
+  CHECK(bare.flights.size() == 2);
+  CHECK(bare.holds.size() == 2);
   CHECK(ids(store->read_all()).size() == 5);  // three missions, two outages
   store->begin_write();
   CHECK(store->remove("late"));
@@ -619,6 +658,10 @@ TEST_CASE("A booker that stays up books what book books order by order and sees 
 TEST_CASE("A booker that stays up books what book books order by order and sees what others cancel and book meanwhile (PostgreSQL)", "[store][cli][e2e][postgres]") {
   Backend b(true);
   if (b.available()) served_booker(b);
+}
+TEST_CASE("A PostgreSQL store made by the hangarplan before is upgraded when opened and books on", "[store][cli][e2e][postgres]") {
+  Backend b(true);
+  if (b.available()) older_postgres_store(b);
 }
 TEST_CASE("The store's index finds the reservations in a time window, and only those (SQLite)", "[store]") {
   Backend b(false);

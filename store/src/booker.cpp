@@ -36,7 +36,7 @@ struct Booker::State {
   // What the store gained since the last call, reserved; everything again if a mission went (the
   // store holds fewer than were seen and gained).
   void catch_up() {
-    StoreContents gained = store.read(-kInf, kInf, seen.mark);
+    StoreContents gained = store.read(-kInf, kInf, seen.mark, MissionRows::reservations);
     const std::size_t count = gained.missions_in_store;
     const StoreContents fresh = seen.fresh(std::move(gained));
     if (seen.missions.size() == count) {
@@ -45,7 +45,7 @@ struct Booker::State {
     }
     session.clear_booked();
     seen = {};
-    take(seen.fresh(store.read_all()));
+    take(seen.fresh(store.read_all(MissionRows::reservations)));
   }
   void take(const StoreContents& c) {
     for (const BookedMission& b : reader.convert(c)) session.add_booked(b);
@@ -82,7 +82,7 @@ struct Booker::State {
 
 Booker::Booker(ReservationStore& store, const WorldBuildOptions& options, Diagnostics& diagnostics)
     : state_(std::make_unique<State>(store, options, diagnostics)) {
-  state_->take(state_->seen.fresh(store.read_all()));
+  state_->take(state_->seen.fresh(store.read_all(MissionRows::reservations)));
 }
 
 Booker::~Booker() = default;

@@ -40,17 +40,18 @@ CREATE TABLE missions(
   plan_json text NOT NULL,
   takeoff_s float8 NOT NULL,
   xid xid8 NOT NULL DEFAULT pg_current_xact_id());
+CREATE TABLE hangars(no int PRIMARY KEY, id text NOT NULL UNIQUE);
 CREATE TABLE pad_holds(
   mission_seq bigint NOT NULL REFERENCES missions(seq) ON DELETE CASCADE,
   k int NOT NULL,
   hangar text NOT NULL,
+  hangar_no int NOT NULL,
   pad int NOT NULL CHECK (pad >= 0),
   from_s float8 NOT NULL,
   to_s float8 CHECK (to_s IS NULL OR to_s >= from_s),
   span floatrange NOT NULL,
   PRIMARY KEY (mission_seq, k),
-  EXCLUDE USING gist (hangar WITH =, pad WITH =, span WITH &&, mission_seq WITH <>));
-CREATE INDEX pad_holds_span ON pad_holds USING gist (span);
+  CONSTRAINT pad_holds_no_overlap EXCLUDE USING gist (hangar_no WITH =, pad WITH =, span WITH &&, mission_seq WITH <>));
 CREATE TABLE flights(
   id bigserial PRIMARY KEY,
   mission_seq bigint NOT NULL REFERENCES missions(seq) ON DELETE CASCADE,
@@ -77,6 +78,21 @@ ALTER TABLE outages ADD COLUMN IF NOT EXISTS xid xid8 NOT NULL DEFAULT '0';
 ALTER TABLE outages ALTER COLUMN xid SET DEFAULT pg_current_xact_id();
 CREATE INDEX IF NOT EXISTS missions_xid ON missions(xid);
 )sql";
+
+// A store made before its pads were excluded by hangar number (btree_gist's text is three times
+// slower to check than an int): the numbers of its network's hangars, and its holds renumbered.
+const char* const kAddHangarNumbers = R"sql(
+ALTER TABLE pad_holds ADD COLUMN hangar_no int;
+UPDATE pad_holds h SET hangar_no = n.no FROM hangars n WHERE n.id = h.hangar;
+ALTER TABLE pad_holds ALTER COLUMN hangar_no SET NOT NULL;
+ALTER TABLE pad_holds DROP CONSTRAINT pad_holds_hangar_pad_span_mission_seq_excl;
+ALTER TABLE pad_holds ADD CONSTRAINT pad_holds_no_overlap EXCLUDE USING gist (hangar_no WITH =, pad WITH =, span WITH &&, mission_seq WITH <>);
+DROP INDEX pad_holds_span;
+)sql";
+
+// The network's hangars numbered in the order the store's scenario lists them.
+const char* const kNumberHangars =
+    "INSERT INTO hangars(no, id) SELECT t.ord - 1, t.h->>'id' FROM json_array_elements(($1::json)->'hangars') WITH ORDINALITY AS t(h, ord)";
 
 std::string number(double v) {
   if (v == std::numeric_limits<double>::infinity()) return "Infinity";
@@ -146,6 +162,7 @@ class PostgresStore final : public ReservationStore {
     run(kWriteLock);
     try {
       run(kSchema);
+      run(kNumberHangars, {h.scenario_json});
       for (const auto& [k, v] : {std::pair<const char*, std::string>{"format", h.format}, {"scenario_json", h.scenario_json},
                                  {"plan_json", h.plan_json}, {"epoch_utc", h.epoch_utc}, {"created_by", h.created_by},
                                  {"pad_turnaround_s", number(h.pad_turnaround_s)}})
@@ -157,15 +174,25 @@ class PostgresStore final : public ReservationStore {
     }
   }
 
-  // A store made before rows carried their transaction is given the columns once (under the whole
+  // A store made by an earlier hangarplan of this format is given what it lacks once (under the whole
   // store's lock: no writer is in the middle of a booking).
-  void add_xids_if_missing() {
+  void upgrade_if_old() {
     if (!has_meta()) return;
-    const char* has_xid = "SELECT 1 FROM information_schema.columns WHERE table_schema = current_schema() AND table_name = 'missions' AND column_name = 'xid'";
-    if (run(has_xid).rows() > 0) return;
+    const auto has_column = [&](const char* table, const char* column) {
+      return run("SELECT 1 FROM information_schema.columns WHERE table_schema = current_schema() AND table_name = $1 AND column_name = $2",
+                 {std::string(table), std::string(column)})
+                 .rows() > 0;
+    };
+    const bool xids = has_column("missions", "xid"), numbers = has_column("pad_holds", "hangar_no");
+    if (xids && numbers) return;
     begin_write({});
     try {
-      run(kAddXids);
+      if (!xids) run(kAddXids);
+      if (!numbers) {
+        run("CREATE TABLE hangars(no int PRIMARY KEY, id text NOT NULL UNIQUE)");
+        run(kNumberHangars, {run("SELECT value FROM meta WHERE key = 'scenario_json'").text(0, 0)});
+        run(kAddHangarNumbers);
+      }
       commit();
     } catch (...) {
       rollback();
@@ -193,13 +220,13 @@ class PostgresStore final : public ReservationStore {
   }
 
   // Outside a write, one snapshot for the mark, the rows and the count.
-  StoreContents read(double from_s, double to_s, StoreMark since) override {
+  StoreContents read(double from_s, double to_s, StoreMark since, MissionRows rows) override {
     return in_read_transaction(
         in_write_, [&] { run("BEGIN ISOLATION LEVEL REPEATABLE READ READ ONLY"); }, [&] { run("COMMIT"); },
-        [&] { PQclear(PQexec(conn_, "ROLLBACK")); }, [&] { return read_rows(from_s, to_s, since); });
+        [&] { PQclear(PQexec(conn_, "ROLLBACK")); }, [&] { return read_rows(from_s, to_s, since, rows); });
   }
 
-  StoreContents read_rows(double from_s, double to_s, StoreMark since) {
+  StoreContents read_rows(double from_s, double to_s, StoreMark since, MissionRows rows) {
     StoreContents out;
     const std::string count = in_write_ ? "0" : "(SELECT count(*) FROM missions)";
     std::vector<std::int64_t> seqs;
@@ -233,7 +260,7 @@ class PostgresStore final : public ReservationStore {
       }
       outages_since = since_mark.integer(0, 3) > 0;
     }
-    out.missions = missions(seqs);
+    out.missions = missions(seqs, rows);
     if (since.missions != 0) {
       // Read whole and tested against the window here, as the indexes' ranges would (a hold's span
       // runs to its end and the turnaround, half open). The server's planner, asked the same in SQL,
@@ -288,8 +315,9 @@ class PostgresStore final : public ReservationStore {
     if (turnaround_s_ < 0.0) header();
     static const char* const kInsertMission =
         "WITH m AS (INSERT INTO missions(id, order_json, plan_json, takeoff_s) VALUES ($1, $2, $3, $4::float8) RETURNING seq), "
-        "h AS (INSERT INTO pad_holds(mission_seq, k, hangar, pad, from_s, to_s, span) "
-        "SELECT m.seq, v.k - 1, v.hangar, v.pad, v.from_s, v.to_s, floatrange(v.from_s, coalesce(v.to_s + $9::float8, 'Infinity'), '[)') "
+        "h AS (INSERT INTO pad_holds(mission_seq, k, hangar, hangar_no, pad, from_s, to_s, span) "
+        "SELECT m.seq, v.k - 1, v.hangar, (SELECT no FROM hangars WHERE id = v.hangar), v.pad, v.from_s, v.to_s, "
+        "floatrange(v.from_s, coalesce(v.to_s + $9::float8, 'Infinity'), '[)') "
         "FROM m, unnest($5::text[], $6::int[], $7::float8[], $8::float8[]) WITH ORDINALITY AS v(hangar, pad, from_s, to_s, k)), "
         "f AS (INSERT INTO flights(mission_seq, ax, ay, az, at, bx, by, bz, bt, extent, span) "
         "SELECT m.seq, v.ax, v.ay, v.az, v.at, v.bx, v.by, v.bz, v.bt, box(point(v.ax, v.ay), point(v.bx, v.by)), "
@@ -359,13 +387,13 @@ class PostgresStore final : public ReservationStore {
   }
 
   // The missions of the given seqs (ascending), three statements in all.
-  std::vector<StoreMission> missions(const std::vector<std::int64_t>& seqs) {
+  std::vector<StoreMission> missions(const std::vector<std::int64_t>& seqs, MissionRows what) {
     std::vector<StoreMission> out;
     if (seqs.empty()) return out;
     std::string list;
     for (std::int64_t seq : seqs) list += (list.empty() ? "" : ",") + std::to_string(seq);
     std::map<std::int64_t, std::size_t> at;
-    const Result rows = run(("SELECT seq, id, order_json, plan_json, takeoff_s FROM missions WHERE seq IN (" + list + ") ORDER BY seq").c_str());
+    const Result rows = run(("SELECT seq, id, " + std::string(what == MissionRows::whole ? "order_json, plan_json" : "'', ''") + ", takeoff_s FROM missions WHERE seq IN (" + list + ") ORDER BY seq").c_str());
     for (int i = 0; i < rows.rows(); ++i) {
       at[rows.integer(i, 0)] = out.size();
       out.push_back({rows.integer(i, 0), rows.text(i, 1), rows.text(i, 2), rows.text(i, 3), rows.real(i, 4), {}, {}});
@@ -398,7 +426,7 @@ void create_postgres_store(const std::string& uri, const StoreHeader& header) { 
 
 std::unique_ptr<ReservationStore> open_postgres_store(const std::string& uri) {
   auto store = std::make_unique<PostgresStore>(uri);
-  store->add_xids_if_missing();
+  store->upgrade_if_old();
   return store;
 }
 

@@ -174,13 +174,13 @@ class SqliteStore final : public ReservationStore {
 
   // SQLite has one writer at a time, which gives the seqs in commit order: the mark is the highest
   // seqs, taken before the rows in the same read transaction.
-  StoreContents read(double from_s, double to_s, StoreMark since) override {
+  StoreContents read(double from_s, double to_s, StoreMark since, MissionRows rows) override {
     return in_read_transaction(
         in_write_, [&] { exec("BEGIN"); }, [&] { exec("COMMIT"); }, [&] { sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr); },
-        [&] { return read_rows(from_s, to_s, since); });
+        [&] { return read_rows(from_s, to_s, since, rows); });
   }
 
-  StoreContents read_rows(double from_s, double to_s, StoreMark since) {
+  StoreContents read_rows(double from_s, double to_s, StoreMark since, MissionRows rows) {
     const std::int64_t after_mission_seq = since.missions, after_outage_seq = since.outages;
     StoreContents out;
     {
@@ -207,7 +207,7 @@ class SqliteStore final : public ReservationStore {
     if (after_mission_seq != 0) which.bind(3, after_mission_seq);
     std::vector<std::int64_t> seqs;
     while (which.step()) seqs.push_back(which.integer(0));
-    out.missions = missions(seqs);
+    out.missions = missions(seqs, rows);
     Statement outages(db_, "SELECT seq, hangar, from_s, to_s FROM outages WHERE seq > ?3 AND to_s >= ?1 AND from_s <= ?2 ORDER BY seq", path_);
     outages.bind(1, from_s).bind(2, to_s).bind(3, after_outage_seq);
     while (outages.step()) out.outages.push_back({outages.integer(0), outages.text(1), outages.real(2), outages.real(3)});
@@ -276,13 +276,13 @@ class SqliteStore final : public ReservationStore {
 
  private:
   // The missions of the given seqs (ascending), three statements in all.
-  std::vector<StoreMission> missions(const std::vector<std::int64_t>& seqs) {
+  std::vector<StoreMission> missions(const std::vector<std::int64_t>& seqs, MissionRows what) {
     std::vector<StoreMission> out;
     if (seqs.empty()) return out;
     std::string list;
     for (std::int64_t seq : seqs) list += (list.empty() ? "" : ",") + std::to_string(seq);
     std::map<std::int64_t, std::size_t> at;
-    Statement rows(db_, ("SELECT seq, id, order_json, plan_json, takeoff_s FROM missions WHERE seq IN (" + list + ") ORDER BY seq").c_str(), path_);
+    Statement rows(db_, ("SELECT seq, id, " + std::string(what == MissionRows::whole ? "order_json, plan_json" : "'', ''") + ", takeoff_s FROM missions WHERE seq IN (" + list + ") ORDER BY seq").c_str(), path_);
     while (rows.step()) {
       at[rows.integer(0)] = out.size();
       out.push_back({rows.integer(0), rows.text(1), rows.text(2), rows.text(3), rows.real(4), {}, {}});

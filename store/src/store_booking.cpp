@@ -47,7 +47,7 @@ std::vector<OrderOutcome> plan_into_store(ReservationStore& store, const Scenari
   from_s -= scenario.fleet.rules.pad_turnaround_s + scenario.fleet.rules.time_buffer_s + 1.0;  // what ends before can hold nothing up
   const BookedReader reader(hangars, store_name);
   SeenRows seen;
-  const StoreContents now = seen.fresh(store.read(from_s, kInf));
+  const StoreContents now = seen.fresh(store.read(from_s, kInf, {}, MissionRows::reservations));
   FleetPlanOptions fleet_options;
   fleet_options.legs = {options.cache_dir, &diagnostics};
   fleet_options.booked = reader.convert(now, left_out);

@@ -70,6 +70,11 @@ struct StoreContents {
   std::size_t missions_in_store = 0;   // how many are booked, as the read saw the store (a read outside a write transaction only)
 };
 
+// What a read gives of each mission: all of it, or what a booking reserves (seq, id, take-off, holds
+// and flights; order_json and plan_json empty): a booker reads every other booker's missions, and
+// their documents are most of their bytes.
+enum class MissionRows { whole, reservations };
+
 // What a write transaction locks. PostgreSQL's writers lock the areas they book in (squares of
 // kLockArea_m: where the mission stands, and where it flies widened by the separation) and its id,
 // so that writers far apart book at once; SQLite has one writer at a time whatever the scope.
@@ -88,11 +93,11 @@ class ReservationStore {
   // The missions and outages that hold a pad or fly at some time in [from_s, to_s] (found through
   // the store's spatial-temporal index), those committed after `since` only (a read with the default
   // mark: all). Outside a write transaction a read sees one committed state.
-  virtual StoreContents read(double from_s, double to_s, StoreMark since = {}) = 0;
+  virtual StoreContents read(double from_s, double to_s, StoreMark since = {}, MissionRows rows = MissionRows::whole) = 0;
   // Everything the store holds.
-  StoreContents read_all() {
+  StoreContents read_all(MissionRows rows = MissionRows::whole) {
     const double inf = std::numeric_limits<double>::infinity();
-    return read(-inf, inf);
+    return read(-inf, inf, {}, rows);
   }
 
   // Begins a write transaction, waiting for the writers whose scope meets this one (the whole store:
