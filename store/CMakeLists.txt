@@ -9,6 +9,7 @@ add_library(hp_store
   src/reservation_store.cpp
   src/sqlite_store.cpp
   src/store_booking.cpp
+  src/write_scope.cpp
 )
 target_include_directories(hp_store PUBLIC include)
 target_link_libraries(hp_store PUBLIC hp_data PRIVATE SQLite::SQLite3 PostgreSQL::PostgreSQL)

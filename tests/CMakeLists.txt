@@ -91,6 +91,7 @@ hangarplan_tests(cli_tests LIBS hp_data SOURCES
 target_include_directories(cli_tests PRIVATE ${CMAKE_SOURCE_DIR}/apps)  # the CLI's own header-only pieces
 hangarplan_tests(store_tests LIBS hp_store SOURCES
   test_store.cpp
+  test_write_scope.cpp
 )
 find_package(SQLite3 REQUIRED)
 find_package(PostgreSQL REQUIRED)

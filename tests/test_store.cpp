@@ -587,9 +587,9 @@ void index_window(Backend& backend) {
     // that read between the two commits still gets the other from its mark.
     auto other = open_store(path);
     const StoreMark before = store->read_all().mark;
-    store->begin_write({{1, 2}});
+    store->begin_write({{1, 2}, {}});
     store->insert(mission("slow", 600.0, 700.0, 800.0));
-    other->begin_write({{3, 4}});  // does not wait for the first
+    other->begin_write({{3, 4}, {}});  // does not wait for the first
     other->insert(mission("fast", 610.0, 710.0, 810.0));
     other->commit();
     auto reader = open_store(path);

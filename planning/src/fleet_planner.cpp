@@ -371,7 +371,8 @@ std::optional<std::string> FleetPass::check_flown(Inserted& placed, int layer) {
 }
 
 RouteFootprint footprint(const Inserted& placed) {
-  RouteFootprint out{placed.booking_hangars, {}};
+  RouteFootprint out{placed.booking_hangars, {}, {}};
+  for (const PadBooking& b : placed.bookings) out.held_s.emplace_back(b.from_s, b.to_s);
   any_segment(placed, [&](const SegmentMotion& m) {
     out.flights.push_back(m);
     return false;

@@ -91,27 +91,6 @@ StoreContents SeenRows::fresh(StoreContents c) {
   return c;
 }
 
-namespace {
-
-// Lock keys: an area's has bit 62 set, an id's bit 61 (FNV-1a, the same in every build); the whole
-// store's lock is a constant of the store. Far-apart areas that share a key only wait for each other.
-std::int64_t area_key(long long ix, long long iy) {
-  constexpr long long low30 = (1LL << 30) - 1;
-  return static_cast<std::int64_t>((1ULL << 62) | (static_cast<unsigned long long>(ix & low30) << 30) | static_cast<unsigned long long>(iy & low30));
-}
-std::int64_t id_key(const std::string& id) {
-  std::uint64_t h = 14695981039346656037ULL;
-  for (unsigned char c : id) h = (h ^ c) * 1099511628211ULL;
-  return static_cast<std::int64_t>((1ULL << 61) | (h & ((1ULL << 61) - 1)));
-}
-
-void sort_unique(std::vector<std::int64_t>& keys) {
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-}
-
-}  // namespace
-
 BookedReader::BookedReader(const std::vector<Hangar>& hangars, const std::string& store) : store_(store) {
   for (std::size_t k = 0; k < hangars.size(); ++k) index_[hangars[k].id] = static_cast<int>(k);
   pads_.reserve(hangars.size());
@@ -150,21 +129,8 @@ StoreLedger::~StoreLedger() {
 }
 
 WriteScope StoreLedger::scope_of(std::size_t index, const RouteFootprint* route) const {
-  WriteScope scope;
-  if (!route || replan_) return scope;
-  auto area = [](double v) { return static_cast<long long>(std::floor(v / kLockArea_m)); };
-  for (int h : route->hangars) {
-    const Vec3& at = hangars_[static_cast<std::size_t>(h)].position_m;
-    scope.keys.push_back(area_key(area(at.x), area(at.y)));
-  }
-  const double wide_m = scenario_.fleet.rules.separation_m;
-  for (const SegmentMotion& f : route->flights)
-    for (long long ix = area(std::min(f.a.x, f.b.x) - wide_m); ix <= area(std::max(f.a.x, f.b.x) + wide_m); ++ix)
-      for (long long iy = area(std::min(f.a.y, f.b.y) - wide_m); iy <= area(std::max(f.a.y, f.b.y) + wide_m); ++iy)
-        scope.keys.push_back(area_key(ix, iy));
-  scope.keys.push_back(id_key(scenario_.missions[index].id));
-  sort_unique(scope.keys);
-  return scope;
+  if (!route || replan_) return {};
+  return route_scope(*route, hangars_, scenario_.fleet.rules, scenario_.missions[index].id);
 }
 
 bool StoreLedger::covers(const RouteFootprint& route) const { return locked_ && held_.covers(scope_of(index_, &route)); }
@@ -175,10 +141,7 @@ LedgerLock StoreLedger::lock(std::size_t index, const RouteFootprint* route) {
     // Locked again for a route that goes further: what was locked stays in (the pass has read it).
     store_.rollback();
     locked_ = false;
-    if (!scope.whole() && !held_.whole()) {
-      scope.keys.insert(scope.keys.end(), held_.keys.begin(), held_.keys.end());
-      sort_unique(scope.keys);
-    }
+    if (!scope.whole() && !held_.whole()) scope = joined(scope, held_);
   }
   store_.begin_write(scope);
   locked_ = true;

@@ -283,15 +283,24 @@ class PostgresStore final : public ReservationStore {
     return out;
   }
 
-  // One round trip: the statements are ours, the keys numbers.
+  // One round trip: the statements are ours, the keys numbers. The keys in one ascending order
+  // whatever their mode, so that no two writers wait for each other.
   void begin_write(const WriteScope& scope) override {
     std::string sql = "BEGIN; ";
     if (scope.whole()) {
       sql += kWriteLock;
     } else {
-      sql += std::string(kSharedWriteLock) + "; SELECT pg_advisory_xact_lock(k) FROM unnest('{";
-      for (std::size_t k = 0; k < scope.keys.size(); ++k) sql += (k ? "," : "") + std::to_string(scope.keys[k]);
-      sql += "}'::int8[]) AS k";  // in the array's order: ascending
+      std::vector<std::pair<std::int64_t, bool>> keys;  // (key, exclusive)
+      for (std::int64_t k : scope.keys) keys.emplace_back(k, true);
+      for (std::int64_t k : scope.shared) keys.emplace_back(k, false);
+      std::sort(keys.begin(), keys.end());
+      ArrayText list, exclusive;
+      for (const auto& [k, x] : keys) {
+        list.add(std::to_string(k));
+        exclusive.add(x ? "t" : "f");
+      }
+      sql += std::string(kSharedWriteLock) + "; SELECT CASE WHEN x THEN pg_advisory_xact_lock(k) ELSE pg_advisory_xact_lock_shared(k) END FROM unnest('" +
+             list.text() + "'::int8[], '" + exclusive.text() + "'::bool[]) AS t(k, x)";  // in the arrays' order
     }
     in_write_ = true;
     run(sql.c_str());

@@ -13,10 +13,6 @@ bool is_postgres_uri(const std::string& where) { return where.rfind("postgresql:
 
 }  // namespace
 
-bool WriteScope::covers(const WriteScope& other) const {
-  return whole() || (!other.whole() && std::includes(keys.begin(), keys.end(), other.keys.begin(), other.keys.end()));
-}
-
 bool is_store(const std::string& where) { return is_postgres_uri(where) || is_sqlite_file(where); }
 
 void create_store(const std::string& where, const StoreHeader& header) {

@@ -54,7 +54,8 @@ struct LedgerLock {
 
 // Where a route stands and flies: what the lock that books it must reach.
 struct RouteFootprint {
-  std::vector<int> hangars;  // indices into the world's hangars
+  std::vector<int> hangars;  // per pad the route holds, its hangar's index into the world's hangars
+  std::vector<std::pair<double, std::optional<double>>> held_s;  // per pad held, from and to (none: to the end)
   std::vector<SegmentMotion> flights;
 };
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "hangarplan/planning/fleet_check.h"
+#include "hangarplan/store/write_scope.h"
 
 namespace hp {
 
@@ -74,16 +75,6 @@ struct StoreContents {
 // and flights; order_json and plan_json empty): a booker reads every other booker's missions, and
 // their documents are most of their bytes.
 enum class MissionRows { whole, reservations };
-
-// What a write transaction locks. PostgreSQL's writers lock the areas they book in (squares of
-// kLockArea_m: where the mission stands, and where it flies widened by the separation) and its id,
-// so that writers far apart book at once; SQLite has one writer at a time whatever the scope.
-inline constexpr double kLockArea_m = 2000.0;
-struct WriteScope {
-  std::vector<std::int64_t> keys;  // sorted, each once; empty: the whole store
-  bool whole() const { return keys.empty(); }
-  bool covers(const WriteScope& other) const;  // every key of other is one of these (the whole store covers all)
-};
 
 class ReservationStore {
  public:
