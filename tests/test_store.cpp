@@ -19,6 +19,7 @@
 #include <map>
 #include <set>
 #include <thread>
+#include <unordered_set>
 
 #include "hangarplan/geometry/errors.h"
 #include "hangarplan/geometry/diagnostics.h"
@@ -501,10 +502,12 @@ void index_window(Backend& backend) {
   // A read from a mark: what was committed after the read that gave it.
   const StoreMark mark = store->read_all().mark;
   store->begin_write();
-  store->insert(mission("next", 200.0, 300.0, 400.0));
+  const std::int64_t next_seq = store->insert(mission("next", 200.0, 300.0, 400.0));
   store->insert(StoreOutage{0, "H4", 3000.0, 4000.0});
   store->commit();
   CHECK(ids(store->read(0.0, 1e9, mark)) == std::vector<std::string>{"next", "outage H4"});
+  const std::unordered_set<std::int64_t> have{next_seq};  // the writer has its own
+  CHECK(ids(store->read(0.0, 1e9, mark, MissionRows::whole, &have)) == std::vector<std::string>{"outage H4"});
   CHECK(ids(store->read(1000.0, 2000.0, mark)).empty());  // and in the window only
   CHECK(store->read_all().missions_in_store == 4);
   store->begin_write();

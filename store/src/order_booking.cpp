@@ -148,7 +148,7 @@ LedgerLock StoreLedger::lock(std::size_t index, const RouteFootprint* route) {
   held_ = std::move(scope);
   index_ = index;
   LedgerLock out;
-  out.booked = reader_.convert(seen_.fresh(store_.read(from_s_, kInf, seen_.mark, MissionRows::reservations)));
+  out.booked = reader_.convert(seen_.fresh(store_.read(from_s_, kInf, seen_.mark, MissionRows::reservations, &seen_.missions)));
   const std::string& id = scenario_.missions[index].id;
   const bool there = store_.contains(id);
   if (!replan_ && there) out.refusal = "the id \"" + id + "\" was booked meanwhile (by another booker)";

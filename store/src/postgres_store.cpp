@@ -220,13 +220,13 @@ class PostgresStore final : public ReservationStore {
   }
 
   // Outside a write, one snapshot for the mark, the rows and the count.
-  StoreContents read(double from_s, double to_s, StoreMark since, MissionRows rows) override {
+  StoreContents read(double from_s, double to_s, StoreMark since, MissionRows rows, const std::unordered_set<std::int64_t>* have) override {
     return in_read_transaction(
         in_write_, [&] { run("BEGIN ISOLATION LEVEL REPEATABLE READ READ ONLY"); }, [&] { run("COMMIT"); },
-        [&] { PQclear(PQexec(conn_, "ROLLBACK")); }, [&] { return read_rows(from_s, to_s, since, rows); });
+        [&] { PQclear(PQexec(conn_, "ROLLBACK")); }, [&] { return read_rows(from_s, to_s, since, rows, have); });
   }
 
-  StoreContents read_rows(double from_s, double to_s, StoreMark since, MissionRows rows) {
+  StoreContents read_rows(double from_s, double to_s, StoreMark since, MissionRows rows, const std::unordered_set<std::int64_t>* have) {
     StoreContents out;
     const std::string count = in_write_ ? "0" : "(SELECT count(*) FROM missions)";
     std::vector<std::int64_t> seqs;
@@ -260,6 +260,7 @@ class PostgresStore final : public ReservationStore {
       }
       outages_since = since_mark.integer(0, 3) > 0;
     }
+    if (have) std::erase_if(seqs, [&](std::int64_t seq) { return have->count(seq) > 0; });
     out.missions = missions(seqs, rows);
     if (since.missions != 0) {
       // Read whole and tested against the window here, as the indexes' ranges would (a hold's span
@@ -395,24 +396,28 @@ class PostgresStore final : public ReservationStore {
     return Result(r);
   }
 
-  // The missions of the given seqs (ascending), three statements in all.
+  // The missions of the given seqs (ascending), three prepared statements in all (a booker reads
+  // the others' few missions before every booking: parsing and planning a list each time cost the
+  // server more than reading it).
   std::vector<StoreMission> missions(const std::vector<std::int64_t>& seqs, MissionRows what) {
     std::vector<StoreMission> out;
     if (seqs.empty()) return out;
-    std::string list;
-    for (std::int64_t seq : seqs) list += (list.empty() ? "" : ",") + std::to_string(seq);
+    ArrayText list;
+    for (std::int64_t seq : seqs) list.add(std::to_string(seq));
+    const Params p{list.text()};
     std::map<std::int64_t, std::size_t> at;
-    const Result rows = run(("SELECT seq, id, " + std::string(what == MissionRows::whole ? "order_json, plan_json" : "'', ''") + ", takeoff_s FROM missions WHERE seq IN (" + list + ") ORDER BY seq").c_str());
+    const Result rows = run(what == MissionRows::whole ? "SELECT seq, id, order_json, plan_json, takeoff_s FROM missions WHERE seq = ANY($1::int8[]) ORDER BY seq"
+                                                       : "SELECT seq, id, '', '', takeoff_s FROM missions WHERE seq = ANY($1::int8[]) ORDER BY seq",
+                            p);
     for (int i = 0; i < rows.rows(); ++i) {
       at[rows.integer(i, 0)] = out.size();
       out.push_back({rows.integer(i, 0), rows.text(i, 1), rows.text(i, 2), rows.text(i, 3), rows.real(i, 4), {}, {}});
     }
-    const Result holds = run(("SELECT mission_seq, hangar, pad, from_s, to_s FROM pad_holds WHERE mission_seq IN (" + list + ") ORDER BY mission_seq, k").c_str());
+    const Result holds = run("SELECT mission_seq, hangar, pad, from_s, to_s FROM pad_holds WHERE mission_seq = ANY($1::int8[]) ORDER BY mission_seq, k", p);
     for (int i = 0; i < holds.rows(); ++i)
       out[at.at(holds.integer(i, 0))].holds.push_back({holds.text(i, 1), static_cast<int>(holds.integer(i, 2)), holds.real(i, 3),
                                                        holds.null(i, 4) ? std::nullopt : std::optional<double>(holds.real(i, 4))});
-    const Result flights =
-        run(("SELECT mission_seq, ax, ay, az, at, bx, by, bz, bt FROM flights WHERE mission_seq IN (" + list + ") ORDER BY mission_seq, id").c_str());
+    const Result flights = run("SELECT mission_seq, ax, ay, az, at, bx, by, bz, bt FROM flights WHERE mission_seq = ANY($1::int8[]) ORDER BY mission_seq, id", p);
     for (int i = 0; i < flights.rows(); ++i)
       out[at.at(flights.integer(i, 0))].flights.push_back({{flights.real(i, 1), flights.real(i, 2), flights.real(i, 3)},
                                                            {flights.real(i, 5), flights.real(i, 6), flights.real(i, 7)},

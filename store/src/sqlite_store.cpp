@@ -174,13 +174,13 @@ class SqliteStore final : public ReservationStore {
 
   // SQLite has one writer at a time, which gives the seqs in commit order: the mark is the highest
   // seqs, taken before the rows in the same read transaction.
-  StoreContents read(double from_s, double to_s, StoreMark since, MissionRows rows) override {
+  StoreContents read(double from_s, double to_s, StoreMark since, MissionRows rows, const std::unordered_set<std::int64_t>* have) override {
     return in_read_transaction(
         in_write_, [&] { exec("BEGIN"); }, [&] { exec("COMMIT"); }, [&] { sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr); },
-        [&] { return read_rows(from_s, to_s, since, rows); });
+        [&] { return read_rows(from_s, to_s, since, rows, have); });
   }
 
-  StoreContents read_rows(double from_s, double to_s, StoreMark since, MissionRows rows) {
+  StoreContents read_rows(double from_s, double to_s, StoreMark since, MissionRows rows, const std::unordered_set<std::int64_t>* have) {
     const std::int64_t after_mission_seq = since.missions, after_outage_seq = since.outages;
     StoreContents out;
     {
@@ -207,6 +207,7 @@ class SqliteStore final : public ReservationStore {
     if (after_mission_seq != 0) which.bind(3, after_mission_seq);
     std::vector<std::int64_t> seqs;
     while (which.step()) seqs.push_back(which.integer(0));
+    if (have) std::erase_if(seqs, [&](std::int64_t seq) { return have->count(seq) > 0; });
     out.missions = missions(seqs, rows);
     Statement outages(db_, "SELECT seq, hangar, from_s, to_s FROM outages WHERE seq > ?3 AND to_s >= ?1 AND from_s <= ?2 ORDER BY seq", path_);
     outages.bind(1, from_s).bind(2, to_s).bind(3, after_outage_seq);

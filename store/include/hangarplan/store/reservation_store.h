@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "hangarplan/planning/fleet_check.h"
@@ -83,8 +84,10 @@ class ReservationStore {
   virtual StoreHeader header() = 0;
   // The missions and outages that hold a pad or fly at some time in [from_s, to_s] (found through
   // the store's spatial-temporal index), those committed after `since` only (a read with the default
-  // mark: all). Outside a write transaction a read sees one committed state.
-  virtual StoreContents read(double from_s, double to_s, StoreMark since = {}, MissionRows rows = MissionRows::whole) = 0;
+  // mark: all), but the missions whose seqs are in `have` (the reader has them: its own bookings,
+  // those a read before returned). Outside a write transaction a read sees one committed state.
+  virtual StoreContents read(double from_s, double to_s, StoreMark since = {}, MissionRows rows = MissionRows::whole,
+                             const std::unordered_set<std::int64_t>* have = nullptr) = 0;
   // Everything the store holds.
   StoreContents read_all(MissionRows rows = MissionRows::whole) {
     const double inf = std::numeric_limits<double>::infinity();
