@@ -1,11 +1,12 @@
 // The PostgreSQL store (libpq). Writers take transaction-scoped advisory locks first in every write
 // transaction (READ COMMITTED: each statement after them sees every commit before): one on the whole
 // store, shared by the writers that book within a scope and exclusive for the others, and then, in
-// ascending order (so that no two writers wait for each other), one per key of the scope: writers
-// whose missions could meet wait for each other, the others commit side by side. Rows carry the
+// one ascending order (so that no two writers wait for each other), each key of the scope in its
+// mode (write_scope.h): writers whose missions could meet wait for each other, the others commit
+// side by side. Rows carry the
 // transaction that wrote them (xid8), and a read's mark is its snapshot's xmin: every transaction
 // before it had ended when the read saw the store, so whatever commits later has a later xid.
-// Pad holds are also guarded by an exclusion constraint (btree_gist: the same hangar and pad,
+// Pad holds are also guarded by an exclusion constraint (btree_gist: the same hangar number and pad,
 // overlapping [from, to + turnaround) of two missions), so that even a writer that skipped the lock
 // could not double-book a pad. Times are float8 and ranges of float8 (floatrange, PostgreSQL's own
 // example of a range type), exact; flights are indexed by GiST over their extent (box) and time span.
@@ -29,6 +30,10 @@ namespace {
 constexpr const char* kWriteLock = "SELECT pg_advisory_xact_lock(7215937046233019341)";
 constexpr const char* kSharedWriteLock = "SELECT pg_advisory_xact_lock_shared(7215937046233019341)";
 
+// The network's hangars by number (in the order the store's scenario lists them): pad holds are
+// excluded by it (btree_gist checks an int three times faster than text).
+const char* const kHangarsTable = "CREATE TABLE hangars(no int PRIMARY KEY, id text NOT NULL UNIQUE)";
+
 const char* const kSchema = R"sql(
 CREATE EXTENSION IF NOT EXISTS btree_gist;
 CREATE TYPE floatrange AS RANGE (subtype = float8, subtype_diff = float8mi);
@@ -40,7 +45,6 @@ CREATE TABLE missions(
   plan_json text NOT NULL,
   takeoff_s float8 NOT NULL,
   xid xid8 NOT NULL DEFAULT pg_current_xact_id());
-CREATE TABLE hangars(no int PRIMARY KEY, id text NOT NULL UNIQUE);
 CREATE TABLE pad_holds(
   mission_seq bigint NOT NULL REFERENCES missions(seq) ON DELETE CASCADE,
   k int NOT NULL,
@@ -79,8 +83,8 @@ ALTER TABLE outages ALTER COLUMN xid SET DEFAULT pg_current_xact_id();
 CREATE INDEX IF NOT EXISTS missions_xid ON missions(xid);
 )sql";
 
-// A store made before its pads were excluded by hangar number (btree_gist's text is three times
-// slower to check than an int): the numbers of its network's hangars, and its holds renumbered.
+// A store made before its pads were excluded by hangar number: its holds numbered (after the
+// hangars table is made and filled).
 const char* const kAddHangarNumbers = R"sql(
 ALTER TABLE pad_holds ADD COLUMN hangar_no int;
 UPDATE pad_holds h SET hangar_no = n.no FROM hangars n WHERE n.id = h.hangar;
@@ -162,6 +166,7 @@ class PostgresStore final : public ReservationStore {
     run(kWriteLock);
     try {
       run(kSchema);
+      run(kHangarsTable);
       run(kNumberHangars, {h.scenario_json});
       for (const auto& [k, v] : {std::pair<const char*, std::string>{"format", h.format}, {"scenario_json", h.scenario_json},
                                  {"plan_json", h.plan_json}, {"epoch_utc", h.epoch_utc}, {"created_by", h.created_by},
@@ -189,7 +194,7 @@ class PostgresStore final : public ReservationStore {
     try {
       if (!xids) run(kAddXids);
       if (!numbers) {
-        run("CREATE TABLE hangars(no int PRIMARY KEY, id text NOT NULL UNIQUE)");
+        run(kHangarsTable);
         run(kNumberHangars, {run("SELECT value FROM meta WHERE key = 'scenario_json'").text(0, 0)});
         run(kAddHangarNumbers);
       }
