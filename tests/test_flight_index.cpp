@@ -46,6 +46,19 @@ std::optional<FlightIndex::Conflict> scan(const std::vector<SegmentMotion>& all,
 
 bool same_segment(const SegmentMotion& p, const SegmentMotion& q) { return p.a == q.a && p.b == q.b && p.t0 == q.t0 && p.t1 == q.t1; }
 
+// Asks the index and the scan of all reserved segments about m: the same answer. Whether m conflicts.
+bool ask_both(const FlightIndex& index, const std::vector<SegmentMotion>& all, const SegmentMotion& m, const FleetRules& rules) {
+  const auto expected = scan(all, m, rules);
+  const auto found = index.first_conflict(m);
+  REQUIRE(found.has_value() == expected.has_value());
+  if (!expected) return false;
+  CHECK(same_segment(found->reserved, expected->reserved));
+  CHECK(found->encounter.from_s == expected->encounter.from_s);
+  CHECK(found->encounter.to_s == expected->encounter.to_s);
+  CHECK(found->encounter.horizontal_m == expected->encounter.horizontal_m);
+  return true;
+}
+
 // Reserves `reserved` segments of the traffic, then asks `queries` more of the index and of the scan:
 // the same answer every time. How many queries met a conflict.
 int compare_with_scan(const FleetRules& rules, double bin_s, double cell_m, SegmentMotion (*traffic)(Rng&), std::uint64_t seed, int reserved,
@@ -59,18 +72,7 @@ int compare_with_scan(const FleetRules& rules, double bin_s, double cell_m, Segm
     index.add(m);
   }
   int conflicts = 0;
-  for (int q = 0; q < queries; ++q) {
-    const SegmentMotion m = traffic(rng);
-    const auto expected = scan(all, m, rules);
-    const auto found = index.first_conflict(m);
-    REQUIRE(found.has_value() == expected.has_value());
-    if (!expected) continue;
-    ++conflicts;
-    CHECK(same_segment(found->reserved, expected->reserved));
-    CHECK(found->encounter.from_s == expected->encounter.from_s);
-    CHECK(found->encounter.to_s == expected->encounter.to_s);
-    CHECK(found->encounter.horizontal_m == expected->encounter.horizontal_m);
-  }
+  for (int q = 0; q < queries; ++q) conflicts += ask_both(index, all, traffic(rng), rules);
   return conflicts;
 }
 
@@ -135,13 +137,7 @@ TEST_CASE("the flight index coarsens its keys on sparse traffic, finer again whe
     int conflicts = 0;
     for (int q = 0; q < 1500; ++q) {
       const SegmentMotion m = q % 2 ? sparse_segment(rng) : near(all[static_cast<std::size_t>(rng.uniform() * static_cast<double>(all.size()))], rng);
-      const auto expected = scan(all, m, rules);
-      const auto found = index.first_conflict(m);
-      REQUIRE(found.has_value() == expected.has_value());
-      if (!expected) continue;
-      ++conflicts;
-      CHECK(same_segment(found->reserved, expected->reserved));
-      CHECK(found->encounter.from_s == expected->encounter.from_s);
+      conflicts += ask_both(index, all, m, rules);
     }
     return conflicts;
   };
