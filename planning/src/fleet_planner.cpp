@@ -159,6 +159,14 @@ struct LayerSearch {
 };
 using LayerSearches = std::map<int, LayerSearch>;
 
+// The search counts of a pass (or an attempt) added to those of the passes before.
+void add_search_counts(FleetStats& to, const FleetStats& more) {
+  to.expansions += more.expansions;
+  to.searches += more.searches;
+  to.searches_unproven += more.searches_unproven;
+  to.routes_kept += more.routes_kept;
+}
+
 // Missions are searched kSearchAhead at a time, on every core, against the reservations before the
 // first of them; then, in order, each route found is kept if it still fits the reservations of those
 // kept before it in the window (it is then the earliest against them too: they only took room away,
@@ -186,9 +194,7 @@ class FleetPass {
     std::string why;
   };
   struct Attempt {
-    std::size_t expansions = 0;  // the searches' steps
-    std::size_t searches = 0;
-    std::size_t unproven = 0;  // searches whose route is not proven the earliest
+    FleetStats searched;  // its searches: expansions, searches, searches_unproven
     bool kept_before = false;  // placed: the route of the pass before
     std::optional<Inserted> placed;
     std::vector<Miss> misses;
@@ -212,11 +218,6 @@ class FleetPass {
   // Whether the route still fits what is reserved now.
   bool fits(const Inserted& placed, std::size_t k) const;
   void keep(std::size_t k, Inserted& placed, PassResult& out);
-  static void tally(const Attempt& attempt, FleetStats& stats) {
-    stats.expansions += attempt.expansions;
-    stats.searches += attempt.searches;
-    stats.searches_unproven += attempt.unproven;
-  }
   // Why the search found no route at the layer, typed and for people.
   std::pair<FleetFailure, std::string> why_not(std::size_t k, int layer, const SearchResult& found, Attempt& attempt);
   LayerSearch& network(int layer);
@@ -332,9 +333,9 @@ FleetPass::Attempt FleetPass::insert(std::size_t k) {
                                      [](const Miss& miss) { return miss.found && miss.found->failure == SearchFailure::effort; });
     SearchResult found = earliest_route({k, m.start, m.goal, m.release_s, deadline}, at_layer.net, at_layer.legs, reserved_.pads, reserved_.flights,
                                         gave_up ? in_.search_after_effort : in_.search);
-    attempt.expansions += found.expansions;
-    ++attempt.searches;
-    attempt.unproven += found.route && !found.proven_earliest ? 1 : 0;
+    attempt.searched.expansions += found.expansions;
+    ++attempt.searched.searches;
+    attempt.searched.searches_unproven += found.route && !found.proven_earliest ? 1 : 0;
     if (!found.route) {
       attempt.misses.push_back({layer, std::move(found), std::nullopt, {}});
       continue;
@@ -442,7 +443,7 @@ PassResult FleetPass::run(const std::vector<std::size_t>& order) {
         out.plan.failure[k] = FleetFailure::no_route;
         continue;  // unreachable: its failure stands
       }
-      tally(ahead[j], out.plan.stats);
+      add_search_counts(out.plan.stats, ahead[j].searched);
       // What others booked since: it only takes room away, as the missions kept before in the window do.
       LedgerLock lock;
       if (ledger) {
@@ -455,17 +456,20 @@ PassResult FleetPass::run(const std::vector<std::size_t>& order) {
       Attempt attempt;
       if (!lock.refusal) {
         attempt = final ? std::move(ahead[j]) : insert(k);
-        if (!final) tally(attempt, out.plan.stats);
+        if (!final) add_search_counts(out.plan.stats, attempt.searched);
       }
       // A route found anew may go where the lock does not reach: locked there too (at the third time,
-      // the whole ledger), it is checked again against what that lock shows.
-      for (int round = 0; ledger && !lock.refusal && attempt.placed; ++round) {
+      // the whole ledger), it is checked again against what that lock shows. The route found ahead
+      // (final) is the one the lock was taken for, as is one that still fits the lock taken for it.
+      bool covered = final;
+      for (int round = 0; ledger && !lock.refusal && attempt.placed && !covered; ++round) {
         const RouteFootprint where = footprint(*attempt.placed);
         if (ledger->covers(where)) break;
         lock = ledger->lock(k, round < 2 ? &where : nullptr);
-        if (add_booked(lock.booked) && !lock.refusal && !fits(*attempt.placed, k)) {
+        covered = !(add_booked(lock.booked) && !lock.refusal && !fits(*attempt.placed, k));
+        if (!covered) {
           attempt = insert(k);
-          tally(attempt, out.plan.stats);
+          add_search_counts(out.plan.stats, attempt.searched);
         }
       }
       if (lock.refusal) {
@@ -538,12 +542,6 @@ std::vector<std::size_t> fleet_order(const FleetInputs& in) {
   return order;
 }
 
-void add_search_counts(FleetStats& to, const FleetStats& pass) {
-  to.expansions += pass.expansions;
-  to.searches += pass.searches;
-  to.searches_unproven += pass.searches_unproven;
-  to.routes_kept += pass.routes_kept;
-}
 
 // The passes' search counts with the leg library's.
 FleetStats run_stats(std::size_t passes, LegLibrary& legs, const FleetStats& searched) {

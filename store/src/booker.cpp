@@ -36,10 +36,8 @@ struct Booker::State {
   // What the store gained since the last call, reserved; everything again if a mission went (the
   // store holds fewer than were seen and gained).
   void catch_up() {
-    StoreContents gained = store.read(-kInf, kInf, seen.mark, MissionRows::reservations, &seen.missions);
-    const std::size_t count = gained.missions_in_store;
-    const StoreContents fresh = seen.fresh(std::move(gained));
-    if (seen.missions.size() == count) {
+    const StoreContents fresh = seen.gained(store, -kInf);
+    if (seen.missions.size() == fresh.missions_in_store) {
       take(fresh);
       return;
     }

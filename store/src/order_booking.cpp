@@ -91,6 +91,10 @@ StoreContents SeenRows::fresh(StoreContents c) {
   return c;
 }
 
+StoreContents SeenRows::gained(ReservationStore& store, double from_s) {
+  return fresh(store.read(from_s, kInf, mark, MissionRows::reservations, &missions));
+}
+
 BookedReader::BookedReader(const std::vector<Hangar>& hangars, const std::string& store) : store_(store) {
   for (std::size_t k = 0; k < hangars.size(); ++k) index_[hangars[k].id] = static_cast<int>(k);
   pads_.reserve(hangars.size());
@@ -148,7 +152,7 @@ LedgerLock StoreLedger::lock(std::size_t index, const RouteFootprint* route) {
   held_ = std::move(scope);
   index_ = index;
   LedgerLock out;
-  out.booked = reader_.convert(seen_.fresh(store_.read(from_s_, kInf, seen_.mark, MissionRows::reservations, &seen_.missions)));
+  out.booked = reader_.convert(seen_.gained(store_, from_s_));
   const std::string& id = scenario_.missions[index].id;
   const bool there = store_.contains(id);
   if (!replan_ && there) out.refusal = "the id \"" + id + "\" was booked meanwhile (by another booker)";

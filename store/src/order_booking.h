@@ -44,6 +44,9 @@ struct SeenRows {
   StoreMark mark;
   // The rows of c not seen before, now seen; the mark moved on to c's.
   StoreContents fresh(StoreContents c);
+  // What the store gained since the mark that holds a pad or flies from from_s on, as a booking
+  // reserves it (not the missions seen already: those are not read again), now seen.
+  StoreContents gained(ReservationStore& store, double from_s);
 };
 
 // What the store holds, as the fleet pass must respect it.
